@@ -1,0 +1,45 @@
+#include "analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "geometry.h"
+
+namespace ddg {
+
+VertexAngles anglesBetween(const VertexNormals& a, const VertexNormals& b) {
+  const std::size_t n = a.normal.size();
+  VertexAngles out{std::vector<double>(n, 0.0), std::vector<std::uint8_t>(n, 0)};
+  for (std::size_t v = 0; v < n; ++v) {
+    if (!a.defined[v] || !b.defined[v]) continue;
+    out.degrees[v] = angleBetween(a.normal[v], b.normal[v]) * (180.0 / std::numbers::pi);
+    out.defined[v] = 1;
+  }
+  return out;
+}
+
+AngleStatistics angleStatistics(const VertexAngles& angles) {
+  AngleStatistics s;
+  std::vector<double> values;
+  values.reserve(angles.degrees.size());
+  for (std::size_t v = 0; v < angles.degrees.size(); ++v)
+    if (angles.defined[v]) values.push_back(angles.degrees[v]);
+  s.count = values.size();
+  s.undefined = angles.degrees.size() - values.size();
+  if (values.empty()) return s;
+  double sum = 0.0, sum2 = 0.0;
+  for (double x : values) {
+    sum += x;
+    sum2 += x * x;
+    s.max = std::max(s.max, x);
+  }
+  s.mean = sum / double(values.size());
+  s.rms = std::sqrt(sum2 / double(values.size()));
+  const std::size_t rank = std::size_t(std::ceil(0.95 * double(values.size())));
+  std::nth_element(values.begin(), values.begin() + (rank - 1), values.end());
+  s.p95 = values[rank - 1];
+  return s;
+}
+
+}  // namespace ddg

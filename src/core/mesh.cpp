@@ -1,0 +1,130 @@
+#include "mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace ddg {
+namespace {
+
+bool isFinite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+std::string str(std::initializer_list<std::string> parts) {
+  std::string s;
+  for (const auto& p : parts) s += p;
+  return s;
+}
+std::string num(std::int64_t i) { return std::to_string(i); }
+
+// A face repeating a vertex has a zero-length edge or a pinched loop: reject it before it reaches
+// the connectivity, where it would make a halfedge its own twin.
+void checkNoRepeatedVertex(const Index* begin, const Index* end, Index f) {
+  const std::size_t n = std::size_t(end - begin);
+  if (n <= 16) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j)
+        if (begin[i] == begin[j])
+          throw MeshError(MeshError::Kind::RepeatedVertex, f, begin[i],
+                          str({"face ", num(f), " repeats vertex ", num(begin[i])}));
+    return;
+  }
+  std::vector<Index> sorted(begin, end);
+  std::sort(sorted.begin(), sorted.end());
+  auto dup = std::adjacent_find(sorted.begin(), sorted.end());
+  if (dup != sorted.end())
+    throw MeshError(MeshError::Kind::RepeatedVertex, f, *dup, str({"face ", num(f), " repeats vertex ", num(*dup)}));
+}
+
+}  // namespace
+
+SurfaceMesh::SurfaceMesh(PolygonSoup soup)
+    : positions_(std::move(soup.positions)), faceVertices_(std::move(soup.faceVertices)), faceStart_(std::move(soup.faceStart)) {
+  const Index nV = nVertices();
+  if (faceStart_.empty() || faceStart_.front() != 0 || faceStart_.back() != faceVertices_.size())
+    throw std::invalid_argument("SurfaceMesh: faceStart does not describe faceVertices");
+  const Index nF = nFaces();
+  if (nF == 0) throw MeshError(MeshError::Kind::NoFaces, -1, -1, "the mesh has no faces");
+
+  for (Index v = 0; v < nV; ++v)
+    if (!isFinite(positions_[v]))
+      throw MeshError(MeshError::Kind::NonFiniteCoordinate, -1, v, str({"vertex ", num(v), " has a non-finite coordinate"}));
+
+  halfedgeFace_.resize(faceVertices_.size());
+  for (Index f = 0; f < nF; ++f) {
+    const Index b = faceStart_[f], e = faceStart_[f + 1];
+    if (e < b + 3)
+      throw MeshError(MeshError::Kind::FaceTooSmall, f, -1,
+                      str({"face ", num(f), " has ", num(std::int64_t(e) - b), " vertices; a face needs at least 3"}));
+    for (Index h = b; h < e; ++h) {
+      if (faceVertices_[h] >= nV)
+        throw MeshError(MeshError::Kind::IndexOutOfRange, f, faceVertices_[h],
+                        str({"face ", num(f), " uses vertex ", num(faceVertices_[h]), " but there are ", num(nV), " vertices"}));
+      halfedgeFace_[h] = f;
+    }
+    checkNoRepeatedVertex(faceVertices_.data() + b, faceVertices_.data() + e, f);
+  }
+
+  // Pair halfedges into edges: bucket every halfedge by its smaller endpoint (counting sort, linear
+  // time), then sort each small bucket by the larger endpoint.
+  const Index nH = nHalfedges();
+  std::vector<Index> bucketStart(std::size_t(nV) + 1, 0);
+  auto lo = [&](Index h) { return std::min(tailVertex(h), tipVertex(h)); };
+  auto hi = [&](Index h) { return std::max(tailVertex(h), tipVertex(h)); };
+  for (Index h = 0; h < nH; ++h) ++bucketStart[lo(h) + 1];
+  std::partial_sum(bucketStart.begin(), bucketStart.end(), bucketStart.begin());
+  std::vector<Index> bucket(nH);
+  {
+    std::vector<Index> fill(bucketStart.begin(), bucketStart.end() - 1);
+    for (Index h = 0; h < nH; ++h) bucket[fill[lo(h)]++] = h;
+  }
+  twin_.assign(nH, kNone);
+  nEdges_ = 0;
+  for (Index v = 0; v < nV; ++v) {
+    auto b = bucket.begin() + bucketStart[v], e = bucket.begin() + bucketStart[v + 1];
+    std::sort(b, e, [&](Index x, Index y) { return hi(x) != hi(y) ? hi(x) < hi(y) : x < y; });
+    for (auto it = b; it != e;) {
+      auto run = it;
+      while (run != e && hi(*run) == hi(*it)) ++run;
+      const auto count = run - it;
+      if (count > 2)
+        throw MeshError(MeshError::Kind::NonManifoldEdge, face(it[2]), -1,
+                        str({"edge ", num(v), "-", num(hi(*it)), " is shared by ", num(count), " faces (faces ", num(face(it[0])), ", ",
+                             num(face(it[1])), ", ", num(face(it[2])), count > 3 ? ", ...)" : ")"}));
+      if (count == 2) {
+        if (tailVertex(it[0]) == tailVertex(it[1]))
+          throw MeshError(MeshError::Kind::InconsistentOrientation, face(it[1]), -1,
+                          str({"faces ", num(face(it[0])), " and ", num(face(it[1])), " run through edge ", num(tailVertex(it[0])), "-",
+                               num(tipVertex(it[0])), " in the same direction (inconsistent orientation, or a duplicated face)"}));
+        twin_[it[0]] = it[1];
+        twin_[it[1]] = it[0];
+      }
+      ++nEdges_;
+      it = run;
+    }
+  }
+
+  // Vertex -> corners, in face order.
+  cornerStart_.assign(std::size_t(nV) + 1, 0);
+  for (Index h = 0; h < nH; ++h) ++cornerStart_[tailVertex(h) + 1];
+  std::partial_sum(cornerStart_.begin(), cornerStart_.end(), cornerStart_.begin());
+  corners_.resize(nH);
+  std::vector<Index> fill(cornerStart_.begin(), cornerStart_.end() - 1);
+  for (Index h = 0; h < nH; ++h) corners_[fill[tailVertex(h)]++] = h;
+}
+
+void SurfaceMesh::setPosition(Index v, const Vec3& p) {
+  if (!isFinite(p)) throw MeshError(MeshError::Kind::NonFiniteCoordinate, -1, v, str({"vertex ", num(v), " would get a non-finite coordinate"}));
+  positions_[v] = p;
+}
+
+bool SurfaceMesh::isBoundaryVertex(Index v) const {
+  // A vertex is on the boundary when one of its outgoing or incoming halfedges has no twin.
+  for (const Index* c = cornersBegin(v); c != cornersEnd(v); ++c)
+    if (isBoundary(*c) || isBoundary(prev(*c))) return true;
+  return false;
+}
+
+PolygonSoup SurfaceMesh::soup() const { return PolygonSoup{positions_, faceVertices_, faceStart_}; }
+
+}  // namespace ddg

@@ -1,0 +1,112 @@
+#pragma once
+//! Polygon surface mesh with halfedge connectivity, built from a face list and validated.
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace ddg {
+
+using Vec3 = glm::dvec3;
+using Index = std::uint32_t;
+
+//! Sentinel for "no such element" (the twin of a boundary halfedge).
+inline constexpr Index kNone = ~Index(0);
+
+//! An invalid mesh: says which face or vertex is at fault so the caller can locate it in its file.
+class MeshError : public std::runtime_error {
+public:
+  enum class Kind { NoFaces, FaceTooSmall, IndexOutOfRange, RepeatedVertex, NonManifoldEdge, InconsistentOrientation, NonFiniteCoordinate };
+  MeshError(Kind kind_, std::int64_t face_, std::int64_t vertex_, const std::string& message)
+      : std::runtime_error(message), kind(kind_), face(face_), vertex(vertex_) {}
+  Kind kind;
+  std::int64_t face;    //!< offending face (0-based), or -1
+  std::int64_t vertex;  //!< offending vertex (0-based), or -1
+};
+
+//! A face list: face f has the vertices faceVertices[faceStart[f] .. faceStart[f+1]) in
+//! counter-clockwise order seen from outside.
+struct PolygonSoup {
+  std::vector<Vec3> positions;
+  std::vector<Index> faceVertices;
+  std::vector<Index> faceStart{0};  //!< size nFaces + 1
+
+  void addFace(std::initializer_list<Index> vertices) {
+    faceVertices.insert(faceVertices.end(), vertices);
+    faceStart.push_back(Index(faceVertices.size()));
+  }
+  void addFace(const std::vector<Index>& vertices) {
+    faceVertices.insert(faceVertices.end(), vertices.begin(), vertices.end());
+    faceStart.push_back(Index(faceVertices.size()));
+  }
+  Index nFaces() const { return Index(faceStart.size() - 1); }
+};
+
+//! Halfedges are the faces' corners: halfedge h of face f runs from faceVertices[h] to the next
+//! vertex of f. Boundary edges have one halfedge, whose twin is kNone. Geometry (positions) is kept
+//! apart from connectivity so a vertex can move without touching the rest.
+//!
+//! Tolerated: boundary loops, isolated vertices, and non-manifold *vertices* (several fans meeting at
+//! one point: the vertex's corners list reaches every face, so its normals are defined over all of
+//! them). Rejected (MeshError): no faces, faces with fewer than 3 vertices, indices out of range, a
+//! face repeating a vertex, an edge in more than two faces, neighbours with opposite orientation,
+//! non-finite coordinates.
+class SurfaceMesh {
+public:
+  //! Builds and validates; throws MeshError.
+  explicit SurfaceMesh(PolygonSoup soup);
+
+  Index nVertices() const { return Index(positions_.size()); }
+  Index nFaces() const { return Index(faceStart_.size() - 1); }
+  Index nHalfedges() const { return Index(faceVertices_.size()); }
+  Index nEdges() const { return nEdges_; }
+
+  // Geometry
+  const std::vector<Vec3>& positions() const { return positions_; }
+  const Vec3& position(Index v) const { return positions_[v]; }
+  //! Moves a vertex (throws MeshError for a non-finite position).
+  void setPosition(Index v, const Vec3& p);
+
+  // Faces
+  Index faceDegree(Index f) const { return faceStart_[f + 1] - faceStart_[f]; }
+  Index faceHalfedge(Index f) const { return faceStart_[f]; }
+  const std::vector<Index>& faceVertices() const { return faceVertices_; }
+  const std::vector<Index>& faceStart() const { return faceStart_; }
+
+  // Halfedges
+  Index face(Index h) const { return halfedgeFace_[h]; }
+  Index next(Index h) const { return h + 1 == faceStart_[face(h) + 1] ? faceStart_[face(h)] : h + 1; }
+  Index prev(Index h) const { return h == faceStart_[face(h)] ? faceStart_[face(h) + 1] - 1 : h - 1; }
+  Index twin(Index h) const { return twin_[h]; }
+  bool isBoundary(Index h) const { return twin_[h] == kNone; }
+  Index tailVertex(Index h) const { return faceVertices_[h]; }
+  Index tipVertex(Index h) const { return faceVertices_[next(h)]; }
+  //! Each undirected edge is listed once, by one of its halfedges.
+  bool isEdgeRepresentative(Index h) const { return twin_[h] == kNone || h < twin_[h]; }
+
+  // Vertices: the corners (= outgoing halfedges) at v, one per incident face.
+  std::size_t vertexDegree(Index v) const { return cornerStart_[v + 1] - cornerStart_[v]; }
+  const Index* cornersBegin(Index v) const { return corners_.data() + cornerStart_[v]; }
+  const Index* cornersEnd(Index v) const { return corners_.data() + cornerStart_[v + 1]; }
+  bool isBoundaryVertex(Index v) const;
+  bool isIsolated(Index v) const { return vertexDegree(v) == 0; }
+  bool isTriangleMesh() const { return nHalfedges() == 3 * nFaces(); }
+
+  //! The face list this mesh was built from (for writing it back out).
+  PolygonSoup soup() const;
+
+private:
+  std::vector<Vec3> positions_;
+  std::vector<Index> faceVertices_;
+  std::vector<Index> faceStart_;
+  std::vector<Index> halfedgeFace_;
+  std::vector<Index> twin_;
+  std::vector<Index> cornerStart_;
+  std::vector<Index> corners_;
+  Index nEdges_ = 0;
+};
+
+}  // namespace ddg

@@ -1,0 +1,107 @@
+#include "normals.h"
+
+#include <algorithm>
+#include <glm/geometric.hpp>
+
+#include "geometry.h"
+
+namespace ddg {
+
+namespace {
+constexpr std::array<std::string_view, kSchemeCount> kIds = {"equally-weighted", "area-weighted", "angle-weighted", "mean-curvature",
+                                                             "sphere-inscribed"};
+constexpr std::array<std::string_view, kSchemeCount> kNames = {"equally weighted", "area weighted", "angle weighted", "mean curvature",
+                                                               "sphere inscribed"};
+
+// The per-scheme terms of one corner at p, given its face's frame.
+std::array<Vec3, kSchemeCount> terms(const FaceFrame& face, const Vec3& p, const Vec3& next, const Vec3& prev) {
+  if (face.degenerate) return {Vec3(0.0), Vec3(0.0), Vec3(0.0), Vec3(0.0), Vec3(0.0)};
+  const Vec3 u = next - p, w = prev - p;
+  const Vec3 c = glm::cross(u, w);
+  const double uu = glm::dot(u, u), ww = glm::dot(w, w);
+  return {face.normal, face.vectorArea, tipAngle(p, next, prev, face.normal) * face.normal, 0.5 * glm::cross(next - prev, face.normal),
+          c / (uu * ww)};
+}
+
+// Running sum of one vertex's terms and of their lengths (to tell cancellation from a true zero).
+struct Accumulator {
+  std::array<Vec3, kSchemeCount> sum{};
+  std::array<double, kSchemeCount> magnitude{};
+  void add(const std::array<Vec3, kSchemeCount>& t) {
+    for (std::size_t s = 0; s < kSchemeCount; ++s) {
+      sum[s] += t[s];
+      magnitude[s] += glm::length(t[s]);
+    }
+  }
+};
+
+std::optional<Vec3> unitOrUndefined(const Vec3& sum, double magnitude) {
+  const double len = glm::length(sum);
+  if (!(len > kCancellation * magnitude) || !(len > 0.0)) return std::nullopt;
+  return sum / len;
+}
+
+Accumulator accumulateVertex(const SurfaceMesh& mesh, Index v) {
+  Accumulator acc;
+  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) acc.add(cornerTerms(mesh, *c));
+  return acc;
+}
+
+std::optional<Vec3> normalOf(const SurfaceMesh& mesh, Index v, Scheme s) {
+  const Accumulator acc = accumulateVertex(mesh, v);
+  return unitOrUndefined(acc.sum[std::size_t(s)], acc.magnitude[std::size_t(s)]);
+}
+}  // namespace
+
+std::string_view schemeId(Scheme s) { return kIds[std::size_t(s)]; }
+std::string_view schemeName(Scheme s) { return kNames[std::size_t(s)]; }
+std::optional<Scheme> schemeFromId(std::string_view id) {
+  for (Scheme s : kSchemes)
+    if (schemeId(s) == id) return s;
+  return std::nullopt;
+}
+
+std::array<Vec3, kSchemeCount> cornerTerms(const SurfaceMesh& mesh, Index h) {
+  const auto& P = mesh.positions();
+  return terms(faceFrame(mesh, mesh.face(h)), P[mesh.tailVertex(h)], P[mesh.tipVertex(h)], P[mesh.tailVertex(mesh.prev(h))]);
+}
+
+std::optional<Vec3> normalEquallyWeighted(const SurfaceMesh& mesh, Index v) { return normalOf(mesh, v, Scheme::EquallyWeighted); }
+std::optional<Vec3> normalAreaWeighted(const SurfaceMesh& mesh, Index v) { return normalOf(mesh, v, Scheme::AreaWeighted); }
+std::optional<Vec3> normalAngleWeighted(const SurfaceMesh& mesh, Index v) { return normalOf(mesh, v, Scheme::AngleWeighted); }
+std::optional<Vec3> normalMeanCurvature(const SurfaceMesh& mesh, Index v) { return normalOf(mesh, v, Scheme::MeanCurvature); }
+std::optional<Vec3> normalSphereInscribed(const SurfaceMesh& mesh, Index v) { return normalOf(mesh, v, Scheme::SphereInscribed); }
+std::optional<Vec3> vertexNormal(const SurfaceMesh& mesh, Index v, Scheme s) { return normalOf(mesh, v, s); }
+
+std::size_t VertexNormals::countUndefined() const { return std::size_t(std::count(defined.begin(), defined.end(), std::uint8_t(0))); }
+
+std::array<VertexNormals, kSchemeCount> allVertexNormals(const SurfaceMesh& mesh) {
+  const Index nV = mesh.nVertices();
+  std::vector<Accumulator> acc(nV);
+  const auto& P = mesh.positions();
+  const Index* fv = mesh.faceVertices().data();
+  for (Index f = 0; f < mesh.nFaces(); ++f) {
+    const FaceFrame frame = faceFrame(mesh, f);
+    if (frame.degenerate) continue;
+    const Index b = mesh.faceStart()[f], e = mesh.faceStart()[f + 1];
+    for (Index h = b; h < e; ++h) {
+      const Index v = fv[h];
+      acc[v].add(terms(frame, P[v], P[fv[h + 1 == e ? b : h + 1]], P[fv[h == b ? e - 1 : h - 1]]));
+    }
+  }
+  std::array<VertexNormals, kSchemeCount> out;
+  for (std::size_t s = 0; s < kSchemeCount; ++s) {
+    out[s].normal.assign(nV, Vec3(0.0));
+    out[s].defined.assign(nV, 0);
+    for (Index v = 0; v < nV; ++v)
+      if (auto n = unitOrUndefined(acc[v].sum[s], acc[v].magnitude[s])) {
+        out[s].normal[v] = *n;
+        out[s].defined[v] = 1;
+      }
+  }
+  return out;
+}
+
+VertexNormals vertexNormals(const SurfaceMesh& mesh, Scheme s) { return std::move(allVertexNormals(mesh)[std::size_t(s)]); }
+
+}  // namespace ddg

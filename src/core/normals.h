@@ -1,0 +1,64 @@
+#pragma once
+//! The five vertex normals of the homework, per vertex and for the whole mesh.
+//!
+//! Every corner (vertex p in face f, with neighbours next and prev in f) contributes one term per
+//! scheme; a vertex normal is the normalized sum over its corners:
+//!   equally-weighted  N_f
+//!   area-weighted     A_f N_f                                  (the vector area)
+//!   angle-weighted    θ_f N_f                                  (θ_f the tip angle at p)
+//!   mean-curvature    ½ (p_next − p_prev) × N_f = ½ u⊥         (the area gradient ∇_p A)
+//!   sphere-inscribed  (e_next × e_prev) / (|e_next|² |e_prev|²)  (Max 1999; e = neighbour − p)
+//! The mean-curvature normal is oriented by the area gradient: outward on a convex, outward-oriented
+//! surface, the opposite of the cotan Laplacian Δf. A degenerate face contributes nothing. Where the
+//! sum cancels (|Σ| ≤ kCancellation · Σ |term|) the normal is *undefined*: reported as such, never NaN.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "mesh.h"
+
+namespace ddg {
+
+enum class Scheme : std::uint8_t { EquallyWeighted, AreaWeighted, AngleWeighted, MeanCurvature, SphereInscribed };
+inline constexpr std::size_t kSchemeCount = 5;
+//! The schemes in the homework's order.
+inline constexpr std::array<Scheme, kSchemeCount> kSchemes = {Scheme::EquallyWeighted, Scheme::AreaWeighted, Scheme::AngleWeighted,
+                                                              Scheme::MeanCurvature, Scheme::SphereInscribed};
+
+//! CLI id, e.g. "angle-weighted".
+std::string_view schemeId(Scheme s);
+//! Name for people, e.g. "angle weighted".
+std::string_view schemeName(Scheme s);
+std::optional<Scheme> schemeFromId(std::string_view id);
+
+//! A sum is said to cancel when its length is at most this fraction of the sum of its terms' lengths.
+inline constexpr double kCancellation = 1e-9;
+
+//! The terms of one corner (the tail of halfedge h), one per scheme, in kSchemes order.
+std::array<Vec3, kSchemeCount> cornerTerms(const SurfaceMesh& mesh, Index h);
+
+std::optional<Vec3> normalEquallyWeighted(const SurfaceMesh& mesh, Index v);
+std::optional<Vec3> normalAreaWeighted(const SurfaceMesh& mesh, Index v);
+std::optional<Vec3> normalAngleWeighted(const SurfaceMesh& mesh, Index v);
+std::optional<Vec3> normalMeanCurvature(const SurfaceMesh& mesh, Index v);
+std::optional<Vec3> normalSphereInscribed(const SurfaceMesh& mesh, Index v);
+//! The normal of vertex v under scheme s, or nothing where it is undefined.
+std::optional<Vec3> vertexNormal(const SurfaceMesh& mesh, Index v, Scheme s);
+
+//! One scheme's normals for every vertex: normal[v] is a unit vector where defined[v], else zero.
+struct VertexNormals {
+  std::vector<Vec3> normal;
+  std::vector<std::uint8_t> defined;
+  std::size_t countUndefined() const;
+  std::optional<Vec3> at(Index v) const { return defined[v] ? std::optional<Vec3>(normal[v]) : std::nullopt; }
+};
+
+//! One scheme for every vertex.
+VertexNormals vertexNormals(const SurfaceMesh& mesh, Scheme s);
+//! All five schemes for every vertex in one pass over the faces, in kSchemes order.
+std::array<VertexNormals, kSchemeCount> allVertexNormals(const SurfaceMesh& mesh);
+
+}  // namespace ddg

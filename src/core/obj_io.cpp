@@ -1,0 +1,224 @@
+#include "obj_io.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#define TINYOBJLOADER_IMPLEMENTATION
+#define TINYOBJLOADER_USE_DOUBLE
+#include <tiny_obj_loader.h>
+
+namespace ddg {
+
+InputError::InputError(std::string file_, std::size_t line_, const std::string& message_)
+    : std::runtime_error(file_ + (line_ ? ":" + std::to_string(line_) : std::string()) + ": " + message_),
+      file(std::move(file_)),
+      line(line_),
+      message(message_) {}
+
+namespace {
+
+// Where each vertex and face of the file is, so that errors found after parsing can name their line.
+// tinyobjloader keeps no line numbers, reads "nan" or "abc" as 0 and drops faces with fewer than
+// three vertices with an unlocated warning: this pass catches those before it parses. It also keeps
+// the coordinates, read by strtod: tinyobjloader's own number parser is not correctly rounded (one or
+// two units in the last place off), which would break exact round trips of %.17g output.
+struct LineIndex {
+  std::vector<std::size_t> vertexLine, faceLine;
+  std::vector<Vec3> positions;
+  std::vector<Index> faceDegree;  // tinyobjloader stores degrees as unsigned char: a 300-gon would wrap
+  std::vector<std::pair<std::size_t, std::string>> materialLibraries;
+};
+
+std::string_view nextToken(std::string_view& rest) {
+  std::size_t b = rest.find_first_not_of(" \t");
+  if (b == std::string_view::npos) {
+    rest = {};
+    return {};
+  }
+  rest.remove_prefix(b);
+  std::size_t e = rest.find_first_of(" \t");
+  std::string_view token = rest.substr(0, e);
+  rest.remove_prefix(e == std::string_view::npos ? rest.size() : e);
+  return token;
+}
+
+double readCoordinate(std::string_view token, const std::string& name, std::size_t line, std::size_t vertex) {
+  char s[64];
+  if (token.size() >= sizeof s) throw InputError(name, line, "cannot read '" + std::string(token.substr(0, 40)) + "...' as a coordinate");
+  std::memcpy(s, token.data(), token.size());
+  s[token.size()] = '\0';
+  char* end = nullptr;
+  const double x = std::strtod(s, &end);
+  if (end == s || *end != '\0') throw InputError(name, line, "cannot read '" + std::string(token) + "' as a coordinate");
+  if (!std::isfinite(x)) throw InputError(name, line, "vertex " + std::to_string(vertex + 1) + " has a non-finite coordinate (" + std::string(token) + ")");
+  return x;
+}
+
+void checkFaceIndex(std::string_view token, const std::string& name, std::size_t line, std::size_t verticesSoFar) {
+  std::string s(token.substr(0, token.find('/')));
+  char* end = nullptr;
+  errno = 0;
+  const long long i = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || end == s.c_str() || *end != '\0' || errno == ERANGE) throw InputError(name, line, "cannot read '" + std::string(token) + "' as a vertex index");
+  if (i == 0) throw InputError(name, line, "vertex index 0 (OBJ indices start at 1)");
+  if (i < 0 && -i > static_cast<long long>(verticesSoFar))
+    throw InputError(name, line, "relative index " + s + " reaches before the first vertex (" + std::to_string(verticesSoFar) + " defined so far)");
+  if (i > 0x7fffffffLL) throw InputError(name, line, "vertex index " + s + " is out of range");
+}
+
+LineIndex indexLines(std::string_view text, const std::string& name) {
+  LineIndex index;
+  std::size_t lineNumber = 0, pos = 0;
+  while (pos < text.size()) {
+    // Lines end at \n, \r\n or a lone \r, as tinyobjloader reads them.
+    std::size_t end = text.find_first_of("\r\n", pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + (end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n' ? 2 : 1);
+    ++lineNumber;
+    if (line.find('\0') != std::string_view::npos) throw InputError(name, lineNumber, "binary data (a NUL byte): this is not an OBJ text file");
+    std::string_view rest = line;
+    const std::string_view keyword = nextToken(rest);
+    if (keyword == "v") {
+      const std::size_t vertex = index.vertexLine.size();
+      Vec3 p(0.0);
+      int n = 0;
+      for (std::string_view t = nextToken(rest); !t.empty() && n < 3; t = nextToken(rest), ++n) p[n] = readCoordinate(t, name, lineNumber, vertex);
+      if (n < 3) throw InputError(name, lineNumber, "a vertex needs 3 coordinates, this one has " + std::to_string(n));
+      index.vertexLine.push_back(lineNumber);
+      index.positions.push_back(p);
+    } else if (keyword == "f") {
+      int n = 0;
+      for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest), ++n) checkFaceIndex(t, name, lineNumber, index.vertexLine.size());
+      if (n < 3) throw InputError(name, lineNumber, "a face needs at least 3 vertices, this one has " + std::to_string(n));
+      index.faceLine.push_back(lineNumber);
+      index.faceDegree.push_back(Index(n));
+    } else if (keyword == "mtllib") {
+      for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest)) index.materialLibraries.emplace_back(lineNumber, std::string(t));
+    }
+  }
+  return index;
+}
+
+std::string directoryOf(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+}
+
+SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::string* directory, ObjReadReport* report) {
+  if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xEF\xBB\xBF", 3) == 0) bytes.remove_prefix(3);  // UTF-8 byte order mark
+  LineIndex index = indexLines(bytes, name);
+
+  for (const auto& [line, library] : index.materialLibraries) {
+    if (!report) break;
+    if (!directory)
+      report->warnings.push_back(name + ":" + std::to_string(line) + ": material library '" + library + "' is not loaded (materials are not used)");
+    else if (!std::ifstream(*directory + library))
+      report->warnings.push_back(name + ":" + std::to_string(line) + ": material library '" + library + "' not found (materials are not used)");
+  }
+
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warn, err;
+  // tinyobjloader reads from a stream; a view over the bytes avoids copying a large file again.
+  struct ViewBuffer : std::streambuf {
+    ViewBuffer(std::string_view s) {
+      char* p = const_cast<char*>(s.data());
+      setg(p, p, p + s.size());
+    }
+  } buffer(bytes);
+  std::istream in(&buffer);
+  // No material reader: materials play no part in normals, and their lines were reported above.
+  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, nullptr, /*triangulate=*/false))
+    throw InputError(name, 0, err.empty() ? std::string("cannot parse the file") : err.substr(0, err.find('\n')));
+
+  PolygonSoup soup;
+  if (attrib.vertices.size() != 3 * index.positions.size())
+    throw InputError(name, 0, "read " + std::to_string(attrib.vertices.size() / 3) + " vertices, expected " + std::to_string(index.positions.size()));
+  soup.positions = std::move(index.positions);
+  // Shapes (one per g/o group) come in file order, so concatenating them keeps faces in file order;
+  // the face sizes come from the line index (see faceDegree).
+  for (const auto& shape : shapes)
+    for (const auto& corner : shape.mesh.indices) soup.faceVertices.push_back(corner.vertex_index < 0 ? kNone : Index(corner.vertex_index));
+  for (Index n : index.faceDegree) soup.faceStart.push_back(soup.faceStart.back() + n);
+  if (soup.faceStart.back() != soup.faceVertices.size())
+    throw InputError(name, 0, "read " + std::to_string(soup.faceVertices.size()) + " face corners, expected " + std::to_string(soup.faceStart.back()));
+  try {
+    return SurfaceMesh(std::move(soup));
+  } catch (const MeshError& e) {
+    std::size_t line = 0;
+    if (e.face >= 0 && std::size_t(e.face) < index.faceLine.size()) line = index.faceLine[e.face];
+    else if (e.vertex >= 0 && std::size_t(e.vertex) < index.vertexLine.size()) line = index.vertexLine[e.vertex];
+    std::string message = e.what();
+    if (e.kind == MeshError::Kind::IndexOutOfRange)
+      message = "face uses vertex " + (e.vertex == std::int64_t(kNone) ? std::string("before the first") : std::to_string(e.vertex + 1)) + ", but there are only " +
+                std::to_string(index.vertexLine.size()) + " vertices";
+    throw InputError(name, line, message);
+  }
+}
+
+}  // namespace
+
+SurfaceMesh readObj(const std::string& path, ObjReadReport* report) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path, 0, "cannot read the file");
+  const std::string directory = directoryOf(path);
+  return parse(bytes, path, &directory, report);
+}
+
+SurfaceMesh readObjFromBuffer(std::string_view bytes, const std::string& name, ObjReadReport* report) { return parse(bytes, name, nullptr, report); }
+
+void writeObj(std::ostream& out, const SurfaceMesh& mesh, const VertexNormals* normals, std::string_view comment) {
+  char buf[128];
+  out << "# written by normals-lab\n";
+  if (!comment.empty()) out << "# " << comment << "\n";
+  for (const Vec3& p : mesh.positions()) {
+    std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", p.x, p.y, p.z);
+    out << buf;
+  }
+  if (normals) {
+    for (Index v = 0; v < mesh.nVertices(); ++v) {
+      const Vec3& n = normals->normal[v];
+      std::snprintf(buf, sizeof buf, "vn %.17g %.17g %.17g\n", n.x, n.y, n.z);
+      out << buf;
+    }
+  }
+  for (Index f = 0; f < mesh.nFaces(); ++f) {
+    out << 'f';
+    for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) {
+      const Index i = mesh.tailVertex(h) + 1;
+      out << ' ' << i;
+      if (normals) out << "//" << i;
+    }
+    out << '\n';
+  }
+}
+
+void writeObjFile(const std::string& path, const SurfaceMesh& mesh, const VertexNormals* normals, std::string_view comment) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw InputError(path, 0, std::string("cannot write: ") + std::strerror(errno));
+    writeObj(out, mesh, normals, comment);
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw InputError(path, 0, "cannot write the file");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp.c_str());
+    throw InputError(path, 0, "cannot write: " + why);
+  }
+}
+
+}  // namespace ddg

@@ -1,0 +1,41 @@
+#pragma once
+//! Wavefront OBJ input (through tinyobjloader) and output, with errors located as file:line.
+
+#include <iosfwd>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mesh.h"
+#include "normals.h"
+
+namespace ddg {
+
+//! Bad input, located: what() is "file:line: message" (or "file: message" where no line applies).
+class InputError : public std::runtime_error {
+public:
+  InputError(std::string file, std::size_t line, const std::string& message);
+  std::string file;
+  std::size_t line;  //!< 1-based; 0 when the error concerns the whole file
+  std::string message;
+};
+
+//! What reading an OBJ found besides the mesh: located warnings, one per line of text.
+struct ObjReadReport {
+  std::vector<std::string> warnings;
+};
+
+//! Reads an OBJ file: polygons kept as they are, negative (relative) indices resolved, vn/vt and
+//! materials ignored (a missing mtllib file is a warning). Throws InputError.
+SurfaceMesh readObj(const std::string& path, ObjReadReport* report = nullptr);
+//! Reads OBJ text from memory (what the browser hands over); name is used in messages.
+SurfaceMesh readObjFromBuffer(std::string_view bytes, const std::string& name, ObjReadReport* report = nullptr);
+
+//! Writes the mesh as OBJ, with one `vn` per vertex (0 0 0 where the normal is undefined) when
+//! normals are given, and faces as `f v//vn`.
+void writeObj(std::ostream& out, const SurfaceMesh& mesh, const VertexNormals* normals = nullptr, std::string_view comment = {});
+//! Writes to a file atomically (a temporary file renamed into place): never a partial file.
+void writeObjFile(const std::string& path, const SurfaceMesh& mesh, const VertexNormals* normals = nullptr, std::string_view comment = {});
+
+}  // namespace ddg

@@ -1,0 +1,109 @@
+#include "shapes.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <random>
+
+#include <glm/geometric.hpp>
+
+namespace ddg {
+
+PolygonSoup icosphere(int level, double radius) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  PolygonSoup s;
+  for (const Vec3& p : {Vec3(-1, t, 0), Vec3(1, t, 0), Vec3(-1, -t, 0), Vec3(1, -t, 0), Vec3(0, -1, t), Vec3(0, 1, t), Vec3(0, -1, -t),
+                        Vec3(0, 1, -t), Vec3(t, 0, -1), Vec3(t, 0, 1), Vec3(-t, 0, -1), Vec3(-t, 0, 1)})
+    s.positions.push_back(glm::normalize(p));
+  std::vector<std::array<Index, 3>> tris = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                                            {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                                            {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (int l = 0; l < level; ++l) {
+    std::map<std::pair<Index, Index>, Index> midpoint;
+    auto mid = [&](Index a, Index b) {
+      const auto key = std::minmax(a, b);
+      auto [it, fresh] = midpoint.try_emplace({key.first, key.second}, Index(s.positions.size()));
+      if (fresh) s.positions.push_back(glm::normalize(s.positions[a] + s.positions[b]));
+      return it->second;
+    };
+    std::vector<std::array<Index, 3>> finer;
+    finer.reserve(tris.size() * 4);
+    for (const auto& [a, b, c] : tris) {
+      const Index ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+      finer.push_back({a, ab, ca});
+      finer.push_back({b, bc, ab});
+      finer.push_back({c, ca, bc});
+      finer.push_back({ab, bc, ca});
+    }
+    tris = std::move(finer);
+  }
+  for (Vec3& p : s.positions) p *= radius;
+  for (const auto& [a, b, c] : tris) s.addFace({a, b, c});
+  return s;
+}
+
+namespace {
+// Splits the quad (a, b, c, d), counter-clockwise, along ac or bd.
+void addQuad(PolygonSoup& s, Index a, Index b, Index c, Index d, bool quads, bool alongAC) {
+  if (quads) s.addFace({a, b, c, d});
+  else if (alongAC) {
+    s.addFace({a, b, c});
+    s.addFace({a, c, d});
+  } else {
+    s.addFace({a, b, d});
+    s.addFace({b, c, d});
+  }
+}
+
+bool diagonalAC(Diagonals d, int i, int j, std::mt19937_64& rng) {
+  switch (d) {
+    case Diagonals::Regular: return true;
+    case Diagonals::Alternating: return (i + j) % 2 == 0;
+    case Diagonals::Random: return (rng() >> 63) != 0;
+  }
+  return true;
+}
+}  // namespace
+
+PolygonSoup gridPlane(int nx, int ny, bool quads, Diagonals diagonals, std::uint64_t seed) {
+  PolygonSoup s;
+  std::mt19937_64 rng(seed);
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) s.positions.push_back(Vec3(double(i) / nx, double(j) / ny, 0.0));
+  auto id = [&](int i, int j) { return Index(j * (nx + 1) + i); };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) addQuad(s, id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1), quads, diagonalAC(diagonals, i, j, rng));
+  return s;
+}
+
+PolygonSoup cube(int n, bool quads, Diagonals diagonals, std::uint64_t seed) {
+  PolygonSoup s;
+  std::mt19937_64 rng(seed);
+  std::map<std::array<int, 3>, Index> ids;  // shared vertices along the cube's edges
+  auto vertex = [&](const std::array<int, 3>& g) {
+    auto [it, fresh] = ids.try_emplace(g, Index(s.positions.size()));
+    if (fresh) s.positions.push_back(Vec3(2.0 * g[0] / n - 1.0, 2.0 * g[1] / n - 1.0, 2.0 * g[2] / n - 1.0));
+    return it->second;
+  };
+  // Each face: a normal axis, its side, and two in-plane axes (u, v) with u × v pointing outward.
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      if (side == 0) std::swap(u, v);
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          auto at = [&](int a, int b) {
+            std::array<int, 3> g{};
+            g[axis] = side * n;
+            g[u] = a;
+            g[v] = b;
+            return vertex(g);
+          };
+          addQuad(s, at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1), quads, diagonalAC(diagonals, i, j, rng));
+        }
+    }
+  return s;
+}
+
+}  // namespace ddg

@@ -1,0 +1,42 @@
+# The core suite runs twice: natively, and compiled to WASM under node (the web preset builds it;
+# the native ctest runs it), so every run proves the core portable.
+set(NL_CORE_TESTS
+  analysis_test.cpp
+  geometry_test.cpp
+  homework_test.cpp
+  mesh_test.cpp
+  normals_test.cpp
+  obj_io_test.cpp
+  shared_meshes_test.cpp
+)
+
+if(EMSCRIPTEN)
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  add_subdirectory(/usr/src/googletest/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+  set(NL_GTEST gtest_main)
+else()
+  find_package(GTest REQUIRED)
+  set(NL_GTEST GTest::gtest_main)
+endif()
+
+add_executable(core_tests ${NL_CORE_TESTS})
+target_link_libraries(core_tests PRIVATE ddg_core ${NL_GTEST})
+target_compile_definitions(core_tests PRIVATE NL_SHARED_MESHES="${NL_SHARED_MESHES}")
+if(EMSCRIPTEN)
+  # NODERAWFS: the tests read the real file system (test data, shared meshes) under node.
+  target_link_options(core_tests PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1)
+endif()
+
+if(NOT EMSCRIPTEN)
+  add_test(NAME core_tests COMMAND core_tests)
+
+  set(NL_WASM_BUILD_DIR "${CMAKE_SOURCE_DIR}/build/web" CACHE PATH "Where the web preset builds (for the WASM test run)")
+  add_test(NAME core_tests_wasm COMMAND node --no-experimental-fetch ${NL_WASM_BUILD_DIR}/bin/core_tests.js)
+
+  add_executable(cli_tests cli_test.cpp)
+  target_link_libraries(cli_tests PRIVATE ddg_core GTest::gtest_main)
+  target_compile_definitions(cli_tests PRIVATE NL_CLI="$<TARGET_FILE:normals-lab>"
+                                               NL_SHARED_MESHES="${NL_SHARED_MESHES}")
+  add_test(NAME cli_tests COMMAND cli_tests)
+endif()

@@ -1,0 +1,106 @@
+// Geometry of single faces and corners.
+#include "geometry.h"
+
+#include <gtest/gtest.h>
+
+#include "test_util.h"
+
+namespace ddg {
+namespace {
+
+TEST(Geometry, VectorAreaOfUnitSquareInAnyPlane) {
+  const std::vector<Vec3> square = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
+  EXPECT_NEAR(glm::length(vectorArea(square) - Vec3(0, 0, 1)), 0.0, 1e-15);
+  std::vector<Vec3> reversed(square.rbegin(), square.rend());
+  EXPECT_NEAR(glm::length(vectorArea(reversed) - Vec3(0, 0, -1)), 0.0, 1e-15);
+}
+
+TEST(Geometry, VectorAreaOfNonPlanarQuadIsItsProjectedAreaAndIndependentOfTranslation) {
+  // A skew quad whose projection onto z = 0 is the unit square: the z component of its vector area
+  // is that projected area, 1, and its normal tilts toward the lifted corners.
+  std::vector<Vec3> quad = {Vec3(0, 0, 0), Vec3(1, 0, 0.5), Vec3(1, 1, 0), Vec3(0, 1, 0.5)};
+  const Vec3 a = vectorArea(quad);
+  EXPECT_NEAR(a.z, 1.0, 1e-15);
+  // Same polygon far from the origin: the same vector (no cancellation of large coordinates).
+  for (Vec3& p : quad) p += Vec3(1e6, -2e6, 3e6);
+  EXPECT_LT(glm::length(vectorArea(quad) - a), 1e-9);
+}
+
+TEST(Geometry, SignedAreaFromAnyPointEqualsPolygonArea) {
+  const std::vector<Vec3> l = {Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 1, 0), Vec3(1, 1, 0), Vec3(1, 2, 0), Vec3(0, 2, 0)};  // an L, area 3
+  for (const Vec3& q : {Vec3(0.5, 0.5, 0), Vec3(1.5, 1.5, 0), Vec3(-7, 3, 0), Vec3(0.5, 0.5, 4)})
+    EXPECT_NEAR(signedArea(l, q, Vec3(0, 0, 1)), 3.0, 1e-12);
+}
+
+TEST(Geometry, TipAngleIsAccurateNearZeroAndReflexPastPi) {
+  const Vec3 n(0, 0, 1), p(0, 0, 0);
+  EXPECT_NEAR(tipAngle(p, Vec3(1, 0, 0), Vec3(0, 1, 0), n), std::numbers::pi / 2, 1e-15);
+  // A sliver of 1e-9 rad: acos(cos) would return 0 or 1.49e-8 here; atan2 keeps every digit.
+  const double tiny = 1e-9;
+  EXPECT_NEAR(tipAngle(p, Vec3(1, 0, 0), Vec3(std::cos(tiny), std::sin(tiny), 0), n) / tiny, 1.0, 1e-12);
+  // Seen from below the same corner is reflex.
+  EXPECT_NEAR(tipAngle(p, Vec3(1, 0, 0), Vec3(0, 1, 0), -n), 1.5 * std::numbers::pi, 1e-15);
+}
+
+TEST(Geometry, TipAnglesOfAPlanarPolygonSumToTheirKnownTotal) {
+  // The L-shaped hexagon has one reflex corner: angles sum to (6 − 2)π.
+  PolygonSoup s;
+  s.positions = {Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 1, 0), Vec3(1, 1, 0), Vec3(1, 2, 0), Vec3(0, 2, 0)};
+  s.addFace({0, 1, 2, 3, 4, 5});
+  const SurfaceMesh m{s};
+  double sum = 0.0;
+  for (Index h = 0; h < 6; ++h) sum += cornerAngle(m, h);
+  EXPECT_NEAR(sum, 4 * std::numbers::pi, 1e-13);
+  EXPECT_NEAR(cornerAngle(m, 3), 1.5 * std::numbers::pi, 1e-14);
+}
+
+TEST(Geometry, CotanOppositeAHalfedge) {
+  // Right isosceles triangle: the angle opposite the hypotenuse is π/2 (cot 0), the others π/4 (cot 1).
+  PolygonSoup s;
+  s.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  s.addFace({0, 1, 2});
+  const SurfaceMesh m{s};
+  EXPECT_NEAR(cotanOpposite(m, 1), 0.0, 1e-15);  // halfedge 1→2, opposite vertex 0
+  EXPECT_NEAR(cotanOpposite(m, 0), 1.0, 1e-15);  // halfedge 0→1, opposite vertex 2
+  EXPECT_NEAR(cotan(Vec3(1, 0, 0), Vec3(1, std::sqrt(3.0), 0)), 1 / std::sqrt(3.0), 1e-15);
+}
+
+TEST(Geometry, TriangleAreaGradientIsHalfTheRotatedOppositeEdge) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Vec3 p(u(rng), u(rng), u(rng)), a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng));
+    const Vec3 g = triangleAreaGradient(p, a, b);
+    // Perpendicular to the opposite edge, in the plane, pointing toward p, of length |ab| / 2.
+    const Vec3 n = glm::normalize(glm::cross(a - p, b - p));
+    EXPECT_NEAR(glm::dot(g, b - a), 0.0, 1e-14);
+    EXPECT_NEAR(glm::dot(g, n), 0.0, 1e-14);
+    EXPECT_GT(glm::dot(g, p - a), 0.0);
+    EXPECT_NEAR(glm::length(g), 0.5 * glm::length(b - a), 1e-14);
+    // And it is the gradient: central finite differences of the area.
+    auto area = [&](const Vec3& q) { return 0.5 * glm::length(glm::cross(a - q, b - q)); };
+    Vec3 fd(0.0);
+    for (int k = 0; k < 3; ++k) {
+      Vec3 d(0.0);
+      d[k] = 1e-6;
+      fd[k] = (area(p + d) - area(p - d)) / 2e-6;
+    }
+    EXPECT_LT(test::relativeError(fd, g), 1e-7);
+  }
+}
+
+TEST(Geometry, DegenerateFacesHaveNoNormal) {
+  PolygonSoup s;
+  s.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(0, 1, 0)};
+  s.addFace({0, 1, 2});  // collinear: zero area
+  s.addFace({0, 3, 1});
+  const SurfaceMesh m{s};
+  EXPECT_TRUE(isDegenerateFace(m, 0));
+  EXPECT_FALSE(faceNormal(m, 0).has_value());
+  ASSERT_TRUE(faceNormal(m, 1).has_value());
+  EXPECT_NEAR(glm::length(*faceNormal(m, 1) - Vec3(0, 0, -1)), 0.0, 1e-15);
+  EXPECT_EQ(triangleAreaGradient(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0)), Vec3(0.0));
+}
+
+}  // namespace
+}  // namespace ddg

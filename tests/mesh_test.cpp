@@ -1,0 +1,163 @@
+// Connectivity and validation of SurfaceMesh.
+#include "mesh.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "shapes.h"
+
+namespace ddg {
+namespace {
+
+MeshError::Kind kindOf(const PolygonSoup& soup) {
+  try {
+    SurfaceMesh m{soup};
+  } catch (const MeshError& e) {
+    return e.kind;
+  }
+  ADD_FAILURE() << "no MeshError";
+  return MeshError::Kind::NoFaces;
+}
+
+PolygonSoup square() {
+  PolygonSoup s;
+  s.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
+  return s;
+}
+
+TEST(SurfaceMesh, ClosedIcosphereHasEveryHalfedgePairedAndEulerCharacteristicTwo) {
+  const SurfaceMesh m{icosphere(2)};
+  for (Index h = 0; h < m.nHalfedges(); ++h) {
+    ASSERT_FALSE(m.isBoundary(h));
+    EXPECT_EQ(m.twin(m.twin(h)), h);
+    EXPECT_EQ(m.tailVertex(m.twin(h)), m.tipVertex(h));
+    EXPECT_EQ(m.tipVertex(m.twin(h)), m.tailVertex(h));
+    EXPECT_EQ(m.next(m.prev(h)), h);
+  }
+  EXPECT_EQ(int(m.nVertices()) - int(m.nEdges()) + int(m.nFaces()), 2);
+  for (Index v = 0; v < m.nVertices(); ++v) EXPECT_FALSE(m.isBoundaryVertex(v));
+}
+
+TEST(SurfaceMesh, GridHasBoundaryLoopAndEulerCharacteristicOne) {
+  const int n = 5;
+  const SurfaceMesh m{gridPlane(n, n, /*quads=*/true)};
+  std::size_t boundaryHalfedges = 0;
+  for (Index h = 0; h < m.nHalfedges(); ++h) boundaryHalfedges += m.isBoundary(h);
+  EXPECT_EQ(boundaryHalfedges, std::size_t(4 * n));
+  EXPECT_EQ(int(m.nVertices()) - int(m.nEdges()) + int(m.nFaces()), 1);
+  EXPECT_TRUE(m.isBoundaryVertex(0));
+  EXPECT_FALSE(m.isBoundaryVertex(Index((n + 1) * 2 + 2)));  // an interior vertex
+  EXPECT_FALSE(m.isTriangleMesh());
+}
+
+TEST(SurfaceMesh, HalfedgeWalkAroundAFaceReturnsToTheStart) {
+  const SurfaceMesh m{cube(2, /*quads=*/true)};
+  for (Index f = 0; f < m.nFaces(); ++f) {
+    Index h = m.faceHalfedge(f), steps = 0;
+    do {
+      EXPECT_EQ(m.face(h), f);
+      h = m.next(h);
+      ++steps;
+    } while (h != m.faceHalfedge(f));
+    EXPECT_EQ(steps, m.faceDegree(f));
+  }
+}
+
+TEST(SurfaceMesh, IsolatedVerticesAreTolerated) {
+  PolygonSoup s = square();
+  s.positions.push_back(Vec3(5, 5, 5));
+  s.addFace({0, 1, 2, 3});
+  const SurfaceMesh m{s};
+  EXPECT_TRUE(m.isIsolated(4));
+  EXPECT_EQ(m.vertexDegree(0), 1u);
+}
+
+TEST(SurfaceMesh, NonManifoldVertexIsToleratedAndReachesBothFans) {
+  // Two triangles touching only at vertex 0.
+  PolygonSoup s;
+  s.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), Vec3(0, -1, 0)};
+  s.addFace({0, 1, 2});
+  s.addFace({0, 3, 4});
+  const SurfaceMesh m{s};
+  EXPECT_EQ(m.vertexDegree(0), 2u);
+}
+
+TEST(SurfaceMesh, RejectsNoFaces) { EXPECT_EQ(kindOf(square()), MeshError::Kind::NoFaces); }
+
+TEST(SurfaceMesh, RejectsFaceWithTwoVertices) {
+  PolygonSoup s = square();
+  s.addFace({0, 1});
+  EXPECT_EQ(kindOf(s), MeshError::Kind::FaceTooSmall);
+}
+
+TEST(SurfaceMesh, RejectsIndexOutOfRange) {
+  PolygonSoup s = square();
+  s.addFace({0, 1, 4});
+  EXPECT_EQ(kindOf(s), MeshError::Kind::IndexOutOfRange);
+}
+
+TEST(SurfaceMesh, RejectsFaceRepeatingAVertex) {
+  PolygonSoup s = square();
+  s.addFace({0, 1, 2, 1});
+  EXPECT_EQ(kindOf(s), MeshError::Kind::RepeatedVertex);
+  // Large faces take the sorting path.
+  PolygonSoup big;
+  std::vector<Index> loop;
+  for (Index i = 0; i < 40; ++i) {
+    big.positions.push_back(Vec3(std::cos(i * 0.1), std::sin(i * 0.1), 0));
+    loop.push_back(i);
+  }
+  loop[30] = 7;
+  big.addFace(loop);
+  EXPECT_EQ(kindOf(big), MeshError::Kind::RepeatedVertex);
+}
+
+TEST(SurfaceMesh, RejectsEdgeSharedByThreeFaces) {
+  PolygonSoup s;
+  s.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1)};
+  s.addFace({0, 1, 2});
+  s.addFace({1, 0, 3});
+  s.addFace({0, 1, 4});
+  try {
+    SurfaceMesh m{s};
+    FAIL();
+  } catch (const MeshError& e) {
+    EXPECT_EQ(e.kind, MeshError::Kind::NonManifoldEdge);
+    EXPECT_NE(std::string(e.what()).find("shared by 3 faces"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SurfaceMesh, RejectsInconsistentOrientation) {
+  PolygonSoup s = square();
+  s.addFace({0, 1, 2});
+  s.addFace({0, 2, 3});
+  EXPECT_NO_THROW(SurfaceMesh{s});
+  PolygonSoup flipped = square();
+  flipped.addFace({0, 1, 2});
+  flipped.addFace({0, 3, 2});  // runs through 2→0, as the first face does
+  EXPECT_EQ(kindOf(flipped), MeshError::Kind::InconsistentOrientation);
+}
+
+TEST(SurfaceMesh, RejectsDuplicatedFace) {
+  PolygonSoup s = square();
+  s.addFace({0, 1, 2});
+  s.addFace({0, 1, 2});
+  EXPECT_EQ(kindOf(s), MeshError::Kind::InconsistentOrientation);
+}
+
+TEST(SurfaceMesh, RejectsNonFiniteCoordinates) {
+  PolygonSoup s = square();
+  s.addFace({0, 1, 2, 3});
+  s.positions[2].y = std::nan("");
+  EXPECT_EQ(kindOf(s), MeshError::Kind::NonFiniteCoordinate);
+  s.positions[2].y = INFINITY;
+  EXPECT_EQ(kindOf(s), MeshError::Kind::NonFiniteCoordinate);
+  s.positions[2].y = 1;
+  SurfaceMesh m{s};
+  EXPECT_THROW(m.setPosition(1, Vec3(0, NAN, 0)), MeshError);
+  EXPECT_EQ(m.position(1), Vec3(1, 0, 0));
+}
+
+}  // namespace
+}  // namespace ddg

@@ -1,0 +1,187 @@
+// The five vertex normals.
+#include "normals.h"
+
+#include <gtest/gtest.h>
+
+#include "test_util.h"
+
+namespace ddg {
+namespace {
+
+using test::degrees;
+
+TEST(Normals, SchemeIdsRoundTrip) {
+  for (Scheme s : kSchemes) EXPECT_EQ(schemeFromId(schemeId(s)), s);
+  EXPECT_FALSE(schemeFromId("gouraud").has_value());
+  EXPECT_EQ(schemeId(Scheme::MeanCurvature), "mean-curvature");
+}
+
+TEST(Normals, AllSchemesAreUnitAndRadialOnAFineSphere) {
+  const SurfaceMesh m{icosphere(4, 2.0)};
+  const auto all = allVertexNormals(m);
+  for (std::size_t s = 0; s < kSchemeCount; ++s)
+    for (Index v = 0; v < m.nVertices(); ++v) {
+      ASSERT_TRUE(all[s].defined[v]);
+      EXPECT_NEAR(glm::length(all[s].normal[v]), 1.0, 1e-14);
+      // Mean-curvature included: oriented by the area gradient, so outward here.
+      EXPECT_LT(degrees(all[s].normal[v], m.position(v)), 1.0) << schemeId(kSchemes[s]) << " vertex " << v;
+    }
+}
+
+TEST(Normals, PerVertexFunctionsEqualTheWholeMeshPass) {
+  PolygonSoup s = cube(3, /*quads=*/false, Diagonals::Random, 2);
+  test::jitter(s, 0.05, 4);
+  const SurfaceMesh m{s};
+  const auto all = allVertexNormals(m);
+  using Fn = std::optional<Vec3> (*)(const SurfaceMesh&, Index);
+  const std::array<Fn, kSchemeCount> fns = {normalEquallyWeighted, normalAreaWeighted, normalAngleWeighted, normalMeanCurvature, normalSphereInscribed};
+  for (std::size_t k = 0; k < kSchemeCount; ++k) {
+    const VertexNormals one = vertexNormals(m, kSchemes[k]);
+    for (Index v = 0; v < m.nVertices(); ++v) {
+      const auto n = fns[k](m, v);
+      ASSERT_EQ(n.has_value(), bool(all[k].defined[v]));
+      ASSERT_EQ(one.defined[v], all[k].defined[v]);
+      if (n) {
+        EXPECT_LT(glm::length(*n - all[k].normal[v]), 1e-14);
+        EXPECT_EQ(one.normal[v], all[k].normal[v]);
+        EXPECT_EQ(vertexNormal(m, v, kSchemes[k]), n);
+      }
+    }
+  }
+}
+
+// Max (1999): exact when the vertex and its neighbours lie on a sphere, however irregular the triangles.
+TEST(Normals, SphereInscribedIsExactOnInscribedMeshes) {
+  for (auto [r, c, seed] : {std::tuple{1.0, Vec3(0.0), 1}, std::tuple{0.7, Vec3(3, -2, 1), 2}, std::tuple{25.0, Vec3(-40, 7, 0.5), 3}}) {
+    const SurfaceMesh m{test::irregularSphere(3, r, seed, c)};
+    const VertexNormals n = vertexNormals(m, Scheme::SphereInscribed);
+    const VertexNormals u = vertexNormals(m, Scheme::EquallyWeighted);
+    double worst = 0.0, worstEqually = 0.0;
+    for (Index v = 0; v < m.nVertices(); ++v) {
+      ASSERT_TRUE(n.defined[v]);
+      worst = std::max(worst, degrees(n.normal[v], m.position(v) - c));
+      worstEqually = std::max(worstEqually, degrees(u.normal[v], m.position(v) - c));
+    }
+    EXPECT_LT(worst, 1e-9) << "r = " << r;
+    EXPECT_GT(worstEqually, 0.1);  // the irregularity is real: the simplest scheme is off
+  }
+}
+
+// Each face meets the corner with total angle π/2, whatever its triangulation.
+TEST(Normals, AngleWeightedAtACubeCornerIsTheDiagonalForAnyTriangulation) {
+  const Vec3 diagonal = glm::normalize(Vec3(1, 1, 1));
+  std::vector<Vec3> equally;
+  for (int n : {1, 2, 3})
+    for (Diagonals d : {Diagonals::Regular, Diagonals::Alternating, Diagonals::Random})
+      for (std::uint64_t seed : {1, 2, 3}) {
+        const SurfaceMesh m{cube(n, false, d, seed)};
+        Index corner = kNone;
+        for (Index v = 0; v < m.nVertices(); ++v)
+          if (m.position(v) == Vec3(1, 1, 1)) corner = v;
+        ASSERT_NE(corner, kNone);
+        const auto a = normalAngleWeighted(m, corner);
+        ASSERT_TRUE(a.has_value());
+        EXPECT_LT(degrees(*a, diagonal), 1e-12);
+        equally.push_back(*normalEquallyWeighted(m, corner));
+      }
+  double spread = 0.0;
+  for (const Vec3& e : equally) spread = std::max(spread, degrees(e, equally.front()));
+  EXPECT_GT(spread, 5.0);  // equally weighted depends on how many triangles meet there
+}
+
+TEST(Normals, MeanCurvatureIsUndefinedOnTheInteriorOfAFlatGrid) {
+  for (bool quads : {false, true}) {
+    PolygonSoup s = gridPlane(6, 6, quads, Diagonals::Random, 8);
+    // Move vertices within the plane only: still flat, no longer regular.
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-0.03, 0.03);
+    for (Vec3& p : s.positions) p += Vec3(u(rng), u(rng), 0);
+    const SurfaceMesh m{s};
+    const VertexNormals h = vertexNormals(m, Scheme::MeanCurvature);
+    const VertexNormals a = vertexNormals(m, Scheme::AngleWeighted);
+    for (Index v = 0; v < m.nVertices(); ++v) {
+      ASSERT_TRUE(a.defined[v]);
+      EXPECT_LT(degrees(a.normal[v], Vec3(0, 0, 1)), 1e-12);
+      if (m.isBoundaryVertex(v)) {
+        // On the boundary the area gradient is the in-plane pull of the boundary edges.
+        ASSERT_TRUE(h.defined[v]);
+        EXPECT_NEAR(h.normal[v].z, 0.0, 1e-12);
+      } else {
+        EXPECT_FALSE(h.defined[v]) << "vertex " << v;
+        EXPECT_EQ(h.normal[v], Vec3(0.0));  // zero, not NaN, not an arbitrary direction
+      }
+    }
+  }
+}
+
+TEST(Normals, PolygonMeshesUseThePolygonsVectorArea) {
+  // A quad cube: at a corner three quads meet, each at angle π/2: every scheme but mean curvature
+  // gives the diagonal; mean curvature too, by symmetry.
+  const SurfaceMesh m{cube(1, /*quads=*/true)};
+  const auto all = allVertexNormals(m);
+  for (Index v = 0; v < m.nVertices(); ++v)
+    for (std::size_t s = 0; s < kSchemeCount; ++s) {
+      ASSERT_TRUE(all[s].defined[v]);
+      EXPECT_LT(degrees(all[s].normal[v], m.position(v)), 1e-12) << schemeId(kSchemes[s]);
+    }
+  // A non-planar quad alone: its normal is its vector area's direction, at every corner.
+  PolygonSoup q;
+  q.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0.3), Vec3(1, 1, 0), Vec3(0, 1, 0.3)};
+  q.addFace({0, 1, 2, 3});
+  const SurfaceMesh quad{q};
+  const Vec3 expected = glm::normalize(vectorArea(q.positions));
+  for (Index v = 0; v < 4; ++v) {
+    EXPECT_LT(degrees(*normalEquallyWeighted(quad, v), expected), 1e-12);
+    EXPECT_LT(degrees(*normalAngleWeighted(quad, v), expected), 1e-12);
+  }
+}
+
+TEST(Normals, BoundaryVerticesOfAFlatPatchPointUp) {
+  const SurfaceMesh m{gridPlane(3, 3, false, Diagonals::Alternating)};
+  for (Scheme s : {Scheme::EquallyWeighted, Scheme::AreaWeighted, Scheme::AngleWeighted, Scheme::SphereInscribed})
+    for (Index v = 0; v < m.nVertices(); ++v) {
+      const auto n = vertexNormal(m, v, s);
+      ASSERT_TRUE(n.has_value()) << schemeId(s);
+      EXPECT_LT(degrees(*n, Vec3(0, 0, 1)), 1e-12);
+    }
+}
+
+TEST(Normals, StraightCornerHasNoSphereInscribedNormal) {
+  // Vertex 1 sits on the straight side of a pentagon and in no other face: e_next × e_prev = 0.
+  PolygonSoup s;
+  s.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(2, 1, 0), Vec3(0, 1, 0)};
+  s.addFace({0, 1, 2, 3, 4});
+  const SurfaceMesh m{s};
+  EXPECT_FALSE(normalSphereInscribed(m, 1).has_value());
+  ASSERT_TRUE(normalEquallyWeighted(m, 1).has_value());
+  EXPECT_TRUE(normalSphereInscribed(m, 0).has_value());
+  // The area gradient there is the in-plane pull (its straight neighbours cancel along the side).
+  ASSERT_TRUE(normalMeanCurvature(m, 1).has_value());
+  EXPECT_LT(degrees(*normalMeanCurvature(m, 1), Vec3(0, -1, 0)), 1e-12);
+}
+
+TEST(Normals, DegenerateFacesContributeNothingAndIsolatedVerticesAreUndefined) {
+  PolygonSoup s = icosphere(2);
+  const SurfaceMesh clean{s};
+  // Add a collinear sliver hanging off vertex 0 through two new vertices, and an isolated vertex.
+  const Index a = Index(s.positions.size());
+  s.positions.push_back(s.positions[0] * 2.0);
+  s.positions.push_back(s.positions[0] * 3.0);
+  s.positions.push_back(Vec3(9, 9, 9));
+  s.addFace({0, a, a + 1});
+  const SurfaceMesh m{s};
+  EXPECT_TRUE(isDegenerateFace(m, m.nFaces() - 1));
+  const auto before = allVertexNormals(clean);
+  const auto after = allVertexNormals(m);
+  for (std::size_t k = 0; k < kSchemeCount; ++k) {
+    EXPECT_EQ(after[k].normal[0], before[k].normal[0]) << schemeId(kSchemes[k]);
+    for (Index v = a; v < a + 3; ++v) {
+      EXPECT_FALSE(after[k].defined[v]);
+      EXPECT_EQ(after[k].normal[v], Vec3(0.0));
+    }
+    EXPECT_EQ(after[k].countUndefined(), 3u);
+  }
+}
+
+}  // namespace
+}  // namespace ddg

@@ -1,0 +1,148 @@
+// OBJ input and output.
+#include "obj_io.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "geometry.h"
+#include "shapes.h"
+#include "test_util.h"
+
+namespace ddg {
+namespace {
+
+std::string errorOf(const std::string& text) {
+  try {
+    readObjFromBuffer(text, "t.obj");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ObjIo, KeepsPolygonsAndIgnoresNormalsAndTexcoords) {
+  const std::string text =
+      "# a quad and a triangle\n"
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0.5 0\n"
+      "vn 0 0 1\nvt 0 0\n"
+      "f 1/1/1 2/1/1 3/1/1 4/1/1\n"
+      "f 2//1 5//1 3//1\n";
+  const SurfaceMesh m = readObjFromBuffer(text, "t.obj");
+  EXPECT_EQ(m.nVertices(), 5u);
+  ASSERT_EQ(m.nFaces(), 2u);
+  EXPECT_EQ(m.faceDegree(0), 4u);
+  EXPECT_EQ(m.faceDegree(1), 3u);
+  EXPECT_EQ(m.tailVertex(m.faceHalfedge(1) + 1), 4u);
+  EXPECT_NEAR(totalArea(m), 1.5, 1e-15);
+}
+
+TEST(ObjIo, ResolvesNegativeIndicesAndCrlfAndByteOrderMark) {
+  const std::string text = "\xEF\xBB\xBFv 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf -3 -2 -1\r\nv 1 1 0\r\nf 2 4 3\r\n";
+  const SurfaceMesh m = readObjFromBuffer(text, "t.obj");
+  EXPECT_EQ(m.nVertices(), 4u);
+  ASSERT_EQ(m.nFaces(), 2u);
+  EXPECT_EQ(m.tailVertex(0), 0u);
+  EXPECT_EQ(m.tailVertex(2), 2u);
+}
+
+TEST(ObjIo, FacesInSeveralGroupsKeepFileOrder) {
+  const std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\ng first\nf 1 2 3\no second\nf 2 4 3\ng third\nf 1 3 4\n";
+  const SurfaceMesh m = readObjFromBuffer(text, "t.obj");
+  ASSERT_EQ(m.nFaces(), 3u);
+  EXPECT_EQ(m.tailVertex(m.faceHalfedge(1)), 1u);
+  EXPECT_EQ(m.tailVertex(m.faceHalfedge(2)), 0u);
+}
+
+TEST(ObjIo, KeepsFacesOfMoreThan255Vertices) {
+  // tinyobjloader counts face sizes in a byte; the reader must not wrap a 300-gon to 44 vertices.
+  std::string text;
+  const int n = 300;
+  for (int i = 0; i < n; ++i) text += "v " + std::to_string(std::cos(2 * M_PI * i / n)) + " " + std::to_string(std::sin(2 * M_PI * i / n)) + " 0\n";
+  text += "f";
+  for (int i = 1; i <= n; ++i) text += " " + std::to_string(i);
+  text += "\n";
+  const SurfaceMesh m = readObjFromBuffer(text, "t.obj");
+  ASSERT_EQ(m.nFaces(), 1u);
+  EXPECT_EQ(m.faceDegree(0), Index(n));
+  EXPECT_NEAR(totalArea(m), M_PI, 1e-3);
+}
+
+TEST(ObjIo, ErrorsAreLocated) {
+  EXPECT_EQ(errorOf(""), "t.obj: the mesh has no faces");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\n"), "t.obj: the mesh has no faces");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n"), "t.obj:4: a face needs at least 3 vertices, this one has 2");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n"), "t.obj:4: vertex index 0 (OBJ indices start at 1)");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 7\n"), "t.obj:5: face uses vertex 7, but there are only 3 vertices");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n"), "t.obj:4: relative index -4 reaches before the first vertex (3 defined so far)");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n"), "t.obj:2: vertex 2 has a non-finite coordinate (nan)");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 inf\nf 1 2 3\n"), "t.obj:3: vertex 3 has a non-finite coordinate (inf)");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 zero 0\n"), "t.obj:2: cannot read 'zero' as a coordinate");
+  EXPECT_EQ(errorOf("v 0 0\n"), "t.obj:1: a vertex needs 3 coordinates, this one has 2");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2\n"), "t.obj:4: face 0 repeats vertex 1");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 1 4 3\n"),
+            "t.obj:6: faces 0 and 1 run through edge 2-0 in the same direction (inconsistent orientation, or a duplicated face)");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n"),
+            "t.obj:8: edge 0-1 is shared by 3 faces (faces 0, 1, 2)");
+  EXPECT_EQ(errorOf(std::string("v 0 0 0\n\x7f" "ELF\x01\x01\0\0", 15)), "t.obj:2: binary data (a NUL byte): this is not an OBJ text file");
+}
+
+TEST(ObjIo, MissingFileIsAnError) {
+  try {
+    readObj("/nonexistent/mesh.obj");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/mesh.obj: cannot open: No such file or directory");
+    EXPECT_EQ(e.line, 0u);
+  }
+}
+
+TEST(ObjIo, MaterialLibraryIsAWarningNotAnError) {
+  ObjReadReport report;
+  const SurfaceMesh m = readObjFromBuffer("mtllib absent.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj", &report);
+  EXPECT_EQ(m.nFaces(), 1u);
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_EQ(report.warnings[0], "t.obj:1: material library 'absent.mtl' is not loaded (materials are not used)");
+}
+
+TEST(ObjIo, WriteThenReadGivesTheSameMeshAndNormalsToTheLastBit) {
+  PolygonSoup s = cube(2, /*quads=*/false, Diagonals::Random, 5);
+  test::jitter(s, 0.1, 6);
+  const SurfaceMesh m{s};
+  const VertexNormals n = vertexNormals(m, Scheme::AngleWeighted);
+  std::ostringstream out;
+  writeObj(out, m, &n, "angle-weighted");
+  const std::string text = out.str();
+  EXPECT_NE(text.find("# angle-weighted\n"), std::string::npos);
+  const SurfaceMesh back = readObjFromBuffer(text, "back.obj");
+  ASSERT_EQ(back.nVertices(), m.nVertices());
+  ASSERT_EQ(back.faceVertices(), m.faceVertices());
+  for (Index v = 0; v < m.nVertices(); ++v) EXPECT_EQ(back.position(v), m.position(v));  // %.17g is exact
+  // The vn lines carry the normals, one per vertex, referenced as v//v.
+  std::istringstream in(text);
+  std::string line;
+  Index k = 0;
+  while (std::getline(in, line))
+    if (line.rfind("vn ", 0) == 0) {
+      Vec3 p;
+      std::sscanf(line.c_str(), "vn %lf %lf %lf", &p.x, &p.y, &p.z);
+      EXPECT_EQ(p, n.normal[k++]);
+    }
+  EXPECT_EQ(k, m.nVertices());
+  EXPECT_NE(text.find("f 1//1 "), std::string::npos);
+}
+
+TEST(ObjIo, WriteObjFileLeavesNoPartialFileWhenItCannotWrite) {
+  const SurfaceMesh m{icosphere(0)};
+  EXPECT_THROW(writeObjFile("/nonexistent-dir/out.obj", m), InputError);
+  const std::string path = ::testing::TempDir() + "normals_lab_io_test.obj";
+  writeObjFile(path, m);
+  EXPECT_EQ(readObj(path).nFaces(), 20u);
+  EXPECT_FALSE(std::ifstream(path + ".tmp").good());
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace ddg
