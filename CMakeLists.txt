@@ -36,7 +36,9 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 add_subdirectory(src/core)
-if(NOT EMSCRIPTEN)
+if(EMSCRIPTEN)
+  add_subdirectory(src/web)
+else()
   add_subdirectory(src/cli)
 endif()
 

@@ -39,4 +39,9 @@ if(NOT EMSCRIPTEN)
   target_compile_definitions(cli_tests PRIVATE NL_CLI="$<TARGET_FILE:normals-lab>"
                                                NL_SHARED_MESHES="${NL_SHARED_MESHES}")
   add_test(NAME cli_tests COMMAND cli_tests)
+
+  # The web app in headless Chromium (playwright-core from tests/e2e/node_modules, installed by
+  # script/setup); screenshots land in build/e2e/ for people to look at.
+  add_test(NAME web_e2e COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/app.test.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
 endif()

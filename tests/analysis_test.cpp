@@ -36,5 +36,15 @@ TEST(Analysis, NinetyFifthPercentileIsTheNearestRank) {
   EXPECT_EQ(angleStatistics(VertexAngles{}).count, 0u);
 }
 
+TEST(Analysis, HistogramCountsEveryDefinedAngleOnce) {
+  VertexAngles angles{{0.0, 0.5, 1.0, 9.99, 10.0, 25.0, 3.0}, {1, 1, 1, 1, 1, 1, 0}};
+  const auto h = angleHistogram(angles, 10, 0.0, 10.0);
+  ASSERT_EQ(h.size(), 10u);
+  EXPECT_EQ(h[0], 2u);  // 0 and 0.5
+  EXPECT_EQ(h[1], 1u);  // 1.0
+  EXPECT_EQ(h[9], 3u);  // 9.99, and 10 and 25 clamped into the last bin
+  EXPECT_EQ(h[3], 0u);  // 3.0 is undefined
+}
+
 }  // namespace
 }  // namespace ddg

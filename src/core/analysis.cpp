@@ -42,4 +42,15 @@ AngleStatistics angleStatistics(const VertexAngles& angles) {
   return s;
 }
 
+std::vector<std::size_t> angleHistogram(const VertexAngles& angles, std::size_t bins, double lo, double hi) {
+  std::vector<std::size_t> counts(bins, 0);
+  if (bins == 0 || !(hi > lo)) return counts;
+  for (std::size_t v = 0; v < angles.degrees.size(); ++v) {
+    if (!angles.defined[v]) continue;
+    const double t = (angles.degrees[v] - lo) / (hi - lo) * double(bins);
+    counts[std::size_t(std::clamp(t, 0.0, double(bins - 1)))]++;
+  }
+  return counts;
+}
+
 }  // namespace ddg

@@ -25,4 +25,7 @@ VertexAngles anglesBetween(const VertexNormals& a, const VertexNormals& b);
 //! Mean, RMS, 95th percentile (nearest rank) and maximum of the defined angles.
 AngleStatistics angleStatistics(const VertexAngles& angles);
 
+//! Counts of the defined angles in `bins` equal bins over [lo, hi]; values outside go to the end bins.
+std::vector<std::size_t> angleHistogram(const VertexAngles& angles, std::size_t bins, double lo, double hi);
+
 }  // namespace ddg

@@ -1,0 +1,36 @@
+# The browser app: Dear ImGui (compiled from Debian's source package, unpacked by script/setup into
+# .deps/imgui) on GLFW + WebGL2, linked with the core. Output: build/web/site/ (static files).
+set(NL_IMGUI_DIR "${CMAKE_SOURCE_DIR}/.deps/imgui" CACHE PATH "Dear ImGui sources")
+if(NOT EXISTS ${NL_IMGUI_DIR}/imgui.cpp)
+  message(FATAL_ERROR "Dear ImGui sources not found in ${NL_IMGUI_DIR}: run script/setup")
+endif()
+add_library(imgui STATIC
+  ${NL_IMGUI_DIR}/imgui.cpp ${NL_IMGUI_DIR}/imgui_draw.cpp ${NL_IMGUI_DIR}/imgui_tables.cpp ${NL_IMGUI_DIR}/imgui_widgets.cpp
+  ${NL_IMGUI_DIR}/backends/imgui_impl_glfw.cpp ${NL_IMGUI_DIR}/backends/imgui_impl_opengl3.cpp)
+target_include_directories(imgui SYSTEM PUBLIC ${NL_IMGUI_DIR} ${NL_IMGUI_DIR}/backends)
+target_compile_definitions(imgui PUBLIC IMGUI_IMPL_OPENGL_ES3)
+
+set(NL_SHADERS mesh.vert mesh.frag lines.vert lines.frag)
+set(NL_SHADER_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/shaders.h)
+string(REPLACE ";" "," NL_SHADER_LIST "${NL_SHADERS}")
+list(TRANSFORM NL_SHADERS PREPEND ${CMAKE_SOURCE_DIR}/shaders/ OUTPUT_VARIABLE NL_SHADER_FILES)
+add_custom_command(OUTPUT ${NL_SHADER_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}/shaders -DNAMES=${NL_SHADER_LIST} -DOUT=${NL_SHADER_HEADER} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${NL_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake)
+
+set(NL_SITE ${CMAKE_BINARY_DIR}/site)
+add_executable(normals_lab_app main.cpp renderer.cpp ${NL_SHADER_HEADER})
+set_target_properties(normals_lab_app PROPERTIES OUTPUT_NAME app RUNTIME_OUTPUT_DIRECTORY ${NL_SITE})
+target_include_directories(normals_lab_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(normals_lab_app PRIVATE ddg_core imgui)
+target_compile_options(normals_lab_app PRIVATE ${NL_WARNINGS} -Wno-dollar-in-identifier-extension)  # EM_ASM uses $0
+target_link_options(normals_lab_app PRIVATE
+  -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sENVIRONMENT=web
+  -sEXPORTED_FUNCTIONS=[_main,_malloc,_free,_nl_load_obj,_nl_set_scheme,_nl_load_shape,_nl_state]
+  -sEXPORTED_RUNTIME_METHODS=[ccall,UTF8ToString,stringToUTF8,lengthBytesUTF8,HEAPU8])
+
+# The page and its glue are copied beside app.js/app.wasm: the site is plain static files.
+foreach(file index.html normals-lab.js style.css)
+  add_custom_command(TARGET normals_lab_app POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_SOURCE_DIR}/web/${file} ${NL_SITE}/${file})
+endforeach()

@@ -1,0 +1,41 @@
+#pragma once
+// Orbit camera as polyscope users expect: orbit about a centre, pan in the view plane, zoom by wheel.
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+struct OrbitCamera {
+  glm::vec3 target{0.0f};
+  float distance = 3.0f, yaw = 0.6f, pitch = 0.35f;
+  float sceneRadius = 1.0f;  //!< sets the near and far planes and the pan speed
+
+  void reset(float radius) {
+    sceneRadius = radius;
+    target = glm::vec3(0.0f);
+    distance = 3.2f * radius;
+    yaw = 0.6f;
+    pitch = 0.35f;
+  }
+  glm::vec3 eye() const {
+    return target + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+  }
+  glm::mat4 view() const { return glm::lookAt(eye(), target, glm::vec3(0, 1, 0)); }
+  glm::mat4 projection(float aspect) const {
+    return glm::perspective(glm::radians(45.0f), aspect, std::max(distance - 4.0f * sceneRadius, distance * 0.01f), distance + 4.0f * sceneRadius);
+  }
+  void orbit(float dx, float dy) {  // pixels
+    yaw -= dx * 0.008f;
+    pitch = std::clamp(pitch + dy * 0.008f, -1.55f, 1.55f);
+  }
+  void pan(float dx, float dy, float viewportHeight) {
+    const glm::mat4 v = view();
+    const glm::vec3 right(v[0][0], v[1][0], v[2][0]), up(v[0][1], v[1][1], v[2][1]);
+    const float perPixel = 2.0f * distance * std::tan(glm::radians(22.5f)) / viewportHeight;
+    target += (-dx * right + dy * up) * perPixel;
+  }
+  void zoom(float wheel) { distance = std::clamp(distance * std::exp(-0.12f * wheel), sceneRadius * 0.05f, sceneRadius * 50.0f); }
+};

@@ -1,0 +1,573 @@
+// Normals Lab in the browser: the mesh shaded by a chosen vertex-normal scheme, glyphs, heatmaps of
+// the angle between schemes, and a scripting API on window.normalsLab (web/normals-lab.js).
+
+#include <emscripten.h>
+#include <emscripten/html5.h>
+#define GLFW_INCLUDE_ES3
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "analysis.h"
+#include "camera.h"
+#include "geometry.h"
+#include "imgui.h"
+#include "imgui_impl_glfw.h"
+#include "imgui_impl_opengl3.h"
+#include "normals.h"
+#include "obj_io.h"
+#include "renderer.h"
+#include "shapes.h"
+#include "tessellation.h"
+
+namespace {
+
+using ddg::Index;
+using ddg::Vec3;
+
+// Okabe–Ito colours, distinguishable with every common colour-vision deficiency; kSchemes order.
+const glm::vec3 kSchemeColors[ddg::kSchemeCount] = {{0.902f, 0.624f, 0.0f}, {0.337f, 0.706f, 0.914f}, {0.0f, 0.620f, 0.451f},
+                                                    {0.835f, 0.369f, 0.0f}, {0.800f, 0.475f, 0.655f}};
+constexpr int kExact = int(ddg::kSchemeCount);  // heatmap comparison against the exact normal
+const char* kDiagonalIds[] = {"regular", "alternating", "random"};
+
+struct Lab {
+  GLFWwindow* window = nullptr;
+  Renderer renderer;
+  OrbitCamera camera;
+
+  std::optional<ddg::SurfaceMesh> mesh;
+  std::string meshId;
+  Vec3 origin{0.0};
+  double meanEdge = 1.0;
+  std::array<ddg::VertexNormals, ddg::kSchemeCount> normals;
+  std::optional<ddg::VertexNormals> exact;  // procedural shapes whose true normal is known
+
+  int scheme = int(ddg::Scheme::AngleWeighted);
+  bool wireframe = true, flat = false, glyphs = false, allGlyphs = false, heatmap = false;
+  float glyphLength = 1.5f;  // × mean edge length
+  int glyphStride = 1;
+  int heatA = int(ddg::Scheme::EquallyWeighted), heatB = int(ddg::Scheme::AngleWeighted);
+  float heatMax = 5.0f;
+  ddg::AngleStatistics stats;
+  std::vector<float> histogram;
+  bool attributesDirty = true, glyphsDirty = true, fitHeatRange = true;
+
+  std::string error, warning;
+  float uiScale = 1.0f;
+  int hoverVertex = -1;
+  double lastMouseX = -1, lastMouseY = -1;
+
+  // Procedural shape controls.
+  int shapeKind = 0, level = 3, cubeN = 2, diagonals = 2, gridN = 8, seed = 1;
+
+  std::vector<int> keyPresses;  // queued by the GLFW callback: a press and release within one frame still counts
+  bool readyReported = false;
+  long frame = 0;
+  std::string lastHash;
+  int width = 0, height = 0;
+  float pixelRatio = 1.0f;
+};
+Lab lab;
+
+glm::vec3 viridis(float t) {  // the shader's polynomial, for the colour bar
+  const glm::vec3 c0(0.2777273f, 0.0054073f, 0.3340998f), c1(0.1050930f, 1.4046135f, 1.3845902f), c2(-0.3308618f, 0.2148476f, 0.0950952f),
+      c3(-4.6342305f, -5.7991010f, -19.3324410f), c4(6.2282699f, 14.1799334f, 56.6905526f), c5(4.7763850f, -13.7451454f, -65.3530326f),
+      c6(-5.4354559f, 4.6458526f, 26.3124352f);
+  t = std::clamp(t, 0.0f, 1.0f);
+  return c0 + t * (c1 + t * (c2 + t * (c3 + t * (c4 + t * (c5 + t * c6)))));
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> parts;
+  std::stringstream in(s);
+  for (std::string part; std::getline(in, part, sep);) parts.push_back(part);
+  return parts;
+}
+
+void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNormals> exact) {
+  Vec3 lo(INFINITY), hi(-INFINITY);
+  for (const Vec3& p : mesh.positions()) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  double edgeSum = 0.0;
+  for (Index h = 0; h < mesh.nHalfedges(); ++h) edgeSum += glm::length(mesh.position(mesh.tipVertex(h)) - mesh.position(mesh.tailVertex(h)));
+  lab.meanEdge = edgeSum / std::max<Index>(mesh.nHalfedges(), 1);
+  lab.origin = 0.5 * (lo + hi);
+  lab.normals = ddg::allVertexNormals(mesh);
+  lab.exact = std::move(exact);
+  if (!lab.exact && lab.heatB == kExact) lab.heatB = int(ddg::Scheme::AngleWeighted);
+  lab.renderer.setMesh(mesh, lab.origin);
+  lab.camera.reset(std::max(float(0.5 * glm::length(hi - lo)), 1e-6f));
+  lab.mesh = std::move(mesh);
+  lab.meshId = std::move(id);
+  lab.hoverVertex = -1;
+  lab.attributesDirty = lab.glyphsDirty = lab.fitHeatRange = true;
+}
+
+ddg::VertexNormals normalsFrom(const ddg::SurfaceMesh& m, const std::function<Vec3(const Vec3&)>& f) {
+  ddg::VertexNormals n{std::vector<Vec3>(m.nVertices()), std::vector<std::uint8_t>(m.nVertices(), 1)};
+  for (Index v = 0; v < m.nVertices(); ++v) n.normal[v] = f(m.position(v));
+  return n;
+}
+
+// Procedural ids: icosphere:LEVEL, irregular-sphere:LEVEL:SEED, cube:N:DIAGONALS:SEED, plane:N:DIAGONALS:SEED.
+bool loadProcedural(const std::string& id) {
+  const auto p = split(id, ':');
+  auto arg = [&](std::size_t i, int fallback, int lo, int hi) { return p.size() > i ? std::clamp(std::atoi(p[i].c_str()), lo, hi) : fallback; };
+  auto diagonals = [&](std::size_t i) {
+    for (int d = 0; d < 3; ++d)
+      if (p.size() > i && p[i] == kDiagonalIds[d]) return ddg::Diagonals(d);
+    return ddg::Diagonals::Random;
+  };
+  const auto radial = [](const Vec3& x) { return glm::normalize(x); };
+  if (p.empty()) return false;
+  if (p[0] == "icosphere") {
+    ddg::SurfaceMesh m{ddg::icosphere(arg(1, 3, 0, 7))};
+    auto exact = normalsFrom(m, radial);
+    setMesh(std::move(m), id, std::move(exact));
+  } else if (p[0] == "irregular-sphere") {
+    const int level = arg(1, 3, 1, 6);
+    ddg::PolygonSoup s = ddg::icosphere(level);
+    std::mt19937_64 rng(std::uint64_t(arg(2, 1, 0, 1 << 30)));
+    std::uniform_real_distribution<double> u(-0.4 / (1 << level), 0.4 / (1 << level));
+    for (Vec3& x : s.positions) x = glm::normalize(x + Vec3(u(rng), u(rng), u(rng)));  // still on the sphere
+    ddg::flipRandomEdges(s, std::uint64_t(arg(2, 1, 0, 1 << 30)), s.nFaces() / 8);
+    ddg::SurfaceMesh m{s};
+    auto exact = normalsFrom(m, radial);
+    setMesh(std::move(m), id, std::move(exact));
+  } else if (p[0] == "cube") {
+    setMesh(ddg::SurfaceMesh{ddg::cube(arg(1, 2, 1, 64), false, diagonals(2), std::uint64_t(arg(3, 1, 0, 1 << 30)))}, id, std::nullopt);
+  } else if (p[0] == "plane") {
+    ddg::SurfaceMesh m{ddg::gridPlane(arg(1, 8, 1, 512), arg(1, 8, 1, 512), false, diagonals(2), std::uint64_t(arg(3, 1, 0, 1 << 30)))};
+    auto exact = normalsFrom(m, [](const Vec3&) { return Vec3(0, 0, 1); });
+    setMesh(std::move(m), id, std::move(exact));
+  } else {
+    return false;
+  }
+  return true;
+}
+
+const ddg::VertexNormals& heatNormals(int which) { return which == kExact ? *lab.exact : lab.normals[std::size_t(which)]; }
+
+void updateAttributes() {
+  const auto& selected = lab.normals[std::size_t(lab.scheme)];
+  const ddg::VertexAngles angles = ddg::anglesBetween(heatNormals(lab.heatA), heatNormals(lab.heatB));
+  lab.stats = ddg::angleStatistics(angles);
+  if (lab.fitHeatRange) lab.heatMax = float(std::max(lab.stats.p95, 1e-3)), lab.fitHeatRange = false;  // a new mesh or pair
+  const auto counts = ddg::angleHistogram(angles, 32, 0.0, lab.heatMax);
+  lab.histogram.assign(counts.begin(), counts.end());
+  std::vector<float> values(angles.degrees.begin(), angles.degrees.end());
+  lab.renderer.setVertexAttributes(selected.normal, values, lab.heatmap ? angles.defined : selected.defined);
+  lab.attributesDirty = false;
+}
+
+void updateGlyphs() {
+  std::vector<glm::vec3> points, colors;
+  const float length = float(lab.glyphLength * lab.meanEdge);
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+    if (!lab.allGlyphs && int(s) != lab.scheme) continue;
+    const auto& n = lab.normals[s];
+    for (Index v = 0; v < lab.mesh->nVertices(); v += Index(lab.glyphStride)) {
+      if (!n.defined[v]) continue;
+      const glm::vec3 p(lab.mesh->position(v) - lab.origin);
+      points.push_back(p);
+      points.push_back(p + length * glm::vec3(n.normal[v]));
+      colors.push_back(kSchemeColors[s]);
+    }
+  }
+  lab.renderer.setGlyphs(points, colors);
+  lab.glyphsDirty = false;
+}
+
+// The vertex under the mouse: the nearest corner of the first triangle the view ray hits.
+int pick(double mx, double my) {
+  if (!lab.mesh) return -1;
+  const glm::mat4 inv = glm::inverse(lab.camera.projection(float(lab.width) / float(lab.height)) * lab.camera.view());
+  const float x = float(2.0 * mx / lab.width - 1.0), y = float(1.0 - 2.0 * my / lab.height);
+  const glm::vec4 a = inv * glm::vec4(x, y, -1, 1), b = inv * glm::vec4(x, y, 1, 1);
+  const Vec3 o = Vec3(glm::vec3(a) / a.w) + lab.origin, d = glm::normalize(Vec3(glm::vec3(b) / b.w) + lab.origin - o);
+  const auto& m = *lab.mesh;
+  double best = INFINITY;
+  int vertex = -1;
+  for (Index f = 0; f < m.nFaces(); ++f) {
+    const Index h0 = m.faceHalfedge(f);
+    for (Index k = 1; k + 1 < m.faceDegree(f); ++k) {
+      const Index i[3] = {m.tailVertex(h0), m.tailVertex(h0 + k), m.tailVertex(h0 + k + 1)};
+      const Vec3 e1 = m.position(i[1]) - m.position(i[0]), e2 = m.position(i[2]) - m.position(i[0]);
+      const Vec3 q = glm::cross(d, e2);
+      const double det = glm::dot(e1, q);
+      if (std::abs(det) < 1e-300) continue;
+      const Vec3 s = o - m.position(i[0]);
+      const double u = glm::dot(s, q) / det;
+      const Vec3 r = glm::cross(s, e1);
+      const double v = glm::dot(d, r) / det, t = glm::dot(e2, r) / det;
+      if (u < 0 || v < 0 || u + v > 1 || t <= 0 || t >= best) continue;
+      best = t;
+      const Vec3 hit = o + t * d;
+      double nearest = INFINITY;
+      for (Index c : i)
+        if (double dist = glm::length(m.position(c) - hit); dist < nearest) nearest = dist, vertex = int(c);
+    }
+  }
+  return vertex;
+}
+
+std::string hashState() {
+  char cam[160];
+  std::snprintf(cam, sizeof cam, "%.3f,%.3f,%.4g,%.4g,%.4g,%.4g", lab.camera.yaw, lab.camera.pitch, lab.camera.distance, lab.camera.target.x,
+                lab.camera.target.y, lab.camera.target.z);
+  std::string h = "#mesh=" + lab.meshId + "&scheme=" + std::string(ddg::schemeId(ddg::Scheme(lab.scheme))) + "&wire=" + (lab.wireframe ? "1" : "0") +
+                  "&flat=" + (lab.flat ? "1" : "0") + "&glyphs=" + (lab.glyphs ? (lab.allGlyphs ? "all" : "1") : "0") + "&heat=" + (lab.heatmap ? "1" : "0") +
+                  "&ha=" + std::to_string(lab.heatA) + "&hb=" + std::to_string(lab.heatB) + "&cam=" + cam;
+  return h;
+}
+
+void applyHash(const std::string& hash) {
+  bool meshLoaded = false;
+  std::string cam;
+  for (const auto& kv : split(hash.empty() || hash[0] != '#' ? hash : hash.substr(1), '&')) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
+    if (k == "mesh") meshLoaded = loadProcedural(v);
+    else if (k == "scheme") {
+      if (auto s = ddg::schemeFromId(v)) lab.scheme = int(*s);
+    } else if (k == "wire") lab.wireframe = v == "1";
+    else if (k == "flat") lab.flat = v == "1";
+    else if (k == "glyphs") lab.glyphs = v != "0", lab.allGlyphs = v == "all";
+    else if (k == "heat") lab.heatmap = v == "1";
+    else if (k == "ha") lab.heatA = std::clamp(std::atoi(v.c_str()), 0, kExact - 1);
+    else if (k == "hb") lab.heatB = std::clamp(std::atoi(v.c_str()), 0, kExact);
+    else if (k == "cam") cam = v;
+  }
+  if (!meshLoaded) loadProcedural("icosphere:3");
+  if (lab.heatB == kExact && !lab.exact) lab.heatB = int(ddg::Scheme::AngleWeighted);
+  const auto c = split(cam, ',');
+  if (c.size() == 6) {
+    lab.camera.yaw = std::stof(c[0]);
+    lab.camera.pitch = std::stof(c[1]);
+    lab.camera.distance = std::stof(c[2]);
+    lab.camera.target = glm::vec3(std::stof(c[3]), std::stof(c[4]), std::stof(c[5]));
+  }
+}
+
+void selectScheme(int s) {
+  lab.scheme = s;
+  lab.attributesDirty = lab.glyphsDirty = true;
+}
+
+void handleInput() {
+  ImGuiIO& io = ImGui::GetIO();
+  // ImGui 1.86 samples key state once a frame, so a quick tap can fall between two frames: the
+  // app's own keys come from a queue filled by the GLFW key callback instead.
+  if (!io.WantCaptureKeyboard)
+    for (int key : lab.keyPresses) {
+      if (key >= GLFW_KEY_1 && key < GLFW_KEY_1 + int(ddg::kSchemeCount)) selectScheme(key - GLFW_KEY_1);
+      if (key == GLFW_KEY_W) lab.wireframe = !lab.wireframe;
+      if (key == GLFW_KEY_F) lab.flat = !lab.flat;
+      if (key == GLFW_KEY_G) lab.glyphs = !lab.glyphs;
+      if (key == GLFW_KEY_H) lab.heatmap = !lab.heatmap, lab.attributesDirty = true;
+      if (key == GLFW_KEY_R) lab.camera.reset(lab.camera.sceneRadius);
+    }
+  lab.keyPresses.clear();
+  if (io.WantCaptureMouse) return;
+  const ImVec2 d = io.MouseDelta;
+  const bool pan = ImGui::IsMouseDown(1) || (ImGui::IsMouseDown(0) && io.KeyShift);
+  if (pan) lab.camera.pan(d.x, d.y, float(lab.height));
+  else if (ImGui::IsMouseDown(0)) lab.camera.orbit(d.x, d.y);
+  if (io.MouseWheel != 0.0f) lab.camera.zoom(io.MouseWheel);
+  if (ImGui::IsMouseDoubleClicked(0)) {
+    const int v = pick(io.MousePos.x, io.MousePos.y);
+    if (v >= 0) lab.camera.target = glm::vec3(lab.mesh->position(Index(v)) - lab.origin);
+  }
+  if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && (io.MousePos.x != lab.lastMouseX || io.MousePos.y != lab.lastMouseY)) {
+    lab.lastMouseX = io.MousePos.x, lab.lastMouseY = io.MousePos.y;
+    lab.hoverVertex = io.MousePos.x >= 0 ? pick(io.MousePos.x, io.MousePos.y) : -1;
+  }
+}
+
+void hoverTooltip() {
+  if (lab.hoverVertex < 0 || ImGui::GetIO().WantCaptureMouse) return;
+  const Index v = Index(lab.hoverVertex);
+  ImGui::BeginTooltip();
+  ImGui::Text("vertex %u  (%u faces%s)", v, unsigned(lab.mesh->vertexDegree(v)), lab.mesh->isBoundaryVertex(v) ? ", boundary" : "");
+  if (ImGui::BeginTable("hover", 2 + int(ddg::kSchemeCount), ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+    ImGui::TableSetupColumn("scheme");
+    ImGui::TableSetupColumn("normal");
+    for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) ImGui::TableSetupColumn((std::string("deg ") + char('1' + s)).c_str());
+    ImGui::TableHeadersRow();
+    for (std::size_t a = 0; a < ddg::kSchemeCount; ++a) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      const glm::vec3 c = kSchemeColors[a];
+      ImGui::TextColored(ImVec4(c.x, c.y, c.z, 1), "%zu %s", a + 1, std::string(ddg::schemeName(ddg::kSchemes[a])).c_str());
+      ImGui::TableNextColumn();
+      const auto na = lab.normals[a].at(v);
+      if (na) ImGui::Text("% .4f % .4f % .4f", na->x, na->y, na->z);
+      else ImGui::TextDisabled("undefined");
+      for (std::size_t b = 0; b < ddg::kSchemeCount; ++b) {
+        ImGui::TableNextColumn();
+        const auto nb = lab.normals[b].at(v);
+        if (na && nb && a != b) ImGui::Text("%.3f", ddg::angleBetween(*na, *nb) * 180.0 / M_PI);
+        else ImGui::TextDisabled("-");
+      }
+    }
+    ImGui::EndTable();
+  }
+  ImGui::EndTooltip();
+}
+
+void colorBar() {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x, h = ImGui::GetFrameHeight();
+  const int n = 64;
+  for (int i = 0; i < n; ++i) {
+    const glm::vec3 c = viridis((i + 0.5f) / n);
+    dl->AddRectFilled(ImVec2(p.x + w * i / n, p.y), ImVec2(p.x + w * (i + 1) / n + 1, p.y + h), ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, 1)));
+  }
+  ImGui::Dummy(ImVec2(w, h));
+  ImGui::Text("0°");
+  ImGui::SameLine(w * 0.5f - 10);
+  ImGui::Text("%.3g°", lab.heatMax * 0.5);
+  ImGui::SameLine(w - 40);
+  ImGui::Text("%.3g°", lab.heatMax);
+}
+
+void panel() {
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Normals Lab");
+  ImGui::Text("%s: %u vertices, %u faces", lab.meshId.c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
+  if (!lab.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1));
+    ImGui::TextWrapped("%s", lab.error.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::SmallButton("dismiss")) lab.error.clear();
+  }
+  if (!lab.warning.empty()) ImGui::TextWrapped("%s", lab.warning.c_str());
+
+  if (ImGui::CollapsingHeader("Mesh", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const char* kinds[] = {"icosphere", "irregular sphere (inscribed)", "cube", "flat plane"};
+    ImGui::Combo("shape", &lab.shapeKind, kinds, 4);
+    if (lab.shapeKind <= 1) ImGui::SliderInt("subdivisions", &lab.level, lab.shapeKind == 0 ? 0 : 1, 6);
+    if (lab.shapeKind == 2) ImGui::SliderInt("cells per side", &lab.cubeN, 1, 32);
+    if (lab.shapeKind == 3) ImGui::SliderInt("cells", &lab.gridN, 1, 128);
+    if (lab.shapeKind >= 2) ImGui::Combo("tessellation", &lab.diagonals, kDiagonalIds, 3);
+    if (lab.shapeKind != 0) ImGui::InputInt("seed", &lab.seed);
+    if (ImGui::Button("Generate")) {
+      const std::string d = kDiagonalIds[lab.diagonals], seed = std::to_string(lab.seed);
+      const std::string ids[] = {"icosphere:" + std::to_string(lab.level), "irregular-sphere:" + std::to_string(lab.level) + ":" + seed,
+                                 "cube:" + std::to_string(lab.cubeN) + ":" + d + ":" + seed, "plane:" + std::to_string(lab.gridN) + ":" + d + ":" + seed};
+      loadProcedural(ids[lab.shapeKind]);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Open OBJ...")) EM_ASM(window.normalsLab && window.normalsLab.openFilePicker(););
+    ImGui::TextDisabled("or drop an .obj file onto the page");
+  }
+
+  if (ImGui::CollapsingHeader("Normals", ImGuiTreeNodeFlags_DefaultOpen)) {
+    for (int s = 0; s < int(ddg::kSchemeCount); ++s) {
+      const glm::vec3 c = kSchemeColors[s];
+      ImGui::PushStyleColor(ImGuiCol_CheckMark, ImVec4(c.x, c.y, c.z, 1));
+      char label[64];
+      std::snprintf(label, sizeof label, "%d  %s", s + 1, std::string(ddg::schemeName(ddg::kSchemes[std::size_t(s)])).c_str());
+      if (ImGui::RadioButton(label, lab.scheme == s)) selectScheme(s);
+      ImGui::PopStyleColor();
+      ImGui::SameLine(250);
+      const std::size_t undefined = lab.normals[std::size_t(s)].countUndefined();
+      if (undefined) ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%zu undefined", undefined);
+      else ImGui::TextDisabled("all defined");
+    }
+    ImGui::TextDisabled("mean curvature = area gradient (outward on convex surfaces)");
+    if (ImGui::Checkbox("wireframe (W)", &lab.wireframe)) {}
+    ImGui::SameLine();
+    ImGui::Checkbox("flat (F)", &lab.flat);
+    if (ImGui::Checkbox("glyphs (G)", &lab.glyphs)) lab.glyphsDirty = true;
+    ImGui::SameLine();
+    if (ImGui::Checkbox("all five schemes", &lab.allGlyphs)) lab.glyphsDirty = true;
+    if (ImGui::SliderFloat("glyph length", &lab.glyphLength, 0.1f, 10.0f, "%.1f edges", ImGuiSliderFlags_Logarithmic)) lab.glyphsDirty = true;
+    if (ImGui::SliderInt("every n-th vertex", &lab.glyphStride, 1, 64)) lab.glyphsDirty = true;
+    ImGui::TextDisabled("magenta: undefined normal");
+  }
+
+  if (ImGui::CollapsingHeader("Heatmap: angle between normals", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (ImGui::Checkbox("show heatmap (H)", &lab.heatmap)) lab.attributesDirty = true;
+    const char* items[ddg::kSchemeCount + 1];
+    static std::string labels[ddg::kSchemeCount + 1];
+    for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) labels[s] = std::string(ddg::schemeName(ddg::kSchemes[s]));
+    labels[ddg::kSchemeCount] = "exact normal";
+    for (std::size_t s = 0; s <= ddg::kSchemeCount; ++s) items[s] = labels[s].c_str();
+    if (ImGui::Combo("scheme A", &lab.heatA, items, int(ddg::kSchemeCount))) lab.attributesDirty = lab.fitHeatRange = true;
+    if (ImGui::Combo("scheme B", &lab.heatB, items, int(ddg::kSchemeCount) + (lab.exact ? 1 : 0))) lab.attributesDirty = lab.fitHeatRange = true;
+    if (ImGui::SliderFloat("range max", &lab.heatMax, 0.001f, 180.0f, "%.3f°", ImGuiSliderFlags_Logarithmic)) lab.attributesDirty = true;
+    if (ImGui::SmallButton("fit to 95th percentile")) lab.heatMax = float(std::max(lab.stats.p95, 1e-3)), lab.attributesDirty = true;
+    colorBar();
+    ImGui::Text("mean %.4f°  rms %.4f°  p95 %.4f°  max %.4f°", lab.stats.mean, lab.stats.rms, lab.stats.p95, lab.stats.max);
+    ImGui::Text("compared %zu vertices, %zu undefined", lab.stats.count, lab.stats.undefined);
+    ImGui::PlotHistogram("##histogram", lab.histogram.data(), int(lab.histogram.size()), 0, "vertices per bin", 0.0f, FLT_MAX, ImVec2(0, 60));
+  }
+
+  if (ImGui::CollapsingHeader("View")) {
+    if (ImGui::SliderFloat("UI scale (projector)", &lab.uiScale, 0.75f, 3.0f, "%.2f")) {}
+    ImGui::TextDisabled("left-drag orbit, right/shift-drag pan, wheel zoom");
+    ImGui::TextDisabled("double-click: orbit about that point, R: reset");
+    ImGui::TextDisabled("keys 1-5 schemes, W wireframe, F flat, G glyphs, H heatmap");
+    if (ImGui::Button("Copy link to this view")) EM_ASM(navigator.clipboard && navigator.clipboard.writeText(location.href););
+  }
+  ImGui::End();
+}
+
+void resize() {
+  double cssW = 0, cssH = 0;
+  emscripten_get_element_css_size("#canvas", &cssW, &cssH);
+  const float ratio = float(emscripten_get_device_pixel_ratio());
+  // Draw in device pixels (crisp on high-DPI screens); the UI is scaled to match.
+  const int w = std::max(1, int(cssW * ratio)), h = std::max(1, int(cssH * ratio));
+  if (w != lab.width || h != lab.height || ratio != lab.pixelRatio) {
+    lab.width = w, lab.height = h, lab.pixelRatio = ratio;
+    // Not glfwSetWindowSize: Emscripten's GLFW asks for fullscreen when the size equals the screen's.
+    emscripten_set_canvas_element_size("#canvas", w, h);
+  }
+}
+
+void frame() {
+  glfwPollEvents();
+  resize();
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::GetIO().DisplaySize = ImVec2(float(lab.width), float(lab.height));  // canvas pixels, as GLFW reports the mouse
+  ImGui::GetIO().DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+  ImGui::GetIO().FontGlobalScale = lab.uiScale * lab.pixelRatio;
+  ImGui::NewFrame();
+  handleInput();
+  panel();
+  hoverTooltip();
+  if (lab.attributesDirty) updateAttributes();
+  if (lab.glyphsDirty) updateGlyphs();
+
+  ImGui::Render();
+  glViewport(0, 0, lab.width, lab.height);
+  glClearColor(0.96f, 0.96f, 0.97f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  DrawSettings s;
+  s.flat = lab.flat, s.wireframe = lab.wireframe, s.heatmap = lab.heatmap, s.glyphs = lab.glyphs;
+  s.heatRange = glm::vec2(0.0f, lab.heatMax);
+  lab.renderer.draw(lab.camera.view(), lab.camera.projection(float(lab.width) / float(lab.height)), s);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  ++lab.frame;
+
+  const std::string hash = hashState();
+  if (hash != lab.lastHash) {
+    lab.lastHash = hash;
+    EM_ASM({ history.replaceState(null, "", UTF8ToString($0)); }, hash.c_str());
+  }
+  if (!lab.readyReported) {
+    lab.readyReported = true;
+    EM_ASM(window.normalsLab && window.normalsLab._resolveReady(););
+  }
+}
+
+std::string jsonEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\', out += c;
+    else if (static_cast<unsigned char>(c) < 0x20) out += ' ';
+    else out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+extern "C" {
+
+//! Loads OBJ bytes; returns null on success, else the located error (the previous mesh stays).
+EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, const char* name) {
+  static std::string message;
+  try {
+    ddg::ObjReadReport report;
+    ddg::SurfaceMesh m = ddg::readObjFromBuffer(std::string_view(bytes, std::size_t(length)), name, &report);
+    setMesh(std::move(m), std::string("obj:") + name, std::nullopt);
+    lab.error.clear();
+    lab.warning.clear();
+    for (const auto& w : report.warnings) lab.warning += "warning: " + w + "\n";
+    return nullptr;
+  } catch (const ddg::InputError& e) {
+    message = e.what();
+  } catch (const std::bad_alloc&) {
+    message = std::string(name) + ": not enough memory to load this mesh";
+  } catch (const std::exception& e) {
+    message = std::string(name) + ": " + e.what();
+  }
+  lab.error = message;
+  return message.c_str();
+}
+
+//! Selects a scheme by CLI id; returns 0 for an unknown id.
+EMSCRIPTEN_KEEPALIVE int nl_set_scheme(const char* id) {
+  const auto s = ddg::schemeFromId(id);
+  if (!s) return 0;
+  selectScheme(int(*s));
+  return 1;
+}
+
+//! Loads a procedural shape by id (e.g. "cube:2:random:1"); returns 0 for an unknown id.
+EMSCRIPTEN_KEEPALIVE int nl_load_shape(const char* id) { return loadProcedural(id) ? 1 : 0; }
+
+//! The state that matters, as JSON.
+EMSCRIPTEN_KEEPALIVE const char* nl_state() {
+  static std::string json;
+  char stats[320];
+  std::snprintf(stats, sizeof stats, "{\"a\":\"%s\",\"b\":\"%s\",\"mean\":%.17g,\"rms\":%.17g,\"p95\":%.17g,\"max\":%.17g,\"count\":%zu,\"undefined\":%zu}",
+                lab.heatA == kExact ? "exact" : std::string(ddg::schemeId(ddg::Scheme(lab.heatA))).c_str(),
+                lab.heatB == kExact ? "exact" : std::string(ddg::schemeId(ddg::Scheme(lab.heatB))).c_str(), lab.stats.mean, lab.stats.rms, lab.stats.p95,
+                lab.stats.max, lab.stats.count, lab.stats.undefined);
+  json = "{\"mesh\":\"" + jsonEscape(lab.meshId) + "\",\"vertices\":" + std::to_string(lab.mesh ? lab.mesh->nVertices() : 0) +
+         ",\"faces\":" + std::to_string(lab.mesh ? lab.mesh->nFaces() : 0) + ",\"scheme\":\"" + std::string(ddg::schemeId(ddg::Scheme(lab.scheme))) +
+         "\",\"wireframe\":" + (lab.wireframe ? "true" : "false") + ",\"flat\":" + (lab.flat ? "true" : "false") + ",\"glyphs\":" + (lab.glyphs ? "true" : "false") +
+         ",\"heatmap\":" + (lab.heatmap ? "true" : "false") + ",\"stats\":" + stats + ",\"undefined\":" +
+         std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
+         ",\"error\":\"" + jsonEscape(lab.error) + "\"}";
+  return json.c_str();
+}
+
+}  // extern "C"
+
+int main() {
+  if (!glfwInit()) return 1;
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+  lab.window = glfwCreateWindow(1280, 800, "Normals Lab", nullptr, nullptr);
+  if (!lab.window) return 1;
+  glfwMakeContextCurrent(lab.window);
+  // Installed before ImGui's, which chains to it.
+  glfwSetKeyCallback(lab.window, [](GLFWwindow*, int key, int, int action, int) {
+    if (action == GLFW_PRESS) lab.keyPresses.push_back(key);
+  });
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // state lives in the URL, not in local storage
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(lab.window, true);
+  ImGui_ImplOpenGL3_Init("#version 300 es");
+  if (!lab.renderer.init()) return 1;
+  char* hash = emscripten_run_script_string("location.hash");
+  applyHash(hash ? hash : "");
+  emscripten_set_main_loop(frame, 0, true);
+  return 0;
+}

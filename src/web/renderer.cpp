@@ -1,0 +1,158 @@
+#include "renderer.h"
+
+#include <cstdio>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "shaders.h"
+
+namespace {
+
+GLuint compile(GLenum type, const char* source) {
+  const GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &source, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    std::fprintf(stderr, "shader: %s\n", log);
+    return 0;
+  }
+  return s;
+}
+
+GLuint link(const char* vertex, const char* fragment) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex), fs = compile(GL_FRAGMENT_SHADER, fragment);
+  if (!vs || !fs) return 0;
+  const GLuint p = glCreateProgram();
+  glAttachShader(p, vs);
+  glAttachShader(p, fs);
+  glLinkProgram(p);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  return ok ? p : 0;
+}
+
+void setCamera(GLuint program, const glm::mat4& view, const glm::mat4& projection) {
+  glUseProgram(program);
+  glUniformMatrix4fv(glGetUniformLocation(program, "uView"), 1, GL_FALSE, glm::value_ptr(view));
+  glUniformMatrix4fv(glGetUniformLocation(program, "uProjection"), 1, GL_FALSE, glm::value_ptr(projection));
+}
+
+}  // namespace
+
+bool Renderer::init() {
+  meshProgram_ = link(kShader_mesh_vert, kShader_mesh_frag);
+  lineProgram_ = link(kShader_lines_vert, kShader_lines_frag);
+  if (!meshProgram_ || !lineProgram_) return false;
+  glGenVertexArrays(1, &meshVao_);
+  glGenVertexArrays(1, &wireVao_);
+  glGenVertexArrays(1, &glyphVao_);
+  GLuint buffers[6];
+  glGenBuffers(6, buffers);
+  positionVbo_ = buffers[0], attributeVbo_ = buffers[1], triangleIbo_ = buffers[2], wireIbo_ = buffers[3], wireColorVbo_ = buffers[4], glyphVbo_ = buffers[5];
+
+  glBindVertexArray(meshVao_);
+  glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glBindBuffer(GL_ARRAY_BUFFER, attributeVbo_);  // normal (3), value, defined
+  for (GLuint a = 1; a <= 3; ++a) glEnableVertexAttribArray(a);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<void*>(4 * sizeof(float)));
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_);
+
+  // The wireframe shares the mesh's positions, with its own edge indices and a constant colour.
+  glBindVertexArray(wireVao_);
+  glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glDisableVertexAttribArray(1);  // its colour is the generic attribute value set in draw()
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, wireIbo_);
+
+  glBindVertexArray(glyphVao_);
+  glBindBuffer(GL_ARRAY_BUFFER, glyphVbo_);  // interleaved position, colour
+  glEnableVertexAttribArray(0);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+  return true;
+}
+
+void Renderer::setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin) {
+  vertexCount_ = mesh.nVertices();
+  std::vector<float> positions;
+  positions.reserve(3 * vertexCount_);
+  for (const ddg::Vec3& p : mesh.positions())
+    for (int k = 0; k < 3; ++k) positions.push_back(float(p[k] - origin[k]));
+  std::vector<GLuint> triangles, edges;
+  triangles.reserve(3 * (mesh.nHalfedges() - 2 * mesh.nFaces()));
+  for (ddg::Index f = 0; f < mesh.nFaces(); ++f) {
+    const ddg::Index h0 = mesh.faceHalfedge(f);
+    for (ddg::Index k = 1; k + 1 < mesh.faceDegree(f); ++k)  // drawing only: a fan per polygon
+      triangles.insert(triangles.end(), {mesh.tailVertex(h0), mesh.tailVertex(h0 + k), mesh.tailVertex(h0 + k + 1)});
+  }
+  for (ddg::Index h = 0; h < mesh.nHalfedges(); ++h)
+    if (mesh.isEdgeRepresentative(h)) edges.insert(edges.end(), {mesh.tailVertex(h), mesh.tipVertex(h)});
+  glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(float)), positions.data(), GL_STATIC_DRAW);
+  glBindVertexArray(meshVao_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(), GL_STATIC_DRAW);
+  glBindVertexArray(wireVao_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(edges.size() * sizeof(GLuint)), edges.data(), GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  triangleIndexCount_ = GLsizei(triangles.size());
+  edgeIndexCount_ = GLsizei(edges.size());
+  glyphVertexCount_ = 0;
+}
+
+void Renderer::setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined) {
+  std::vector<float> data;
+  data.reserve(5 * vertexCount_);
+  for (std::size_t v = 0; v < vertexCount_; ++v) data.insert(data.end(), {float(normals[v].x), float(normals[v].y), float(normals[v].z), values[v], float(defined[v])});
+  glBindBuffer(GL_ARRAY_BUFFER, attributeVbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
+}
+
+void Renderer::setGlyphs(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) {
+  std::vector<float> data;
+  data.reserve(6 * points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const glm::vec3& c = colors[i / 2];
+    data.insert(data.end(), {points[i].x, points[i].y, points[i].z, c.x, c.y, c.z});
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, glyphVbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
+  glyphVertexCount_ = GLsizei(points.size());
+}
+
+void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const DrawSettings& s) const {
+  glEnable(GL_DEPTH_TEST);
+  // Push the surface back a little so that edges drawn on it win the depth test at any zoom.
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.0f, 1.0f);
+  setCamera(meshProgram_, view, projection);
+  glUniform1i(glGetUniformLocation(meshProgram_, "uFlat"), s.flat ? 1 : 0);
+  glUniform1i(glGetUniformLocation(meshProgram_, "uHeatmap"), s.heatmap ? 1 : 0);
+  glUniform2f(glGetUniformLocation(meshProgram_, "uRange"), s.heatRange.x, s.heatRange.y);
+  glBindVertexArray(meshVao_);
+  glDrawElements(GL_TRIANGLES, triangleIndexCount_, GL_UNSIGNED_INT, nullptr);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  setCamera(lineProgram_, view, projection);
+  if (s.wireframe) {
+    glBindVertexArray(wireVao_);
+    glVertexAttrib3f(1, 0.12f, 0.12f, 0.14f);  // context state, not the VAO's: set it each time
+    glDrawElements(GL_LINES, edgeIndexCount_, GL_UNSIGNED_INT, nullptr);
+  }
+  if (s.glyphs && glyphVertexCount_ > 0) {
+    glBindVertexArray(glyphVao_);
+    glDrawArrays(GL_LINES, 0, glyphVertexCount_);
+  }
+  glBindVertexArray(0);
+}

@@ -1,0 +1,37 @@
+#pragma once
+// WebGL2 drawing of one mesh: shaded triangles, wireframe edges and normal glyphs. Thin: it owns GL
+// objects and uploads what the app hands it; it knows nothing of schemes or UI.
+
+#include <GLES3/gl3.h>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <vector>
+
+#include "mesh.h"
+
+struct DrawSettings {
+  bool flat = false, wireframe = true, heatmap = false, glyphs = false;
+  glm::vec2 heatRange{0.0f, 1.0f};
+};
+
+class Renderer {
+public:
+  bool init();  // false if a shader does not compile (logged)
+  //! New mesh: positions relative to `origin` (float precision near the mesh), draw triangles (fans
+  //! of each polygon) and polygon edges for the wireframe.
+  void setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin);
+  //! Per-vertex shading attributes: normal, heatmap value, defined (1) or not (0).
+  void setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined);
+  //! Glyph segments: pairs of points, one colour per segment.
+  void setGlyphs(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
+  void draw(const glm::mat4& view, const glm::mat4& projection, const DrawSettings& s) const;
+
+private:
+  GLuint meshProgram_ = 0, lineProgram_ = 0;
+  GLuint meshVao_ = 0, positionVbo_ = 0, attributeVbo_ = 0, triangleIbo_ = 0;
+  GLuint wireVao_ = 0, wireIbo_ = 0, wireColorVbo_ = 0;
+  GLuint glyphVao_ = 0, glyphVbo_ = 0;
+  GLsizei triangleIndexCount_ = 0, edgeIndexCount_ = 0, glyphVertexCount_ = 0;
+  std::size_t vertexCount_ = 0;
+};

@@ -1,0 +1,173 @@
+// End-to-end test of the web app in headless Chromium (Debian's), driven by playwright-core.
+// Usage: node app.test.mjs SITE_DIR SCREENSHOT_DIR
+import { chromium } from 'playwright-core';
+import http from 'node:http';
+import fs from 'node:fs';
+import path from 'node:path';
+import os from 'node:os';
+import assert from 'node:assert/strict';
+
+const [site, shots] = process.argv.slice(2);
+fs.mkdirSync(shots, { recursive: true });
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.css': 'text/css' };
+const server = http.createServer((req, res) => {
+  const file = path.join(site, decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/\/$/, '/index.html'));
+  fs.readFile(file, (err, data) => {
+    if (err) { res.writeHead(404); res.end(); return; }
+    res.writeHead(200, { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' });
+    res.end(data);
+  });
+});
+await new Promise((r) => server.listen(0, '127.0.0.1', r));
+const url = `http://127.0.0.1:${server.address().port}/`;
+
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking',
+         '--disable-component-update', '--disable-sync', '--no-first-run'],
+});
+let passed = 0, failed = 0;
+const consoleErrors = [];
+async function check(name, fn) {
+  try { await fn(); passed++; console.log(`ok   ${name}`); }
+  catch (e) { failed++; console.log(`FAIL ${name}\n     ${e.message.split('\n').join('\n     ')}`); }
+}
+
+try {
+  const page = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+  page.on('pageerror', (e) => consoleErrors.push(String(e)));
+  await page.goto(url);
+  await page.waitForFunction(() => window.normalsLab && window.normalsLab.state && window.Module && Module._nl_state, null, { timeout: 60000 });
+  await page.evaluate(() => window.normalsLab.ready);
+  const state = () => page.evaluate(() => window.normalsLab.state());
+  // Wait for the app to draw a given number of further frames (SwiftShader is slow: wait on state).
+  const frames = async (n) => { const f = (await state()).frame; await page.waitForFunction((t) => window.normalsLab.state().frame >= t, f + n, { timeout: 60000 }); };
+  const shot = async (name) => { await frames(2); return page.screenshot({ path: path.join(shots, name + '.png') }); };
+  // Canvas pixels read back through a 2-D canvas, for counting colours.
+  // Only the part right of the panel (x ≥ 400), so that the panel's own colours do not count.
+  const pixels = (png) => page.evaluate(async (b64) => {
+    const img = new Image(); img.src = 'data:image/png;base64,' + b64; await img.decode();
+    const c = document.createElement('canvas'); c.width = img.width; c.height = img.height;
+    const g = c.getContext('2d'); g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let background = 0, magenta = 0; const colours = new Set();
+    for (let i = 0; i < d.length; i += 4) {
+      if ((i / 4) % c.width < 400) continue;
+      if (d[i] === 245 && d[i + 1] === 245 && d[i + 2] === 247) background++;
+      if (d[i] > 200 && d[i + 1] < 120 && d[i + 2] > 200) magenta++;
+      colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+    }
+    return { total: (d.length / 4) * (1 - 400 / c.width), background, magenta, colours: colours.size };
+  }, png.toString('base64'));
+  const differ = (a, b) => Buffer.compare(a, b) !== 0;
+
+  await check('opens on a default mesh and draws it', async () => {
+    const s = await state();
+    assert.ok(s.vertices > 0 && s.faces > 0, JSON.stringify(s));
+    assert.equal(s.mesh, 'icosphere:3');
+    const p = await pixels(await shot('default'));
+    assert.ok(p.background < 0.97 * p.total, `canvas is blank: ${JSON.stringify(p)}`);
+    assert.ok(p.colours > 200, `too few colours for a shaded mesh: ${p.colours}`);
+  });
+
+  await check('keys 1-5 select the schemes and change the picture', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:2:random:1')));
+    await page.mouse.move(900, 400);  // over the mesh, away from the panel, so keys reach the app
+    const ids = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed'];
+    const pictures = [];
+    for (let k = 0; k < 5; ++k) {
+      await page.keyboard.press(String(k + 1));
+      await page.waitForFunction((id) => window.normalsLab.state().scheme === id, ids[k], { timeout: 30000 });
+      pictures.push(await shot(`scheme-${k + 1}-${ids[k]}`));
+    }
+    assert.ok(differ(pictures[0], pictures[2]), 'equally- and angle-weighted look the same on a randomly split cube');
+    // Mean curvature is undefined at the flat face centres of the cube: they are marked.
+    assert.ok((await pixels(pictures[3])).magenta > 50, 'undefined normals are not marked');
+    assert.equal((await pixels(pictures[2])).magenta, 0);
+  });
+
+  await check('W toggles the wireframe and changes the picture', async () => {
+    const before = await state();
+    const a = await shot('wireframe-on');
+    await page.keyboard.press('w');
+    await page.waitForFunction((w) => window.normalsLab.state().wireframe === w, !before.wireframe);
+    const b = await shot('wireframe-off');
+    assert.ok(differ(a, b));
+    await page.keyboard.press('w');
+    await page.waitForFunction((w) => window.normalsLab.state().wireframe === w, before.wireframe);
+  });
+
+  await check('setScheme and the URL hash follow the state', async () => {
+    assert.equal(await page.evaluate(() => window.normalsLab.setScheme('sphere-inscribed')), true);
+    assert.equal(await page.evaluate(() => window.normalsLab.setScheme('gouraud')), false);
+    await frames(1);
+    assert.equal((await state()).scheme, 'sphere-inscribed');
+    const hash = await page.evaluate(() => location.hash);
+    assert.match(hash, /mesh=cube:2:random:1/);
+    assert.match(hash, /scheme=sphere-inscribed/);
+  });
+
+  await check('a shared link opens exactly that view', async () => {
+    const link = await page.evaluate(() => location.href);
+    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    other.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+    await other.goto(link);
+    await other.waitForFunction(() => window.normalsLab && window.Module && Module._nl_state, null, { timeout: 60000 });
+    await other.evaluate(() => window.normalsLab.ready);
+    const s = await other.evaluate(() => window.normalsLab.state());
+    assert.equal(s.mesh, 'cube:2:random:1');
+    assert.equal(s.scheme, 'sphere-inscribed');
+    await other.close();
+  });
+
+  await check('loadObj of a valid mesh changes the counts', async () => {
+    const obj = 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 0.7\nf 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\n';
+    assert.equal(await page.evaluate((t) => window.normalsLab.loadObj(t, 'pyramid.obj'), obj), null);
+    const s = await state();
+    assert.equal(s.vertices, 5);
+    assert.equal(s.faces, 4);
+    assert.equal(s.mesh, 'obj:pyramid.obj');
+  });
+
+  await check('loadObj of a broken mesh returns a located error and keeps the previous mesh', async () => {
+    const error = await page.evaluate(() => window.normalsLab.loadObj('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n', 'broken.obj'));
+    assert.equal(error, 'broken.obj:4: face uses vertex 7, but there are only 3 vertices');
+    const s = await state();
+    assert.equal(s.vertices, 5);
+    assert.equal(s.faces, 4);
+    assert.equal(s.error, error);  // shown in the panel
+    await shot('broken-obj-error');
+  });
+
+  await check('the file picker loads a real file', async () => {
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'nl-e2e-'));
+    const file = path.join(dir, 'two-quads.obj');
+    fs.writeFileSync(file, 'v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\nf 1 2 5 4\nf 2 3 6 5\n');
+    await page.setInputFiles('#file', file);
+    await page.waitForFunction(() => window.normalsLab.state().mesh === 'obj:two-quads.obj', null, { timeout: 30000 });
+    const s = await state();
+    assert.equal(s.vertices, 6);
+    assert.equal(s.faces, 2);
+    await shot('file-picker');
+  });
+
+  await check('the heatmap shows the angle between two schemes with its statistics', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:2:random:1')));
+    await page.mouse.move(900, 400);
+    await page.keyboard.press('h');
+    await page.waitForFunction(() => window.normalsLab.state().heatmap === true);
+    const s = await state();
+    assert.equal(s.stats.a, 'equally-weighted');
+    assert.equal(s.stats.b, 'angle-weighted');
+    assert.ok(s.stats.max > 1 && s.stats.count === s.vertices, JSON.stringify(s.stats));
+    await shot('heatmap');
+  });
+
+  await check('no console errors', async () => { assert.deepEqual(consoleErrors, []); });
+} finally {
+  await browser.close();
+  server.close();
+}
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed ? 1 : 0);

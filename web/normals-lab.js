@@ -1,0 +1,96 @@
+// Page glue: the Emscripten Module, file picking and drag-and-drop, and window.normalsLab, the
+// scripting API for instructors' consoles and for the browser tests.
+(function () {
+  'use strict';
+  // Files larger than this are refused before reading: the parsed mesh needs several times the
+  // file's size of the WebAssembly heap, which is at most 2 GiB.
+  const MAX_FILE_BYTES = 400 * 1024 * 1024;
+  const canvas = document.getElementById('canvas');
+  const status = document.getElementById('status');
+  const fileInput = document.getElementById('file');
+  let resolveReady;
+  const ready = new Promise((resolve) => { resolveReady = resolve; });
+
+  function setStatus(text) { status.textContent = text || ''; }
+
+  window.Module = {
+    canvas,
+    print: (text) => console.log(text),
+    printErr: (text) => console.warn(text),
+    onAbort: (what) => setStatus('Normals Lab stopped: ' + what),
+  };
+
+  function cString(text) {
+    const n = Module.lengthBytesUTF8(text) + 1;
+    const p = Module._malloc(n);
+    Module.stringToUTF8(text, p, n);
+    return p;
+  }
+
+  // Hands bytes to the core; returns null or the located error (the previous mesh stays).
+  function loadBytes(bytes, name) {
+    if (bytes.length > MAX_FILE_BYTES) {
+      return `${name}: ${(bytes.length / 1048576).toFixed(0)} MB is more than the ${MAX_FILE_BYTES / 1048576} MB this page can load`;
+    }
+    const data = Module._malloc(Math.max(bytes.length, 1));
+    if (!data) return `${name}: not enough memory to load ${(bytes.length / 1048576).toFixed(0)} MB`;
+    Module.HEAPU8.set(bytes, data);
+    const namePtr = cString(name);
+    try {
+      const error = Module._nl_load_obj(data, bytes.length, namePtr);
+      return error ? Module.UTF8ToString(error) : null;
+    } finally {
+      Module._free(data);
+      Module._free(namePtr);
+    }
+  }
+
+  function loadFile(file) {
+    if (file.size > MAX_FILE_BYTES) {
+      const message = `${file.name}: ${(file.size / 1048576).toFixed(0)} MB is more than the ${MAX_FILE_BYTES / 1048576} MB this page can load`;
+      setStatus(message);
+      return Promise.resolve(message);
+    }
+    return new Promise((resolve) => {
+      const reader = new FileReader();
+      reader.onprogress = (e) => {
+        if (e.lengthComputable) setStatus(`Reading ${file.name}: ${Math.round((100 * e.loaded) / e.total)}%`);
+      };
+      reader.onerror = () => { setStatus(''); resolve(`${file.name}: cannot read the file`); };
+      reader.onload = () => {
+        setStatus(`Building ${file.name}…`);
+        // Let the status paint before the (synchronous) parse.
+        setTimeout(() => {
+          const error = loadBytes(new Uint8Array(reader.result), file.name);
+          setStatus('');
+          resolve(error);
+        }, 0);
+      };
+      reader.readAsArrayBuffer(file);
+    });
+  }
+
+  fileInput.addEventListener('change', () => {
+    if (fileInput.files.length) loadFile(fileInput.files[0]).then(() => { fileInput.value = ''; });
+  });
+  window.addEventListener('dragover', (e) => { e.preventDefault(); document.body.classList.add('dragging'); });
+  window.addEventListener('dragleave', () => document.body.classList.remove('dragging'));
+  window.addEventListener('drop', (e) => {
+    e.preventDefault();
+    document.body.classList.remove('dragging');
+    if (e.dataTransfer.files.length) loadFile(e.dataTransfer.files[0]);
+  });
+  canvas.addEventListener('contextmenu', (e) => e.preventDefault());  // right-drag pans
+
+  const api = {
+    ready,
+    _resolveReady() { setStatus(''); resolveReady(api); },
+    state: () => JSON.parse(Module.UTF8ToString(Module._nl_state())),
+    setScheme: (id) => Module.ccall('nl_set_scheme', 'number', ['string'], [id]) === 1,
+    loadShape: (id) => Module.ccall('nl_load_shape', 'number', ['string'], [id]) === 1,
+    loadObj: (text, name = 'pasted.obj') => loadBytes(new TextEncoder().encode(text), name),
+    loadFile,
+    openFilePicker: () => fileInput.click(),
+  };
+  window.normalsLab = api;
+})();
