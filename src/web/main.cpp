@@ -56,7 +56,7 @@ struct Lab {
 
   int scheme = int(ddg::Scheme::AngleWeighted);
   bool wireframe = true, flat = false, glyphs = false, allGlyphs = false, heatmap = false;
-  float glyphLength = 1.5f;  // × mean edge length
+  float glyphLength = 0.8f;  // × mean edge length
   int glyphStride = 1;
   int heatA = int(ddg::Scheme::EquallyWeighted), heatB = int(ddg::Scheme::AngleWeighted);
   float heatMax = 5.0f;
@@ -416,7 +416,8 @@ void panel() {
     if (ImGui::SliderFloat("range max", &lab.heatMax, 0.001f, 180.0f, "%.3f°", ImGuiSliderFlags_Logarithmic)) lab.attributesDirty = true;
     if (ImGui::SmallButton("fit to 95th percentile")) lab.heatMax = float(std::max(lab.stats.p95, 1e-3)), lab.attributesDirty = true;
     colorBar();
-    ImGui::Text("mean %.4f°  rms %.4f°  p95 %.4f°  max %.4f°", lab.stats.mean, lab.stats.rms, lab.stats.p95, lab.stats.max);
+    ImGui::Text("mean %.4f°  rms %.4f°", lab.stats.mean, lab.stats.rms);
+    ImGui::Text("p95 %.4f°  max %.4f°", lab.stats.p95, lab.stats.max);
     ImGui::Text("compared %zu vertices, %zu undefined", lab.stats.count, lab.stats.undefined);
     ImGui::PlotHistogram("##histogram", lab.histogram.data(), int(lab.histogram.size()), 0, "vertices per bin", 0.0f, FLT_MAX, ImVec2(0, 60));
   }
