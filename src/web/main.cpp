@@ -382,6 +382,10 @@ void panel() {
   if (ImGui::CollapsingHeader("Normals", ImGuiTreeNodeFlags_DefaultOpen)) {
     for (int s = 0; s < int(ddg::kSchemeCount); ++s) {
       const glm::vec3 c = kSchemeColors[s];
+      // The swatch is the glyph legend: each scheme's glyphs are drawn in its colour.
+      ImGui::ColorButton(("##swatch" + std::to_string(s)).c_str(), ImVec4(c.x, c.y, c.z, 1), ImGuiColorEditFlags_NoTooltip,
+                         ImVec2(ImGui::GetFrameHeight(), ImGui::GetFrameHeight()));
+      ImGui::SameLine();
       ImGui::PushStyleColor(ImGuiCol_CheckMark, ImVec4(c.x, c.y, c.z, 1));
       char label[64];
       std::snprintf(label, sizeof label, "%d  %s", s + 1, std::string(ddg::schemeName(ddg::kSchemes[std::size_t(s)])).c_str());
@@ -540,7 +544,8 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
   json = "{\"mesh\":\"" + jsonEscape(lab.meshId) + "\",\"vertices\":" + std::to_string(lab.mesh ? lab.mesh->nVertices() : 0) +
          ",\"faces\":" + std::to_string(lab.mesh ? lab.mesh->nFaces() : 0) + ",\"scheme\":\"" + std::string(ddg::schemeId(ddg::Scheme(lab.scheme))) +
          "\",\"wireframe\":" + (lab.wireframe ? "true" : "false") + ",\"flat\":" + (lab.flat ? "true" : "false") + ",\"glyphs\":" + (lab.glyphs ? "true" : "false") +
-         ",\"heatmap\":" + (lab.heatmap ? "true" : "false") + ",\"stats\":" + stats + ",\"undefined\":" +
+         ",\"heatmap\":" + (lab.heatmap ? "true" : "false") + ",\"hoverVertex\":" + (lab.hoverVertex < 0 ? std::string("null") : std::to_string(lab.hoverVertex)) +
+         ",\"stats\":" + stats + ",\"undefined\":" +
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
          ",\"error\":\"" + jsonEscape(lab.error) + "\"}";
   return json.c_str();

@@ -164,6 +164,18 @@ try {
     await shot('heatmap');
   });
 
+  await check('hovering the mesh picks a vertex, and leaving it clears the pick', async () => {
+    await page.mouse.move(760, 380);
+    await frames(1);
+    await page.mouse.move(765, 385);
+    await page.waitForFunction(() => window.normalsLab.state().hoverVertex !== null, null, { timeout: 30000 });
+    const v = (await state()).hoverVertex;
+    assert.ok(v >= 0 && v < (await state()).vertices);
+    await shot('hover');
+    await page.mouse.move(1090, 20);  // empty background
+    await page.waitForFunction(() => window.normalsLab.state().hoverVertex === null, null, { timeout: 30000 });
+  });
+
   await check('no console errors', async () => { assert.deepEqual(consoleErrors, []); });
 } finally {
   await browser.close();
