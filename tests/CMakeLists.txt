@@ -34,6 +34,12 @@ if(NOT EMSCRIPTEN)
   set(NL_WASM_BUILD_DIR "${CMAKE_SOURCE_DIR}/build/web" CACHE PATH "Where the web preset builds (for the WASM test run)")
   add_test(NAME core_tests_wasm COMMAND node --no-experimental-fetch ${NL_WASM_BUILD_DIR}/bin/core_tests.js)
 
+  # The same suites built by the sanitize preset (AddressSanitizer + UndefinedBehaviorSanitizer,
+  # which stop at the first report), so every run of the tests also runs them clean.
+  set(NL_SANITIZE_BUILD_DIR "${CMAKE_SOURCE_DIR}/build/sanitize" CACHE PATH "Where the sanitize preset builds")
+  add_test(NAME core_tests_sanitized COMMAND ${NL_SANITIZE_BUILD_DIR}/bin/core_tests)
+  add_test(NAME cli_tests_sanitized COMMAND ${NL_SANITIZE_BUILD_DIR}/bin/cli_tests)
+
   add_executable(cli_tests cli_test.cpp)
   target_link_libraries(cli_tests PRIVATE ddg_core GTest::gtest_main)
   target_compile_definitions(cli_tests PRIVATE NL_CLI="$<TARGET_FILE:normals-lab>"
