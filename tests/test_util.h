@@ -18,14 +18,6 @@ namespace ddg::test {
 
 inline double degrees(const Vec3& a, const Vec3& b) { return angleBetween(a, b) * 180.0 / std::numbers::pi; }
 
-//! Moves every vertex by a random tangent offset of up to `amount` and projects it back onto the
-//! sphere of radius r around the origin: irregular triangles, every vertex still on the sphere.
-inline void jitterOnSphere(PolygonSoup& soup, double amount, double r, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-amount, amount);
-  for (Vec3& p : soup.positions) p = r * glm::normalize(p + Vec3(u(rng), u(rng), u(rng)));
-}
-
 //! Moves every vertex by a random offset of up to `amount` in each coordinate.
 inline void jitter(PolygonSoup& soup, double amount, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -35,9 +27,7 @@ inline void jitter(PolygonSoup& soup, double amount, std::uint64_t seed) {
 
 //! An irregular closed triangle mesh with every vertex on the sphere of radius r (centre c).
 inline PolygonSoup irregularSphere(int level, double r, std::uint64_t seed, const Vec3& c = Vec3(0.0)) {
-  PolygonSoup s = icosphere(level, 1.0);
-  jitterOnSphere(s, 0.4 / (1 << level), 1.0, seed);
-  flipRandomEdges(s, seed, s.nFaces() / 8);
+  PolygonSoup s = ddg::irregularSphere(level, seed);
   for (Vec3& p : s.positions) p = c + r * p;
   return s;
 }

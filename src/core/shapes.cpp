@@ -8,6 +8,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "tessellation.h"
+
 namespace ddg {
 
 PolygonSoup icosphere(int level, double radius) {
@@ -40,6 +42,16 @@ PolygonSoup icosphere(int level, double radius) {
   }
   for (Vec3& p : s.positions) p *= radius;
   for (const auto& [a, b, c] : tris) s.addFace({a, b, c});
+  return s;
+}
+
+PolygonSoup irregularSphere(int level, std::uint64_t seed) {
+  PolygonSoup s = icosphere(level, 1.0);
+  std::mt19937_64 rng(seed);
+  const double amount = 0.4 / double(1 << level);  // a fraction of the edge length
+  std::uniform_real_distribution<double> u(-amount, amount);
+  for (Vec3& p : s.positions) p = glm::normalize(p + Vec3(u(rng), u(rng), u(rng)));
+  flipRandomEdges(s, seed, s.nFaces() / 8);
   return s;
 }
 

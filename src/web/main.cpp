@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <functional>
 #include <optional>
-#include <random>
 #include <sstream>
 #include <string>
 
@@ -29,7 +28,6 @@
 #include "obj_io.h"
 #include "renderer.h"
 #include "shapes.h"
-#include "tessellation.h"
 
 namespace {
 
@@ -139,13 +137,7 @@ bool loadProcedural(const std::string& id) {
     auto exact = normalsFrom(m, radial);
     setMesh(std::move(m), id, std::move(exact));
   } else if (p[0] == "irregular-sphere") {
-    const int level = arg(1, 3, 1, 6);
-    ddg::PolygonSoup s = ddg::icosphere(level);
-    std::mt19937_64 rng(std::uint64_t(arg(2, 1, 0, 1 << 30)));
-    std::uniform_real_distribution<double> u(-0.4 / (1 << level), 0.4 / (1 << level));
-    for (Vec3& x : s.positions) x = glm::normalize(x + Vec3(u(rng), u(rng), u(rng)));  // still on the sphere
-    ddg::flipRandomEdges(s, std::uint64_t(arg(2, 1, 0, 1 << 30)), s.nFaces() / 8);
-    ddg::SurfaceMesh m{s};
+    ddg::SurfaceMesh m{ddg::irregularSphere(arg(1, 3, 1, 6), std::uint64_t(arg(2, 1, 0, 1 << 30)))};
     auto exact = normalsFrom(m, radial);
     setMesh(std::move(m), id, std::move(exact));
   } else if (p[0] == "cube") {
