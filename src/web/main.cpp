@@ -332,16 +332,26 @@ void colorBar() {
     dl->AddRectFilled(ImVec2(p.x + w * i / n, p.y), ImVec2(p.x + w * (i + 1) / n + 1, p.y + h), ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, 1)));
   }
   ImGui::Dummy(ImVec2(w, h));
+  // Labels at the left end, the middle and the right end of the bar.
+  char mid[32], end[32];
+  std::snprintf(mid, sizeof mid, "%.3g°", lab.heatMax * 0.5);
+  std::snprintf(end, sizeof end, "%.3g°", lab.heatMax);
+  const float x0 = ImGui::GetCursorPosX();
   ImGui::Text("0°");
-  ImGui::SameLine(w * 0.5f - 10);
-  ImGui::Text("%.3g°", lab.heatMax * 0.5);
-  ImGui::SameLine(w - 40);
-  ImGui::Text("%.3g°", lab.heatMax);
+  ImGui::SameLine(x0 + 0.5f * (w - ImGui::CalcTextSize(mid).x));
+  ImGui::TextUnformatted(mid);
+  ImGui::SameLine(x0 + w - ImGui::CalcTextSize(end).x);
+  ImGui::TextUnformatted(end);
 }
 
 void panel() {
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
+  // Layout sizes follow the UI scale (projector setting × device pixel ratio), as the font does.
+  const float k = ImGui::GetIO().FontGlobalScale;
+  static float laidOutFor = 0.0f;
+  const ImGuiCond relayout = k != laidOutFor ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  laidOutFor = k;
+  ImGui::SetNextWindowPos(ImVec2(10 * k, 10 * k), relayout);
+  ImGui::SetNextWindowSize(ImVec2(380 * k, 0), relayout);
   ImGui::Begin("Normals Lab");
   ImGui::Text("%s: %u vertices, %u faces", lab.meshId.c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
   if (!lab.error.empty()) {
@@ -383,7 +393,7 @@ void panel() {
       std::snprintf(label, sizeof label, "%d  %s", s + 1, std::string(ddg::schemeName(ddg::kSchemes[std::size_t(s)])).c_str());
       if (ImGui::RadioButton(label, lab.scheme == s)) selectScheme(s);
       ImGui::PopStyleColor();
-      ImGui::SameLine(250);
+      ImGui::SameLine(270 * k);
       const std::size_t undefined = lab.normals[std::size_t(s)].countUndefined();
       if (undefined) ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%zu undefined", undefined);
       else ImGui::TextDisabled("all defined");

@@ -176,6 +176,22 @@ try {
     await page.waitForFunction(() => window.normalsLab.state().hoverVertex === null, null, { timeout: 30000 });
   });
 
+  await check('high-DPI screens and window resizes get a canvas of device pixels', async () => {
+    const hidpi = await browser.newPage({ viewport: { width: 800, height: 600 }, deviceScaleFactor: 2 });
+    hidpi.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+    await hidpi.goto(url);
+    await hidpi.waitForFunction(() => window.normalsLab && window.Module && Module._nl_state, null, { timeout: 60000 });
+    await hidpi.evaluate(() => window.normalsLab.ready);
+    const size = () => hidpi.evaluate(() => [document.getElementById('canvas').width, document.getElementById('canvas').height]);
+    await hidpi.waitForFunction(() => document.getElementById('canvas').width === 1600, null, { timeout: 30000 });
+    assert.deepEqual(await size(), [1600, 1200]);
+    await hidpi.setViewportSize({ width: 640, height: 480 });
+    await hidpi.waitForFunction(() => document.getElementById('canvas').width === 1280, null, { timeout: 30000 });
+    assert.deepEqual(await size(), [1280, 960]);
+    await hidpi.screenshot({ path: path.join(shots, 'hidpi-resized.png') });
+    await hidpi.close();
+  });
+
   await check('no console errors', async () => { assert.deepEqual(consoleErrors, []); });
 } finally {
   await browser.close();
