@@ -8,6 +8,8 @@ set(NL_CORE_TESTS
   normals_test.cpp
   obj_io_test.cpp
   shared_meshes_test.cpp
+  study_test.cpp
+  surfaces_test.cpp
 )
 
 if(EMSCRIPTEN)

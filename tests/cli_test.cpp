@@ -89,7 +89,7 @@ TEST(Cli, CompareReportsEveryPairAndUndefinedCounts) {
   // The face centres of a 2 × 2-split cube face are flat: mean curvature is undefined at those 6.
   EXPECT_NE(r.out.find("mean-curvature             6"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("equally-weighted           0"), std::string::npos) << r.out;
-  EXPECT_EQ(lines(r.out).size(), 2u + 1u + 10u + 2u + 5u);
+  EXPECT_EQ(lines(r.out).size(), 2u + 1u + 15u + 2u + 6u);  // header, 15 pairs of 6 schemes, 6 undefined counts
 }
 
 TEST(Cli, ExportWritesVnLinesThatReadBack) {

@@ -34,7 +34,8 @@ TEST(Normals, PerVertexFunctionsEqualTheWholeMeshPass) {
   const SurfaceMesh m{s};
   const auto all = allVertexNormals(m);
   using Fn = std::optional<Vec3> (*)(const SurfaceMesh&, Index);
-  const std::array<Fn, kSchemeCount> fns = {normalEquallyWeighted, normalAreaWeighted, normalAngleWeighted, normalMeanCurvature, normalSphereInscribed};
+  const std::array<Fn, kSchemeCount> fns = {normalEquallyWeighted, normalAreaWeighted,    normalAngleWeighted,
+                                                  normalMeanCurvature,   normalSphereInscribed, normalGaussCurvature};
   for (std::size_t k = 0; k < kSchemeCount; ++k) {
     const VertexNormals one = vertexNormals(m, kSchemes[k]);
     for (Index v = 0; v < m.nVertices(); ++v) {
@@ -115,8 +116,8 @@ TEST(Normals, MeanCurvatureIsUndefinedOnTheInteriorOfAFlatGrid) {
 }
 
 TEST(Normals, PolygonMeshesUseThePolygonsVectorArea) {
-  // A quad cube: at a corner three quads meet, each at angle π/2: every scheme but mean curvature
-  // gives the diagonal; mean curvature too, by symmetry.
+  // A quad cube: at a corner three quads meet, each at angle π/2, and three edges of dihedral angle
+  // π/2: every scheme gives the diagonal, by symmetry.
   const SurfaceMesh m{cube(1, /*quads=*/true)};
   const auto all = allVertexNormals(m);
   for (Index v = 0; v < m.nVertices(); ++v)
@@ -181,6 +182,46 @@ TEST(Normals, DegenerateFacesContributeNothingAndIsolatedVerticesAreUndefined) {
     }
     EXPECT_EQ(after[k].countUndefined(), 3u);
   }
+}
+
+// The Gauss-curvature normal is the gradient of the total mean curvature Σ ½ ℓ_e φ_e (Schläfli: the
+// dihedral angles' own derivatives cancel), which points outward where K > 0.
+TEST(Normals, GaussCurvatureNormalIsTheGradientOfTotalMeanCurvature) {
+  auto totalMeanCurvature = [](const SurfaceMesh& m) {
+    double sum = 0.0;
+    for (Index h = 0; h < m.nHalfedges(); ++h) {
+      if (m.isBoundary(h) || !m.isEdgeRepresentative(h)) continue;
+      const Vec3 n1 = *faceNormal(m, m.face(h)), n2 = *faceNormal(m, m.face(m.twin(h)));
+      const Vec3 e = m.position(m.tipVertex(h)) - m.position(m.tailVertex(h));
+      sum += 0.5 * glm::length(e) * std::atan2(glm::dot(glm::normalize(e), glm::cross(n1, n2)), glm::dot(n1, n2));
+    }
+    return sum;
+  };
+  SurfaceMesh m{test::irregularSphere(2, 1.0, 17)};
+  for (Index v = 0; v < m.nVertices(); v += 9) {
+    // Sum of the raw terms (not normalized) against finite differences of the total mean curvature.
+    Vec3 raw(0.0);
+    for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c) raw += cornerTerms(m, *c)[std::size_t(Scheme::GaussCurvature)];
+    const Vec3 fd = test::finiteDifferenceGradient(m, v, totalMeanCurvature, 1e-6);
+    EXPECT_LT(test::relativeError(raw, fd), 1e-6) << "vertex " << v;
+    EXPECT_GT(glm::dot(*normalGaussCurvature(m, v), m.position(v)), 0.0);  // outward on the convex sphere
+  }
+}
+
+TEST(Normals, GaussCurvatureNormalIsUndefinedOnFlatsAndFlipsOnSaddles) {
+  const SurfaceMesh flat{gridPlane(4, 4, false, Diagonals::Random, 3)};
+  for (Index v = 0; v < flat.nVertices(); ++v) EXPECT_FALSE(normalGaussCurvature(flat, v).has_value());
+  // The saddle z = x² − y² has K < 0 at the origin: the normal points down there (against +z).
+  PolygonSoup s = gridPlane(8, 8, false, Diagonals::Alternating);
+  for (Vec3& p : s.positions) {
+    p = 2.0 * p - Vec3(1, 1, 0);
+    p.z = 0.5 * (p.x * p.x - p.y * p.y);
+  }
+  const SurfaceMesh saddle{s};
+  const Index centre = 4 * 9 + 4;
+  ASSERT_EQ(saddle.position(centre), Vec3(0, 0, 0));
+  ASSERT_TRUE(normalGaussCurvature(saddle, centre).has_value());
+  EXPECT_LT(degrees(*normalGaussCurvature(saddle, centre), Vec3(0, 0, -1)), 1e-9);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "geometry.h"
 #include "mesh.h"
+#include "random.h"
 #include "shapes.h"
 #include "tessellation.h"
 
@@ -20,9 +21,8 @@ inline double degrees(const Vec3& a, const Vec3& b) { return angleBetween(a, b) 
 
 //! Moves every vertex by a random offset of up to `amount` in each coordinate.
 inline void jitter(PolygonSoup& soup, double amount, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-amount, amount);
-  for (Vec3& p : soup.positions) p += Vec3(u(rng), u(rng), u(rng));
+  Random rng(seed);
+  for (Vec3& p : soup.positions) p += Vec3(rng.uniform(-amount, amount), rng.uniform(-amount, amount), rng.uniform(-amount, amount));
 }
 
 //! An irregular closed triangle mesh with every vertex on the sphere of radius r (centre c).

@@ -8,9 +8,14 @@
 #include <string>
 #include <vector>
 
+#include <cmath>
+#include <sstream>
+
 #include "analysis.h"
 #include "normals.h"
 #include "obj_io.h"
+#include "study.h"
+#include "surfaces.h"
 
 namespace {
 
@@ -19,7 +24,15 @@ constexpr const char* kUsage =
     "  normals MESH.obj --scheme S         per-vertex normals as CSV (vertex,nx,ny,nz,defined)\n"
     "  compare MESH.obj                    angles between every pair of schemes, undefined counts\n"
     "  export  MESH.obj --scheme S -o OUT  the mesh with the scheme's normals as vn lines\n"
-    "schemes: equally-weighted, area-weighted, angle-weighted, mean-curvature, sphere-inscribed\n";
+    "  generate SHAPE [--resolution N] [--tessellation T] [--seed S] -o OUT.obj\n"
+    "                                      a procedural surface, with its exact normals as vn lines\n"
+    "  study SHAPE [--tessellation T] [--levels L] [--csv]\n"
+    "                                      each scheme's error against the exact normal under refinement\n"
+    "  study --all [--csv]                 the comparison over every shape and tessellation\n"
+    "shapes: uv-sphere, icosphere, ellipsoid, torus, cylinder, saddle, monkey-saddle, bump, plane, cube,\n"
+    "        schwarz-lantern\n"
+    "tessellations: regular, alternating, random-flips, anisotropic, fans, jitter\n"
+    "schemes: equally-weighted, area-weighted, angle-weighted, mean-curvature, sphere-inscribed, gauss-curvature\n";
 
 struct UsageError {
   std::string message;
@@ -28,7 +41,18 @@ struct UsageError {
 struct Arguments {
   std::string command, mesh, output;
   std::optional<ddg::Scheme> scheme;
+  ddg::ShapeOptions shape;
+  int levels = 5;
+  bool csv = false, all = false;
 };
+
+int integer(const std::string& option, const std::string& text, long long lo, long long hi) {
+  char* end = nullptr;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || v < lo || v > hi)
+    throw UsageError{option + " takes a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", not '" + text + "'"};
+  return int(v);
+}
 
 Arguments parseArguments(int argc, char** argv) {
   Arguments a;
@@ -45,6 +69,20 @@ Arguments parseArguments(int argc, char** argv) {
       if (!a.scheme) throw UsageError{"unknown scheme '" + id + "'"};
     } else if (arg == "-o" || arg == "--output") {
       a.output = value();
+    } else if (arg == "--resolution") {
+      a.shape.resolution = integer(arg, value(), 1, 4096);
+    } else if (arg == "--seed") {
+      a.shape.seed = std::uint64_t(integer(arg, value(), 0, 2147483647));
+    } else if (arg == "--levels") {
+      a.levels = integer(arg, value(), 2, 8);
+    } else if (arg == "--tessellation") {
+      const std::string id = value();
+      a.shape.tessellation = ddg::tessellationFromId(id);
+      if (!a.shape.tessellation) throw UsageError{"unknown tessellation '" + id + "'"};
+    } else if (arg == "--csv") {
+      a.csv = true;
+    } else if (arg == "--all") {
+      a.all = true;
     } else if (arg.size() > 1 && arg[0] == '-') {
       throw UsageError{"unknown option '" + arg + "'"};
     } else {
@@ -53,12 +91,19 @@ Arguments parseArguments(int argc, char** argv) {
   }
   if (positional.empty()) throw UsageError{"no command"};
   a.command = positional[0];
-  if (a.command != "normals" && a.command != "compare" && a.command != "export") throw UsageError{"unknown command '" + a.command + "'"};
-  if (positional.size() != 2) throw UsageError{a.command + " takes one mesh file"};
-  a.mesh = positional[1];
+  const bool meshCommand = a.command == "normals" || a.command == "compare" || a.command == "export";
+  if (!meshCommand && a.command != "generate" && a.command != "study") throw UsageError{"unknown command '" + a.command + "'"};
+  if (a.command == "study" && a.all) {
+    if (positional.size() != 1) throw UsageError{"study --all takes no shape"};
+  } else if (positional.size() != 2) {
+    throw UsageError{a.command + (meshCommand ? " takes one mesh file" : " takes one shape")};
+  } else {
+    a.mesh = positional[1];
+  }
+  if (!meshCommand && !a.all && ddg::tessellationsOf(a.mesh).empty()) throw UsageError{"unknown shape '" + a.mesh + "'"};
   if ((a.command == "normals" || a.command == "export") && !a.scheme) throw UsageError{a.command + " needs --scheme"};
-  if (a.command == "export" && a.output.empty()) throw UsageError{"export needs -o OUT.obj"};
-  if (a.command != "export" && !a.output.empty()) throw UsageError{"-o goes with export"};
+  if ((a.command == "export" || a.command == "generate") && a.output.empty()) throw UsageError{a.command + " needs -o OUT.obj"};
+  if (a.command != "export" && a.command != "generate" && !a.output.empty()) throw UsageError{"-o goes with export and generate"};
   return a;
 }
 
@@ -92,6 +137,85 @@ void printComparison(const std::string& path, const ddg::SurfaceMesh& mesh) {
     std::printf("%-18s %9zu\n", std::string(ddg::schemeId(ddg::kSchemes[a])).c_str(), all[a].countUndefined());
 }
 
+std::string number(double x) {
+  if (std::isnan(x)) return "n/a";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+// A table as Markdown (aligned pipes) or CSV.
+void printTable(const std::vector<std::vector<std::string>>& rows, bool csv) {
+  if (csv) {
+    for (const auto& row : rows) {
+      for (std::size_t c = 0; c < row.size(); ++c) std::printf("%s%s", c ? "," : "", row[c].c_str());
+      std::printf("\n");
+    }
+    return;
+  }
+  std::vector<std::size_t> width(rows[0].size(), 3);
+  for (const auto& row : rows)
+    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+  auto line = [&](const std::vector<std::string>& row) {
+    std::printf("|");
+    for (std::size_t c = 0; c < row.size(); ++c) std::printf(" %*s |", int(width[c]), row[c].c_str());
+    std::printf("\n");
+  };
+  line(rows[0]);
+  std::printf("|");
+  for (std::size_t c = 0; c < width.size(); ++c) std::printf(" %s: |", std::string(width[c] - 1, '-').c_str());
+  std::printf("\n");
+  for (std::size_t r = 1; r < rows.size(); ++r) line(rows[r]);
+}
+
+std::vector<std::string> schemeHeader(std::vector<std::string> first) {
+  for (ddg::Scheme s : ddg::kSchemes) first.emplace_back(ddg::schemeId(s));
+  return first;
+}
+
+void printStudy(const ddg::Study& study, bool csv) {
+  if (!csv)
+    std::printf("%s, tessellation %s: RMS angle (degrees) to the exact normal at interior vertices, and the fitted order\n\n",
+                study.shape.c_str(), std::string(ddg::tessellationId(study.tessellation)).c_str());
+  std::vector<std::vector<std::string>> rows = {schemeHeader({"resolution", "vertices", "h"})};
+  for (const auto& level : study.levels) {
+    std::vector<std::string> row = {std::to_string(level.resolution), std::to_string(level.vertices), number(level.meanEdge)};
+    for (const auto& e : level.error) row.push_back(e.count ? number(e.rms) : "n/a");
+    rows.push_back(row);
+  }
+  std::vector<std::string> order = {"order", "", ""};
+  for (double o : study.order) order.push_back(number(o));
+  rows.push_back(order);
+  printTable(rows, csv);
+}
+
+void printAllStudies(bool csv) {
+  if (!csv)
+    std::printf("RMS angle (degrees) to the exact normal at the finest of 5 levels, with the fitted order in parentheses;\n"
+                "n/a: no vertex to compare (mean/Gauss curvature where it vanishes) or exact (below 1e-9 degrees)\n\n");
+  std::vector<std::vector<std::string>> rows = {schemeHeader({"shape", "tessellation", "vertices"})};
+  for (std::string_view shape : ddg::kShapeIds)
+    for (ddg::Tessellation t : ddg::tessellationsOf(shape)) {
+      const ddg::Study study = ddg::convergenceStudy(shape, t);
+      const ddg::StudyLevel& finest = study.levels.back();
+      std::vector<std::string> row = {std::string(shape), std::string(ddg::tessellationId(t)), std::to_string(finest.vertices)};
+      for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+        const auto& e = finest.error[s];
+        if (csv) row.push_back(e.count ? number(e.rms) + " " + number(study.order[s]) : "n/a");
+        else row.push_back(e.count ? number(e.rms) + " (" + number(study.order[s]) + ")" : "n/a");
+      }
+      rows.push_back(row);
+    }
+  printTable(rows, csv);
+}
+
+std::string generateCommandLine(const Arguments& a) {
+  const ddg::Tessellation t = a.shape.tessellation.value_or(ddg::tessellationsOf(a.mesh).front());
+  return "normals-lab generate " + a.mesh + " --resolution " +
+         std::to_string(a.shape.resolution ? a.shape.resolution : ddg::defaultResolution(a.mesh)) + " --tessellation " +
+         std::string(ddg::tessellationId(t)) + " --seed " + std::to_string(a.shape.seed);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -105,6 +229,27 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::fprintf(stderr, "normals-lab: %s\n%s", e.message.c_str(), kUsage);
     return 2;
+  }
+  if (args.command == "study" || args.command == "generate") {
+    try {
+      if (args.command == "study" && args.all) printAllStudies(args.csv);
+      else if (args.command == "study")
+        printStudy(ddg::convergenceStudy(args.mesh, args.shape.tessellation.value_or(ddg::tessellationsOf(args.mesh).front()), args.levels, args.shape.seed),
+                   args.csv);
+      else {
+        const ddg::ShapeMesh shape = ddg::makeShape(args.mesh, args.shape);
+        const ddg::SurfaceMesh mesh{shape.soup};
+        ddg::writeObjFile(args.output, mesh, &shape.exact, generateCommandLine(args) + "; vn: the exact normals");
+      }
+      std::fflush(stdout);
+      return 0;
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "normals-lab: %s\n%s", e.what(), kUsage);
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 1;
+    }
   }
   try {
     ddg::ObjReadReport report;

@@ -6,6 +6,8 @@ add_library(ddg_core STATIC
   normals.cpp
   obj_io.cpp
   shapes.cpp
+  study.cpp
+  surfaces.cpp
   tessellation.cpp
 )
 target_include_directories(ddg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #pragma once
-//! The five vertex normals of the homework, per vertex and for the whole mesh.
+//! The five vertex normals of the homework, and the Gauss-curvature normal, per vertex and for the
+//! whole mesh.
 //!
 //! Every corner (vertex p in face f, with neighbours next and prev in f) contributes one term per
 //! scheme; a vertex normal is the normalized sum over its corners:
@@ -8,6 +9,11 @@
 //!   angle-weighted    θ_f N_f                                  (θ_f the tip angle at p)
 //!   mean-curvature    ½ (p_next − p_prev) × N_f = ½ u⊥         (the area gradient ∇_p A)
 //!   sphere-inscribed  (e_next × e_prev) / (|e_next|² |e_prev|²)  (Max 1999; e = neighbour − p)
+//!   gauss-curvature   −½ φ ê for the edge from p to p_next     (φ its signed dihedral angle, ê = e/|e|)
+//! The Gauss-curvature normal (CMU DDG: ½ Σ (φ_ij / |e_ij|) e_ij, e_ij = p_j − p_i) is taken with the
+//! opposite sign, which makes it the gradient of the total mean curvature Σ ½ ℓ φ: outward on convex
+//! regions (K > 0), inward where K < 0. Each corner carries its outgoing edge, so every interior edge
+//! is counted once.
 //! The mean-curvature normal is oriented by the area gradient: outward on a convex, outward-oriented
 //! surface, the opposite of the cotan Laplacian Δf. A degenerate face contributes nothing. Where the
 //! sum cancels (|Σ| ≤ kCancellation · Σ |term|) the normal is *undefined*: reported as such, never NaN.
@@ -22,11 +28,11 @@
 
 namespace ddg {
 
-enum class Scheme : std::uint8_t { EquallyWeighted, AreaWeighted, AngleWeighted, MeanCurvature, SphereInscribed };
-inline constexpr std::size_t kSchemeCount = 5;
-//! The schemes in the homework's order.
-inline constexpr std::array<Scheme, kSchemeCount> kSchemes = {Scheme::EquallyWeighted, Scheme::AreaWeighted, Scheme::AngleWeighted,
-                                                              Scheme::MeanCurvature, Scheme::SphereInscribed};
+enum class Scheme : std::uint8_t { EquallyWeighted, AreaWeighted, AngleWeighted, MeanCurvature, SphereInscribed, GaussCurvature };
+inline constexpr std::size_t kSchemeCount = 6;
+//! The schemes in the homework's order, then the Gauss-curvature normal.
+inline constexpr std::array<Scheme, kSchemeCount> kSchemes = {Scheme::EquallyWeighted, Scheme::AreaWeighted,    Scheme::AngleWeighted,
+                                                              Scheme::MeanCurvature,   Scheme::SphereInscribed, Scheme::GaussCurvature};
 
 //! CLI id, e.g. "angle-weighted".
 std::string_view schemeId(Scheme s);
@@ -45,6 +51,7 @@ std::optional<Vec3> normalAreaWeighted(const SurfaceMesh& mesh, Index v);
 std::optional<Vec3> normalAngleWeighted(const SurfaceMesh& mesh, Index v);
 std::optional<Vec3> normalMeanCurvature(const SurfaceMesh& mesh, Index v);
 std::optional<Vec3> normalSphereInscribed(const SurfaceMesh& mesh, Index v);
+std::optional<Vec3> normalGaussCurvature(const SurfaceMesh& mesh, Index v);
 //! The normal of vertex v under scheme s, or nothing where it is undefined.
 std::optional<Vec3> vertexNormal(const SurfaceMesh& mesh, Index v, Scheme s);
 
@@ -58,7 +65,7 @@ struct VertexNormals {
 
 //! One scheme for every vertex.
 VertexNormals vertexNormals(const SurfaceMesh& mesh, Scheme s);
-//! All five schemes for every vertex in one pass over the faces, in kSchemes order.
+//! All schemes for every vertex in one pass over the faces, in kSchemes order.
 std::array<VertexNormals, kSchemeCount> allVertexNormals(const SurfaceMesh& mesh);
 
 }  // namespace ddg

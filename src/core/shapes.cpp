@@ -4,10 +4,10 @@
 #include <array>
 #include <cmath>
 #include <map>
-#include <random>
 
 #include <glm/geometric.hpp>
 
+#include "random.h"
 #include "tessellation.h"
 
 namespace ddg {
@@ -47,10 +47,9 @@ PolygonSoup icosphere(int level, double radius) {
 
 PolygonSoup irregularSphere(int level, std::uint64_t seed) {
   PolygonSoup s = icosphere(level, 1.0);
-  std::mt19937_64 rng(seed);
+  Random rng(seed);
   const double amount = 0.4 / double(1 << level);  // a fraction of the edge length
-  std::uniform_real_distribution<double> u(-amount, amount);
-  for (Vec3& p : s.positions) p = glm::normalize(p + Vec3(u(rng), u(rng), u(rng)));
+  for (Vec3& p : s.positions) p = glm::normalize(p + Vec3(rng.uniform(-amount, amount), rng.uniform(-amount, amount), rng.uniform(-amount, amount)));
   flipRandomEdges(s, seed, s.nFaces() / 8);
   return s;
 }
@@ -68,11 +67,11 @@ void addQuad(PolygonSoup& s, Index a, Index b, Index c, Index d, bool quads, boo
   }
 }
 
-bool diagonalAC(Diagonals d, int i, int j, std::mt19937_64& rng) {
+bool diagonalAC(Diagonals d, int i, int j, Random& rng) {
   switch (d) {
     case Diagonals::Regular: return true;
     case Diagonals::Alternating: return (i + j) % 2 == 0;
-    case Diagonals::Random: return (rng() >> 63) != 0;
+    case Diagonals::Random: return rng.coin();
   }
   return true;
 }
@@ -80,7 +79,7 @@ bool diagonalAC(Diagonals d, int i, int j, std::mt19937_64& rng) {
 
 PolygonSoup gridPlane(int nx, int ny, bool quads, Diagonals diagonals, std::uint64_t seed) {
   PolygonSoup s;
-  std::mt19937_64 rng(seed);
+  Random rng(seed);
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i) s.positions.push_back(Vec3(double(i) / nx, double(j) / ny, 0.0));
   auto id = [&](int i, int j) { return Index(j * (nx + 1) + i); };
@@ -91,7 +90,7 @@ PolygonSoup gridPlane(int nx, int ny, bool quads, Diagonals diagonals, std::uint
 
 PolygonSoup cube(int n, bool quads, Diagonals diagonals, std::uint64_t seed) {
   PolygonSoup s;
-  std::mt19937_64 rng(seed);
+  Random rng(seed);
   std::map<std::array<int, 3>, Index> ids;  // shared vertices along the cube's edges
   auto vertex = [&](const std::array<int, 3>& g) {
     auto [it, fresh] = ids.try_emplace(g, Index(s.positions.size()));

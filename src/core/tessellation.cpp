@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <array>
-#include <random>
 #include <unordered_set>
+
+#include "random.h"
 
 namespace ddg {
 
 std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count) {
-  std::mt19937_64 rng(seed);
+  Random rng(seed);
   std::size_t flipped = 0;
   // Flip in rounds: each round flips edges of disjoint faces on one connectivity, then rebuilds it.
   for (int round = 0; round < 64 && flipped < count; ++round) {
@@ -19,7 +20,7 @@ std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t c
     std::vector<Index> candidates;
     for (Index h = 0; h < mesh.nHalfedges(); ++h)
       if (!mesh.isBoundary(h) && h < mesh.twin(h)) candidates.push_back(h);
-    std::shuffle(candidates.begin(), candidates.end(), rng);
+    rng.shuffle(candidates);
     std::vector<std::uint8_t> touched(mesh.nFaces(), 0);
     std::vector<std::array<Index, 3>> faces(mesh.nFaces());
     std::size_t before = flipped;

@@ -36,7 +36,7 @@ using ddg::Vec3;
 
 // Okabe–Ito colours, distinguishable with every common colour-vision deficiency; kSchemes order.
 const glm::vec3 kSchemeColors[ddg::kSchemeCount] = {{0.902f, 0.624f, 0.0f}, {0.337f, 0.706f, 0.914f}, {0.0f, 0.620f, 0.451f},
-                                                    {0.835f, 0.369f, 0.0f}, {0.800f, 0.475f, 0.655f}};
+                                                    {0.835f, 0.369f, 0.0f}, {0.800f, 0.475f, 0.655f}, {0.0f, 0.447f, 0.698f}};
 constexpr int kExact = int(ddg::kSchemeCount);  // heatmap comparison against the exact normal
 const char* kDiagonalIds[] = {"regular", "alternating", "random"};
 
@@ -404,7 +404,7 @@ void panel() {
     ImGui::Checkbox("flat (F)", &lab.flat);
     if (ImGui::Checkbox("glyphs (G)", &lab.glyphs)) lab.glyphsDirty = true;
     ImGui::SameLine();
-    if (ImGui::Checkbox("all five schemes", &lab.allGlyphs)) lab.glyphsDirty = true;
+    if (ImGui::Checkbox("all schemes", &lab.allGlyphs)) lab.glyphsDirty = true;
     if (ImGui::SliderFloat("glyph length", &lab.glyphLength, 0.1f, 10.0f, "%.1f edges", ImGuiSliderFlags_Logarithmic)) lab.glyphsDirty = true;
     if (ImGui::SliderInt("every n-th vertex", &lab.glyphStride, 1, 64)) lab.glyphsDirty = true;
     ImGui::TextDisabled("magenta: undefined normal");
@@ -432,7 +432,7 @@ void panel() {
     if (ImGui::SliderFloat("UI scale (projector)", &lab.uiScale, 0.75f, 3.0f, "%.2f")) {}
     ImGui::TextDisabled("left-drag orbit, right/shift-drag pan, wheel zoom");
     ImGui::TextDisabled("double-click: orbit about that point, R: reset");
-    ImGui::TextDisabled("keys 1-5 schemes, W wireframe, F flat, G glyphs, H heatmap");
+    ImGui::TextDisabled("keys 1-6 schemes, W wireframe, F flat, G glyphs, H heatmap");
     if (ImGui::Button("Copy link to this view")) EM_ASM(navigator.clipboard && navigator.clipboard.writeText(location.href););
   }
   ImGui::End();
