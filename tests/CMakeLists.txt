@@ -45,7 +45,7 @@ if(NOT EMSCRIPTEN)
   add_executable(cli_tests cli_test.cpp)
   target_link_libraries(cli_tests PRIVATE ddg_core GTest::gtest_main)
   target_compile_definitions(cli_tests PRIVATE NL_CLI="$<TARGET_FILE:normals-lab>"
-                                               NL_SHARED_MESHES="${NL_SHARED_MESHES}")
+                                               NL_SHARED_MESHES="${NL_SHARED_MESHES}" NL_MESHES="${CMAKE_SOURCE_DIR}/meshes")
   add_test(NAME cli_tests COMMAND cli_tests)
 
   # The web app in headless Chromium (playwright-core from tests/e2e/node_modules, installed by

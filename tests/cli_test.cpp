@@ -2,6 +2,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -143,6 +144,71 @@ TEST(Cli, MissingMaterialLibraryWarnsOnStderrAndSucceeds) {
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.err, "warning: " + path + ":1: material library 'nowhere.mtl' not found (materials are not used)\n");
   EXPECT_EQ(lines(r.out).size(), 4u);
+}
+
+TEST(Cli, ShippedMeshesAreWhatTheGeneratorWrites) {
+  // Each shipped file names its own command on its second line; running it again gives the same bytes.
+  std::size_t checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(NL_MESHES)) {
+    if (entry.path().extension() != ".obj") continue;
+    const std::string shipped = slurp(entry.path().string());
+    const auto header = lines(shipped);
+    ASSERT_GE(header.size(), 2u);
+    const std::string prefix = "# normals-lab generate ", suffix = "; vn: the exact normals";
+    ASSERT_EQ(header[1].rfind(prefix, 0), 0u) << entry.path();
+    ASSERT_NE(header[1].find(suffix), std::string::npos) << entry.path();
+    const std::string args = header[1].substr(prefix.size(), header[1].size() - prefix.size() - suffix.size());
+    const std::string out = tempPath("regenerated.obj");
+    const CliRun r = run("generate " + args + " -o " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(slurp(out) == shipped) << entry.path() << " differs from: normals-lab generate " << args;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10u);
+}
+
+TEST(Cli, GenerateWritesAValidMeshWithExactNormalsAndDefaultsForEveryShape) {
+  for (const char* shape : {"uv-sphere", "icosphere", "ellipsoid", "torus", "cylinder", "saddle", "monkey-saddle", "bump", "plane", "cube", "schwarz-lantern"}) {
+    const std::string out = tempPath(std::string(shape) + ".obj");
+    const CliRun r = run(std::string("generate ") + shape + " -o " + out);
+    ASSERT_EQ(r.status, 0) << shape << ": " << r.err;
+    EXPECT_GT(readObj(out).nFaces(), 0u) << shape;
+  }
+  ASSERT_EQ(run("generate cube -o " + tempPath("cube-default.obj")).status, 0);
+  EXPECT_EQ(lines(slurp(tempPath("cube-default.obj")))[1], "# normals-lab generate cube --resolution 2 --tessellation random-flips --seed 1; vn: the exact normals");
+  EXPECT_EQ(run("generate klein-bottle -o x.obj").status, 2);
+  EXPECT_EQ(run("generate icosphere --tessellation fans -o x.obj").status, 2);
+  EXPECT_EQ(run("generate torus --resolution 0 -o x.obj").status, 2);
+  EXPECT_EQ(run("generate torus").status, 2);
+}
+
+TEST(Cli, StudyPrintsAMarkdownTableOrCsvWithFittedOrders) {
+  const CliRun md = run("study torus --tessellation regular");
+  ASSERT_EQ(md.status, 0) << md.err;
+  const auto rows = lines(md.out);
+  ASSERT_EQ(rows.size(), 2u + 2u + 5u + 1u);  // title, blank, header, rule, 5 levels, order
+  EXPECT_NE(rows[2].find("| resolution | vertices |"), std::string::npos);
+  EXPECT_EQ(rows.back().rfind("|      order |", 0), 0u) << rows.back();
+  const CliRun csv = run("study cylinder --tessellation random-flips --csv --levels 3");
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  const auto crows = lines(csv.out);
+  ASSERT_EQ(crows.size(), 1u + 3u + 1u);
+  EXPECT_EQ(crows[0], "resolution,vertices,h,equally-weighted,area-weighted,angle-weighted,mean-curvature,sphere-inscribed,gauss-curvature");
+  EXPECT_EQ(run("study klein-bottle").status, 2);
+}
+
+TEST(Cli, CompareAgainstMeasuresTessellationDependence) {
+  const std::string a = tempPath("cyl-a.obj"), b = tempPath("cyl-b.obj");
+  ASSERT_EQ(run("generate cylinder --tessellation regular -o " + a).status, 0);
+  ASSERT_EQ(run("generate cylinder --tessellation random-flips -o " + b).status, 0);
+  const CliRun r = run("compare " + a + " --against " + b);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("(0 at other positions)"), std::string::npos);
+  EXPECT_NE(r.out.find("angle-weighted         0.0000     0.0000     0.0000"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("equally-weighted       0.0000"), std::string::npos) << r.out;
+  const std::string other = tempPath("ico.obj");
+  ASSERT_EQ(run("generate icosphere -o " + other).status, 0);
+  EXPECT_EQ(run("compare " + a + " --against " + other).status, 1);
 }
 
 }  // namespace

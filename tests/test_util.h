@@ -22,7 +22,8 @@ inline double degrees(const Vec3& a, const Vec3& b) { return angleBetween(a, b) 
 //! Moves every vertex by a random offset of up to `amount` in each coordinate.
 inline void jitter(PolygonSoup& soup, double amount, std::uint64_t seed) {
   Random rng(seed);
-  for (Vec3& p : soup.positions) p += Vec3(rng.uniform(-amount, amount), rng.uniform(-amount, amount), rng.uniform(-amount, amount));
+  for (Vec3& p : soup.positions)
+    for (int k = 0; k < 3; ++k) p[k] += rng.uniform(-amount, amount);  // in order: a call's arguments have none
 }
 
 //! An irregular closed triangle mesh with every vertex on the sphere of radius r (centre c).

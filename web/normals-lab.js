@@ -28,7 +28,7 @@
   }
 
   // Hands bytes to the core; returns null or the located error (the previous mesh stays).
-  function loadBytes(bytes, name) {
+  function loadBytes(bytes, name, shipped = false) {
     if (bytes.length > MAX_FILE_BYTES) {
       return `${name}: ${(bytes.length / 1048576).toFixed(0)} MB is more than the ${MAX_FILE_BYTES / 1048576} MB this page can load`;
     }
@@ -37,7 +37,7 @@
     Module.HEAPU8.set(bytes, data);
     const namePtr = cString(name);
     try {
-      const error = Module._nl_load_obj(data, bytes.length, namePtr);
+      const error = Module._nl_load_obj(data, bytes.length, namePtr, shipped ? 1 : 0);
       return error ? Module.UTF8ToString(error) : null;
     } finally {
       Module._free(data);
@@ -82,14 +82,40 @@
   });
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());  // right-drag pans
 
+  // The teaching set ships beside the page, in meshes/ (listed in meshes/index.json).
+  async function loadShipped(name) {
+    setStatus(`Loading ${name}…`);
+    try {
+      const response = await fetch('meshes/' + encodeURIComponent(name));
+      if (!response.ok) return `${name}: not found (${response.status})`;
+      return loadBytes(new Uint8Array(await response.arrayBuffer()), name, true);
+    } catch (e) {
+      return `${name}: cannot fetch (${e.message})`;
+    } finally {
+      setStatus('');
+    }
+  }
+  async function listShipped() {
+    try {
+      const response = await fetch('meshes/index.json');
+      const names = response.ok ? await response.json() : [];
+      const p = cString(names.join('\n'));
+      Module._nl_set_shipped(p);
+      Module._free(p);
+    } catch (e) {
+      console.warn('teaching set unavailable: ' + e.message);
+    }
+  }
+
   const api = {
     ready,
-    _resolveReady() { setStatus(''); resolveReady(api); },
+    _resolveReady() { setStatus(''); listShipped().then(() => resolveReady(api)); },
     state: () => JSON.parse(Module.UTF8ToString(Module._nl_state())),
     setScheme: (id) => Module.ccall('nl_set_scheme', 'number', ['string'], [id]) === 1,
     loadShape: (id) => Module.ccall('nl_load_shape', 'number', ['string'], [id]) === 1,
     loadObj: (text, name = 'pasted.obj') => loadBytes(new TextEncoder().encode(text), name),
     loadFile,
+    loadShipped,
     openFilePicker: () => fileInput.click(),
   };
   window.normalsLab = api;

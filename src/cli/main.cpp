@@ -23,8 +23,10 @@ constexpr const char* kUsage =
     "usage: normals-lab COMMAND MESH.obj [options]\n"
     "  normals MESH.obj --scheme S         per-vertex normals as CSV (vertex,nx,ny,nz,defined)\n"
     "  compare MESH.obj                    angles between every pair of schemes, undefined counts\n"
+    "  compare MESH.obj --against OTHER.obj  per scheme, angles between the two meshes' normals\n"
+    "                                      (same vertices, another triangulation)\n"
     "  export  MESH.obj --scheme S -o OUT  the mesh with the scheme's normals as vn lines\n"
-    "  generate SHAPE [--resolution N] [--tessellation T] [--seed S] -o OUT.obj\n"
+    "  generate SHAPE [--resolution N] [--tessellation T] [--seed S] [--quads] -o OUT.obj\n"
     "                                      a procedural surface, with its exact normals as vn lines\n"
     "  study SHAPE [--tessellation T] [--levels L] [--csv]\n"
     "                                      each scheme's error against the exact normal under refinement\n"
@@ -39,7 +41,7 @@ struct UsageError {
 };
 
 struct Arguments {
-  std::string command, mesh, output;
+  std::string command, mesh, output, against;
   std::optional<ddg::Scheme> scheme;
   ddg::ShapeOptions shape;
   int levels = 5;
@@ -79,8 +81,12 @@ Arguments parseArguments(int argc, char** argv) {
       const std::string id = value();
       a.shape.tessellation = ddg::tessellationFromId(id);
       if (!a.shape.tessellation) throw UsageError{"unknown tessellation '" + id + "'"};
+    } else if (arg == "--against") {
+      a.against = value();
     } else if (arg == "--csv") {
       a.csv = true;
+    } else if (arg == "--quads") {
+      a.shape.quads = true;
     } else if (arg == "--all") {
       a.all = true;
     } else if (arg.size() > 1 && arg[0] == '-') {
@@ -104,6 +110,7 @@ Arguments parseArguments(int argc, char** argv) {
   if ((a.command == "normals" || a.command == "export") && !a.scheme) throw UsageError{a.command + " needs --scheme"};
   if ((a.command == "export" || a.command == "generate") && a.output.empty()) throw UsageError{a.command + " needs -o OUT.obj"};
   if (a.command != "export" && a.command != "generate" && !a.output.empty()) throw UsageError{"-o goes with export and generate"};
+  if (a.command != "compare" && !a.against.empty()) throw UsageError{"--against goes with compare"};
   return a;
 }
 
@@ -135,6 +142,20 @@ void printComparison(const std::string& path, const ddg::SurfaceMesh& mesh) {
   std::printf("\n%-18s %9s\n", "scheme", "undefined");
   for (std::size_t a = 0; a < ddg::kSchemeCount; ++a)
     std::printf("%-18s %9zu\n", std::string(ddg::schemeId(ddg::kSchemes[a])).c_str(), all[a].countUndefined());
+}
+
+// Tessellation dependence: the same scheme on two triangulations of the same vertices.
+void printAgainst(const std::string& path, const ddg::SurfaceMesh& a, const std::string& otherPath, const ddg::SurfaceMesh& b) {
+  if (a.nVertices() != b.nVertices()) throw ddg::InputError(otherPath, 0, "has " + std::to_string(b.nVertices()) + " vertices, " + path + " has " + std::to_string(a.nVertices()));
+  std::size_t moved = 0;
+  for (ddg::Index v = 0; v < a.nVertices(); ++v) moved += a.position(v) != b.position(v);
+  const auto na = ddg::allVertexNormals(a), nb = ddg::allVertexNormals(b);
+  std::printf("%s against %s: %u vertices (%zu at other positions), %u and %u faces\n\n", path.c_str(), otherPath.c_str(), a.nVertices(), moved, a.nFaces(), b.nFaces());
+  std::printf("%-18s %10s %10s %10s %9s\n", "scheme", "mean deg", "p95 deg", "max deg", "compared");
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+    const ddg::AngleStatistics st = ddg::angleStatistics(ddg::anglesBetween(na[s], nb[s]));
+    std::printf("%-18s %10.4f %10.4f %10.4f %9zu\n", std::string(ddg::schemeId(ddg::kSchemes[s])).c_str(), st.mean, st.p95, st.max, st.count);
+  }
 }
 
 std::string number(double x) {
@@ -213,7 +234,7 @@ std::string generateCommandLine(const Arguments& a) {
   const ddg::Tessellation t = a.shape.tessellation.value_or(ddg::tessellationsOf(a.mesh).front());
   return "normals-lab generate " + a.mesh + " --resolution " +
          std::to_string(a.shape.resolution ? a.shape.resolution : ddg::defaultResolution(a.mesh)) + " --tessellation " +
-         std::string(ddg::tessellationId(t)) + " --seed " + std::to_string(a.shape.seed);
+         std::string(ddg::tessellationId(t)) + " --seed " + std::to_string(a.shape.seed) + (a.shape.quads ? " --quads" : "");
 }
 
 }  // namespace
@@ -256,7 +277,10 @@ int main(int argc, char** argv) {
     const ddg::SurfaceMesh mesh = ddg::readObj(args.mesh, &report);
     for (const auto& w : report.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (args.command == "normals") printNormalsCsv(ddg::vertexNormals(mesh, *args.scheme));
-    else if (args.command == "compare") printComparison(args.mesh, mesh);
+    else if (args.command == "compare" && !args.against.empty()) {
+      const ddg::SurfaceMesh other = ddg::readObj(args.against, &report);
+      printAgainst(args.mesh, mesh, args.against, other);
+    } else if (args.command == "compare") printComparison(args.mesh, mesh);
     else {
       const ddg::VertexNormals normals = ddg::vertexNormals(mesh, *args.scheme);
       const std::string comment = "vertex normals: " + std::string(ddg::schemeId(*args.scheme)) + "; " +

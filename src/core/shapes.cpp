@@ -48,8 +48,14 @@ PolygonSoup icosphere(int level, double radius) {
 PolygonSoup irregularSphere(int level, std::uint64_t seed) {
   PolygonSoup s = icosphere(level, 1.0);
   Random rng(seed);
-  const double amount = 0.4 / double(1 << level);  // a fraction of the edge length
-  for (Vec3& p : s.positions) p = glm::normalize(p + Vec3(rng.uniform(-amount, amount), rng.uniform(-amount, amount), rng.uniform(-amount, amount)));
+  // Up to 0.3 edge lengths in the tangent plane (the icosahedron's edge is 1.05 on the unit sphere),
+  // little enough that no triangle folds over.
+  const double amount = 0.17 * 1.0515 / double(1 << level);
+  for (Vec3& p : s.positions) {
+    Vec3 d;
+    for (int k = 0; k < 3; ++k) d[k] = rng.uniform(-amount, amount);  // in order: a call's arguments have none
+    p = glm::normalize(p + d - glm::dot(d, p) * p);
+  }
   flipRandomEdges(s, seed, s.nFaces() / 8);
   return s;
 }

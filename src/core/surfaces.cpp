@@ -38,10 +38,12 @@ void addPoint(ShapeMesh& m, const SurfacePoint& x, bool boundary) {
 
 // Cuts the nu × nv cells of a grid into triangles; id(i, j) is vertex (i, j), and (i, j), (i+1, j),
 // (i+1, j+1), (i, j+1) run counter-clockwise seen from outside.
-void triangulateGrid(PolygonSoup& s, int nu, int nv, Tessellation t, Random& rng, const std::function<Index(int, int)>& id) {
+void triangulateGrid(PolygonSoup& s, int nu, int nv, Tessellation t, bool quads, Random& rng, const std::function<Index(int, int)>& id) {
   auto quad = [&](int i, int j, bool alongAC) {
     const Index a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
-    if (alongAC) {
+    if (quads) {
+      s.addFace({a, b, c, d});
+    } else if (alongAC) {
       s.addFace({a, b, c});
       s.addFace({a, c, d});
     } else {
@@ -74,7 +76,8 @@ void triangulateGrid(PolygonSoup& s, int nu, int nv, Tessellation t, Random& rng
 
 // A parameter grid of nu × nv cells over a map; periodic in u (closing the loop), optionally in v,
 // or with poles at v = 0 and v = 1 (spheres), the pole caps fanned.
-ShapeMesh meshSurface(const SurfaceMap& f, int nu, int nv, bool periodicU, bool periodicV, bool poles, Tessellation t, std::uint64_t seed) {
+ShapeMesh meshSurface(const SurfaceMap& f, int nu, int nv, bool periodicU, bool periodicV, bool poles, Tessellation t, bool quads,
+                      std::uint64_t seed) {
   if (t == Tessellation::Anisotropic) nu *= 4, nv = std::max(poles ? 3 : 2, nv / 2);
   if (t == Tessellation::Fans) nu += nu % 2, nv += nv % 2;
   Random rng(seed);
@@ -101,10 +104,10 @@ ShapeMesh meshSurface(const SurfaceMap& f, int nu, int nv, bool periodicU, bool 
   if (poles) {
     for (int i = 0; i < nu; ++i) m.soup.addFace({south, id(i + 1, 1), id(i, 1)});
     PolygonSoup& s = m.soup;
-    triangulateGrid(s, nu, nv - 2, t, rng, [&](int i, int j) { return id(i, j + 1); });
+    triangulateGrid(s, nu, nv - 2, t, quads, rng, [&](int i, int j) { return id(i, j + 1); });
     for (int i = 0; i < nu; ++i) m.soup.addFace({id(i, nv - 1), id(i + 1, nv - 1), south + 1});
   } else {
-    triangulateGrid(m.soup, nu, nv, t, rng, id);
+    triangulateGrid(m.soup, nu, nv, t, quads, rng, id);
   }
   return m;
 }
@@ -130,12 +133,12 @@ SurfacePoint heightPoint(const HeightField& f, double u, double v) {
   return {Vec3(x, y, z), Vec3(-fx, -fy, 1.0) / w, H, (fxx * fyy - fxy * fxy) / (w2 * w2)};
 }
 
-ShapeMesh heightField(const HeightField& f, int n, Tessellation t, std::uint64_t seed) {
-  return meshSurface([&](double u, double v) { return heightPoint(f, u, v); }, n, n, false, false, false, t, seed);
+ShapeMesh heightField(const HeightField& f, int n, Tessellation t, bool quads, std::uint64_t seed) {
+  return meshSurface([&](double u, double v) { return heightPoint(f, u, v); }, n, n, false, false, false, t, quads, seed);
 }
 
 // The cube [−1, 1]³: six n × n face grids sharing their edge vertices.
-ShapeMesh cubeMesh(int n, Tessellation t, std::uint64_t seed) {
+ShapeMesh cubeMesh(int n, Tessellation t, bool quads, std::uint64_t seed) {
   if (t == Tessellation::Fans) n += n % 2;
   ShapeMesh m;
   Random rng(seed);
@@ -158,7 +161,7 @@ ShapeMesh cubeMesh(int n, Tessellation t, std::uint64_t seed) {
     for (int side = 0; side < 2; ++side) {
       int u = (axis + 1) % 3, v = (axis + 2) % 3;
       if (side == 0) std::swap(u, v);  // keeps u × v outward
-      triangulateGrid(m.soup, n, n, t, rng, [&](int i, int j) {
+      triangulateGrid(m.soup, n, n, t, quads, rng, [&](int i, int j) {
         std::array<int, 3> g{};
         g[axis] = side * n;
         g[u] = i;
@@ -249,10 +252,14 @@ ShapeMesh makeShape(std::string_view shape, const ShapeOptions& options) {
   const int n = options.resolution > 0 ? options.resolution : defaultResolution(shape);
   if (n > (shape == "icosphere" ? 9 : 4096)) throw std::invalid_argument("resolution " + std::to_string(n) + " is too large for " + std::string(shape));
   const std::uint64_t seed = options.seed;
+  const bool quads = options.quads;
+  if (quads && ((t != Tessellation::Regular && t != Tessellation::Jitter) || shape == "icosphere" || shape == "schwarz-lantern"))
+    throw std::invalid_argument("quads go with the regular and jitter tessellations of grid shapes, not " + std::string(shape) + " " +
+                                std::string(tessellationId(t)));
   ShapeMesh m;
-  if (shape == "uv-sphere") m = meshSurface([](double u, double v) { return spherePoint(u, v, Vec3(1.0)); }, 2 * n, n, true, false, true, t, seed);
+  if (shape == "uv-sphere") m = meshSurface([](double u, double v) { return spherePoint(u, v, Vec3(1.0)); }, 2 * n, n, true, false, true, t, quads, seed);
   else if (shape == "ellipsoid")
-    m = meshSurface([](double u, double v) { return spherePoint(u, v, Vec3(1.5, 1.0, 0.75)); }, 2 * n, n, true, false, true, t, seed);
+    m = meshSurface([](double u, double v) { return spherePoint(u, v, Vec3(1.5, 1.0, 0.75)); }, 2 * n, n, true, false, true, t, quads, seed);
   else if (shape == "icosphere") m = icosphereMesh(n, t, seed);
   else if (shape == "torus") {
     const double R = 1.0, r = 0.4;
@@ -262,7 +269,7 @@ ShapeMesh makeShape(std::string_view shape, const ShapeOptions& options) {
           return SurfacePoint{Vec3(ring * std::cos(a), ring * std::sin(a), r * std::sin(b)), Vec3(std::cos(b) * std::cos(a), std::cos(b) * std::sin(a), std::sin(b)),
                               (R + 2 * r * std::cos(b)) / (2 * r * ring), std::cos(b) / (r * ring)};
         },
-        2 * n, n, true, true, false, t, seed);
+        2 * n, n, true, true, false, t, quads, seed);
   } else if (shape == "cylinder") {
     const double r = 0.5;
     m = meshSurface(
@@ -270,17 +277,17 @@ ShapeMesh makeShape(std::string_view shape, const ShapeOptions& options) {
           const double a = 2 * kPi * u;
           return SurfacePoint{Vec3(r * std::cos(a), r * std::sin(a), 2 * v - 1), Vec3(std::cos(a), std::sin(a), 0), 0.5 / r, 0.0};
         },
-        2 * n, n, true, false, false, t, seed);
+        2 * n, n, true, false, false, t, quads, seed);
   } else if (shape == "saddle") {
     const double a = 0.5;
-    m = heightField([=](double x, double y) { return std::array<double, 6>{a * (x * x - y * y), 2 * a * x, -2 * a * y, 2 * a, 0.0, -2 * a}; }, n, t, seed);
+    m = heightField([=](double x, double y) { return std::array<double, 6>{a * (x * x - y * y), 2 * a * x, -2 * a * y, 2 * a, 0.0, -2 * a}; }, n, t, quads, seed);
   } else if (shape == "monkey-saddle") {
     const double a = 0.3;
     m = heightField(
         [=](double x, double y) {
           return std::array<double, 6>{a * (x * x * x - 3 * x * y * y), 3 * a * (x * x - y * y), -6 * a * x * y, 6 * a * x, -6 * a * y, -6 * a * x};
         },
-        n, t, seed);
+        n, t, quads, seed);
   } else if (shape == "bump") {
     const double h = 0.5, s = 0.25;
     m = heightField(
@@ -289,11 +296,11 @@ ShapeMesh makeShape(std::string_view shape, const ShapeOptions& options) {
           return std::array<double, 6>{f, -2 * x / s * f, -2 * y / s * f, (4 * x * x / (s * s) - 2 / s) * f, 4 * x * y / (s * s) * f,
                                        (4 * y * y / (s * s) - 2 / s) * f};
         },
-        n, t, seed);
+        n, t, quads, seed);
   } else if (shape == "plane") {
-    m = heightField([](double, double) { return std::array<double, 6>{}; }, n, t, seed);
+    m = heightField([](double, double) { return std::array<double, 6>{}; }, n, t, quads, seed);
   } else if (shape == "cube") {
-    m = cubeMesh(n, t, seed);
+    m = cubeMesh(n, t, quads, seed);
   } else {
     m = schwarzLantern(n);
   }

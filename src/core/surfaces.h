@@ -35,6 +35,7 @@ struct ShapeOptions {
   int resolution = 0;                          //!< cells along the main direction (icosphere: subdivisions); 0 = the shape's default
   std::optional<Tessellation> tessellation;    //!< nothing = the shape's default
   std::uint64_t seed = 1;                      //!< for random-flips and jitter
+  bool quads = false;                          //!< keep the grid's quads (regular and jitter only; not icosphere, lantern)
 };
 
 //! A generated mesh with its exact geometry per vertex. `exact.defined` is 0 where no single normal

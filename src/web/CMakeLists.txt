@@ -26,7 +26,7 @@ target_link_libraries(normals_lab_app PRIVATE ddg_core imgui)
 target_compile_options(normals_lab_app PRIVATE ${NL_WARNINGS} -Wno-dollar-in-identifier-extension)  # EM_ASM uses $0
 target_link_options(normals_lab_app PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sENVIRONMENT=web
-  -sEXPORTED_FUNCTIONS=[_main,_malloc,_free,_nl_load_obj,_nl_set_scheme,_nl_load_shape,_nl_state]
+  -sEXPORTED_FUNCTIONS=[_main,_malloc,_free,_nl_load_obj,_nl_set_scheme,_nl_load_shape,_nl_state,_nl_set_shipped]
   -sEXPORTED_RUNTIME_METHODS=[ccall,UTF8ToString,stringToUTF8,lengthBytesUTF8,HEAPU8])
 
 # The page and its glue are copied beside app.js/app.wasm: the site is plain static files.
@@ -34,3 +34,14 @@ foreach(file index.html normals-lab.js style.css)
   add_custom_command(TARGET normals_lab_app POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_SOURCE_DIR}/web/${file} ${NL_SITE}/${file})
 endforeach()
+
+# The teaching set, served from site/meshes/ with a list for the page's picker.
+file(GLOB NL_TEACHING_MESHES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/meshes/*.obj)
+set(NL_MESH_NAMES "")
+foreach(mesh IN LISTS NL_TEACHING_MESHES)
+  get_filename_component(name ${mesh} NAME)
+  list(APPEND NL_MESH_NAMES "\"${name}\"")
+  add_custom_command(TARGET normals_lab_app POST_BUILD COMMAND ${CMAKE_COMMAND} -E copy_if_different ${mesh} ${NL_SITE}/meshes/${name})
+endforeach()
+list(JOIN NL_MESH_NAMES ", " NL_MESH_JSON)
+file(WRITE ${NL_SITE}/meshes/index.json "[${NL_MESH_JSON}]\n")

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <iterator>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -27,7 +28,7 @@
 #include "normals.h"
 #include "obj_io.h"
 #include "renderer.h"
-#include "shapes.h"
+#include "surfaces.h"
 
 namespace {
 
@@ -38,7 +39,6 @@ using ddg::Vec3;
 const glm::vec3 kSchemeColors[ddg::kSchemeCount] = {{0.902f, 0.624f, 0.0f}, {0.337f, 0.706f, 0.914f}, {0.0f, 0.620f, 0.451f},
                                                     {0.835f, 0.369f, 0.0f}, {0.800f, 0.475f, 0.655f}, {0.0f, 0.447f, 0.698f}};
 constexpr int kExact = int(ddg::kSchemeCount);  // heatmap comparison against the exact normal
-const char* kDiagonalIds[] = {"regular", "alternating", "random"};
 
 struct Lab {
   GLFWwindow* window = nullptr;
@@ -67,8 +67,11 @@ struct Lab {
   int hoverVertex = -1;
   double lastMouseX = -1, lastMouseY = -1;
 
-  // Procedural shape controls.
-  int shapeKind = 0, level = 3, cubeN = 2, diagonals = 2, gridN = 8, seed = 1;
+  // Procedural shape controls (the catalogue of surfaces.h) and the shipped teaching set.
+  int shapeKind = 1, resolution = 3, tessellation = 0, seed = 1;
+  bool quads = false;
+  std::vector<std::string> shipped;  // file names under meshes/, handed over by the page
+  int shippedChoice = 0;
 
   std::vector<int> keyPresses;  // queued by the GLFW callback: a press and release within one frame still counts
   bool readyReported = false;
@@ -115,41 +118,29 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   lab.attributesDirty = lab.glyphsDirty = lab.fitHeatRange = true;
 }
 
-ddg::VertexNormals normalsFrom(const ddg::SurfaceMesh& m, const std::function<Vec3(const Vec3&)>& f) {
-  ddg::VertexNormals n{std::vector<Vec3>(m.nVertices()), std::vector<std::uint8_t>(m.nVertices(), 1)};
-  for (Index v = 0; v < m.nVertices(); ++v) n.normal[v] = f(m.position(v));
-  return n;
-}
-
-// Procedural ids: icosphere:LEVEL, irregular-sphere:LEVEL:SEED, cube:N:DIAGONALS:SEED, plane:N:DIAGONALS:SEED.
+// Procedural ids: SHAPE:RESOLUTION:TESSELLATION:SEED[:quads], e.g. cube:2:random-flips:1 (the CLI's
+// generate options). The exact normals come along, for the heatmap.
 bool loadProcedural(const std::string& id) {
   const auto p = split(id, ':');
-  auto arg = [&](std::size_t i, int fallback, int lo, int hi) { return p.size() > i ? std::clamp(std::atoi(p[i].c_str()), lo, hi) : fallback; };
-  auto diagonals = [&](std::size_t i) {
-    for (int d = 0; d < 3; ++d)
-      if (p.size() > i && p[i] == kDiagonalIds[d]) return ddg::Diagonals(d);
-    return ddg::Diagonals::Random;
-  };
-  const auto radial = [](const Vec3& x) { return glm::normalize(x); };
-  if (p.empty()) return false;
-  if (p[0] == "icosphere") {
-    ddg::SurfaceMesh m{ddg::icosphere(arg(1, 3, 0, 7))};
-    auto exact = normalsFrom(m, radial);
-    setMesh(std::move(m), id, std::move(exact));
-  } else if (p[0] == "irregular-sphere") {
-    ddg::SurfaceMesh m{ddg::irregularSphere(arg(1, 3, 1, 6), std::uint64_t(arg(2, 1, 0, 1 << 30)))};
-    auto exact = normalsFrom(m, radial);
-    setMesh(std::move(m), id, std::move(exact));
-  } else if (p[0] == "cube") {
-    setMesh(ddg::SurfaceMesh{ddg::cube(arg(1, 2, 1, 64), false, diagonals(2), std::uint64_t(arg(3, 1, 0, 1 << 30)))}, id, std::nullopt);
-  } else if (p[0] == "plane") {
-    ddg::SurfaceMesh m{ddg::gridPlane(arg(1, 8, 1, 512), arg(1, 8, 1, 512), false, diagonals(2), std::uint64_t(arg(3, 1, 0, 1 << 30)))};
-    auto exact = normalsFrom(m, [](const Vec3&) { return Vec3(0, 0, 1); });
-    setMesh(std::move(m), id, std::move(exact));
-  } else {
+  if (p.empty() || ddg::tessellationsOf(p[0]).empty()) return false;
+  ddg::ShapeOptions options;
+  options.resolution = p.size() > 1 ? std::atoi(p[1].c_str()) : 0;
+  if (p.size() > 2) options.tessellation = ddg::tessellationFromId(p[2]);
+  options.seed = p.size() > 3 ? std::uint64_t(std::max(0, std::atoi(p[3].c_str()))) : 1;
+  options.quads = p.size() > 4 && p[4] == "quads";
+  try {
+    ddg::ShapeMesh shape = ddg::makeShape(p[0], options);
+    ddg::SurfaceMesh m{shape.soup};
+    const ddg::Tessellation t = options.tessellation.value_or(ddg::tessellationsOf(p[0]).front());
+    const int resolution = options.resolution > 0 ? options.resolution : ddg::defaultResolution(p[0]);
+    setMesh(std::move(m), p[0] + ":" + std::to_string(resolution) + ":" + std::string(ddg::tessellationId(t)) + ":" + std::to_string(options.seed) +
+                              (options.quads ? ":quads" : ""),
+            std::move(shape.exact));
+    return true;
+  } catch (const std::exception& e) {
+    lab.error = e.what();
     return false;
   }
-  return true;
 }
 
 const ddg::VertexNormals& heatNormals(int which) { return which == kExact ? *lab.exact : lab.normals[std::size_t(which)]; }
@@ -234,7 +225,12 @@ void applyHash(const std::string& hash) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos) continue;
     const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-    if (k == "mesh") meshLoaded = loadProcedural(v);
+    if (k == "mesh" && v.rfind("file:", 0) == 0) {
+      // A shipped mesh: the page fetches it; the default shows until it arrives.
+      EM_ASM({ window.normalsLab && window.normalsLab.loadShipped(UTF8ToString($0)); }, v.substr(5).c_str());
+    } else if (k == "mesh") {
+      meshLoaded = loadProcedural(v);
+    }
     else if (k == "scheme") {
       if (auto s = ddg::schemeFromId(v)) lab.scheme = int(*s);
     } else if (k == "wire") lab.wireframe = v == "1";
@@ -245,7 +241,7 @@ void applyHash(const std::string& hash) {
     else if (k == "hb") lab.heatB = std::clamp(std::atoi(v.c_str()), 0, kExact);
     else if (k == "cam") cam = v;
   }
-  if (!meshLoaded) loadProcedural("icosphere:3");
+  if (!lab.mesh || !meshLoaded) loadProcedural("icosphere:3:regular:1");
   if (lab.heatB == kExact && !lab.exact) lab.heatB = int(ddg::Scheme::AngleWeighted);
   const auto c = split(cam, ',');
   if (c.size() == 6) {
@@ -363,18 +359,37 @@ void panel() {
   if (!lab.warning.empty()) ImGui::TextWrapped("%s", lab.warning.c_str());
 
   if (ImGui::CollapsingHeader("Mesh", ImGuiTreeNodeFlags_DefaultOpen)) {
-    const char* kinds[] = {"icosphere", "irregular sphere (inscribed)", "cube", "flat plane"};
-    ImGui::Combo("shape", &lab.shapeKind, kinds, 4);
-    if (lab.shapeKind <= 1) ImGui::SliderInt("subdivisions", &lab.level, lab.shapeKind == 0 ? 0 : 1, 6);
-    if (lab.shapeKind == 2) ImGui::SliderInt("cells per side", &lab.cubeN, 1, 32);
-    if (lab.shapeKind == 3) ImGui::SliderInt("cells", &lab.gridN, 1, 128);
-    if (lab.shapeKind >= 2) ImGui::Combo("tessellation", &lab.diagonals, kDiagonalIds, 3);
-    if (lab.shapeKind != 0) ImGui::InputInt("seed", &lab.seed);
+    const char* kinds[std::size(ddg::kShapeIds)];
+    static std::string kindNames[std::size(ddg::kShapeIds)];
+    for (std::size_t i = 0; i < std::size(ddg::kShapeIds); ++i) kinds[i] = (kindNames[i] = std::string(ddg::kShapeIds[i])).c_str();
+    const std::string_view kind = ddg::kShapeIds[std::size_t(lab.shapeKind)];
+    if (ImGui::Combo("shape", &lab.shapeKind, kinds, int(std::size(kinds)))) {
+      lab.tessellation = 0;
+      lab.resolution = ddg::defaultResolution(ddg::kShapeIds[std::size_t(lab.shapeKind)]);
+    }
+    const auto tessellations = ddg::tessellationsOf(kind);
+    lab.tessellation = std::min(lab.tessellation, int(tessellations.size()) - 1);
+    if (ImGui::BeginCombo("tessellation", std::string(ddg::tessellationId(tessellations[std::size_t(lab.tessellation)])).c_str())) {
+      for (std::size_t t = 0; t < tessellations.size(); ++t)
+        if (ImGui::Selectable(std::string(ddg::tessellationId(tessellations[t])).c_str(), int(t) == lab.tessellation)) lab.tessellation = int(t);
+      ImGui::EndCombo();
+    }
+    ImGui::SliderInt(kind == "icosphere" ? "subdivisions" : "resolution", &lab.resolution, 1, kind == "icosphere" ? 7 : 256, "%d",
+                     ImGuiSliderFlags_Logarithmic);
+    ImGui::InputInt("seed", &lab.seed);
+    ImGui::Checkbox("quads (regular, jitter)", &lab.quads);
     if (ImGui::Button("Generate")) {
-      const std::string d = kDiagonalIds[lab.diagonals], seed = std::to_string(lab.seed);
-      const std::string ids[] = {"icosphere:" + std::to_string(lab.level), "irregular-sphere:" + std::to_string(lab.level) + ":" + seed,
-                                 "cube:" + std::to_string(lab.cubeN) + ":" + d + ":" + seed, "plane:" + std::to_string(lab.gridN) + ":" + d + ":" + seed};
-      loadProcedural(ids[lab.shapeKind]);
+      const ddg::Tessellation t = tessellations[std::size_t(lab.tessellation)];
+      loadProcedural(std::string(kind) + ":" + std::to_string(lab.resolution) + ":" + std::string(ddg::tessellationId(t)) + ":" +
+                     std::to_string(std::max(0, lab.seed)) + (lab.quads ? ":quads" : ""));
+    }
+    ImGui::TextDisabled("same shape, other tessellation: same vertices, other triangles");
+    if (!lab.shipped.empty()) {
+      std::vector<const char*> names;
+      for (const auto& n : lab.shipped) names.push_back(n.c_str());
+      ImGui::Combo("teaching set", &lab.shippedChoice, names.data(), int(names.size()));
+      ImGui::SameLine();
+      if (ImGui::Button("Load")) EM_ASM({ window.normalsLab.loadShipped(UTF8ToString($0)); }, lab.shipped[std::size_t(lab.shippedChoice)].c_str());
     }
     ImGui::SameLine();
     if (ImGui::Button("Open OBJ...")) EM_ASM(window.normalsLab && window.normalsLab.openFilePicker(););
@@ -503,12 +518,13 @@ std::string jsonEscape(const std::string& s) {
 extern "C" {
 
 //! Loads OBJ bytes; returns null on success, else the located error (the previous mesh stays).
-EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, const char* name) {
+EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, const char* name, int shipped) {
   static std::string message;
   try {
     ddg::ObjReadReport report;
     ddg::SurfaceMesh m = ddg::readObjFromBuffer(std::string_view(bytes, std::size_t(length)), name, &report);
-    setMesh(std::move(m), std::string("obj:") + name, std::nullopt);
+    // A shipped mesh can be named in a link (file:NAME); an uploaded one only for the record (obj:NAME).
+    setMesh(std::move(m), std::string(shipped ? "file:" : "obj:") + name, std::nullopt);
     lab.error.clear();
     lab.warning.clear();
     for (const auto& w : report.warnings) lab.warning += "warning: " + w + "\n";
@@ -532,7 +548,10 @@ EMSCRIPTEN_KEEPALIVE int nl_set_scheme(const char* id) {
   return 1;
 }
 
-//! Loads a procedural shape by id (e.g. "cube:2:random:1"); returns 0 for an unknown id.
+//! The names of the shipped meshes, one per line.
+EMSCRIPTEN_KEEPALIVE void nl_set_shipped(const char* names) { lab.shipped = split(names, '\n'); }
+
+//! Loads a procedural shape by id (e.g. "cube:2:random-flips:1"); returns 0 for an unknown id.
 EMSCRIPTEN_KEEPALIVE int nl_load_shape(const char* id) { return loadProcedural(id) ? 1 : 0; }
 
 //! The state that matters, as JSON.

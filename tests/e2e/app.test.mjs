@@ -35,7 +35,8 @@ async function check(name, fn) {
 
 try {
   const page = await browser.newPage({ viewport: { width: 1100, height: 750 } });
-  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+  // The one expected error: the 404 of the deliberately missing teaching mesh below.
+  page.on('console', (m) => { if (m.type() === 'error' && !m.location().url.endsWith('/meshes/no-such.obj')) consoleErrors.push(m.text()); });
   page.on('pageerror', (e) => consoleErrors.push(String(e)));
   await page.goto(url);
   await page.waitForFunction(() => window.normalsLab && window.normalsLab.state && window.Module && Module._nl_state, null, { timeout: 60000 });
@@ -65,14 +66,14 @@ try {
   await check('opens on a default mesh and draws it', async () => {
     const s = await state();
     assert.ok(s.vertices > 0 && s.faces > 0, JSON.stringify(s));
-    assert.equal(s.mesh, 'icosphere:3');
+    assert.equal(s.mesh, 'icosphere:3:regular:1');
     const p = await pixels(await shot('default'));
     assert.ok(p.background < 0.97 * p.total, `canvas is blank: ${JSON.stringify(p)}`);
     assert.ok(p.colours > 200, `too few colours for a shaded mesh: ${p.colours}`);
   });
 
   await check('keys 1-5 select the schemes and change the picture', async () => {
-    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:2:random:1')));
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:2:random-flips:1')));
     await page.mouse.move(900, 400);  // over the mesh, away from the panel, so keys reach the app
     const ids = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed'];
     const pictures = [];
@@ -104,7 +105,7 @@ try {
     await frames(1);
     assert.equal((await state()).scheme, 'sphere-inscribed');
     const hash = await page.evaluate(() => location.hash);
-    assert.match(hash, /mesh=cube:2:random:1/);
+    assert.match(hash, /mesh=cube:2:random-flips:1/);
     assert.match(hash, /scheme=sphere-inscribed/);
   });
 
@@ -116,7 +117,7 @@ try {
     await other.waitForFunction(() => window.normalsLab && window.Module && Module._nl_state, null, { timeout: 60000 });
     await other.evaluate(() => window.normalsLab.ready);
     const s = await other.evaluate(() => window.normalsLab.state());
-    assert.equal(s.mesh, 'cube:2:random:1');
+    assert.equal(s.mesh, 'cube:2:random-flips:1');
     assert.equal(s.scheme, 'sphere-inscribed');
     await other.close();
   });
@@ -152,8 +153,25 @@ try {
     await shot('file-picker');
   });
 
+  await check('the teaching set loads from the page, and a link to it reopens it', async () => {
+    assert.equal(await page.evaluate(() => window.normalsLab.loadShipped('cube-small.obj')), null);
+    const s = await state();
+    assert.equal(s.mesh, 'file:cube-small.obj');
+    assert.equal(s.vertices, 8);
+    assert.equal(s.faces, 12);
+    await frames(1);
+    const link = await page.evaluate(() => location.href);
+    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    await other.goto(link);
+    await other.waitForFunction(() => window.normalsLab && window.normalsLab.state && window.Module && Module._nl_state &&
+                                      window.normalsLab.state().mesh === 'file:cube-small.obj', null, { timeout: 60000 });
+    await other.close();
+    assert.match(await page.evaluate(() => window.normalsLab.loadShipped('no-such.obj')), /no-such.obj: not found \(404\)/);
+    assert.equal((await state()).mesh, 'file:cube-small.obj');
+  });
+
   await check('the heatmap shows the angle between two schemes with its statistics', async () => {
-    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:2:random:1')));
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:2:random-flips:1')));
     await page.mouse.move(900, 400);
     await page.keyboard.press('h');
     await page.waitForFunction(() => window.normalsLab.state().heatmap === true);
