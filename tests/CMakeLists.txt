@@ -2,6 +2,7 @@
 # the native ctest runs it), so every run proves the core portable.
 set(NL_CORE_TESTS
   analysis_test.cpp
+  corpus_test.cpp
   geometry_test.cpp
   homework_test.cpp
   mesh_test.cpp
@@ -24,7 +25,7 @@ endif()
 
 add_executable(core_tests ${NL_CORE_TESTS})
 target_link_libraries(core_tests PRIVATE ddg_core ${NL_GTEST})
-target_compile_definitions(core_tests PRIVATE NL_SHARED_MESHES="${NL_SHARED_MESHES}")
+target_compile_definitions(core_tests PRIVATE NL_SHARED_MESHES="${NL_SHARED_MESHES}" NL_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 if(EMSCRIPTEN)
   # NODERAWFS: the tests read the real file system (test data, shared meshes) under node.
   target_link_options(core_tests PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1)

@@ -153,8 +153,11 @@ TEST(SurfaceMesh, RejectsNonFiniteCoordinates) {
   EXPECT_EQ(kindOf(s), MeshError::Kind::NonFiniteCoordinate);
   s.positions[2].y = INFINITY;
   EXPECT_EQ(kindOf(s), MeshError::Kind::NonFiniteCoordinate);
+  s.positions[2].y = 2e75;
+  EXPECT_EQ(kindOf(s), MeshError::Kind::CoordinateTooLarge);
   s.positions[2].y = 1;
   SurfaceMesh m{s};
+  EXPECT_THROW(m.setPosition(1, Vec3(0, 0, -1e76)), MeshError);
   EXPECT_THROW(m.setPosition(1, Vec3(0, NAN, 0)), MeshError);
   EXPECT_EQ(m.position(1), Vec3(1, 0, 0));
 }

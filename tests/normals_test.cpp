@@ -147,6 +147,19 @@ TEST(Normals, BoundaryVerticesOfAFlatPatchPointUp) {
     }
 }
 
+TEST(Normals, ANonManifoldVertexTakesItsNormalsOverAllItsFaces) {
+  // Two fans touching only at vertex 0, one flat (normal +z), one tilted: the vertex's normal is the
+  // weighted sum over both, as if they were one fan.
+  PolygonSoup s;
+  s.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), Vec3(0, -1, 1)};
+  s.addFace({0, 1, 2});
+  s.addFace({0, 3, 4});
+  const SurfaceMesh m{s};
+  const Vec3 n0 = *faceNormal(m, 0), n1 = *faceNormal(m, 1);
+  EXPECT_LT(degrees(*normalEquallyWeighted(m, 0), n0 + n1), 1e-12);
+  EXPECT_LT(degrees(*normalAreaWeighted(m, 0), faceVectorArea(m, 0) + faceVectorArea(m, 1)), 1e-12);
+}
+
 TEST(Normals, StraightCornerHasNoSphereInscribedNormal) {
   // Vertex 1 sits on the straight side of a pentagon and in no other face: e_next × e_prev = 0.
   PolygonSoup s;

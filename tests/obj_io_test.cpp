@@ -81,11 +81,11 @@ TEST(ObjIo, ErrorsAreLocated) {
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 inf\nf 1 2 3\n"), "t.obj:3: vertex 3 has a non-finite coordinate (inf)");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 zero 0\n"), "t.obj:2: cannot read 'zero' as a coordinate");
   EXPECT_EQ(errorOf("v 0 0\n"), "t.obj:1: a vertex needs 3 coordinates, this one has 2");
-  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2\n"), "t.obj:4: face 0 repeats vertex 1");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2\n"), "t.obj:4: the face repeats vertex 2");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 1 4 3\n"),
-            "t.obj:6: faces 0 and 1 run through edge 2-0 in the same direction (inconsistent orientation, or a duplicated face)");
+            "t.obj:6: this face and the face on line 5 run through edge 3-1 in the same direction (inconsistent orientation, or a duplicated face)");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n"),
-            "t.obj:8: edge 0-1 is shared by 3 faces (faces 0, 1, 2)");
+            "t.obj:8: edge 1-2 is shared by 3 faces (lines 6, 7, 8)");
   EXPECT_EQ(errorOf(std::string("v 0 0 0\n\x7f" "ELF\x01\x01\0\0", 15)), "t.obj:2: binary data (a NUL byte): this is not an OBJ text file");
 }
 

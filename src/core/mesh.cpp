@@ -9,6 +9,7 @@ namespace ddg {
 namespace {
 
 bool isFinite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+bool isInRange(const Vec3& p) { return std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate && std::abs(p.z) <= kMaxCoordinate; }
 
 std::string str(std::initializer_list<std::string> parts) {
   std::string s;
@@ -46,9 +47,12 @@ SurfaceMesh::SurfaceMesh(PolygonSoup soup)
   const Index nF = nFaces();
   if (nF == 0) throw MeshError(MeshError::Kind::NoFaces, -1, -1, "the mesh has no faces");
 
-  for (Index v = 0; v < nV; ++v)
+  for (Index v = 0; v < nV; ++v) {
     if (!isFinite(positions_[v]))
       throw MeshError(MeshError::Kind::NonFiniteCoordinate, -1, v, str({"vertex ", num(v), " has a non-finite coordinate"}));
+    if (!isInRange(positions_[v]))
+      throw MeshError(MeshError::Kind::CoordinateTooLarge, -1, v, str({"vertex ", num(v), " has a coordinate beyond ±1e75"}));
+  }
 
   halfedgeFace_.resize(faceVertices_.size());
   for (Index f = 0; f < nF; ++f) {
@@ -87,15 +91,22 @@ SurfaceMesh::SurfaceMesh(PolygonSoup soup)
       auto run = it;
       while (run != e && hi(*run) == hi(*it)) ++run;
       const auto count = run - it;
-      if (count > 2)
-        throw MeshError(MeshError::Kind::NonManifoldEdge, face(it[2]), -1,
-                        str({"edge ", num(v), "-", num(hi(*it)), " is shared by ", num(count), " faces (faces ", num(face(it[0])), ", ",
-                             num(face(it[1])), ", ", num(face(it[2])), count > 3 ? ", ...)" : ")"}));
+      if (count > 2) {
+        std::vector<std::int64_t> faces;
+        for (auto f = it; f != run; ++f) faces.push_back(face(*f));
+        MeshError error(MeshError::Kind::NonManifoldEdge, face(it[2]), -1,
+                    str({"edge ", num(v), "-", num(hi(*it)), " is shared by ", num(count), " faces (faces ", num(face(it[0])), ", ", num(face(it[1])),
+                         ", ", num(face(it[2])), count > 3 ? ", ...)" : ")"}),
+                    faces, v, hi(*it));
+        error.facesOnEdge = std::size_t(count);
+        throw error;
+      }
       if (count == 2) {
         if (tailVertex(it[0]) == tailVertex(it[1]))
           throw MeshError(MeshError::Kind::InconsistentOrientation, face(it[1]), -1,
                           str({"faces ", num(face(it[0])), " and ", num(face(it[1])), " run through edge ", num(tailVertex(it[0])), "-",
-                               num(tipVertex(it[0])), " in the same direction (inconsistent orientation, or a duplicated face)"}));
+                               num(tipVertex(it[0])), " in the same direction (inconsistent orientation, or a duplicated face)"}),
+                          {face(it[0]), face(it[1])}, tailVertex(it[0]), tipVertex(it[0]));
         twin_[it[0]] = it[1];
         twin_[it[1]] = it[0];
       }
@@ -115,6 +126,7 @@ SurfaceMesh::SurfaceMesh(PolygonSoup soup)
 
 void SurfaceMesh::setPosition(Index v, const Vec3& p) {
   if (!isFinite(p)) throw MeshError(MeshError::Kind::NonFiniteCoordinate, -1, v, str({"vertex ", num(v), " would get a non-finite coordinate"}));
+  if (!isInRange(p)) throw MeshError(MeshError::Kind::CoordinateTooLarge, -1, v, str({"vertex ", num(v), " would get a coordinate beyond ±1e75"}));
   positions_[v] = p;
 }
 

@@ -13,18 +13,35 @@ namespace ddg {
 using Vec3 = glm::dvec3;
 using Index = std::uint32_t;
 
+//! Coordinates beyond ±1e75 are refused: the sphere-inscribed weight multiplies four lengths, and
+//! (2e75)⁴ is the largest such product a double holds.
+inline constexpr double kMaxCoordinate = 1e75;
+
 //! Sentinel for "no such element" (the twin of a boundary halfedge).
 inline constexpr Index kNone = ~Index(0);
 
 //! An invalid mesh: says which face or vertex is at fault so the caller can locate it in its file.
 class MeshError : public std::runtime_error {
 public:
-  enum class Kind { NoFaces, FaceTooSmall, IndexOutOfRange, RepeatedVertex, NonManifoldEdge, InconsistentOrientation, NonFiniteCoordinate };
-  MeshError(Kind kind_, std::int64_t face_, std::int64_t vertex_, const std::string& message)
-      : std::runtime_error(message), kind(kind_), face(face_), vertex(vertex_) {}
+  enum class Kind {
+    NoFaces,
+    FaceTooSmall,
+    IndexOutOfRange,
+    RepeatedVertex,
+    NonManifoldEdge,
+    InconsistentOrientation,
+    NonFiniteCoordinate,
+    CoordinateTooLarge
+  };
+  MeshError(Kind kind_, std::int64_t face_, std::int64_t vertex_, const std::string& message, std::vector<std::int64_t> faces_ = {},
+            std::int64_t edgeFrom_ = -1, std::int64_t edgeTo_ = -1)
+      : std::runtime_error(message), kind(kind_), face(face_), vertex(vertex_), faces(std::move(faces_)), edgeFrom(edgeFrom_), edgeTo(edgeTo_) {}
   Kind kind;
-  std::int64_t face;    //!< offending face (0-based), or -1
-  std::int64_t vertex;  //!< offending vertex (0-based), or -1
+  std::int64_t face;                //!< offending face (0-based), or -1
+  std::int64_t vertex;              //!< offending vertex (0-based), or -1
+  std::vector<std::int64_t> faces;  //!< every face involved (edge errors), in face order
+  std::int64_t edgeFrom, edgeTo;    //!< the edge at fault (edge errors), or -1
+  std::size_t facesOnEdge = 0;      //!< how many faces share it (NonManifoldEdge)
 };
 
 //! A face list: face f has the vertices faceVertices[faceStart[f] .. faceStart[f+1]) in
@@ -53,7 +70,7 @@ struct PolygonSoup {
 //! one point: the vertex's corners list reaches every face, so its normals are defined over all of
 //! them). Rejected (MeshError): no faces, faces with fewer than 3 vertices, indices out of range, a
 //! face repeating a vertex, an edge in more than two faces, neighbours with opposite orientation,
-//! non-finite coordinates.
+//! non-finite coordinates, coordinates beyond ±kMaxCoordinate.
 class SurfaceMesh {
 public:
   //! Builds and validates; throws MeshError.

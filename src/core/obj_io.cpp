@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "geometry.h"
+
 #define TINYOBJLOADER_IMPLEMENTATION
 #define TINYOBJLOADER_USE_DOUBLE
 #include <tiny_obj_loader.h>
@@ -56,6 +58,8 @@ double readCoordinate(std::string_view token, const std::string& name, std::size
   const double x = std::strtod(s, &end);
   if (end == s || *end != '\0') throw InputError(name, line, "cannot read '" + std::string(token) + "' as a coordinate");
   if (!std::isfinite(x)) throw InputError(name, line, "vertex " + std::to_string(vertex + 1) + " has a non-finite coordinate (" + std::string(token) + ")");
+  if (std::abs(x) > kMaxCoordinate)
+    throw InputError(name, line, "vertex " + std::to_string(vertex + 1) + " has a coordinate beyond ±1e75 (" + std::string(token) + "): its products would overflow");
   return x;
 }
 
@@ -105,6 +109,20 @@ LineIndex indexLines(std::string_view text, const std::string& name) {
   return index;
 }
 
+// Degenerate faces are kept (they are part of the connectivity) but contribute to no normal: say so,
+// for the first few by line, then how many there are in all.
+void reportDegenerateFaces(const SurfaceMesh& mesh, const LineIndex& index, const std::string& name, ObjReadReport& report) {
+  constexpr std::size_t kListed = 3;
+  std::size_t count = 0;
+  for (Index f = 0; f < mesh.nFaces(); ++f) {
+    if (!isDegenerateFace(mesh, f)) continue;
+    if (++count <= kListed)
+      report.warnings.push_back(name + ":" + std::to_string(index.faceLine[f]) + ": face " + std::to_string(f + 1) +
+                                " is degenerate (zero area, or too thin for a reliable normal): it contributes to no normal");
+  }
+  if (count > kListed) report.warnings.push_back(name + ": " + std::to_string(count) + " degenerate faces in all");
+}
+
 std::string directoryOf(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
@@ -121,6 +139,9 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
     else if (!std::ifstream(*directory + library))
       report->warnings.push_back(name + ":" + std::to_string(line) + ": material library '" + library + "' not found (materials are not used)");
   }
+
+  // Nothing to parse further (ten million vertices and no face end here, before a second copy).
+  if (index.faceLine.empty()) throw InputError(name, 0, "the mesh has no faces");
 
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
@@ -150,15 +171,34 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
   if (soup.faceStart.back() != soup.faceVertices.size())
     throw InputError(name, 0, "read " + std::to_string(soup.faceVertices.size()) + " face corners, expected " + std::to_string(soup.faceStart.back()));
   try {
-    return SurfaceMesh(std::move(soup));
+    SurfaceMesh mesh(std::move(soup));
+    if (report) reportDegenerateFaces(mesh, index, name, *report);
+    return mesh;
   } catch (const MeshError& e) {
     std::size_t line = 0;
     if (e.face >= 0 && std::size_t(e.face) < index.faceLine.size()) line = index.faceLine[e.face];
     else if (e.vertex >= 0 && std::size_t(e.vertex) < index.vertexLine.size()) line = index.vertexLine[e.vertex];
+    // Say it in the file's terms: OBJ (1-based) vertex indices, and faces by their lines.
+    auto lineOf = [&](std::int64_t f) { return std::to_string(index.faceLine[std::size_t(f)]); };
     std::string message = e.what();
-    if (e.kind == MeshError::Kind::IndexOutOfRange)
-      message = "face uses vertex " + (e.vertex == std::int64_t(kNone) ? std::string("before the first") : std::to_string(e.vertex + 1)) + ", but there are only " +
-                std::to_string(index.vertexLine.size()) + " vertices";
+    switch (e.kind) {
+      case MeshError::Kind::IndexOutOfRange:
+        message = "face uses vertex " + std::to_string(e.vertex + 1) + ", but there are only " + std::to_string(index.vertexLine.size()) + " vertices";
+        break;
+      case MeshError::Kind::RepeatedVertex: message = "the face repeats vertex " + std::to_string(e.vertex + 1); break;
+      case MeshError::Kind::InconsistentOrientation:
+        message = "this face and the face on line " + lineOf(e.faces[0]) + " run through edge " + std::to_string(e.edgeFrom + 1) + "-" +
+                  std::to_string(e.edgeTo + 1) + " in the same direction (inconsistent orientation, or a duplicated face)";
+        break;
+      case MeshError::Kind::NonManifoldEdge: {
+        message = "edge " + std::to_string(e.edgeFrom + 1) + "-" + std::to_string(e.edgeTo + 1) + " is shared by " + std::to_string(e.facesOnEdge) +
+                  " faces (lines ";
+        for (std::size_t k = 0; k < e.faces.size() && k < 4; ++k) message += (k ? ", " : "") + lineOf(e.faces[k]);
+        message += e.faces.size() > 4 ? ", ...)" : ")";
+        break;
+      }
+      default: break;
+    }
     throw InputError(name, line, message);
   }
 }
