@@ -10,6 +10,7 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(NL_BUILD_TESTS "Build the tests" ON)
+option(NL_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 set(NL_SHARED_MESHES "${CMAKE_SOURCE_DIR}/../shared/meshes" CACHE PATH "Real meshes for tests (not part of the project)")
 
 # Third-party headers. Under Emscripten /usr/include must never be on the include path (glibc's
@@ -45,4 +46,7 @@ endif()
 if(NL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(NL_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

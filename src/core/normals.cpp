@@ -46,7 +46,10 @@ struct Accumulator {
 std::optional<Vec3> unitOrUndefined(const Vec3& sum, double magnitude) {
   const double len = glm::length(sum);
   if (!(len > kCancellation * magnitude) || !(len > 0.0)) return std::nullopt;
-  return sum / len;
+  // Scale to the largest component first: sums of tiny terms (the sphere-inscribed weights of a mesh
+  // with coordinates near 1e75 are near 1e-150) would lose digits to underflow when squared.
+  const Vec3 scaled = sum / std::max({std::abs(sum.x), std::abs(sum.y), std::abs(sum.z)});
+  return scaled / glm::length(scaled);
 }
 
 Accumulator accumulateVertex(const SurfaceMesh& mesh, Index v) {

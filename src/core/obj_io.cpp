@@ -29,9 +29,14 @@ namespace {
 // three vertices with an unlocated warning: this pass catches those before it parses. It also keeps
 // the coordinates, read by strtod: tinyobjloader's own number parser is not correctly rounded (one or
 // two units in the last place off), which would break exact round trips of %.17g output.
+//
+// tinyobjloader is then given only what it is needed for, the face lines, with a stub `v` line per
+// vertex so that relative indices resolve: its parsers for the other statements have undefined
+// behaviour on hostile input (a `vw` joint id beyond int, found by the fuzzer).
 struct LineIndex {
   std::vector<std::size_t> vertexLine, faceLine;
   std::vector<Vec3> positions;
+  std::string faceText;
   std::vector<Index> faceDegree;  // tinyobjloader stores degrees as unsigned char: a 300-gon would wrap
   std::vector<std::pair<std::size_t, std::string>> materialLibraries;
 };
@@ -96,12 +101,14 @@ LineIndex indexLines(std::string_view text, const std::string& name) {
       if (n < 3) throw InputError(name, lineNumber, "a vertex needs 3 coordinates, this one has " + std::to_string(n));
       index.vertexLine.push_back(lineNumber);
       index.positions.push_back(p);
+      index.faceText += "v \n";
     } else if (keyword == "f") {
       int n = 0;
       for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest), ++n) checkFaceIndex(t, name, lineNumber, index.vertexLine.size());
       if (n < 3) throw InputError(name, lineNumber, "a face needs at least 3 vertices, this one has " + std::to_string(n));
       index.faceLine.push_back(lineNumber);
       index.faceDegree.push_back(Index(n));
+      index.faceText.append(line.data(), line.size()).push_back('\n');
     } else if (keyword == "mtllib") {
       for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest)) index.materialLibraries.emplace_back(lineNumber, std::string(t));
     }
@@ -147,13 +154,13 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
-  // tinyobjloader reads from a stream; a view over the bytes avoids copying a large file again.
+  // tinyobjloader reads from a stream; a view over the face text avoids one more copy.
   struct ViewBuffer : std::streambuf {
     ViewBuffer(std::string_view s) {
       char* p = const_cast<char*>(s.data());
       setg(p, p, p + s.size());
     }
-  } buffer(bytes);
+  } buffer(index.faceText);
   std::istream in(&buffer);
   // No material reader: materials play no part in normals, and their lines were reported above.
   if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, nullptr, /*triangulate=*/false))
