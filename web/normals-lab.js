@@ -2,9 +2,12 @@
 // scripting API for instructors' consoles and for the browser tests.
 (function () {
   'use strict';
-  // Files larger than this are refused before reading: the parsed mesh needs several times the
-  // file's size of the WebAssembly heap, which is at most 2 GiB.
-  const MAX_FILE_BYTES = 400 * 1024 * 1024;
+  // Files larger than this are refused before reading: reading needs about six times the file's size
+  // of the WebAssembly heap (its copy, the line index, tinyobjloader's arrays, the mesh, six normals),
+  // and the heap is at most 2 GiB. (normalsLab.maxFileBytes changes it, for tests.)
+  let maxFileBytes = 256 * 1024 * 1024;
+  const megabytes = (n) => (n < 1048576 ? `${n} bytes` : `${(n / 1048576).toFixed(0)} MB`);
+  const tooLarge = (name, size) => `${name}: ${megabytes(size)} is more than the ${megabytes(maxFileBytes)} this page can load`;
   const canvas = document.getElementById('canvas');
   const status = document.getElementById('status');
   const fileInput = document.getElementById('file');
@@ -13,8 +16,10 @@
 
   function setStatus(text) { status.textContent = text || ''; }
 
+  let runtimeReady = false;
   window.Module = {
     canvas,
+    onRuntimeInitialized: () => { runtimeReady = true; },
     print: (text) => console.log(text),
     printErr: (text) => console.warn(text),
     onAbort: (what) => setStatus('Normals Lab stopped: ' + what),
@@ -27,13 +32,19 @@
     return p;
   }
 
+  // Shows an error in the app's panel (where the core's own errors appear) and returns it.
+  function reportError(message) {
+    const p = cString(message);
+    Module._nl_report_error(p);
+    Module._free(p);
+    return message;
+  }
+
   // Hands bytes to the core; returns null or the located error (the previous mesh stays).
   function loadBytes(bytes, name, shipped = false) {
-    if (bytes.length > MAX_FILE_BYTES) {
-      return `${name}: ${(bytes.length / 1048576).toFixed(0)} MB is more than the ${MAX_FILE_BYTES / 1048576} MB this page can load`;
-    }
+    if (bytes.length > maxFileBytes) return reportError(tooLarge(name, bytes.length));
     const data = Module._malloc(Math.max(bytes.length, 1));
-    if (!data) return `${name}: not enough memory to load ${(bytes.length / 1048576).toFixed(0)} MB`;
+    if (!data) return reportError(`${name}: not enough memory to load ${megabytes(bytes.length)}`);
     Module.HEAPU8.set(bytes, data);
     const namePtr = cString(name);
     try {
@@ -46,17 +57,13 @@
   }
 
   function loadFile(file) {
-    if (file.size > MAX_FILE_BYTES) {
-      const message = `${file.name}: ${(file.size / 1048576).toFixed(0)} MB is more than the ${MAX_FILE_BYTES / 1048576} MB this page can load`;
-      setStatus(message);
-      return Promise.resolve(message);
-    }
+    if (file.size > maxFileBytes) return Promise.resolve(reportError(tooLarge(file.name, file.size)));
     return new Promise((resolve) => {
       const reader = new FileReader();
       reader.onprogress = (e) => {
         if (e.lengthComputable) setStatus(`Reading ${file.name}: ${Math.round((100 * e.loaded) / e.total)}%`);
       };
-      reader.onerror = () => { setStatus(''); resolve(`${file.name}: cannot read the file`); };
+      reader.onerror = () => { setStatus(''); resolve(reportError(`${file.name}: cannot read the file`)); };
       reader.onload = () => {
         setStatus(`Building ${file.name}…`);
         // Let the status paint before the (synchronous) parse.
@@ -87,10 +94,10 @@
     setStatus(`Loading ${name}…`);
     try {
       const response = await fetch('meshes/' + encodeURIComponent(name));
-      if (!response.ok) return `${name}: not found (${response.status})`;
+      if (!response.ok) return reportError(`${name}: not found (${response.status})`);
       return loadBytes(new Uint8Array(await response.arrayBuffer()), name, true);
     } catch (e) {
-      return `${name}: cannot fetch (${e.message})`;
+      return reportError(`${name}: cannot fetch (${e.message})`);
     } finally {
       setStatus('');
     }
@@ -110,13 +117,16 @@
   const api = {
     ready,
     _resolveReady() { setStatus(''); listShipped().then(() => resolveReady(api)); },
-    state: () => JSON.parse(Module.UTF8ToString(Module._nl_state())),
+    // null until the WebAssembly runtime is up (await normalsLab.ready for the first frame).
+    state: () => (runtimeReady ? JSON.parse(Module.UTF8ToString(Module._nl_state())) : null),
     setScheme: (id) => Module.ccall('nl_set_scheme', 'number', ['string'], [id]) === 1,
     loadShape: (id) => Module.ccall('nl_load_shape', 'number', ['string'], [id]) === 1,
     loadObj: (text, name = 'pasted.obj') => loadBytes(new TextEncoder().encode(text), name),
     loadFile,
     loadShipped,
     openFilePicker: () => fileInput.click(),
+    get maxFileBytes() { return maxFileBytes; },
+    set maxFileBytes(n) { maxFileBytes = n; },
   };
   window.normalsLab = api;
 })();

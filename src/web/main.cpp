@@ -548,6 +548,9 @@ EMSCRIPTEN_KEEPALIVE int nl_set_scheme(const char* id) {
   return 1;
 }
 
+//! Shows an error the page found (a file too large, a failed fetch) where the core's errors show.
+EMSCRIPTEN_KEEPALIVE void nl_report_error(const char* message) { lab.error = message; }
+
 //! The names of the shipped meshes, one per line.
 EMSCRIPTEN_KEEPALIVE void nl_set_shipped(const char* names) { lab.shipped = split(names, '\n'); }
 

@@ -39,7 +39,7 @@ try {
   page.on('console', (m) => { if (m.type() === 'error' && !m.location().url.endsWith('/meshes/no-such.obj')) consoleErrors.push(m.text()); });
   page.on('pageerror', (e) => consoleErrors.push(String(e)));
   await page.goto(url);
-  await page.waitForFunction(() => window.normalsLab && window.normalsLab.state && window.Module && Module._nl_state, null, { timeout: 60000 });
+  await page.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
   await page.evaluate(() => window.normalsLab.ready);
   const state = () => page.evaluate(() => window.normalsLab.state());
   // Wait for the app to draw a given number of further frames (SwiftShader is slow: wait on state).
@@ -114,7 +114,7 @@ try {
     const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
     other.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
     await other.goto(link);
-    await other.waitForFunction(() => window.normalsLab && window.Module && Module._nl_state, null, { timeout: 60000 });
+    await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
     await other.evaluate(() => window.normalsLab.ready);
     const s = await other.evaluate(() => window.normalsLab.state());
     assert.equal(s.mesh, 'cube:2:random-flips:1');
@@ -153,6 +153,22 @@ try {
     await shot('file-picker');
   });
 
+  await check('a file over the size limit is refused before reading, naming its size and the limit', async () => {
+    const before = await state();
+    assert.equal(await page.evaluate(() => window.normalsLab.maxFileBytes), 256 * 1024 * 1024);
+    await page.evaluate(() => { window.normalsLab.maxFileBytes = 100; });
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'nl-e2e-'));
+    const file = path.join(dir, 'big.obj');
+    fs.writeFileSync(file, 'v 0 0 0\nv 1 0 0\nv 0 1 0\n'.repeat(10) + 'f 1 2 3\n');
+    await page.setInputFiles('#file', file);
+    await page.waitForFunction(() => window.normalsLab.state().error !== '', null, { timeout: 30000 });
+    const s = await state();
+    assert.equal(s.error, 'big.obj: 248 bytes is more than the 100 bytes this page can load');
+    assert.equal(s.mesh, before.mesh);
+    assert.equal(s.vertices, before.vertices);
+    await page.evaluate(() => { window.normalsLab.maxFileBytes = 256 * 1024 * 1024; });
+  });
+
   await check('the teaching set loads from the page, and a link to it reopens it', async () => {
     assert.equal(await page.evaluate(() => window.normalsLab.loadShipped('cube-small.obj')), null);
     const s = await state();
@@ -163,8 +179,8 @@ try {
     const link = await page.evaluate(() => location.href);
     const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
     await other.goto(link);
-    await other.waitForFunction(() => window.normalsLab && window.normalsLab.state && window.Module && Module._nl_state &&
-                                      window.normalsLab.state().mesh === 'file:cube-small.obj', null, { timeout: 60000 });
+    await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().mesh === 'file:cube-small.obj',
+                                null, { timeout: 60000 });
     await other.close();
     assert.match(await page.evaluate(() => window.normalsLab.loadShipped('no-such.obj')), /no-such.obj: not found \(404\)/);
     assert.equal((await state()).mesh, 'file:cube-small.obj');
@@ -198,7 +214,7 @@ try {
     const hidpi = await browser.newPage({ viewport: { width: 800, height: 600 }, deviceScaleFactor: 2 });
     hidpi.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
     await hidpi.goto(url);
-    await hidpi.waitForFunction(() => window.normalsLab && window.Module && Module._nl_state, null, { timeout: 60000 });
+    await hidpi.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
     await hidpi.evaluate(() => window.normalsLab.ready);
     const size = () => hidpi.evaluate(() => [document.getElementById('canvas').width, document.getElementById('canvas').height]);
     await hidpi.waitForFunction(() => document.getElementById('canvas').width === 1600, null, { timeout: 30000 });
