@@ -2,6 +2,8 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -144,6 +146,19 @@ TEST(Cli, MissingMaterialLibraryWarnsOnStderrAndSucceeds) {
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.err, "warning: " + path + ":1: material library 'nowhere.mtl' not found (materials are not used)\n");
   EXPECT_EQ(lines(r.out).size(), 4u);
+}
+
+TEST(Cli, BenchPrintsOneJsonObjectWithEveryMeasurement) {
+  const CliRun r = run("bench " + writeMesh("bench.obj", SurfaceMesh{icosphere(2)}) + " --repeat 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("{\"vertices\":162,\"faces\":320,\"threads\":1,\"ms\":{", 0), 0u) << r.out;
+  for (const char* key : {"plain-loop", "equally-weighted", "area-weighted", "angle-weighted", "mean-curvature", "sphere-inscribed", "all", "local-update"}) {
+    const auto at = r.out.find(std::string("\"") + key + "\":");
+    ASSERT_NE(at, std::string::npos) << key;
+    EXPECT_GT(std::atof(r.out.c_str() + at + std::strlen(key) + 3), 0.0) << key;
+  }
+  EXPECT_EQ(lines(r.out).size(), 1u);
+  EXPECT_EQ(run("bench x.obj --threads 2").status, 2);
 }
 
 TEST(Cli, ShippedMeshesAreWhatTheGeneratorWrites) {

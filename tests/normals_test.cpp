@@ -160,6 +160,27 @@ TEST(Normals, ANonManifoldVertexTakesItsNormalsOverAllItsFaces) {
   EXPECT_LT(degrees(*normalAreaWeighted(m, 0), faceVectorArea(m, 0) + faceVectorArea(m, 1)), 1e-12);
 }
 
+TEST(Normals, LocalUpdatesAfterRandomMovesEqualAFullRecompute) {
+  for (const char* which : {"sphere", "quads"}) {
+    PolygonSoup s = std::string(which) == "sphere" ? test::irregularSphere(2, 1.0, 23) : cube(3, /*quads=*/true);
+    SurfaceMesh m{s};
+    auto normals = allVertexNormals(m);
+    Random rng(29);
+    for (int move = 0; move < 200; ++move) {
+      const Index v = Index(rng.next() % m.nVertices());
+      m.setPosition(v, m.position(v) + Vec3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)));
+      const auto affected = updateNormalsAround(m, v, normals);
+      EXPECT_GE(affected.size(), m.vertexDegree(v) + 1);
+    }
+    const auto full = allVertexNormals(m);
+    for (std::size_t k = 0; k < kSchemeCount; ++k)
+      for (Index v = 0; v < m.nVertices(); ++v) {
+        ASSERT_EQ(normals[k].defined[v], full[k].defined[v]) << which << " " << schemeId(kSchemes[k]) << " vertex " << v;
+        EXPECT_LT(glm::length(normals[k].normal[v] - full[k].normal[v]), 1e-14) << which << " " << schemeId(kSchemes[k]);
+      }
+  }
+}
+
 TEST(Normals, StraightCornerHasNoSphereInscribedNormal) {
   // Vertex 1 sits on the straight side of a pentagon and in no other face: e_next × e_prev = 0.
   PolygonSoup s;

@@ -8,8 +8,14 @@
 #include <string>
 #include <vector>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
+
+#include <glm/geometric.hpp>
+
+#include "random.h"
 
 #include "analysis.h"
 #include "normals.h"
@@ -31,6 +37,9 @@ constexpr const char* kUsage =
     "  study SHAPE [--tessellation T] [--levels L] [--csv]\n"
     "                                      each scheme's error against the exact normal under refinement\n"
     "  study --all [--csv]                 the comparison over every shape and tessellation\n"
+    "  bench MESH.obj [--threads N] [--repeat R]\n"
+    "                                      median milliseconds of each scheme, the five in one call and\n"
+    "                                      a local update, as JSON\n"
     "shapes: uv-sphere, icosphere, ellipsoid, torus, cylinder, saddle, monkey-saddle, bump, plane, cube,\n"
     "        schwarz-lantern\n"
     "tessellations: regular, alternating, random-flips, anisotropic, fans, jitter\n"
@@ -44,7 +53,7 @@ struct Arguments {
   std::string command, mesh, output, against;
   std::optional<ddg::Scheme> scheme;
   ddg::ShapeOptions shape;
-  int levels = 5;
+  int levels = 5, threads = 1, repeat = 9;
   bool csv = false, all = false;
 };
 
@@ -75,6 +84,11 @@ Arguments parseArguments(int argc, char** argv) {
       a.shape.resolution = integer(arg, value(), 1, 4096);
     } else if (arg == "--seed") {
       a.shape.seed = std::uint64_t(integer(arg, value(), 0, 2147483647));
+    } else if (arg == "--threads") {
+      a.threads = integer(arg, value(), 1, 64);
+      if (a.threads != 1) throw UsageError{"--threads: the kernels run on one thread so far"};
+    } else if (arg == "--repeat") {
+      a.repeat = integer(arg, value(), 1, 1000);
     } else if (arg == "--levels") {
       a.levels = integer(arg, value(), 2, 8);
     } else if (arg == "--tessellation") {
@@ -97,7 +111,7 @@ Arguments parseArguments(int argc, char** argv) {
   }
   if (positional.empty()) throw UsageError{"no command"};
   a.command = positional[0];
-  const bool meshCommand = a.command == "normals" || a.command == "compare" || a.command == "export";
+  const bool meshCommand = a.command == "normals" || a.command == "compare" || a.command == "export" || a.command == "bench";
   if (!meshCommand && a.command != "generate" && a.command != "study") throw UsageError{"unknown command '" + a.command + "'"};
   if (a.command == "study" && a.all) {
     if (positional.size() != 1) throw UsageError{"study --all takes no shape"};
@@ -156,6 +170,68 @@ void printAgainst(const std::string& path, const ddg::SurfaceMesh& a, const std:
     const ddg::AngleStatistics st = ddg::angleStatistics(ddg::anglesBetween(na[s], nb[s]));
     std::printf("%-18s %10.4f %10.4f %10.4f %9zu\n", std::string(ddg::schemeId(ddg::kSchemes[s])).c_str(), st.mean, st.p95, st.max, st.count);
   }
+}
+
+// Median wall time of fn over `repeat` runs, after one warm-up run.
+template <class F>
+double medianMs(int repeat, F&& fn) {
+  fn();
+  std::vector<double> ms;
+  for (int r = 0; r < repeat; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    fn();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
+  return ms[ms.size() / 2];
+}
+
+void printBench(const ddg::SurfaceMesh& mesh, int threads, int repeat) {
+  using ddg::Scheme;
+  std::string json = "{\"vertices\":" + std::to_string(mesh.nVertices()) + ",\"faces\":" + std::to_string(mesh.nFaces()) +
+                     ",\"threads\":" + std::to_string(threads) + ",\"ms\":{";
+  char field[96];
+  volatile double sink = 0.0;  // keeps the results alive
+  // The floor: a plain indexed face loop summing raw cross products (area-weighted, unnormalized).
+  std::vector<ddg::Vec3> raw(mesh.nVertices());
+  const double floor = medianMs(repeat, [&] {
+    std::fill(raw.begin(), raw.end(), ddg::Vec3(0.0));
+    const auto& P = mesh.positions();
+    for (ddg::Index f = 0; f < mesh.nFaces(); ++f) {
+      const ddg::Index h0 = mesh.faceHalfedge(f);
+      const ddg::Vec3& a = P[mesh.tailVertex(h0)];
+      for (ddg::Index k = 1; k + 1 < mesh.faceDegree(f); ++k) {
+        const ddg::Vec3 n = glm::cross(P[mesh.tailVertex(h0 + k)] - a, P[mesh.tailVertex(h0 + k + 1)] - a);
+        for (ddg::Index j = 0; j < mesh.faceDegree(f); ++j) raw[mesh.tailVertex(h0 + j)] += n;
+      }
+    }
+    sink = sink + raw[0].x;
+  });
+  std::snprintf(field, sizeof field, "\"plain-loop\":%.3f", floor);
+  json += field;
+  for (Scheme s : {Scheme::EquallyWeighted, Scheme::AreaWeighted, Scheme::AngleWeighted, Scheme::MeanCurvature, Scheme::SphereInscribed}) {
+    const double ms = medianMs(repeat, [&] { sink = sink + double(ddg::vertexNormals(mesh, s).normal.size()); });
+    std::snprintf(field, sizeof field, ",\"%s\":%.3f", std::string(ddg::schemeId(s)).c_str(), ms);
+    json += field;
+  }
+  const double all = medianMs(repeat, [&] {
+    sink = sink + double(ddg::vertexNormalsOf(mesh, {Scheme::EquallyWeighted, Scheme::AreaWeighted, Scheme::AngleWeighted, Scheme::MeanCurvature,
+                                                     Scheme::SphereInscribed})[0].normal.size());
+  });
+  std::snprintf(field, sizeof field, ",\"all\":%.3f", all);
+  json += field;
+  // One vertex moved (seeded), its normals updated: the median over many moves.
+  ddg::SurfaceMesh moved = mesh;
+  auto normals = ddg::allVertexNormals(moved);
+  ddg::Random rng(1);
+  const double local = medianMs(repeat * 100, [&] {
+    const ddg::Index v = ddg::Index(rng.next() % moved.nVertices());
+    moved.setPosition(v, moved.position(v) * (1.0 + 1e-3 * rng.uniform(-1.0, 1.0)));
+    sink = sink + double(ddg::updateNormalsAround(moved, v, normals).size());
+  });
+  std::snprintf(field, sizeof field, ",\"local-update\":%.4f}}", local);
+  json += field;
+  std::printf("%s\n", json.c_str());
 }
 
 std::string number(double x) {
@@ -277,6 +353,7 @@ int main(int argc, char** argv) {
     const ddg::SurfaceMesh mesh = ddg::readObj(args.mesh, &report);
     for (const auto& w : report.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (args.command == "normals") printNormalsCsv(ddg::vertexNormals(mesh, *args.scheme));
+    else if (args.command == "bench") printBench(mesh, args.threads, args.repeat);
     else if (args.command == "compare" && !args.against.empty()) {
       const ddg::SurfaceMesh other = ddg::readObj(args.against, &report);
       printAgainst(args.mesh, mesh, args.against, other);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <glm/geometric.hpp>
 
 #include "geometry.h"
@@ -14,32 +15,45 @@ constexpr std::array<std::string_view, kSchemeCount> kIds = {"equally-weighted",
 constexpr std::array<std::string_view, kSchemeCount> kNames = {"equally weighted", "area weighted",    "angle weighted",
                                                                "mean curvature",   "sphere inscribed", "Gauss curvature"};
 
+constexpr unsigned bit(std::size_t s) { return 1u << s; }
+constexpr unsigned kAll = (1u << kSchemeCount) - 1;
+
 // The per-scheme terms of one corner at p, given its face's frame and the frame of the face across
-// the outgoing edge p → next (null on the boundary).
-std::array<Vec3, kSchemeCount> terms(const FaceFrame& face, const FaceFrame* across, const Vec3& p, const Vec3& next, const Vec3& prev) {
-  if (face.degenerate) return {};
+// the outgoing edge p → next (null on the boundary); only the schemes in `mask` are computed.
+std::array<Vec3, kSchemeCount> terms(const FaceFrame& face, const FaceFrame* across, const Vec3& p, const Vec3& next, const Vec3& prev,
+                                     unsigned mask = kAll) {
+  std::array<Vec3, kSchemeCount> t{};
+  if (face.degenerate) return t;
   const Vec3 u = next - p, w = prev - p;
   const Vec3 c = glm::cross(u, w);
-  const double uu = glm::dot(u, u), ww = glm::dot(w, w);
-  Vec3 gauss(0.0);
-  if (across && !across->degenerate) {
-    const Vec3 e = u / std::sqrt(uu);
-    const double dihedral = std::atan2(glm::dot(e, glm::cross(face.normal, across->normal)), glm::dot(face.normal, across->normal));
-    gauss = -0.5 * dihedral * e;
+  if (mask & bit(0)) t[0] = face.normal;
+  if (mask & bit(1)) t[1] = face.vectorArea;
+  if (mask & bit(2)) {
+    // The tip angle (as tipAngle computes it, reusing the cross product): reflex where the corner
+    // turns against the face's normal.
+    const double theta = std::atan2(glm::length(c), glm::dot(u, w));
+    t[2] = (glm::dot(c, face.normal) < 0.0 ? 2.0 * std::numbers::pi - theta : theta) * face.normal;
   }
-  return {face.normal, face.vectorArea, tipAngle(p, next, prev, face.normal) * face.normal, 0.5 * glm::cross(next - prev, face.normal),
-          c / (uu * ww), gauss};
+  if (mask & bit(3)) t[3] = 0.5 * glm::cross(next - prev, face.normal);
+  if (mask & bit(4)) t[4] = c / (glm::dot(u, u) * glm::dot(w, w));
+  if ((mask & bit(5)) && across && !across->degenerate) {
+    const Vec3 e = glm::normalize(u);
+    const double dihedral = std::atan2(glm::dot(e, glm::cross(face.normal, across->normal)), glm::dot(face.normal, across->normal));
+    t[5] = -0.5 * dihedral * e;
+  }
+  return t;
 }
 
 // Running sum of one vertex's terms and of their lengths (to tell cancellation from a true zero).
 struct Accumulator {
   std::array<Vec3, kSchemeCount> sum{};
   std::array<double, kSchemeCount> magnitude{};
-  void add(const std::array<Vec3, kSchemeCount>& t) {
-    for (std::size_t s = 0; s < kSchemeCount; ++s) {
-      sum[s] += t[s];
-      magnitude[s] += glm::length(t[s]);
-    }
+  void add(const std::array<Vec3, kSchemeCount>& t, unsigned mask = kAll) {
+    for (std::size_t s = 0; s < kSchemeCount; ++s)
+      if (mask & bit(s)) {
+        sum[s] += t[s];
+        magnitude[s] += glm::length(t[s]);
+      }
   }
 };
 
@@ -90,7 +104,10 @@ std::optional<Vec3> vertexNormal(const SurfaceMesh& mesh, Index v, Scheme s) { r
 
 std::size_t VertexNormals::countUndefined() const { return std::size_t(std::count(defined.begin(), defined.end(), std::uint8_t(0))); }
 
-std::array<VertexNormals, kSchemeCount> allVertexNormals(const SurfaceMesh& mesh) {
+namespace {
+// The whole-mesh pass for the schemes in `mask`: one pass over the faces scattering every corner's
+// terms; the other schemes' arrays are left empty.
+std::array<VertexNormals, kSchemeCount> normalsOfSchemes(const SurfaceMesh& mesh, unsigned mask) {
   const Index nV = mesh.nVertices();
   std::vector<Accumulator> acc(nV);
   const auto& P = mesh.positions();
@@ -104,11 +121,12 @@ std::array<VertexNormals, kSchemeCount> allVertexNormals(const SurfaceMesh& mesh
     for (Index h = b; h < e; ++h) {
       const Index v = fv[h];
       const FaceFrame* across = mesh.isBoundary(h) ? nullptr : &frames[mesh.face(mesh.twin(h))];
-      acc[v].add(terms(frame, across, P[v], P[fv[h + 1 == e ? b : h + 1]], P[fv[h == b ? e - 1 : h - 1]]));
+      acc[v].add(terms(frame, across, P[v], P[fv[h + 1 == e ? b : h + 1]], P[fv[h == b ? e - 1 : h - 1]], mask), mask);
     }
   }
   std::array<VertexNormals, kSchemeCount> out;
   for (std::size_t s = 0; s < kSchemeCount; ++s) {
+    if (!(mask & bit(s))) continue;
     out[s].normal.assign(nV, Vec3(0.0));
     out[s].defined.assign(nV, 0);
     for (Index v = 0; v < nV; ++v)
@@ -119,7 +137,35 @@ std::array<VertexNormals, kSchemeCount> allVertexNormals(const SurfaceMesh& mesh
   }
   return out;
 }
+}  // namespace
 
-VertexNormals vertexNormals(const SurfaceMesh& mesh, Scheme s) { return std::move(allVertexNormals(mesh)[std::size_t(s)]); }
+std::array<VertexNormals, kSchemeCount> allVertexNormals(const SurfaceMesh& mesh) { return normalsOfSchemes(mesh, kAll); }
+
+std::array<VertexNormals, kSchemeCount> vertexNormalsOf(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes) {
+  unsigned mask = 0;
+  for (Scheme s : schemes) mask |= bit(std::size_t(s));
+  return normalsOfSchemes(mesh, mask);
+}
+
+std::vector<Index> updateNormalsAround(const SurfaceMesh& mesh, Index v, std::array<VertexNormals, kSchemeCount>& normals) {
+  std::vector<Index> affected;
+  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) {
+    const Index f = mesh.face(*c);
+    for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) affected.push_back(mesh.tailVertex(h));
+  }
+  std::sort(affected.begin(), affected.end());
+  affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+  for (Index u : affected) {
+    const Accumulator acc = accumulateVertex(mesh, u);
+    for (std::size_t s = 0; s < kSchemeCount; ++s) {
+      const auto n = unitOrUndefined(acc.sum[s], acc.magnitude[s]);
+      normals[s].normal[u] = n.value_or(Vec3(0.0));
+      normals[s].defined[u] = n ? 1 : 0;
+    }
+  }
+  return affected;
+}
+
+VertexNormals vertexNormals(const SurfaceMesh& mesh, Scheme s) { return std::move(normalsOfSchemes(mesh, bit(std::size_t(s)))[std::size_t(s)]); }
 
 }  // namespace ddg

@@ -67,5 +67,12 @@ struct VertexNormals {
 VertexNormals vertexNormals(const SurfaceMesh& mesh, Scheme s);
 //! All schemes for every vertex in one pass over the faces, in kSchemes order.
 std::array<VertexNormals, kSchemeCount> allVertexNormals(const SurfaceMesh& mesh);
+//! The given schemes for every vertex in one pass (the others' arrays are left empty).
+std::array<VertexNormals, kSchemeCount> vertexNormalsOf(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes);
+
+//! After vertex v has moved: recomputes in place the normals of every vertex that shares a face with
+//! v — exactly those that can change (their faces' normals, areas and angles, and the dihedral angles
+//! of those faces' edges, depend on v) — and returns them. Equal to a full recompute (tested).
+std::vector<Index> updateNormalsAround(const SurfaceMesh& mesh, Index v, std::array<VertexNormals, kSchemeCount>& normals);
 
 }  // namespace ddg
