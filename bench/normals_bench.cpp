@@ -37,15 +37,24 @@ void PlainLoop(benchmark::State& state) {
 void OneScheme(benchmark::State& state) {
   const auto& m = mesh(int(state.range(0)));
   const auto s = ddg::kSchemes[std::size_t(state.range(1))];
-  for (auto _ : state) benchmark::DoNotOptimize(ddg::vertexNormals(m, s).normal.data());
+  ddg::NormalsWorkspace workspace;  // reused, as the app does
+  std::array<ddg::VertexNormals, ddg::kSchemeCount> out;
+  for (auto _ : state) {
+    ddg::vertexNormalsInto(m, {s}, workspace, out);
+    benchmark::DoNotOptimize(out[0].normal.data());
+  }
   state.SetLabel(std::string(ddg::schemeId(s)));
 }
 
 void FiveInOneCall(benchmark::State& state) {
   const auto& m = mesh(int(state.range(0)));
   using S = ddg::Scheme;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(ddg::vertexNormalsOf(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed})[0].normal.data());
+  ddg::NormalsWorkspace workspace;
+  std::array<ddg::VertexNormals, ddg::kSchemeCount> out;
+  for (auto _ : state) {
+    ddg::vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, workspace, out);
+    benchmark::DoNotOptimize(out[0].normal.data());
+  }
 }
 
 void LocalUpdate(benchmark::State& state) {

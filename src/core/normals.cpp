@@ -106,45 +106,138 @@ std::size_t VertexNormals::countUndefined() const { return std::size_t(std::coun
 
 namespace {
 // The whole-mesh pass for the schemes in `mask`: one pass over the faces scattering every corner's
-// terms; the other schemes' arrays are left empty.
-std::array<VertexNormals, kSchemeCount> normalsOfSchemes(const SurfaceMesh& mesh, unsigned mask) {
-  const Index nV = mesh.nVertices();
-  std::vector<Accumulator> acc(nV);
+// terms; the other schemes' arrays are left empty. Sums and term lengths are kept only for the
+// schemes asked for, and face frames only when the Gauss-curvature normal reads them across edges:
+// freshly allocated memory costs more here than the arithmetic.
+// The same sums on a triangle mesh, with each face's quantities computed once and shared by its
+// three corners: the cross product n of two edges is every corner's (u × w), |n| = 2A gives the
+// tip angles' sines, and the third angle is π minus the other two (an absolute error of a few ulp
+// of π, which is what an angle weight can notice).
+void accumulateTriangles(const SurfaceMesh& mesh, unsigned mask, NormalsWorkspace& ws) {
+  auto& sum = ws.sum;
+  auto& magnitude = ws.magnitude;
   const auto& P = mesh.positions();
   const Index* fv = mesh.faceVertices().data();
-  std::vector<FaceFrame> frames(mesh.nFaces());  // each face's frame is also read across its edges
-  for (Index f = 0; f < mesh.nFaces(); ++f) frames[f] = faceFrame(mesh, f);
+  const bool gauss = mask & bit(std::size_t(Scheme::GaussCurvature));
+  auto& frames = ws.frames;
+  if (gauss) {
+    frames.resize(mesh.nFaces());
+    for (Index f = 0; f < mesh.nFaces(); ++f) frames[f] = faceFrame(mesh, f);
+  }
   for (Index f = 0; f < mesh.nFaces(); ++f) {
-    const FaceFrame& frame = frames[f];
+    const Index i[3] = {fv[3 * f], fv[3 * f + 1], fv[3 * f + 2]};
+    const Vec3 &a = P[i[0]], &b = P[i[1]], &c = P[i[2]];
+    const Vec3 ab = b - a, ac = c - a, bc = c - b;
+    const Vec3 n = glm::cross(ab, ac);
+    const double len2[3] = {glm::dot(ab, ab), glm::dot(bc, bc), glm::dot(ac, ac)};  // edges ab, bc, ca
+    const double twiceArea = glm::length(n);
+    if (!(0.5 * twiceArea > kDegenerateFaceRatio * (len2[0] + len2[1] + len2[2]))) continue;
+    const Vec3 normal = n / twiceArea;
+    // Corner k sits between edges (k, k+1) and (k, k−1): the squared lengths of those two edges.
+    const double u2[3] = {len2[0], len2[1], len2[2]}, w2[3] = {len2[2], len2[0], len2[1]};
+    for (int k = 0; k < 3; ++k) {
+      const Index v = i[k];
+      if (mask & bit(0)) sum[0][v] += normal, magnitude[0][v] += 1.0;
+      if (mask & bit(1)) sum[1][v] += 0.5 * n, magnitude[1][v] += 0.5 * twiceArea;
+      if (mask & bit(4)) {
+        const double weight = 1.0 / (u2[k] * w2[k]);
+        sum[4][v] += weight * n, magnitude[4][v] += weight * twiceArea;
+      }
+    }
+    if (mask & bit(2)) {
+      const double ta = std::atan2(twiceArea, glm::dot(ab, ac)), tb = std::atan2(twiceArea, -glm::dot(ab, bc));
+      const double theta[3] = {ta, tb, std::max(0.0, std::numbers::pi - ta - tb)};
+      for (int k = 0; k < 3; ++k) sum[2][i[k]] += theta[k] * normal, magnitude[2][i[k]] += theta[k];
+    }
+    if (mask & bit(3)) {
+      // ½ (p_next − p_prev) × N at a, b, c: b − c, c − a, a − b (the opposite edges, reversed to rotate toward the corner).
+      const Vec3 e[3] = {-bc, ac, -ab};
+      const double len[3] = {std::sqrt(len2[1]), std::sqrt(len2[2]), std::sqrt(len2[0])};
+      for (int k = 0; k < 3; ++k) sum[3][i[k]] += 0.5 * glm::cross(e[k], normal), magnitude[3][i[k]] += 0.5 * len[k];
+    }
+    if (gauss)
+      for (int k = 0; k < 3; ++k) {
+        const Index h = 3 * f + Index(k);
+        if (mesh.isBoundary(h)) continue;
+        const FaceFrame& across = frames[mesh.face(mesh.twin(h))];
+        if (across.degenerate) continue;
+        const Vec3 edge = P[i[(k + 1) % 3]] - P[i[k]];
+        const Vec3 ehat = glm::normalize(edge);
+        const double dihedral = std::atan2(glm::dot(ehat, glm::cross(normal, across.normal)), glm::dot(normal, across.normal));
+        sum[5][i[k]] += -0.5 * dihedral * ehat, magnitude[5][i[k]] += 0.5 * std::abs(dihedral);
+      }
+  }
+}
+
+void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, NormalsWorkspace& ws, std::array<VertexNormals, kSchemeCount>& out) {
+  const Index nV = mesh.nVertices();
+  auto& sum = ws.sum;
+  auto& magnitude = ws.magnitude;
+  for (std::size_t s = 0; s < kSchemeCount; ++s)
+    if (mask & bit(s)) sum[s].assign(nV, Vec3(0.0)), magnitude[s].assign(nV, 0.0);
+  const auto& P = mesh.positions();
+  const Index* fv = mesh.faceVertices().data();
+  auto& frames = ws.frames;
+  frames.clear();
+  if (mesh.isTriangleMesh()) accumulateTriangles(mesh, mask, ws);
+  else {
+  if (mask & bit(std::size_t(Scheme::GaussCurvature))) {
+    frames.resize(mesh.nFaces());
+    for (Index f = 0; f < mesh.nFaces(); ++f) frames[f] = faceFrame(mesh, f);
+  }
+  for (Index f = 0; f < mesh.nFaces(); ++f) {
+    const FaceFrame frame = frames.empty() ? faceFrame(mesh, f) : frames[f];
     if (frame.degenerate) continue;
     const Index b = mesh.faceStart()[f], e = mesh.faceStart()[f + 1];
     for (Index h = b; h < e; ++h) {
       const Index v = fv[h];
-      const FaceFrame* across = mesh.isBoundary(h) ? nullptr : &frames[mesh.face(mesh.twin(h))];
-      acc[v].add(terms(frame, across, P[v], P[fv[h + 1 == e ? b : h + 1]], P[fv[h == b ? e - 1 : h - 1]], mask), mask);
+      const FaceFrame* across = frames.empty() || mesh.isBoundary(h) ? nullptr : &frames[mesh.face(mesh.twin(h))];
+      const auto t = terms(frame, across, P[v], P[fv[h + 1 == e ? b : h + 1]], P[fv[h == b ? e - 1 : h - 1]], mask);
+      for (std::size_t s = 0; s < kSchemeCount; ++s)
+        if (mask & bit(s)) sum[s][v] += t[s], magnitude[s][v] += glm::length(t[s]);
     }
   }
-  std::array<VertexNormals, kSchemeCount> out;
-  for (std::size_t s = 0; s < kSchemeCount; ++s) {
-    if (!(mask & bit(s))) continue;
-    out[s].normal.assign(nV, Vec3(0.0));
-    out[s].defined.assign(nV, 0);
-    for (Index v = 0; v < nV; ++v)
-      if (auto n = unitOrUndefined(acc[v].sum[s], acc[v].magnitude[s])) {
-        out[s].normal[v] = *n;
-        out[s].defined[v] = 1;
-      }
   }
+  for (std::size_t s = 0; s < kSchemeCount; ++s) {
+    if (!(mask & bit(s))) {
+      out[s].normal.clear(), out[s].defined.clear();
+      continue;
+    }
+    out[s].normal.resize(nV);
+    out[s].defined.resize(nV);
+    for (Index v = 0; v < nV; ++v) {
+      const auto n = unitOrUndefined(sum[s][v], magnitude[s][v]);
+      out[s].normal[v] = n.value_or(Vec3(0.0));
+      out[s].defined[v] = n ? 1 : 0;
+    }
+  }
+}
+
+std::array<VertexNormals, kSchemeCount> normalsOfSchemes(const SurfaceMesh& mesh, unsigned mask) {
+  NormalsWorkspace ws;
+  std::array<VertexNormals, kSchemeCount> out;
+  normalsOfSchemesInto(mesh, mask, ws, out);
   return out;
 }
 }  // namespace
 
 std::array<VertexNormals, kSchemeCount> allVertexNormals(const SurfaceMesh& mesh) { return normalsOfSchemes(mesh, kAll); }
 
-std::array<VertexNormals, kSchemeCount> vertexNormalsOf(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes) {
+namespace {
+unsigned maskOf(std::initializer_list<Scheme> schemes) {
   unsigned mask = 0;
   for (Scheme s : schemes) mask |= bit(std::size_t(s));
-  return normalsOfSchemes(mesh, mask);
+  return mask;
+}
+}  // namespace
+
+std::array<VertexNormals, kSchemeCount> vertexNormalsOf(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes) {
+  return normalsOfSchemes(mesh, maskOf(schemes));
+}
+
+void vertexNormalsInto(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes, NormalsWorkspace& workspace,
+                       std::array<VertexNormals, kSchemeCount>& out) {
+  normalsOfSchemesInto(mesh, maskOf(schemes), workspace, out);
 }
 
 std::vector<Index> updateNormalsAround(const SurfaceMesh& mesh, Index v, std::array<VertexNormals, kSchemeCount>& normals) {

@@ -24,6 +24,7 @@
 #include <string_view>
 #include <vector>
 
+#include "geometry.h"
 #include "mesh.h"
 
 namespace ddg {
@@ -69,6 +70,17 @@ VertexNormals vertexNormals(const SurfaceMesh& mesh, Scheme s);
 std::array<VertexNormals, kSchemeCount> allVertexNormals(const SurfaceMesh& mesh);
 //! The given schemes for every vertex in one pass (the others' arrays are left empty).
 std::array<VertexNormals, kSchemeCount> vertexNormalsOf(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes);
+
+//! Scratch memory of the whole-mesh pass, kept between calls: on a large mesh, writing freshly
+//! allocated memory costs more than the arithmetic (the drag demo recomputes every frame).
+struct NormalsWorkspace {
+  std::array<std::vector<Vec3>, kSchemeCount> sum;
+  std::array<std::vector<double>, kSchemeCount> magnitude;
+  std::vector<FaceFrame> frames;
+};
+//! The same pass into `out`, reusing `out`'s and the workspace's memory.
+void vertexNormalsInto(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes, NormalsWorkspace& workspace,
+                       std::array<VertexNormals, kSchemeCount>& out);
 
 //! After vertex v has moved: recomputes in place the normals of every vertex that shares a face with
 //! v — exactly those that can change (their faces' normals, areas and angles, and the dihedral angles
