@@ -89,6 +89,23 @@ TEST(Geometry, TriangleAreaGradientIsHalfTheRotatedOppositeEdge) {
   }
 }
 
+TEST(Geometry, LocalAreaAndVolumeCarryAllOfTheChangeAndTheirFiniteDifferencesMatchTheGradients) {
+  PolygonSoup s = test::irregularSphere(2, 1.0, 31);
+  SurfaceMesh m{s};
+  Random rng(37);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Index v = Index(rng.next() % m.nVertices());
+    const Vec3 p = m.position(v), q = p + Vec3(rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05));
+    const double area = totalArea(m), volume = enclosedVolume(m);
+    const double dArea = areaAround(m, v, q) - areaAround(m, v, p), dVolume = volumeAround(m, v, q) - volumeAround(m, v, p);
+    m.setPosition(v, q);
+    EXPECT_NEAR(totalArea(m), area + dArea, 1e-13);
+    EXPECT_NEAR(enclosedVolume(m), volume + dVolume, 1e-13);
+    EXPECT_LT(test::relativeError(areaGradientFiniteDifference(m, v, 1e-6), areaGradient(m, v)), 1e-7);
+    EXPECT_LT(test::relativeError(volumeGradientFiniteDifference(m, v, 1e-6), volumeGradient(m, v)), 1e-7);
+  }
+}
+
 TEST(Geometry, DegenerateFacesHaveNoNormal) {
   PolygonSoup s;
   s.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(0, 1, 0)};

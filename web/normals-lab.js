@@ -124,6 +124,25 @@
     loadObj: (text, name = 'pasted.obj') => loadBytes(new TextEncoder().encode(text), name),
     loadFile,
     loadShipped,
+    // Where vertex i is on the page, in CSS pixels ({x, y}), or null when it is not visible.
+    vertexScreenPosition: (i) => {
+      const p = Module._nl_vertex_screen(i) / 8, a = Module.HEAPF64;
+      if (!a[p + 2]) return null;
+      const r = canvas.getBoundingClientRect(), scale = r.width / canvas.width;
+      return { x: r.left + a[p] * scale, y: r.top + a[p + 1] * scale };
+    },
+    vertexPosition: (i) => {
+      const p = Module._nl_vertex_position(i) / 8, a = Module.HEAPF64;
+      return [a[p], a[p + 1], a[p + 2]];
+    },
+    // The normal of vertex i under a scheme (CLI id), or null where it is undefined.
+    vertexNormal: (i, scheme) => {
+      const s = cString(scheme);
+      const p = Module._nl_vertex_normal(i, s) / 8, a = Module.HEAPF64;
+      Module._free(s);
+      return a[p + 3] ? [a[p], a[p + 1], a[p + 2]] : null;
+    },
+    flipEdges: (seed, count) => Module._nl_flip_edges(seed, count),
     openFilePicker: () => fileInput.click(),
     get maxFileBytes() { return maxFileBytes; },
     set maxFileBytes(n) { maxFileBytes = n; },

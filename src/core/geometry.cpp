@@ -168,6 +168,53 @@ Vec3 volumeGradient(const SurfaceMesh& mesh, Index v) {
   return sum / 3.0;
 }
 
+namespace {
+// Calls fn(polygon) for each face around v, with v's position replaced by p.
+template <class F>
+void forFacesAround(const SurfaceMesh& mesh, Index v, const Vec3& p, F&& fn) {
+  std::vector<Vec3> polygon;
+  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) {
+    const Index f = mesh.face(*c);
+    polygon.clear();
+    for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) polygon.push_back(mesh.tailVertex(h) == v ? p : mesh.position(mesh.tailVertex(h)));
+    fn(polygon);
+  }
+}
+
+template <class F>
+Vec3 centralDifference(F&& f, const Vec3& p, double h) {
+  Vec3 g(0.0);
+  for (int k = 0; k < 3; ++k) {
+    Vec3 d(0.0);
+    d[k] = h;
+    g[k] = (f(p + d) - f(p - d)) / (2.0 * h);
+  }
+  return g;
+}
+}  // namespace
+
+double areaAround(const SurfaceMesh& mesh, Index v, const Vec3& p) {
+  double sum = 0.0;
+  forFacesAround(mesh, v, p, [&](const std::vector<Vec3>& polygon) { sum += glm::length(vectorArea(polygon)); });
+  return sum;
+}
+
+double volumeAround(const SurfaceMesh& mesh, Index v, const Vec3& p) {
+  double sum = 0.0;
+  forFacesAround(mesh, v, p, [&](const std::vector<Vec3>& polygon) {
+    for (std::size_t k = 1; k + 1 < polygon.size(); ++k) sum += glm::dot(polygon[0], glm::cross(polygon[k], polygon[k + 1]));
+  });
+  return sum / 6.0;
+}
+
+Vec3 areaGradientFiniteDifference(const SurfaceMesh& mesh, Index v, double h) {
+  return centralDifference([&](const Vec3& p) { return areaAround(mesh, v, p); }, mesh.position(v), h);
+}
+
+Vec3 volumeGradientFiniteDifference(const SurfaceMesh& mesh, Index v, double h) {
+  return centralDifference([&](const Vec3& p) { return volumeAround(mesh, v, p); }, mesh.position(v), h);
+}
+
 std::vector<Vec3> facePolygon(const SurfaceMesh& mesh, Index f) {
   std::vector<Vec3> polygon;
   polygon.reserve(mesh.faceDegree(f));

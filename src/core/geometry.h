@@ -79,6 +79,16 @@ double enclosedVolume(const SurfaceMesh& mesh, const Vec3& q = Vec3(0.0));
 //! closed triangle meshes; parallel to the area-weighted normal everywhere.
 Vec3 volumeGradient(const SurfaceMesh& mesh, Index v);
 
+//! Σ of the areas of the faces around vertex v, with v placed at p: all of the total area that
+//! depends on v (so moving v changes the total by areaAround(new) − areaAround(old)).
+double areaAround(const SurfaceMesh& mesh, Index v, const Vec3& p);
+//! Σ of the signed tetrahedra (origin, fan of the face) of the faces around v, with v placed at p.
+double volumeAround(const SurfaceMesh& mesh, Index v, const Vec3& p);
+//! Gradients of the total area and enclosed volume with respect to v by central differences of
+//! areaAround / volumeAround (step h): the numbers the drag demo sets beside the analytic gradients.
+Vec3 areaGradientFiniteDifference(const SurfaceMesh& mesh, Index v, double h);
+Vec3 volumeGradientFiniteDifference(const SurfaceMesh& mesh, Index v, double h);
+
 //! The face's vertex positions, in order (for the span-based functions).
 std::vector<Vec3> facePolygon(const SurfaceMesh& mesh, Index f);
 

@@ -29,6 +29,7 @@
 #include "obj_io.h"
 #include "renderer.h"
 #include "surfaces.h"
+#include "tessellation.h"
 
 namespace {
 
@@ -73,7 +74,17 @@ struct Lab {
   std::vector<std::string> shipped;  // file names under meshes/, handed over by the page
   int shippedChoice = 0;
 
-  std::vector<int> keyPresses;  // queued by the GLFW callback: a press and release within one frame still counts
+  std::vector<std::pair<int, int>> keyPresses;  // (key, mods), queued by the GLFW callback: a tap within one frame still counts
+
+  // The drag demo (Exercises 2.3–2.6 live): tool, the vertex being dragged, undo, the totals.
+  bool dragTool = false, dragging = false;
+  int dragVertex = -1;
+  std::vector<std::pair<Index, Vec3>> undo;  // (vertex, position before the drag)
+  double area = 0.0, volume = 0.0;
+  Vec3 areaGradient{0.0}, areaGradientFD{0.0}, volumeGradient{0.0}, volumeGradientFD{0.0};
+  // The tessellation lab: how far each scheme's normals moved at the last edge flips.
+  std::string flipReport;
+  int flipSeed = 1;
   bool readyReported = false;
   long frame = 0;
   std::string lastHash;
@@ -97,7 +108,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return parts;
 }
 
-void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNormals> exact) {
+void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNormals> exact, bool keepView = false) {
   Vec3 lo(INFINITY), hi(-INFINITY);
   for (const Vec3& p : mesh.positions()) {
     lo = glm::min(lo, p);
@@ -111,10 +122,16 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   lab.exact = std::move(exact);
   if (!lab.exact && lab.heatB == kExact) lab.heatB = int(ddg::Scheme::AngleWeighted);
   lab.renderer.setMesh(mesh, lab.origin);
-  lab.camera.reset(std::max(float(0.5 * glm::length(hi - lo)), 1e-6f));
+  if (!keepView) lab.camera.reset(std::max(float(0.5 * glm::length(hi - lo)), 1e-6f));
+  lab.area = ddg::totalArea(mesh);
+  lab.volume = ddg::enclosedVolume(mesh);
   lab.mesh = std::move(mesh);
   lab.meshId = std::move(id);
-  lab.hoverVertex = -1;
+  lab.hoverVertex = lab.dragVertex = -1;
+  lab.dragging = false;
+  lab.undo.clear();
+  if (!keepView) lab.flipReport.clear();
+  lab.renderer.setOverlay({}, {});
   lab.attributesDirty = lab.glyphsDirty = lab.fitHeatRange = true;
 }
 
@@ -175,16 +192,29 @@ void updateGlyphs() {
   lab.glyphsDirty = false;
 }
 
-// The vertex under the mouse: the nearest corner of the first triangle the view ray hits.
-int pick(double mx, double my) {
-  if (!lab.mesh) return -1;
+// The view ray through a pixel, in the mesh's coordinates.
+struct Ray {
+  Vec3 origin, direction;
+};
+Ray rayThrough(double mx, double my) {
   const glm::mat4 inv = glm::inverse(lab.camera.projection(float(lab.width) / float(lab.height)) * lab.camera.view());
   const float x = float(2.0 * mx / lab.width - 1.0), y = float(1.0 - 2.0 * my / lab.height);
   const glm::vec4 a = inv * glm::vec4(x, y, -1, 1), b = inv * glm::vec4(x, y, 1, 1);
-  const Vec3 o = Vec3(glm::vec3(a) / a.w) + lab.origin, d = glm::normalize(Vec3(glm::vec3(b) / b.w) + lab.origin - o);
-  const auto& m = *lab.mesh;
-  double best = INFINITY;
+  const Vec3 o = Vec3(glm::vec3(a) / a.w) + lab.origin;
+  return {o, glm::normalize(Vec3(glm::vec3(b) / b.w) + lab.origin - o)};
+}
+
+// The first triangle (of the drawing fans) the ray hits: its distance and nearest corner. The CPU
+// casts the ray because WebGL cannot read depth back.
+struct Hit {
+  double t = INFINITY;
   int vertex = -1;
+};
+Hit castRay(const Ray& ray) {
+  Hit hit;
+  if (!lab.mesh) return hit;
+  const auto& m = *lab.mesh;
+  const Vec3 &o = ray.origin, &d = ray.direction;
   for (Index f = 0; f < m.nFaces(); ++f) {
     const Index h0 = m.faceHalfedge(f);
     for (Index k = 1; k + 1 < m.faceDegree(f); ++k) {
@@ -197,15 +227,116 @@ int pick(double mx, double my) {
       const double u = glm::dot(s, q) / det;
       const Vec3 r = glm::cross(s, e1);
       const double v = glm::dot(d, r) / det, t = glm::dot(e2, r) / det;
-      if (u < 0 || v < 0 || u + v > 1 || t <= 0 || t >= best) continue;
-      best = t;
-      const Vec3 hit = o + t * d;
+      if (u < 0 || v < 0 || u + v > 1 || t <= 0 || t >= hit.t) continue;
+      hit.t = t;
+      const Vec3 at = o + t * d;
       double nearest = INFINITY;
       for (Index c : i)
-        if (double dist = glm::length(m.position(c) - hit); dist < nearest) nearest = dist, vertex = int(c);
+        if (double dist = glm::length(m.position(c) - at); dist < nearest) nearest = dist, hit.vertex = int(c);
     }
   }
-  return vertex;
+  return hit;
+}
+
+// The vertex under the mouse: the nearest corner of the first triangle the view ray hits.
+int pick(double mx, double my) { return castRay(rayThrough(mx, my)).vertex; }
+
+// Canvas pixel of vertex v, or nothing when it is behind the camera, off the canvas or hidden.
+std::optional<glm::vec2> screenPosition(Index v) {
+  const glm::vec4 clip = lab.camera.projection(float(lab.width) / float(lab.height)) * lab.camera.view() * glm::vec4(glm::vec3(lab.mesh->position(v) - lab.origin), 1.0f);
+  if (clip.w <= 0.0f) return std::nullopt;
+  const glm::vec2 ndc(clip.x / clip.w, clip.y / clip.w);
+  if (std::abs(ndc.x) > 1.0f || std::abs(ndc.y) > 1.0f) return std::nullopt;
+  const glm::vec2 px((ndc.x + 1.0f) * 0.5f * float(lab.width), (1.0f - ndc.y) * 0.5f * float(lab.height));
+  const Ray ray = rayThrough(px.x, px.y);
+  const double distance = glm::length(lab.mesh->position(v) - ray.origin);
+  if (castRay(ray).t < distance - 1e-3 * lab.camera.sceneRadius) return std::nullopt;  // something is in front
+  return px;
+}
+
+// Moves vertex v to p: the totals by their local change, the normals of the vertices it touches,
+// and their drawing, all in place (nothing else on the mesh changes).
+void moveVertex(Index v, const Vec3& p) {
+  auto& m = *lab.mesh;
+  const Vec3 old = m.position(v);
+  try {
+    const double area = ddg::areaAround(m, v, p) - ddg::areaAround(m, v, old), volume = ddg::volumeAround(m, v, p) - ddg::volumeAround(m, v, old);
+    m.setPosition(v, p);
+    lab.area += area, lab.volume += volume;
+  } catch (const ddg::MeshError& e) {
+    lab.error = e.what();
+    return;
+  }
+  lab.renderer.updateVertex(v, glm::vec3(p - lab.origin));
+  const auto& selected = lab.normals[std::size_t(lab.scheme)];
+  for (Index u : ddg::updateNormalsAround(m, v, lab.normals)) {
+    const auto a = heatNormals(lab.heatA).at(u), b = heatNormals(lab.heatB).at(u);
+    const float value = a && b ? float(ddg::angleBetween(*a, *b) * 180.0 / M_PI) : 0.0f;
+    lab.renderer.updateVertexAttributes(u, selected.normal[u], value, lab.heatmap ? std::uint8_t(a && b) : selected.defined[u]);
+  }
+  if (lab.glyphs) lab.glyphsDirty = true;
+}
+
+void undoLastMove() {
+  if (lab.undo.empty()) return;
+  const auto [v, p] = lab.undo.back();
+  lab.undo.pop_back();
+  moveVertex(v, p);
+  lab.attributesDirty = true;  // the statistics, over the whole mesh
+}
+
+// The gradients at the dragged vertex, by their formulas and by finite differences, and the arrows
+// that show them: the total area gradient and each face's own ½u⊥ (orange), the volume gradient
+// ⅓ Σ A N (blue) beside the area-weighted normal (green).
+void updateDragDemo() {
+  if (lab.dragVertex < 0) return;
+  const auto& m = *lab.mesh;
+  const Index v = Index(lab.dragVertex);
+  lab.areaGradient = m.isTriangleMesh() ? ddg::areaGradientCotan(m, v) : ddg::areaGradient(m, v);
+  lab.areaGradientFD = ddg::areaGradientFiniteDifference(m, v, 1e-6 * lab.meanEdge);
+  lab.volumeGradient = ddg::volumeGradient(m, v);
+  lab.volumeGradientFD = ddg::volumeGradientFiniteDifference(m, v, 1e-6 * lab.meanEdge);
+  std::vector<glm::vec3> points, colors;
+  const glm::vec3 p(m.position(v) - lab.origin);
+  const double scale = 2.0 * lab.meanEdge / std::max(glm::length(lab.areaGradient), 1e-300);
+  auto arrow = [&](const glm::vec3& from, const Vec3& vector, double s, const glm::vec3& colour) {
+    points.push_back(from);
+    points.push_back(from + glm::vec3(s * vector));
+    colors.push_back(colour);
+  };
+  const glm::vec3 orange(0.835f, 0.369f, 0.0f), blue(0.0f, 0.447f, 0.698f), green(0.0f, 0.620f, 0.451f);
+  arrow(p, lab.areaGradient, scale, orange);
+  for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c) {
+    Vec3 centroid(0.0);
+    const Index f = m.face(*c);
+    for (Index h = m.faceStart()[f]; h < m.faceStart()[f + 1]; ++h) centroid += m.position(m.tailVertex(h));
+    centroid /= double(m.faceDegree(f));
+    arrow(glm::vec3(centroid - lab.origin), ddg::cornerAreaGradient(m, *c), scale, orange);
+  }
+  arrow(p, lab.volumeGradient, 2.0 * lab.meanEdge / std::max(glm::length(lab.volumeGradient), 1e-300), blue);
+  if (const auto n = lab.normals[std::size_t(ddg::Scheme::AreaWeighted)].at(v)) arrow(p, *n, 1.5 * lab.meanEdge, green);
+  lab.renderer.setOverlay(points, colors);
+}
+
+// The tessellation lab: flip random edges (no vertex moves) and say how far each scheme's normals moved.
+int flipEdges(std::uint64_t seed, std::size_t count) {
+  if (!lab.mesh || !lab.mesh->isTriangleMesh()) {
+    lab.error = "edge flips need a triangle mesh";
+    return 0;
+  }
+  ddg::PolygonSoup soup = lab.mesh->soup();
+  const std::size_t flipped = ddg::flipRandomEdges(soup, seed, count);
+  const auto before = lab.normals;
+  auto exact = lab.exact;
+  setMesh(ddg::SurfaceMesh{soup}, lab.meshId.find("+flips") == std::string::npos ? lab.meshId + "+flips" : lab.meshId, std::move(exact), true);
+  char line[160];
+  lab.flipReport = std::to_string(flipped) + " edges flipped, no vertex moved; each scheme's normals moved by:\n";
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+    const auto st = ddg::angleStatistics(ddg::anglesBetween(before[s], lab.normals[s]));
+    std::snprintf(line, sizeof line, "%-17s mean %8.4f°  max %8.4f°\n", std::string(ddg::schemeName(ddg::kSchemes[s])).c_str(), st.mean, st.max);
+    lab.flipReport += line;
+  }
+  return int(flipped);
 }
 
 std::string hashState() {
@@ -262,22 +393,53 @@ void handleInput() {
   // ImGui 1.86 samples key state once a frame, so a quick tap can fall between two frames: the
   // app's own keys come from a queue filled by the GLFW key callback instead.
   if (!io.WantCaptureKeyboard)
-    for (int key : lab.keyPresses) {
+    for (const auto& [key, mods] : lab.keyPresses) {
       if (key >= GLFW_KEY_1 && key < GLFW_KEY_1 + int(ddg::kSchemeCount)) selectScheme(key - GLFW_KEY_1);
       if (key == GLFW_KEY_W) lab.wireframe = !lab.wireframe;
       if (key == GLFW_KEY_F) lab.flat = !lab.flat;
       if (key == GLFW_KEY_G) lab.glyphs = !lab.glyphs;
       if (key == GLFW_KEY_H) lab.heatmap = !lab.heatmap, lab.attributesDirty = true;
       if (key == GLFW_KEY_R) lab.camera.reset(lab.camera.sceneRadius);
+      if (key == GLFW_KEY_D) lab.dragTool = !lab.dragTool;
+      if (key == GLFW_KEY_Z && (mods & (GLFW_MOD_CONTROL | GLFW_MOD_SUPER))) undoLastMove();
     }
   lab.keyPresses.clear();
-  if (io.WantCaptureMouse) return;
+  if (lab.dragging && !ImGui::IsMouseDown(0)) {
+    lab.dragging = false;
+    lab.attributesDirty = true;  // the statistics, over the whole mesh, once the drag ends
+  }
+  if (io.WantCaptureMouse && !lab.dragging) return;
   const ImVec2 d = io.MouseDelta;
-  const bool pan = ImGui::IsMouseDown(1) || (ImGui::IsMouseDown(0) && io.KeyShift);
-  if (pan) lab.camera.pan(d.x, d.y, float(lab.height));
-  else if (ImGui::IsMouseDown(0)) lab.camera.orbit(d.x, d.y);
+  if (lab.dragTool && ImGui::IsMouseClicked(0)) {
+    const int v = pick(io.MousePos.x, io.MousePos.y);
+    if (v >= 0) {
+      lab.dragVertex = v, lab.dragging = true;
+      lab.undo.emplace_back(Index(v), lab.mesh->position(Index(v)));
+    }
+  }
+  if (lab.dragging) {
+    if (d.x != 0.0f || d.y != 0.0f) {
+      // In the view plane at the vertex's depth, or along its (angle-weighted) normal with Shift.
+      const Index v = Index(lab.dragVertex);
+      const Vec3 p = lab.mesh->position(v);
+      const double depth = glm::length(p - lab.origin - Vec3(lab.camera.eye()));
+      const double perPixel = 2.0 * depth * std::tan(glm::radians(22.5)) / lab.height;
+      const glm::mat4 view = lab.camera.view();
+      const Vec3 right(view[0][0], view[1][0], view[2][0]), up(view[0][1], view[1][1], view[2][1]);
+      Vec3 step = perPixel * (double(d.x) * right - double(d.y) * up);
+      if (io.KeyShift)
+        if (const auto n = lab.normals[std::size_t(ddg::Scheme::AngleWeighted)].at(v)) step = -perPixel * double(d.y) * *n;
+      moveVertex(v, p + step);
+    }
+  } else {
+    // Orbit with the left button (or the right one in the drag tool), pan with the right or Shift.
+    const bool orbit = lab.dragTool ? ImGui::IsMouseDown(1) || ImGui::IsMouseDown(0) : ImGui::IsMouseDown(0) && !io.KeyShift;
+    const bool pan = !lab.dragTool && (ImGui::IsMouseDown(1) || (ImGui::IsMouseDown(0) && io.KeyShift));
+    if (pan) lab.camera.pan(d.x, d.y, float(lab.height));
+    else if (orbit) lab.camera.orbit(d.x, d.y);
+  }
   if (io.MouseWheel != 0.0f) lab.camera.zoom(io.MouseWheel);
-  if (ImGui::IsMouseDoubleClicked(0)) {
+  if (!lab.dragTool && ImGui::IsMouseDoubleClicked(0)) {
     const int v = pick(io.MousePos.x, io.MousePos.y);
     if (v >= 0) lab.camera.target = glm::vec3(lab.mesh->position(Index(v)) - lab.origin);
   }
@@ -443,11 +605,48 @@ void panel() {
     ImGui::PlotHistogram("##histogram", lab.histogram.data(), int(lab.histogram.size()), 0, "vertices per bin", 0.0f, FLT_MAX, ImVec2(0, 60));
   }
 
+  if (ImGui::CollapsingHeader("Drag a vertex: the area gradient", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (ImGui::Checkbox("drag tool (D)", &lab.dragTool)) {}
+    ImGui::SameLine();
+    if (ImGui::Button("undo (Ctrl+Z)")) undoLastMove();
+    ImGui::SameLine();
+    if (ImGui::Button("reset")) {
+      while (!lab.undo.empty()) undoLastMove();
+    }
+    ImGui::TextWrapped(
+        "Grab a vertex with the left button and move it in the view plane (Shift: along its normal); the right button "
+        "orbits. The gradient of the total area A with respect to the vertex is the sum over its faces of 1/2 u-perp, each "
+        "face's opposite edge turned a quarter toward the vertex (orange arrows, one per face); on triangles it is the "
+        "cotan formula 1/2 sum (cot a + cot b)(p - p_j). Moving the vertex along it grows the area fastest. The volume "
+        "gradient 1/3 sum A_f N_f (blue) is parallel to the area-weighted normal (green).");
+    ImGui::Text("area %.9g   volume %.9g", lab.area, lab.volume);
+    if (lab.dragVertex >= 0) {
+      const Vec3 &g = lab.areaGradient, &fd = lab.areaGradientFD;
+      ImGui::Text("vertex %d", lab.dragVertex);
+      ImGui::Text("area gradient, %s: (% .6g, % .6g, % .6g)", lab.mesh->isTriangleMesh() ? "cotan" : "sum of 1/2 u-perp", g.x, g.y, g.z);
+      ImGui::Text("by finite differences:    (% .6g, % .6g, % .6g)", fd.x, fd.y, fd.z);
+      ImGui::Text("  angle between %.3g°, length ratio %.9f", ddg::angleBetween(g, fd) * 180.0 / M_PI, glm::length(fd) / std::max(glm::length(g), 1e-300));
+      const Vec3& vg = lab.volumeGradient;
+      ImGui::Text("volume gradient 1/3 sum A N: (% .6g, % .6g, % .6g)", vg.x, vg.y, vg.z);
+      ImGui::Text("  vs finite differences: %.3g°", ddg::angleBetween(vg, lab.volumeGradientFD) * 180.0 / M_PI);
+      if (const auto n = lab.normals[std::size_t(ddg::Scheme::AreaWeighted)].at(Index(lab.dragVertex)))
+        ImGui::Text("  vs the area-weighted normal: %.3g°", ddg::angleBetween(vg, *n) * 180.0 / M_PI);
+    }
+  }
+
+  if (ImGui::CollapsingHeader("Tessellation lab")) {
+    ImGui::TextWrapped("Flip edges of the triangulation without moving any vertex, and see which schemes' normals move.");
+    if (ImGui::Button("flip 10 random edges")) flipEdges(std::uint64_t(lab.flipSeed++), 10);
+    ImGui::SameLine();
+    if (ImGui::Button("flip 10%")) flipEdges(std::uint64_t(lab.flipSeed++), lab.mesh->nEdges() / 10);
+    if (!lab.flipReport.empty()) ImGui::TextUnformatted(lab.flipReport.c_str());
+  }
+
   if (ImGui::CollapsingHeader("View")) {
     if (ImGui::SliderFloat("UI scale (projector)", &lab.uiScale, 0.75f, 3.0f, "%.2f")) {}
     ImGui::TextDisabled("left-drag orbit, right/shift-drag pan, wheel zoom");
     ImGui::TextDisabled("double-click: orbit about that point, R: reset");
-    ImGui::TextDisabled("keys 1-6 schemes, W wireframe, F flat, G glyphs, H heatmap");
+    ImGui::TextDisabled("keys 1-6 schemes, W wireframe, F flat, G glyphs, H heatmap, D drag tool");
     if (ImGui::Button("Copy link to this view")) EM_ASM(navigator.clipboard && navigator.clipboard.writeText(location.href););
   }
   ImGui::End();
@@ -480,6 +679,7 @@ void frame() {
   hoverTooltip();
   if (lab.attributesDirty) updateAttributes();
   if (lab.glyphsDirty) updateGlyphs();
+  updateDragDemo();
 
   ImGui::Render();
   glViewport(0, 0, lab.width, lab.height);
@@ -502,6 +702,13 @@ void frame() {
     EM_ASM(window.normalsLab && window.normalsLab._resolveReady(););
   }
 }
+
+std::string number(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", std::isfinite(x) ? x : 0.0);
+  return buf;
+}
+std::string vec(const Vec3& v) { return "[" + number(v.x) + "," + number(v.y) + "," + number(v.z) + "]"; }
 
 std::string jsonEscape(const std::string& s) {
   std::string out;
@@ -557,6 +764,36 @@ EMSCRIPTEN_KEEPALIVE void nl_set_shipped(const char* names) { lab.shipped = spli
 //! Loads a procedural shape by id (e.g. "cube:2:random-flips:1"); returns 0 for an unknown id.
 EMSCRIPTEN_KEEPALIVE int nl_load_shape(const char* id) { return loadProcedural(id) ? 1 : 0; }
 
+//! Canvas position (device pixels) of vertex i and whether it is visible: [x, y, visible].
+EMSCRIPTEN_KEEPALIVE const double* nl_vertex_screen(int i) {
+  static double out[3];
+  out[0] = out[1] = out[2] = 0.0;
+  if (lab.mesh && i >= 0 && Index(i) < lab.mesh->nVertices())
+    if (const auto p = screenPosition(Index(i))) out[0] = p->x, out[1] = p->y, out[2] = 1.0;
+  return out;
+}
+
+//! Position of vertex i: [x, y, z].
+EMSCRIPTEN_KEEPALIVE const double* nl_vertex_position(int i) {
+  static double out[3];
+  const Vec3 p = lab.mesh && i >= 0 && Index(i) < lab.mesh->nVertices() ? lab.mesh->position(Index(i)) : Vec3(0.0);
+  out[0] = p.x, out[1] = p.y, out[2] = p.z;
+  return out;
+}
+
+//! Normal of vertex i under the scheme with CLI id `scheme`: [x, y, z, defined].
+EMSCRIPTEN_KEEPALIVE const double* nl_vertex_normal(int i, const char* scheme) {
+  static double out[4];
+  out[0] = out[1] = out[2] = out[3] = 0.0;
+  const auto s = ddg::schemeFromId(scheme);
+  if (lab.mesh && s && i >= 0 && Index(i) < lab.mesh->nVertices())
+    if (const auto n = lab.normals[std::size_t(*s)].at(Index(i))) out[0] = n->x, out[1] = n->y, out[2] = n->z, out[3] = 1.0;
+  return out;
+}
+
+//! Flips up to `count` random edges (seeded), no vertex moving; returns how many were flipped.
+EMSCRIPTEN_KEEPALIVE int nl_flip_edges(int seed, int count) { return flipEdges(std::uint64_t(std::max(seed, 0)), std::size_t(std::max(count, 0))); }
+
 //! The state that matters, as JSON.
 EMSCRIPTEN_KEEPALIVE const char* nl_state() {
   static std::string json;
@@ -571,7 +808,9 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          ",\"heatmap\":" + (lab.heatmap ? "true" : "false") + ",\"hoverVertex\":" + (lab.hoverVertex < 0 ? std::string("null") : std::to_string(lab.hoverVertex)) +
          ",\"stats\":" + stats + ",\"undefined\":" +
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
-         ",\"error\":\"" + jsonEscape(lab.error) + "\"}";
+         ",\"error\":\"" + jsonEscape(lab.error) + "\",\"tool\":\"" + (lab.dragTool ? "drag" : "orbit") + "\",\"area\":" + number(lab.area) +
+         ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + "}";
   return json.c_str();
 }
 
@@ -586,8 +825,8 @@ int main() {
   if (!lab.window) return 1;
   glfwMakeContextCurrent(lab.window);
   // Installed before ImGui's, which chains to it.
-  glfwSetKeyCallback(lab.window, [](GLFWwindow*, int key, int, int action, int) {
-    if (action == GLFW_PRESS) lab.keyPresses.push_back(key);
+  glfwSetKeyCallback(lab.window, [](GLFWwindow*, int key, int, int action, int mods) {
+    if (action == GLFW_PRESS) lab.keyPresses.emplace_back(key, mods);
   });
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();

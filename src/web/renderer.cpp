@@ -51,10 +51,11 @@ bool Renderer::init() {
   if (!meshProgram_ || !lineProgram_) return false;
   glGenVertexArrays(1, &meshVao_);
   glGenVertexArrays(1, &wireVao_);
-  glGenVertexArrays(1, &glyphVao_);
-  GLuint buffers[6];
-  glGenBuffers(6, buffers);
-  positionVbo_ = buffers[0], attributeVbo_ = buffers[1], triangleIbo_ = buffers[2], wireIbo_ = buffers[3], wireColorVbo_ = buffers[4], glyphVbo_ = buffers[5];
+  GLuint buffers[5];
+  glGenBuffers(5, buffers);
+  positionVbo_ = buffers[0], attributeVbo_ = buffers[1], triangleIbo_ = buffers[2], wireIbo_ = buffers[3], wireColorVbo_ = buffers[4];
+  initLines(glyphs_);
+  initLines(overlay_);
 
   glBindVertexArray(meshVao_);
   glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
@@ -75,14 +76,46 @@ bool Renderer::init() {
   glDisableVertexAttribArray(1);  // its colour is the generic attribute value set in draw()
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, wireIbo_);
 
-  glBindVertexArray(glyphVao_);
-  glBindBuffer(GL_ARRAY_BUFFER, glyphVbo_);  // interleaved position, colour
+  glBindVertexArray(0);
+  return true;
+}
+
+void Renderer::initLines(Lines& l) {
+  glGenVertexArrays(1, &l.vao);
+  glGenBuffers(1, &l.vbo);
+  glBindVertexArray(l.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, l.vbo);  // interleaved position, colour
   glEnableVertexAttribArray(0);
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
   glBindVertexArray(0);
-  return true;
+}
+
+void Renderer::setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) {
+  std::vector<float> data;
+  data.reserve(6 * points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const glm::vec3& c = colors[i / 2];
+    data.insert(data.end(), {points[i].x, points[i].y, points[i].z, c.x, c.y, c.z});
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, l.vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
+  l.count = GLsizei(points.size());
+}
+
+void Renderer::setGlyphs(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) { setLines(glyphs_, points, colors); }
+void Renderer::setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) { setLines(overlay_, points, colors); }
+
+void Renderer::updateVertex(ddg::Index v, const glm::vec3& position) {
+  glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
+  glBufferSubData(GL_ARRAY_BUFFER, GLintptr(v) * 3 * GLintptr(sizeof(float)), 3 * sizeof(float), &position.x);
+}
+
+void Renderer::updateVertexAttributes(ddg::Index v, const ddg::Vec3& normal, float value, std::uint8_t defined) {
+  const float data[5] = {float(normal.x), float(normal.y), float(normal.z), value, float(defined)};
+  glBindBuffer(GL_ARRAY_BUFFER, attributeVbo_);
+  glBufferSubData(GL_ARRAY_BUFFER, GLintptr(v) * 5 * GLintptr(sizeof(float)), sizeof data, data);
 }
 
 void Renderer::setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin) {
@@ -109,7 +142,7 @@ void Renderer::setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin) {
   glBindVertexArray(0);
   triangleIndexCount_ = GLsizei(triangles.size());
   edgeIndexCount_ = GLsizei(edges.size());
-  glyphVertexCount_ = 0;
+  glyphs_.count = overlay_.count = 0;
 }
 
 void Renderer::setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined) {
@@ -118,18 +151,6 @@ void Renderer::setVertexAttributes(const std::vector<ddg::Vec3>& normals, const 
   for (std::size_t v = 0; v < vertexCount_; ++v) data.insert(data.end(), {float(normals[v].x), float(normals[v].y), float(normals[v].z), values[v], float(defined[v])});
   glBindBuffer(GL_ARRAY_BUFFER, attributeVbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
-}
-
-void Renderer::setGlyphs(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) {
-  std::vector<float> data;
-  data.reserve(6 * points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const glm::vec3& c = colors[i / 2];
-    data.insert(data.end(), {points[i].x, points[i].y, points[i].z, c.x, c.y, c.z});
-  }
-  glBindBuffer(GL_ARRAY_BUFFER, glyphVbo_);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
-  glyphVertexCount_ = GLsizei(points.size());
 }
 
 void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const DrawSettings& s) const {
@@ -150,9 +171,15 @@ void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const Dr
     glVertexAttrib3f(1, 0.12f, 0.12f, 0.14f);  // context state, not the VAO's: set it each time
     glDrawElements(GL_LINES, edgeIndexCount_, GL_UNSIGNED_INT, nullptr);
   }
-  if (s.glyphs && glyphVertexCount_ > 0) {
-    glBindVertexArray(glyphVao_);
-    glDrawArrays(GL_LINES, 0, glyphVertexCount_);
+  if (s.glyphs && glyphs_.count > 0) {
+    glBindVertexArray(glyphs_.vao);
+    glDrawArrays(GL_LINES, 0, glyphs_.count);
+  }
+  if (overlay_.count > 0) {  // over everything: the arrows must show through the surface
+    glDisable(GL_DEPTH_TEST);
+    glBindVertexArray(overlay_.vao);
+    glDrawArrays(GL_LINES, 0, overlay_.count);
+    glEnable(GL_DEPTH_TEST);
   }
   glBindVertexArray(0);
 }

@@ -25,13 +25,24 @@ public:
   void setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined);
   //! Glyph segments: pairs of points, one colour per segment.
   void setGlyphs(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
+  //! Segments drawn over everything (the drag demo's gradient arrows), same layout as the glyphs.
+  void setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
+  //! A moved vertex: its position, and its shading attributes, changed in place (no full upload).
+  void updateVertex(ddg::Index v, const glm::vec3& position);
+  void updateVertexAttributes(ddg::Index v, const ddg::Vec3& normal, float value, std::uint8_t defined);
   void draw(const glm::mat4& view, const glm::mat4& projection, const DrawSettings& s) const;
 
 private:
   GLuint meshProgram_ = 0, lineProgram_ = 0;
   GLuint meshVao_ = 0, positionVbo_ = 0, attributeVbo_ = 0, triangleIbo_ = 0;
   GLuint wireVao_ = 0, wireIbo_ = 0, wireColorVbo_ = 0;
-  GLuint glyphVao_ = 0, glyphVbo_ = 0;
-  GLsizei triangleIndexCount_ = 0, edgeIndexCount_ = 0, glyphVertexCount_ = 0;
+  struct Lines {
+    GLuint vao = 0, vbo = 0;
+    GLsizei count = 0;
+  };
+  void initLines(Lines& l);
+  void setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
+  Lines glyphs_, overlay_;
+  GLsizei triangleIndexCount_ = 0, edgeIndexCount_ = 0;
   std::size_t vertexCount_ = 0;
 };

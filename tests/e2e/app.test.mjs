@@ -210,6 +210,83 @@ try {
     await page.waitForFunction(() => window.normalsLab.state().hoverVertex === null, null, { timeout: 30000 });
   });
 
+  await check('dragging a vertex with the mouse follows the area gradient, and the two gradients agree', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
+    await page.mouse.move(900, 400);
+    await page.keyboard.press('d');
+    await page.waitForFunction(() => window.normalsLab.state().tool === 'drag');
+    // The visible vertex nearest the middle of the free part of the canvas.
+    const i = await page.evaluate(() => {
+      let best = -1, bestD = Infinity;
+      for (let v = 0; v < window.normalsLab.state().vertices; ++v) {
+        const p = window.normalsLab.vertexScreenPosition(v);
+        if (!p) continue;
+        const d = Math.hypot(p.x - 750, p.y - 375);
+        if (d < bestD) bestD = d, best = v;
+      }
+      return best;
+    });
+    assert.ok(i >= 0, 'no visible vertex');
+    const at = await page.evaluate((v) => window.normalsLab.vertexScreenPosition(v), i);
+    const p0 = await page.evaluate((v) => window.normalsLab.vertexPosition(v), i);
+    const area0 = (await state()).area;
+    await page.mouse.move(at.x, at.y);
+    await frames(1);
+    await page.mouse.down();
+    await frames(2);
+    const g0 = (await state()).areaGradient;  // the gradient where the drag starts
+    await page.mouse.move(at.x + 6, at.y - 4, { steps: 3 });
+    await frames(1);
+    await page.mouse.up();
+    await frames(2);
+    const s = await state();
+    assert.equal(s.dragVertex, i);
+    const p1 = await page.evaluate((v) => window.normalsLab.vertexPosition(v), i);
+    const dp = p1.map((x, k) => x - p0[k]);
+    assert.ok(Math.hypot(...dp) > 1e-4, `the vertex did not move: ${JSON.stringify(dp)}`);
+    // The area changed as the gradient says: along the straight drag, by the mean of the gradients
+    // at both ends dotted with the move (the trapezoid rule, exact to second order).
+    const predicted = dp.reduce((sum, x, k) => sum + x * 0.5 * (g0[k] + s.areaGradient[k]), 0);
+    const dArea = s.area - area0;
+    assert.ok(Math.sign(dArea) === Math.sign(predicted) && Math.abs(dArea - predicted) < 0.05 * Math.abs(dArea), `area ${dArea} vs gradient·move ${predicted}`);
+    // The cotan gradient and the finite differences beside it agree.
+    const g = s.areaGradient, f = s.areaGradientFD;
+    const dot = g.reduce((sum, x, k) => sum + x * f[k], 0), ng = Math.hypot(...g), nf = Math.hypot(...f);
+    assert.ok(ng > 0 && Math.abs(nf / ng - 1) < 1e-6 && dot / (ng * nf) > 1 - 1e-12, `${JSON.stringify(g)} vs ${JSON.stringify(f)}`);
+    await shot('drag');
+    await page.keyboard.press('Control+z');
+    await page.waitForFunction((v) => window.normalsLab.vertexPosition(v)[0] !== undefined, i);
+    await frames(1);
+    assert.deepEqual(await page.evaluate((v) => window.normalsLab.vertexPosition(v), i), p0);
+    await page.keyboard.press('d');
+    await page.waitForFunction(() => window.normalsLab.state().tool === 'orbit');
+  });
+
+  await check('a seeded edge flip changes equally-weighted normals and moves no vertex', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
+    const before = await page.evaluate(() => {
+      const out = [];
+      for (let v = 0; v < window.normalsLab.state().vertices; ++v) out.push([window.normalsLab.vertexPosition(v), window.normalsLab.vertexNormal(v, 'equally-weighted')]);
+      return out;
+    });
+    const flipped = await page.evaluate(() => window.normalsLab.flipEdges(7, 20));
+    assert.ok(flipped > 0 && flipped <= 20, `flipped ${flipped}`);
+    const after = await page.evaluate(() => {
+      const out = [];
+      for (let v = 0; v < window.normalsLab.state().vertices; ++v) out.push([window.normalsLab.vertexPosition(v), window.normalsLab.vertexNormal(v, 'equally-weighted')]);
+      return out;
+    });
+    assert.equal(after.length, before.length);
+    let changed = 0;
+    for (let v = 0; v < before.length; ++v) {
+      assert.deepEqual(after[v][0], before[v][0], `vertex ${v} moved`);
+      const c = before[v][1].reduce((sum, x, k) => sum + x * after[v][1][k], 0);
+      if (c < Math.cos((0.01 * Math.PI) / 180)) ++changed;
+    }
+    assert.ok(changed > 0, 'no equally-weighted normal changed');
+    await shot('flipped');
+  });
+
   await check('high-DPI screens and window resizes get a canvas of device pixels', async () => {
     const hidpi = await browser.newPage({ viewport: { width: 800, height: 600 }, deviceScaleFactor: 2 });
     hidpi.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
