@@ -14,26 +14,6 @@ Vec3 totalVectorArea(const SurfaceMesh& m) {
   return sum;
 }
 
-// A patch spanning the circle of n points in z = 0: `rings` rings of quads shrinking to an apex,
-// ring k at height lift(r_k). Flat when lift is 0, a dome otherwise; the boundary loop is the same.
-PolygonSoup patchOnCircle(int n, int rings, const std::function<double(double)>& lift) {
-  PolygonSoup s;
-  for (int k = 0; k < rings; ++k) {
-    const double r = 1.0 - double(k) / rings;
-    for (int i = 0; i < n; ++i) {
-      const double t = 2 * std::numbers::pi * i / n;
-      s.positions.push_back(Vec3(r * std::cos(t), r * std::sin(t), k == 0 ? 0.0 : lift(r)));
-    }
-  }
-  s.positions.push_back(Vec3(0, 0, lift(0.0)));
-  const Index apex = Index(s.positions.size() - 1);
-  auto id = [&](int k, int i) { return Index(k * n + (i % n)); };
-  for (int k = 0; k + 1 < rings; ++k)
-    for (int i = 0; i < n; ++i) s.addFace({id(k, i), id(k, i + 1), id(k + 1, i + 1), id(k + 1, i)});
-  for (int i = 0; i < n; ++i) s.addFace({id(rings - 1, i), id(rings - 1, i + 1), apex});
-  return s;
-}
-
 // Exercise 2.1: the signed areas of the triangles (q, p_i, p_{i+1}) sum to the polygon's area,
 // wherever q lies in the plane, for either orientation.
 TEST(Homework, Ex2_1_SignedTriangleAreasSumToPolygonArea) {
@@ -61,9 +41,9 @@ TEST(Homework, Ex2_1_SignedTriangleAreasSumToPolygonArea) {
 // Exercise 2.2: the vector area of a surface depends only on its boundary.
 TEST(Homework, Ex2_2_VectorAreaDependsOnlyOnTheBoundary) {
   const int n = 24;
-  const SurfaceMesh disk{patchOnCircle(n, 6, [](double) { return 0.0; })};
-  const SurfaceMesh dome{patchOnCircle(n, 6, [](double r) { return std::sqrt(1 - r * r); })};
-  PolygonSoup wavySoup = patchOnCircle(n, 6, [](double r) { return 0.3 * std::sin(9 * r); });
+  const SurfaceMesh disk{diskPatch(n, 6, [](double) { return 0.0; })};
+  const SurfaceMesh dome{diskPatch(n, 6, [](double r) { return std::sqrt(1 - r * r); })};
+  PolygonSoup wavySoup = diskPatch(n, 6, [](double r) { return 0.3 * std::sin(9 * r); });
   test::jitter(wavySoup, 0.05, 3);  // moves the boundary too: rebuild it on the circle below
   for (int i = 0; i < n; ++i) {
     const double t = 2 * std::numbers::pi * i / n;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <map>
 
 #include <glm/geometric.hpp>
@@ -57,6 +58,35 @@ PolygonSoup irregularSphere(int level, std::uint64_t seed) {
     p = glm::normalize(p + d - glm::dot(d, p) * p);
   }
   flipRandomEdges(s, seed, s.nFaces() / 8);
+  return s;
+}
+
+PolygonSoup diskPatch(int n, int rings, double (*lift)(double r)) {
+  PolygonSoup s;
+  for (int k = 0; k < rings; ++k) {
+    const double r = 1.0 - double(k) / rings;
+    for (int i = 0; i < n; ++i) {
+      const double t = 2 * std::numbers::pi * i / n;
+      s.positions.push_back(Vec3(r * std::cos(t), r * std::sin(t), k == 0 ? 0.0 : lift(r)));
+    }
+  }
+  s.positions.push_back(Vec3(0, 0, lift(0.0)));
+  const Index apex = Index(s.positions.size() - 1);
+  auto id = [&](int k, int i) { return Index(k * n + (i % n)); };
+  for (int k = 0; k + 1 < rings; ++k)
+    for (int i = 0; i < n; ++i) s.addFace({id(k, i), id(k, i + 1), id(k + 1, i + 1), id(k + 1, i)});
+  for (int i = 0; i < n; ++i) s.addFace({id(rings - 1, i), id(rings - 1, i + 1), apex});
+  return s;
+}
+
+PolygonSoup oneRing(int valence, double height) {
+  PolygonSoup s;
+  s.positions.push_back(Vec3(0, 0, height));
+  for (int i = 0; i < valence; ++i) {
+    const double t = 2 * std::numbers::pi * i / valence;
+    s.positions.push_back(Vec3(std::cos(t), std::sin(t), 0.0));
+  }
+  for (int i = 0; i < valence; ++i) s.addFace({0, Index(1 + i), Index(1 + (i + 1) % valence)});
   return s;
 }
 

@@ -21,4 +21,11 @@ PolygonSoup gridPlane(int nx, int ny, bool quads, Diagonals diagonals = Diagonal
 //! The cube [−1,1]³, each face an n × n grid split into triangles by `diagonals` (quads if `quads`).
 PolygonSoup cube(int n, bool quads, Diagonals diagonals = Diagonals::Random, std::uint64_t seed = 1);
 
+//! A patch spanning the circle of n points in z = 0: `rings` rings of quads shrinking to an apex,
+//! ring k at height lift(r_k) (r from 1 at the boundary to 0 at the apex). Flat when lift is 0, a dome
+//! otherwise: the boundary loop is the same (Exercise 2.2).
+PolygonSoup diskPatch(int n, int rings, double (*lift)(double r));
+//! One vertex at (0, 0, height) joined to a ring of `valence` points on the unit circle: a one-ring.
+PolygonSoup oneRing(int valence, double height);
+
 }  // namespace ddg

@@ -28,6 +28,7 @@
 #include "normals.h"
 #include "obj_io.h"
 #include "renderer.h"
+#include "shapes.h"
 #include "surfaces.h"
 #include "tessellation.h"
 
@@ -82,6 +83,10 @@ struct Lab {
   std::vector<std::pair<Index, Vec3>> undo;  // (vertex, position before the drag)
   double area = 0.0, volume = 0.0;
   Vec3 areaGradient{0.0}, areaGradientFD{0.0}, volumeGradient{0.0}, volumeGradientFD{0.0};
+  // Exercise scenes: the current one (or none), Exercise 2.1's point q, the mesh's total vector area.
+  int scene = -1;
+  glm::vec2 sceneQ{0.3f, 0.4f};
+  Vec3 vectorArea{0.0};
   // The tessellation lab: how far each scheme's normals moved at the last edge flips.
   std::string flipReport;
   int flipSeed = 1;
@@ -125,6 +130,9 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   if (!keepView) lab.camera.reset(std::max(float(0.5 * glm::length(hi - lo)), 1e-6f));
   lab.area = ddg::totalArea(mesh);
   lab.volume = ddg::enclosedVolume(mesh);
+  lab.vectorArea = Vec3(0.0);
+  for (Index f = 0; f < mesh.nFaces(); ++f) lab.vectorArea += ddg::faceVectorArea(mesh, f);
+  lab.scene = -1;
   lab.mesh = std::move(mesh);
   lab.meshId = std::move(id);
   lab.hoverVertex = lab.dragVertex = -1;
@@ -135,10 +143,60 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   lab.attributesDirty = lab.glyphsDirty = lab.fitHeatRange = true;
 }
 
+// The homework's exercises as small scenes: a mesh, one paragraph, the formula it demonstrates.
+struct Scene {
+  const char* id;
+  const char* title;
+  const char* text;
+  ddg::PolygonSoup (*build)();
+};
+const Scene kScenes[] = {
+    {"polygon", "Exercise 2.1: signed areas from any point q",
+     "The triangles (q, p_i, p_i+1) are counted with sign: positive (blue) where they turn like the polygon, negative "
+     "(vermillion) where they turn back. Move q anywhere, even outside: their sum stays the polygon's area, "
+     "A = 1/2 sum ((p_i - q) x (p_i+1 - q)) . N.",
+     [] {
+       ddg::PolygonSoup s;
+       s.positions = {Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 1, 0), Vec3(1, 1, 0), Vec3(1, 2, 0), Vec3(0, 2, 0)};
+       s.addFace({0, 1, 2, 3, 4, 5});
+       return s;
+     }},
+    {"patch", "Exercise 2.2: the vector area depends only on the boundary",
+     "A dome spanning a fixed circle. Drag its interior vertices (D): the area changes, the vector area "
+     "1/2 sum over faces of A_f N_f does not - it is 1/2 the integral of the boundary loop, x cross dx.",
+     [] { return ddg::diskPatch(16, 5, [](double r) { return 0.8 * std::sqrt(1 - r * r); }); }},
+    {"band", "Exercise 2.2: a circular band has zero vector area",
+     "A cylinder without caps: its two boundary circles run opposite ways, so the vector area is zero however the band "
+     "is shaped. Drag vertices and watch it stay (near) zero.",
+     [] { return ddg::makeShape("cylinder", {8, ddg::Tessellation::Regular, 1}).soup; }},
+    {"triangle", "Exercise 2.3: the area gradient of a triangle",
+     "Drag a corner: the gradient of the area with respect to it is 1/2 u-perp, the opposite edge turned a quarter "
+     "toward the corner, half its length (the orange arrow). Moving the corner along the edge changes nothing.",
+     [] {
+       ddg::PolygonSoup s;
+       s.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.3, 0.8, 0)};
+       s.addFace({0, 1, 2});
+       return s;
+     }},
+    {"one-ring", "Exercise 2.4: the cotan formula on a one-ring",
+     "Drag the centre: each face adds its 1/2 u-perp, and together they make 1/2 sum (cot a_j + cot b_j)(p - p_j). "
+     "The weights cot a_j + cot b_j are written on the edges; the two gradients in the panel agree.",
+     [] { return ddg::oneRing(6, 0.4); }},
+};
+
 // Procedural ids: SHAPE:RESOLUTION:TESSELLATION:SEED[:quads], e.g. cube:2:random-flips:1 (the CLI's
 // generate options). The exact normals come along, for the heatmap.
 bool loadProcedural(const std::string& id) {
   const auto p = split(id, ':');
+  if (p.size() == 2 && p[0] == "scene") {
+    for (int k = 0; k < int(std::size(kScenes)); ++k)
+      if (p[1] == kScenes[k].id) {
+        setMesh(ddg::SurfaceMesh{kScenes[k].build()}, id, std::nullopt);
+        lab.scene = k;
+        return true;
+      }
+    return false;
+  }
   if (p.empty() || ddg::tessellationsOf(p[0]).empty()) return false;
   ddg::ShapeOptions options;
   options.resolution = p.size() > 1 ? std::atoi(p[1].c_str()) : 0;
@@ -259,10 +317,17 @@ std::optional<glm::vec2> screenPosition(Index v) {
 void moveVertex(Index v, const Vec3& p) {
   auto& m = *lab.mesh;
   const Vec3 old = m.position(v);
+  auto vectorAreaAround = [&] {
+    Vec3 sum(0.0);
+    for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c) sum += ddg::faceVectorArea(m, m.face(*c));
+    return sum;
+  };
   try {
     const double area = ddg::areaAround(m, v, p) - ddg::areaAround(m, v, old), volume = ddg::volumeAround(m, v, p) - ddg::volumeAround(m, v, old);
+    const Vec3 before = vectorAreaAround();
     m.setPosition(v, p);
     lab.area += area, lab.volume += volume;
+    lab.vectorArea += vectorAreaAround() - before;
   } catch (const ddg::MeshError& e) {
     lab.error = e.what();
     return;
@@ -285,11 +350,18 @@ void undoLastMove() {
   lab.attributesDirty = true;  // the statistics, over the whole mesh
 }
 
+void sceneOverlay(std::vector<glm::vec3>& points, std::vector<glm::vec3>& colors);
+
 // The gradients at the dragged vertex, by their formulas and by finite differences, and the arrows
 // that show them: the total area gradient and each face's own ½u⊥ (orange), the volume gradient
 // ⅓ Σ A N (blue) beside the area-weighted normal (green).
 void updateDragDemo() {
-  if (lab.dragVertex < 0) return;
+  if (lab.dragVertex < 0) {
+    std::vector<glm::vec3> points, colors;
+    sceneOverlay(points, colors);
+    lab.renderer.setOverlay(points, colors);
+    return;
+  }
   const auto& m = *lab.mesh;
   const Index v = Index(lab.dragVertex);
   lab.areaGradient = m.isTriangleMesh() ? ddg::areaGradientCotan(m, v) : ddg::areaGradient(m, v);
@@ -298,7 +370,10 @@ void updateDragDemo() {
   lab.volumeGradientFD = ddg::volumeGradientFiniteDifference(m, v, 1e-6 * lab.meanEdge);
   std::vector<glm::vec3> points, colors;
   const glm::vec3 p(m.position(v) - lab.origin);
-  const double scale = 2.0 * lab.meanEdge / std::max(glm::length(lab.areaGradient), 1e-300);
+  // One scale for the total and the faces' parts (largest arrow 2 mean edges), so they add up on screen.
+  double longest = glm::length(lab.areaGradient);
+  for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c) longest = std::max(longest, glm::length(ddg::cornerAreaGradient(m, *c)));
+  const double scale = 2.0 * lab.meanEdge / std::max(longest, 1e-300);
   auto arrow = [&](const glm::vec3& from, const Vec3& vector, double s, const glm::vec3& colour) {
     points.push_back(from);
     points.push_back(from + glm::vec3(s * vector));
@@ -315,7 +390,58 @@ void updateDragDemo() {
   }
   arrow(p, lab.volumeGradient, 2.0 * lab.meanEdge / std::max(glm::length(lab.volumeGradient), 1e-300), blue);
   if (const auto n = lab.normals[std::size_t(ddg::Scheme::AreaWeighted)].at(v)) arrow(p, *n, 1.5 * lab.meanEdge, green);
+  sceneOverlay(points, colors);
   lab.renderer.setOverlay(points, colors);
+}
+
+// What the current exercise scene draws: Exercise 2.1's signed triangles from q; the vector area
+// arrow of Exercise 2.2 (from the centroid, scaled to the mesh); the cotan weights of Exercise 2.4.
+void sceneOverlay(std::vector<glm::vec3>& points, std::vector<glm::vec3>& colors) {
+  if (lab.scene < 0) return;
+  const auto& m = *lab.mesh;
+  const std::string id = kScenes[lab.scene].id;
+  if (id == "polygon") {
+    const std::vector<Vec3> polygon = ddg::facePolygon(m, 0);
+    const Vec3 q(lab.sceneQ.x, lab.sceneQ.y, 0.0);
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      const Vec3 &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
+      const bool positive = glm::cross(a - q, b - q).z >= 0.0;
+      const glm::vec3 colour = positive ? glm::vec3(0.0f, 0.447f, 0.698f) : glm::vec3(0.835f, 0.369f, 0.0f);
+      for (const auto& [from, to] : {std::pair{q, a}, std::pair{a, b}, std::pair{b, q}}) {
+        points.push_back(glm::vec3(from - lab.origin) + glm::vec3(0, 0, 0.01f));
+        points.push_back(glm::vec3(to - lab.origin) + glm::vec3(0, 0, 0.01f));
+        colors.push_back(colour);
+      }
+    }
+  }
+  if (id == "patch" || id == "band") {
+    Vec3 centroid(0.0);
+    for (const Vec3& x : m.positions()) centroid += x;
+    centroid /= double(m.nVertices());
+    const glm::vec3 from(centroid - lab.origin);
+    points.push_back(from);
+    points.push_back(from + glm::vec3(lab.vectorArea / std::max(std::sqrt(lab.area), 1e-300)));
+    colors.push_back(glm::vec3(0.8f, 0.475f, 0.655f));
+  }
+}
+
+// Exercise 2.4's cotan weights, written at the midpoints of the dragged vertex's edges.
+void cotanLabels() {
+  if (lab.scene < 0 || std::string(kScenes[lab.scene].id) != "one-ring" || lab.dragVertex < 0) return;
+  const auto& m = *lab.mesh;
+  const Index v = Index(lab.dragVertex);
+  const glm::mat4 vp = lab.camera.projection(float(lab.width) / float(lab.height)) * lab.camera.view();
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c) {
+    const Index h = *c;
+    const double weight = ddg::cotanOpposite(m, h) + (m.isBoundary(h) ? 0.0 : ddg::cotanOpposite(m, m.twin(h)));
+    const glm::vec4 clip = vp * glm::vec4(glm::vec3(0.5 * (m.position(v) + m.position(m.tipVertex(h))) - lab.origin), 1.0f);
+    if (clip.w <= 0.0f) continue;
+    const ImVec2 at((clip.x / clip.w + 1.0f) * 0.5f * lab.width, (1.0f - clip.y / clip.w) * 0.5f * lab.height);
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f", weight);
+    dl->AddText(at, IM_COL32(20, 20, 30, 255), text);
+  }
 }
 
 // The tessellation lab: flip random edges (no vertex moves) and say how far each scheme's normals moved.
@@ -605,6 +731,23 @@ void panel() {
     ImGui::PlotHistogram("##histogram", lab.histogram.data(), int(lab.histogram.size()), 0, "vertices per bin", 0.0f, FLT_MAX, ImVec2(0, 60));
   }
 
+  if (ImGui::CollapsingHeader("Exercises", ImGuiTreeNodeFlags_DefaultOpen)) {
+    for (int n = 0; n < int(std::size(kScenes)); ++n)
+      if (ImGui::Selectable(kScenes[n].title, lab.scene == n)) loadProcedural(std::string("scene:") + kScenes[n].id), lab.dragTool = n != 0;
+    if (lab.scene >= 0) {
+      ImGui::Separator();
+      ImGui::TextWrapped("%s", kScenes[lab.scene].text);
+      if (std::string(kScenes[lab.scene].id) == "polygon") {
+        ImGui::DragFloat2("q", &lab.sceneQ.x, 0.01f, -3.0f, 5.0f);
+        const std::vector<Vec3> polygon = ddg::facePolygon(*lab.mesh, 0);
+        ImGui::Text("sum of signed areas %.12f", ddg::signedArea(polygon, Vec3(lab.sceneQ.x, lab.sceneQ.y, 0.0), Vec3(0, 0, 1)));
+        ImGui::Text("polygon area        %.12f", glm::length(ddg::vectorArea(polygon)));
+      }
+      const Vec3& a = lab.vectorArea;
+      ImGui::Text("vector area (% .6f, % .6f, % .6f)", a.x, a.y, a.z);
+    }
+  }
+
   if (ImGui::CollapsingHeader("Drag a vertex: the area gradient", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (ImGui::Checkbox("drag tool (D)", &lab.dragTool)) {}
     ImGui::SameLine();
@@ -680,6 +823,7 @@ void frame() {
   if (lab.attributesDirty) updateAttributes();
   if (lab.glyphsDirty) updateGlyphs();
   updateDragDemo();
+  cotanLabels();
 
   ImGui::Render();
   glViewport(0, 0, lab.width, lab.height);
@@ -810,7 +954,8 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"tool\":\"" + (lab.dragTool ? "drag" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
-         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + "}";
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
+         (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + "}";
   return json.c_str();
 }
 

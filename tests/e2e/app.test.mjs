@@ -287,6 +287,37 @@ try {
     await shot('flipped');
   });
 
+  await check('the exercise scenes open from a link, and the patch keeps its vector area while its interior moves', async () => {
+    for (const scene of ['polygon', 'patch', 'band', 'triangle', 'one-ring'])
+      assert.ok(await page.evaluate((id) => window.normalsLab.loadShape('scene:' + id), scene), scene);
+    assert.equal((await state()).scene, 'one-ring');
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:band')));
+    assert.ok(Math.hypot(...(await state()).vectorArea) < 1e-12);
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:patch')));
+    const s0 = await state();
+    await page.mouse.move(900, 400);
+    if (s0.tool !== 'drag') await page.keyboard.press('d');
+    await page.waitForFunction(() => window.normalsLab.state().tool === 'drag');
+    // Grab the apex (the last vertex, an interior one) and pull it.
+    const apex = s0.vertices - 1;
+    const at = await page.evaluate((v) => window.normalsLab.vertexScreenPosition(v), apex);
+    assert.ok(at, 'the apex is not visible');
+    await page.mouse.move(at.x, at.y);
+    await frames(1);
+    await page.mouse.down();
+    await frames(1);
+    await page.mouse.move(at.x + 15, at.y + 20, { steps: 3 });
+    await frames(1);
+    await page.mouse.up();
+    await frames(2);
+    const s1 = await state();
+    assert.equal(s1.dragVertex, apex);
+    assert.ok(Math.abs(s1.area - s0.area) > 1e-4, 'the area did not change');
+    for (let k = 0; k < 3; ++k) assert.ok(Math.abs(s1.vectorArea[k] - s0.vectorArea[k]) < 1e-12, `vector area ${s0.vectorArea} → ${s1.vectorArea}`);
+    await shot('exercise-patch');
+    await page.keyboard.press('d');
+  });
+
   await check('high-DPI screens and window resizes get a canvas of device pixels', async () => {
     const hidpi = await browser.newPage({ viewport: { width: 800, height: 600 }, deviceScaleFactor: 2 });
     hidpi.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
