@@ -85,6 +85,7 @@ struct Lab {
   Vec3 areaGradient{0.0}, areaGradientFD{0.0}, volumeGradient{0.0}, volumeGradientFD{0.0};
   // Exercise scenes: the current one (or none), Exercise 2.1's point q, the mesh's total vector area.
   int scene = -1;
+  double recomputeMs = 0.0, localUpdateMs = 0.0;  // the panel's performance line
   glm::vec2 sceneQ{0.3f, 0.4f};
   Vec3 vectorArea{0.0};
   // The tessellation lab: how far each scheme's normals moved at the last edge flips.
@@ -123,7 +124,12 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   for (Index h = 0; h < mesh.nHalfedges(); ++h) edgeSum += glm::length(mesh.position(mesh.tipVertex(h)) - mesh.position(mesh.tailVertex(h)));
   lab.meanEdge = edgeSum / std::max<Index>(mesh.nHalfedges(), 1);
   lab.origin = 0.5 * (lo + hi);
-  lab.normals = ddg::allVertexNormals(mesh);
+  {
+    // The performance line: what one full recompute of all six schemes costs on this mesh, here.
+    const double t0 = emscripten_get_now();
+    lab.normals = ddg::allVertexNormals(mesh);
+    lab.recomputeMs = emscripten_get_now() - t0;
+  }
   lab.exact = std::move(exact);
   if (!lab.exact && lab.heatB == kExact) lab.heatB = int(ddg::Scheme::AngleWeighted);
   lab.renderer.setMesh(mesh, lab.origin);
@@ -334,7 +340,10 @@ void moveVertex(Index v, const Vec3& p) {
   }
   lab.renderer.updateVertex(v, glm::vec3(p - lab.origin));
   const auto& selected = lab.normals[std::size_t(lab.scheme)];
-  for (Index u : ddg::updateNormalsAround(m, v, lab.normals)) {
+  const double t0 = emscripten_get_now();
+  const auto affected = ddg::updateNormalsAround(m, v, lab.normals);
+  lab.localUpdateMs = emscripten_get_now() - t0;
+  for (Index u : affected) {
     const auto a = heatNormals(lab.heatA).at(u), b = heatNormals(lab.heatB).at(u);
     const float value = a && b ? float(ddg::angleBetween(*a, *b) * 180.0 / M_PI) : 0.0f;
     lab.renderer.updateVertexAttributes(u, selected.normal[u], value, lab.heatmap ? std::uint8_t(a && b) : selected.defined[u]);
@@ -638,6 +647,7 @@ void panel() {
   ImGui::SetNextWindowSize(ImVec2(380 * k, 0), relayout);
   ImGui::Begin("Normals Lab");
   ImGui::Text("%s: %u vertices, %u faces", lab.meshId.c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
+  ImGui::TextDisabled("all six schemes: %.1f ms per recompute; last local update %.3f ms", lab.recomputeMs, lab.localUpdateMs);
   if (!lab.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1));
     ImGui::TextWrapped("%s", lab.error.c_str());
@@ -954,7 +964,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"tool\":\"" + (lab.dragTool ? "drag" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
-         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + "}";
   return json.c_str();
 }

@@ -99,6 +99,37 @@ try {
     await page.waitForFunction((w) => window.normalsLab.state().wireframe === w, before.wireframe);
   });
 
+  await check('F, G and the camera (orbit, zoom, R) change the picture and the link', async () => {
+    await page.mouse.move(900, 400);
+    const a = await shot('before-flat');
+    await page.keyboard.press('f');
+    await page.waitForFunction(() => window.normalsLab.state().flat === true);
+    const b = await shot('flat');
+    assert.ok(differ(a, b), 'flat shading looks the same');
+    await page.keyboard.press('f');
+    await page.keyboard.press('g');
+    await page.waitForFunction(() => window.normalsLab.state().glyphs === true);
+    const c = await shot('glyphs');
+    assert.ok(differ(a, c), 'glyphs do not show');
+    await page.keyboard.press('g');
+    await page.waitForFunction(() => window.normalsLab.state().glyphs === false);
+    const cam = async () => (await page.evaluate(() => location.hash)).match(/cam=([^&]*)/)[1];
+    const cam0 = await cam();
+    await page.mouse.move(900, 400);
+    await page.mouse.down();
+    await page.mouse.move(960, 430, { steps: 4 });
+    await page.mouse.up();
+    await frames(2);
+    const cam1 = await cam();
+    assert.notEqual(cam1, cam0, 'orbit did not move the camera');
+    await page.mouse.wheel(0, -300);
+    await frames(2);
+    assert.notEqual(await cam(), cam1, 'the wheel did not zoom');
+    await page.keyboard.press('r');
+    await frames(2);
+    assert.equal(await cam(), cam0);
+  });
+
   await check('setScheme and the URL hash follow the state', async () => {
     assert.equal(await page.evaluate(() => window.normalsLab.setScheme('sphere-inscribed')), true);
     assert.equal(await page.evaluate(() => window.normalsLab.setScheme('gouraud')), false);
@@ -120,6 +151,16 @@ try {
     assert.equal(s.mesh, 'cube:2:random-flips:1');
     assert.equal(s.scheme, 'sphere-inscribed');
     await other.close();
+  });
+
+  await check('a file dropped on the page loads', async () => {
+    await page.evaluate(() => {
+      const data = new DataTransfer();
+      data.items.add(new File(['v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n'], 'dropped.obj'));
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+    });
+    await page.waitForFunction(() => window.normalsLab.state().mesh === 'obj:dropped.obj', null, { timeout: 30000 });
+    assert.equal((await state()).faces, 4);
   });
 
   await check('loadObj of a valid mesh changes the counts', async () => {
