@@ -43,10 +43,11 @@ if(NOT EMSCRIPTEN)
   add_test(NAME core_tests_sanitized COMMAND ${NL_SANITIZE_BUILD_DIR}/bin/core_tests)
   add_test(NAME cli_tests_sanitized COMMAND ${NL_SANITIZE_BUILD_DIR}/bin/cli_tests)
 
-  # The OBJ fuzzer (fuzz preset) for a bounded minute, from the checked-in seeds and the corpus; what
+  # The OBJ fuzzer (fuzz preset) for a bounded minute, seeded (the same inputs in order on every run),
+  # from the checked-in seeds and the corpus; what
   # it finds is left in build/fuzz/work/ (crash-*), to become a corpus file and a fix.
   set(NL_FUZZ_BUILD_DIR "${CMAKE_SOURCE_DIR}/build/fuzz" CACHE PATH "Where the fuzz preset builds")
-  add_test(NAME obj_fuzz COMMAND sh -c "mkdir -p ${NL_FUZZ_BUILD_DIR}/work && exec ${NL_FUZZ_BUILD_DIR}/bin/obj_fuzzer -max_total_time=60 -max_len=4096 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=${NL_FUZZ_BUILD_DIR}/work/ ${NL_FUZZ_BUILD_DIR}/work ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+  add_test(NAME obj_fuzz COMMAND sh -c "mkdir -p ${NL_FUZZ_BUILD_DIR}/work && exec ${NL_FUZZ_BUILD_DIR}/bin/obj_fuzzer -seed=1 -max_total_time=60 -max_len=4096 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=${NL_FUZZ_BUILD_DIR}/work/ ${NL_FUZZ_BUILD_DIR}/work ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 
   add_executable(cli_tests cli_test.cpp)
   target_link_libraries(cli_tests PRIVATE ddg_core GTest::gtest_main)

@@ -33,6 +33,8 @@ std::string outcome(const std::string& bytes, const std::string& name) {
         if (all[s].defined[v]) EXPECT_NEAR(std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z), 1.0, 1e-12) << name;
         else EXPECT_EQ(n, Vec3(0.0)) << name;
       }
+      // The per-vertex form gives the same answer, to the bit (a fuzzer finding).
+      for (Index v = 0; v < mesh.nVertices(); ++v) EXPECT_EQ(vertexNormal(mesh, v, kSchemes[s]), all[s].at(v)) << name << " vertex " << v;
       if (const std::size_t u = all[s].countUndefined()) out << "undefined " << schemeId(kSchemes[s]) << " " << u << "\n";
     }
     for (const auto& w : report.warnings) out << "warning: " << w << "\n";

@@ -44,16 +44,86 @@ std::array<Vec3, kSchemeCount> terms(const FaceFrame& face, const FaceFrame* acr
   return t;
 }
 
-// Running sum of one vertex's terms and of their lengths (to tell cancellation from a true zero).
+// One corner's terms and their lengths (the lengths tell cancellation from a true zero).
+struct CornerTerms {
+  std::array<Vec3, kSchemeCount> term{};
+  std::array<double, kSchemeCount> magnitude{};
+};
+
+// The terms of every corner of face f, computed together. The whole-mesh pass and the per-vertex
+// functions both call this, so that they agree to the last bit. On a triangle the face's quantities
+// are shared by its three corners: n = 2 × vector area is every corner's (u × w), |n| gives the tip
+// angles' sines, the third angle is π minus the other two unless that is small (where subtracting
+// would lose its digits), and the terms' lengths are known without a square root. Other polygons go
+// corner by corner. frameOf(g) gives face g's frame (the face across an edge, for the Gauss term).
+template <class FrameOf>
+void faceCornerTerms(const SurfaceMesh& mesh, Index f, const FaceFrame& frame, const FrameOf& frameOf, unsigned mask, std::vector<CornerTerms>& out) {
+  const Index b = mesh.faceStart()[f], e = mesh.faceStart()[f + 1], degree = e - b;
+  // Only the schemes in `mask` are written (and read by the callers): no clearing of the others.
+  out.resize(degree);
+  if (frame.degenerate) {
+    for (auto& t : out) t = CornerTerms{};
+    return;
+  }
+  const auto& P = mesh.positions();
+  auto gauss = [&](Index h, const Vec3& edge, CornerTerms& t) {
+    if (!(mask & bit(5))) return;
+    t.term[5] = Vec3(0.0), t.magnitude[5] = 0.0;
+    if (mesh.isBoundary(h)) return;
+    const FaceFrame across = frameOf(mesh.face(mesh.twin(h)));
+    if (across.degenerate) return;
+    const Vec3 ehat = glm::normalize(edge);
+    const double dihedral = std::atan2(glm::dot(ehat, glm::cross(frame.normal, across.normal)), glm::dot(frame.normal, across.normal));
+    t.term[5] = -0.5 * dihedral * ehat, t.magnitude[5] = 0.5 * std::abs(dihedral);
+  };
+  if (degree != 3) {
+    for (Index k = 0; k < degree; ++k) {
+      const Index h = b + k;
+      const Vec3& p = P[mesh.tailVertex(h)];
+      const Vec3& next = P[mesh.tailVertex(k + 1 == degree ? b : h + 1)];
+      const Vec3& prev = P[mesh.tailVertex(k == 0 ? e - 1 : h - 1)];
+      const auto t = terms(frame, nullptr, p, next, prev, mask & ~bit(5));
+      for (std::size_t s = 0; s < kSchemeCount; ++s) out[k].term[s] = t[s], out[k].magnitude[s] = glm::length(t[s]);
+      gauss(h, next - p, out[k]);
+    }
+    return;
+  }
+  const Vec3 &a = P[mesh.tailVertex(b)], &bv = P[mesh.tailVertex(b + 1)], &c = P[mesh.tailVertex(b + 2)];
+  const Vec3 ab = bv - a, ac = c - a, bc = c - bv;
+  const Vec3 n = 2.0 * frame.vectorArea;
+  const double twiceArea = 2.0 * frame.area;
+  const double len2[3] = {glm::dot(ab, ab), glm::dot(bc, bc), glm::dot(ac, ac)};          // edges ab, bc, ca
+  const double u2[3] = {len2[0], len2[1], len2[2]}, w2[3] = {len2[2], len2[0], len2[1]};  // each corner's two edges
+  double theta[3] = {0.0, 0.0, 0.0};
+  if (mask & bit(2)) {
+    theta[0] = std::atan2(twiceArea, glm::dot(ab, ac));
+    theta[1] = std::atan2(twiceArea, -glm::dot(ab, bc));
+    theta[2] = std::numbers::pi - theta[0] - theta[1];
+    if (theta[2] < 0.01) theta[2] = std::atan2(twiceArea, glm::dot(ac, bc));
+  }
+  const Vec3 opposite[3] = {-bc, ac, -ab};  // p_next − p_prev at a, b, c
+  const double oppositeLength2[3] = {len2[1], len2[2], len2[0]};
+  const Vec3 outgoing[3] = {ab, bc, -ac};
+  for (int k = 0; k < 3; ++k) {
+    CornerTerms& t = out[std::size_t(k)];
+    if (mask & bit(0)) t.term[0] = frame.normal, t.magnitude[0] = 1.0;
+    if (mask & bit(1)) t.term[1] = frame.vectorArea, t.magnitude[1] = frame.area;
+    if (mask & bit(2)) t.term[2] = theta[k] * frame.normal, t.magnitude[2] = theta[k];
+    if (mask & bit(3)) t.term[3] = 0.5 * glm::cross(opposite[k], frame.normal), t.magnitude[3] = 0.5 * std::sqrt(oppositeLength2[k]);
+    if (mask & bit(4)) {
+      const double weight = 1.0 / (u2[k] * w2[k]);
+      t.term[4] = weight * n, t.magnitude[4] = weight * twiceArea;
+    }
+    gauss(b + Index(k), outgoing[k], t);
+  }
+}
+
+// Sums of one vertex's corner terms and of their lengths.
 struct Accumulator {
   std::array<Vec3, kSchemeCount> sum{};
   std::array<double, kSchemeCount> magnitude{};
-  void add(const std::array<Vec3, kSchemeCount>& t, unsigned mask = kAll) {
-    for (std::size_t s = 0; s < kSchemeCount; ++s)
-      if (mask & bit(s)) {
-        sum[s] += t[s];
-        magnitude[s] += glm::length(t[s]);
-      }
+  void add(const CornerTerms& t) {
+    for (std::size_t s = 0; s < kSchemeCount; ++s) sum[s] += t.term[s], magnitude[s] += t.magnitude[s];
   }
 };
 
@@ -66,9 +136,16 @@ std::optional<Vec3> unitOrUndefined(const Vec3& sum, double magnitude) {
   return scaled / glm::length(scaled);
 }
 
+CornerTerms termsOfCorner(const SurfaceMesh& mesh, Index h, std::vector<CornerTerms>& buffer) {
+  const Index f = mesh.face(h);
+  faceCornerTerms(mesh, f, faceFrame(mesh, f), [&mesh](Index g) { return faceFrame(mesh, g); }, kAll, buffer);
+  return buffer[h - mesh.faceStart()[f]];
+}
+
 Accumulator accumulateVertex(const SurfaceMesh& mesh, Index v) {
   Accumulator acc;
-  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) acc.add(cornerTerms(mesh, *c));
+  std::vector<CornerTerms> buffer;
+  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) acc.add(termsOfCorner(mesh, *c, buffer));
   return acc;
 }
 
@@ -87,11 +164,8 @@ std::optional<Scheme> schemeFromId(std::string_view id) {
 }
 
 std::array<Vec3, kSchemeCount> cornerTerms(const SurfaceMesh& mesh, Index h) {
-  const auto& P = mesh.positions();
-  std::optional<FaceFrame> across;
-  if (!mesh.isBoundary(h)) across = faceFrame(mesh, mesh.face(mesh.twin(h)));
-  return terms(faceFrame(mesh, mesh.face(h)), across ? &*across : nullptr, P[mesh.tailVertex(h)], P[mesh.tipVertex(h)],
-               P[mesh.tailVertex(mesh.prev(h))]);
+  std::vector<CornerTerms> buffer;
+  return termsOfCorner(mesh, h, buffer).term;
 }
 
 std::optional<Vec3> normalEquallyWeighted(const SurfaceMesh& mesh, Index v) { return normalOf(mesh, v, Scheme::EquallyWeighted); }
@@ -109,94 +183,32 @@ namespace {
 // terms; the other schemes' arrays are left empty. Sums and term lengths are kept only for the
 // schemes asked for, and face frames only when the Gauss-curvature normal reads them across edges:
 // freshly allocated memory costs more here than the arithmetic.
-// The same sums on a triangle mesh, with each face's quantities computed once and shared by its
-// three corners: the cross product n of two edges is every corner's (u × w), |n| = 2A gives the
-// tip angles' sines, and the third angle is π minus the other two (an absolute error of a few ulp
-// of π, which is what an angle weight can notice).
-void accumulateTriangles(const SurfaceMesh& mesh, unsigned mask, NormalsWorkspace& ws) {
-  auto& sum = ws.sum;
-  auto& magnitude = ws.magnitude;
-  const auto& P = mesh.positions();
-  const Index* fv = mesh.faceVertices().data();
-  const bool gauss = mask & bit(std::size_t(Scheme::GaussCurvature));
-  auto& frames = ws.frames;
-  if (gauss) {
-    frames.resize(mesh.nFaces());
-    for (Index f = 0; f < mesh.nFaces(); ++f) frames[f] = faceFrame(mesh, f);
-  }
-  for (Index f = 0; f < mesh.nFaces(); ++f) {
-    const Index i[3] = {fv[3 * f], fv[3 * f + 1], fv[3 * f + 2]};
-    const Vec3 &a = P[i[0]], &b = P[i[1]], &c = P[i[2]];
-    const Vec3 ab = b - a, ac = c - a, bc = c - b;
-    const Vec3 n = glm::cross(ab, ac);
-    const double len2[3] = {glm::dot(ab, ab), glm::dot(bc, bc), glm::dot(ac, ac)};  // edges ab, bc, ca
-    const double twiceArea = glm::length(n);
-    if (!(0.5 * twiceArea > kDegenerateFaceRatio * (len2[0] + len2[1] + len2[2]))) continue;
-    const Vec3 normal = n / twiceArea;
-    // Corner k sits between edges (k, k+1) and (k, k−1): the squared lengths of those two edges.
-    const double u2[3] = {len2[0], len2[1], len2[2]}, w2[3] = {len2[2], len2[0], len2[1]};
-    for (int k = 0; k < 3; ++k) {
-      const Index v = i[k];
-      if (mask & bit(0)) sum[0][v] += normal, magnitude[0][v] += 1.0;
-      if (mask & bit(1)) sum[1][v] += 0.5 * n, magnitude[1][v] += 0.5 * twiceArea;
-      if (mask & bit(4)) {
-        const double weight = 1.0 / (u2[k] * w2[k]);
-        sum[4][v] += weight * n, magnitude[4][v] += weight * twiceArea;
-      }
-    }
-    if (mask & bit(2)) {
-      const double ta = std::atan2(twiceArea, glm::dot(ab, ac)), tb = std::atan2(twiceArea, -glm::dot(ab, bc));
-      const double theta[3] = {ta, tb, std::max(0.0, std::numbers::pi - ta - tb)};
-      for (int k = 0; k < 3; ++k) sum[2][i[k]] += theta[k] * normal, magnitude[2][i[k]] += theta[k];
-    }
-    if (mask & bit(3)) {
-      // ½ (p_next − p_prev) × N at a, b, c: b − c, c − a, a − b (the opposite edges, reversed to rotate toward the corner).
-      const Vec3 e[3] = {-bc, ac, -ab};
-      const double len[3] = {std::sqrt(len2[1]), std::sqrt(len2[2]), std::sqrt(len2[0])};
-      for (int k = 0; k < 3; ++k) sum[3][i[k]] += 0.5 * glm::cross(e[k], normal), magnitude[3][i[k]] += 0.5 * len[k];
-    }
-    if (gauss)
-      for (int k = 0; k < 3; ++k) {
-        const Index h = 3 * f + Index(k);
-        if (mesh.isBoundary(h)) continue;
-        const FaceFrame& across = frames[mesh.face(mesh.twin(h))];
-        if (across.degenerate) continue;
-        const Vec3 edge = P[i[(k + 1) % 3]] - P[i[k]];
-        const Vec3 ehat = glm::normalize(edge);
-        const double dihedral = std::atan2(glm::dot(ehat, glm::cross(normal, across.normal)), glm::dot(normal, across.normal));
-        sum[5][i[k]] += -0.5 * dihedral * ehat, magnitude[5][i[k]] += 0.5 * std::abs(dihedral);
-      }
-  }
-}
-
 void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, NormalsWorkspace& ws, std::array<VertexNormals, kSchemeCount>& out) {
   const Index nV = mesh.nVertices();
   auto& sum = ws.sum;
   auto& magnitude = ws.magnitude;
   for (std::size_t s = 0; s < kSchemeCount; ++s)
     if (mask & bit(s)) sum[s].assign(nV, Vec3(0.0)), magnitude[s].assign(nV, 0.0);
-  const auto& P = mesh.positions();
-  const Index* fv = mesh.faceVertices().data();
+  // Frames are kept only when the Gauss-curvature term reads them across edges.
   auto& frames = ws.frames;
   frames.clear();
-  if (mesh.isTriangleMesh()) accumulateTriangles(mesh, mask, ws);
-  else {
   if (mask & bit(std::size_t(Scheme::GaussCurvature))) {
     frames.resize(mesh.nFaces());
     for (Index f = 0; f < mesh.nFaces(); ++f) frames[f] = faceFrame(mesh, f);
   }
+  const auto frameOf = [&frames](Index g) { return frames[g]; };
+  const Index* fv = mesh.faceVertices().data();
+  std::vector<CornerTerms> corner;
   for (Index f = 0; f < mesh.nFaces(); ++f) {
     const FaceFrame frame = frames.empty() ? faceFrame(mesh, f) : frames[f];
     if (frame.degenerate) continue;
-    const Index b = mesh.faceStart()[f], e = mesh.faceStart()[f + 1];
-    for (Index h = b; h < e; ++h) {
-      const Index v = fv[h];
-      const FaceFrame* across = frames.empty() || mesh.isBoundary(h) ? nullptr : &frames[mesh.face(mesh.twin(h))];
-      const auto t = terms(frame, across, P[v], P[fv[h + 1 == e ? b : h + 1]], P[fv[h == b ? e - 1 : h - 1]], mask);
+    faceCornerTerms(mesh, f, frame, frameOf, mask, corner);
+    const Index b = mesh.faceStart()[f];
+    for (Index k = 0; k < corner.size(); ++k) {
+      const Index v = fv[b + k];
       for (std::size_t s = 0; s < kSchemeCount; ++s)
-        if (mask & bit(s)) sum[s][v] += t[s], magnitude[s][v] += glm::length(t[s]);
+        if (mask & bit(s)) sum[s][v] += corner[k].term[s], magnitude[s][v] += corner[k].magnitude[s];
     }
-  }
   }
   for (std::size_t s = 0; s < kSchemeCount; ++s) {
     if (!(mask & bit(s))) {

@@ -85,7 +85,7 @@ struct Lab {
   Vec3 areaGradient{0.0}, areaGradientFD{0.0}, volumeGradient{0.0}, volumeGradientFD{0.0};
   // Exercise scenes: the current one (or none), Exercise 2.1's point q, the mesh's total vector area.
   int scene = -1;
-  double recomputeMs = 0.0, localUpdateMs = 0.0;  // the panel's performance line
+  double recomputeMs = 0.0, localUpdateMs = 0.0, glyphMs = 0.0;  // the panel's performance line
   glm::vec2 sceneQ{0.3f, 0.4f};
   Vec3 vectorArea{0.0};
   // The tessellation lab: how far each scheme's normals moved at the last edge flips.
@@ -239,21 +239,24 @@ void updateAttributes() {
 }
 
 void updateGlyphs() {
-  std::vector<glm::vec3> points, colors;
+  const double t0 = emscripten_get_now();
+  static std::vector<float> data;  // reused: a large mesh's glyphs are tens of megabytes
+  data.clear();
   const float length = float(lab.glyphLength * lab.meanEdge);
+  const auto& P = lab.mesh->positions();
   for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
     if (!lab.allGlyphs && int(s) != lab.scheme) continue;
     const auto& n = lab.normals[s];
+    const glm::vec3 c = kSchemeColors[s];
     for (Index v = 0; v < lab.mesh->nVertices(); v += Index(lab.glyphStride)) {
       if (!n.defined[v]) continue;
-      const glm::vec3 p(lab.mesh->position(v) - lab.origin);
-      points.push_back(p);
-      points.push_back(p + length * glm::vec3(n.normal[v]));
-      colors.push_back(kSchemeColors[s]);
+      const glm::vec3 p(P[v] - lab.origin), q = p + length * glm::vec3(n.normal[v]);
+      data.insert(data.end(), {p.x, p.y, p.z, c.x, c.y, c.z, q.x, q.y, q.z, c.x, c.y, c.z});
     }
   }
-  lab.renderer.setGlyphs(points, colors);
+  lab.renderer.setGlyphs(data);
   lab.glyphsDirty = false;
+  lab.glyphMs = emscripten_get_now() - t0;
 }
 
 // The view ray through a pixel, in the mesh's coordinates.
@@ -532,7 +535,7 @@ void handleInput() {
       if (key >= GLFW_KEY_1 && key < GLFW_KEY_1 + int(ddg::kSchemeCount)) selectScheme(key - GLFW_KEY_1);
       if (key == GLFW_KEY_W) lab.wireframe = !lab.wireframe;
       if (key == GLFW_KEY_F) lab.flat = !lab.flat;
-      if (key == GLFW_KEY_G) lab.glyphs = !lab.glyphs;
+      if (key == GLFW_KEY_G) lab.glyphs = !lab.glyphs, lab.glyphsDirty = true;
       if (key == GLFW_KEY_H) lab.heatmap = !lab.heatmap, lab.attributesDirty = true;
       if (key == GLFW_KEY_R) lab.camera.reset(lab.camera.sceneRadius);
       if (key == GLFW_KEY_D) lab.dragTool = !lab.dragTool;
@@ -647,7 +650,7 @@ void panel() {
   ImGui::SetNextWindowSize(ImVec2(380 * k, 0), relayout);
   ImGui::Begin("Normals Lab");
   ImGui::Text("%s: %u vertices, %u faces", lab.meshId.c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
-  ImGui::TextDisabled("all six schemes: %.1f ms per recompute; last local update %.3f ms", lab.recomputeMs, lab.localUpdateMs);
+  ImGui::TextDisabled("six schemes: %.1f ms per recompute; local update %.3f ms; glyphs %.1f ms", lab.recomputeMs, lab.localUpdateMs, lab.glyphMs);
   if (!lab.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1));
     ImGui::TextWrapped("%s", lab.error.c_str());
@@ -831,7 +834,7 @@ void frame() {
   panel();
   hoverTooltip();
   if (lab.attributesDirty) updateAttributes();
-  if (lab.glyphsDirty) updateGlyphs();
+  if (lab.glyphsDirty && lab.glyphs) updateGlyphs();  // built when shown
   updateDragDemo();
   cotanLabels();
 
@@ -964,7 +967,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"tool\":\"" + (lab.dragTool ? "drag" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
-         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + "}";
   return json.c_str();
 }

@@ -99,12 +99,16 @@ void Renderer::setLines(Lines& l, const std::vector<glm::vec3>& points, const st
     const glm::vec3& c = colors[i / 2];
     data.insert(data.end(), {points[i].x, points[i].y, points[i].z, c.x, c.y, c.z});
   }
-  glBindBuffer(GL_ARRAY_BUFFER, l.vbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
-  l.count = GLsizei(points.size());
+  setLines(l, data);
 }
 
-void Renderer::setGlyphs(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) { setLines(glyphs_, points, colors); }
+void Renderer::setLines(Lines& l, const std::vector<float>& interleaved) {
+  glBindBuffer(GL_ARRAY_BUFFER, l.vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), GL_DYNAMIC_DRAW);
+  l.count = GLsizei(interleaved.size() / 6);
+}
+
+void Renderer::setGlyphs(const std::vector<float>& interleaved) { setLines(glyphs_, interleaved); }
 void Renderer::setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) { setLines(overlay_, points, colors); }
 
 void Renderer::updateVertex(ddg::Index v, const glm::vec3& position) {

@@ -23,8 +23,8 @@ public:
   void setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin);
   //! Per-vertex shading attributes: normal, heatmap value, defined (1) or not (0).
   void setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined);
-  //! Glyph segments: pairs of points, one colour per segment.
-  void setGlyphs(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
+  //! Glyph segments, interleaved as the GPU reads them: x y z r g b per end, two ends per segment.
+  void setGlyphs(const std::vector<float>& interleaved);
   //! Segments drawn over everything (the drag demo's gradient arrows), same layout as the glyphs.
   void setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
   //! A moved vertex: its position, and its shading attributes, changed in place (no full upload).
@@ -42,6 +42,7 @@ private:
   };
   void initLines(Lines& l);
   void setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
+  void setLines(Lines& l, const std::vector<float>& interleaved);
   Lines glyphs_, overlay_;
   GLsizei triangleIndexCount_ = 0, edgeIndexCount_ = 0;
   std::size_t vertexCount_ = 0;
