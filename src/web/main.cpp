@@ -15,6 +15,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -76,6 +77,8 @@ struct Lab {
   int shippedChoice = 0;
 
   std::vector<std::pair<int, int>> keyPresses;  // (key, mods), queued by the GLFW callback: a tap within one frame still counts
+  bool doubleClicked = false;                    // likewise: two clicks within one slow frame are still a double-click
+  double lastClickTime = -1e9, lastClickX = 0, lastClickY = 0;
 
   // The drag demo (Exercises 2.3–2.6 live): tool, the vertex being dragged, undo, the totals.
   bool dragTool = false, dragging = false;
@@ -95,9 +98,23 @@ struct Lab {
   long frame = 0;
   std::string lastHash;
   int width = 0, height = 0;
+  float panelRight = 0.0f;  // where the panel ends, in canvas pixels: the 3-D view starts there
   float pixelRatio = 1.0f;
 };
 Lab lab;
+
+// The part of the canvas the 3-D view uses: right of the panel when the canvas is wide enough for
+// both, so that the mesh is not hidden behind it; the whole canvas otherwise.
+struct Viewport {
+  float x0, width, height;
+  float aspect() const { return width / height; }
+};
+Viewport viewport() {
+  const float w = float(lab.width), h = float(std::max(lab.height, 1));
+  if (lab.panelRight > 0.0f && w > 2.2f * lab.panelRight) return {lab.panelRight, w - lab.panelRight, h};
+  return {0.0f, std::max(w, 1.0f), h};
+}
+glm::mat4 viewProjection() { return lab.camera.projection(viewport().aspect()) * lab.camera.view(); }
 
 glm::vec3 viridis(float t) {  // the shader's polynomial, for the colour bar
   const glm::vec3 c0(0.2777273f, 0.0054073f, 0.3340998f), c1(0.1050930f, 1.4046135f, 1.3845902f), c2(-0.3308618f, 0.2148476f, 0.0950952f),
@@ -264,8 +281,9 @@ struct Ray {
   Vec3 origin, direction;
 };
 Ray rayThrough(double mx, double my) {
-  const glm::mat4 inv = glm::inverse(lab.camera.projection(float(lab.width) / float(lab.height)) * lab.camera.view());
-  const float x = float(2.0 * mx / lab.width - 1.0), y = float(1.0 - 2.0 * my / lab.height);
+  const Viewport vp = viewport();
+  const glm::mat4 inv = glm::inverse(viewProjection());
+  const float x = float(2.0 * (mx - vp.x0) / vp.width - 1.0), y = float(1.0 - 2.0 * my / vp.height);
   const glm::vec4 a = inv * glm::vec4(x, y, -1, 1), b = inv * glm::vec4(x, y, 1, 1);
   const Vec3 o = Vec3(glm::vec3(a) / a.w) + lab.origin;
   return {o, glm::normalize(Vec3(glm::vec3(b) / b.w) + lab.origin - o)};
@@ -310,11 +328,12 @@ int pick(double mx, double my) { return castRay(rayThrough(mx, my)).vertex; }
 
 // Canvas pixel of vertex v, or nothing when it is behind the camera, off the canvas or hidden.
 std::optional<glm::vec2> screenPosition(Index v) {
-  const glm::vec4 clip = lab.camera.projection(float(lab.width) / float(lab.height)) * lab.camera.view() * glm::vec4(glm::vec3(lab.mesh->position(v) - lab.origin), 1.0f);
+  const glm::vec4 clip = viewProjection() * glm::vec4(glm::vec3(lab.mesh->position(v) - lab.origin), 1.0f);
   if (clip.w <= 0.0f) return std::nullopt;
   const glm::vec2 ndc(clip.x / clip.w, clip.y / clip.w);
   if (std::abs(ndc.x) > 1.0f || std::abs(ndc.y) > 1.0f) return std::nullopt;
-  const glm::vec2 px((ndc.x + 1.0f) * 0.5f * float(lab.width), (1.0f - ndc.y) * 0.5f * float(lab.height));
+  const Viewport vp = viewport();
+  const glm::vec2 px(vp.x0 + (ndc.x + 1.0f) * 0.5f * vp.width, (1.0f - ndc.y) * 0.5f * vp.height);
   const Ray ray = rayThrough(px.x, px.y);
   const double distance = glm::length(lab.mesh->position(v) - ray.origin);
   if (castRay(ray).t < distance - 1e-3 * lab.camera.sceneRadius) return std::nullopt;  // something is in front
@@ -442,14 +461,15 @@ void cotanLabels() {
   if (lab.scene < 0 || std::string(kScenes[lab.scene].id) != "one-ring" || lab.dragVertex < 0) return;
   const auto& m = *lab.mesh;
   const Index v = Index(lab.dragVertex);
-  const glm::mat4 vp = lab.camera.projection(float(lab.width) / float(lab.height)) * lab.camera.view();
+  const glm::mat4 vp = viewProjection();
+  const Viewport view = viewport();
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c) {
     const Index h = *c;
     const double weight = ddg::cotanOpposite(m, h) + (m.isBoundary(h) ? 0.0 : ddg::cotanOpposite(m, m.twin(h)));
     const glm::vec4 clip = vp * glm::vec4(glm::vec3(0.5 * (m.position(v) + m.position(m.tipVertex(h))) - lab.origin), 1.0f);
     if (clip.w <= 0.0f) continue;
-    const ImVec2 at((clip.x / clip.w + 1.0f) * 0.5f * lab.width, (1.0f - clip.y / clip.w) * 0.5f * lab.height);
+    const ImVec2 at(view.x0 + (clip.x / clip.w + 1.0f) * 0.5f * view.width, (1.0f - clip.y / clip.w) * 0.5f * view.height);
     char text[32];
     std::snprintf(text, sizeof text, "%.3f", weight);
     dl->AddText(at, IM_COL32(20, 20, 30, 255), text);
@@ -484,6 +504,11 @@ std::string hashState() {
   std::string h = "#mesh=" + lab.meshId + "&scheme=" + std::string(ddg::schemeId(ddg::Scheme(lab.scheme))) + "&wire=" + (lab.wireframe ? "1" : "0") +
                   "&flat=" + (lab.flat ? "1" : "0") + "&glyphs=" + (lab.glyphs ? (lab.allGlyphs ? "all" : "1") : "0") + "&heat=" + (lab.heatmap ? "1" : "0") +
                   "&ha=" + std::to_string(lab.heatA) + "&hb=" + std::to_string(lab.heatB) + "&cam=" + cam;
+  if (lab.uiScale != 1.0f) {  // the presentation scale travels with a lecturer's link
+    char ui[32];
+    std::snprintf(ui, sizeof ui, "&ui=%.2f", lab.uiScale);
+    h += ui;
+  }
   return h;
 }
 
@@ -509,6 +534,7 @@ void applyHash(const std::string& hash) {
     else if (k == "ha") lab.heatA = std::clamp(std::atoi(v.c_str()), 0, kExact - 1);
     else if (k == "hb") lab.heatB = std::clamp(std::atoi(v.c_str()), 0, kExact);
     else if (k == "cam") cam = v;
+    else if (k == "ui") lab.uiScale = std::clamp(float(std::atof(v.c_str())), 0.75f, 3.0f);
   }
   if (!lab.mesh || !meshLoaded) loadProcedural("icosphere:3:regular:1");
   if (lab.heatB == kExact && !lab.exact) lab.heatB = int(ddg::Scheme::AngleWeighted);
@@ -528,6 +554,7 @@ void selectScheme(int s) {
 
 void handleInput() {
   ImGuiIO& io = ImGui::GetIO();
+  const bool doubleClicked = std::exchange(lab.doubleClicked, false);
   // ImGui 1.86 samples key state once a frame, so a quick tap can fall between two frames: the
   // app's own keys come from a queue filled by the GLFW key callback instead.
   if (!io.WantCaptureKeyboard)
@@ -577,8 +604,8 @@ void handleInput() {
     else if (orbit) lab.camera.orbit(d.x, d.y);
   }
   if (io.MouseWheel != 0.0f) lab.camera.zoom(io.MouseWheel);
-  if (!lab.dragTool && ImGui::IsMouseDoubleClicked(0)) {
-    const int v = pick(io.MousePos.x, io.MousePos.y);
+  if (!lab.dragTool && doubleClicked) {
+    const int v = pick(lab.lastClickX, lab.lastClickY);
     if (v >= 0) lab.camera.target = glm::vec3(lab.mesh->position(Index(v)) - lab.origin);
   }
   if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && (io.MousePos.x != lab.lastMouseX || io.MousePos.y != lab.lastMouseY)) {
@@ -805,6 +832,7 @@ void panel() {
     ImGui::TextDisabled("keys 1-6 schemes, W wireframe, F flat, G glyphs, H heatmap, D drag tool");
     if (ImGui::Button("Copy link to this view")) EM_ASM(navigator.clipboard && navigator.clipboard.writeText(location.href););
   }
+  lab.panelRight = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x;
   ImGui::End();
 }
 
@@ -845,7 +873,10 @@ void frame() {
   DrawSettings s;
   s.flat = lab.flat, s.wireframe = lab.wireframe, s.heatmap = lab.heatmap, s.glyphs = lab.glyphs;
   s.heatRange = glm::vec2(0.0f, lab.heatMax);
-  lab.renderer.draw(lab.camera.view(), lab.camera.projection(float(lab.width) / float(lab.height)), s);
+  const Viewport vp = viewport();
+  glViewport(GLint(vp.x0), 0, GLsizei(vp.width), GLsizei(vp.height));
+  lab.renderer.draw(lab.camera.view(), lab.camera.projection(vp.aspect()), s);
+  glViewport(0, 0, lab.width, lab.height);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   ++lab.frame;
 
@@ -967,7 +998,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"tool\":\"" + (lab.dragTool ? "drag" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
-         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + "}";
   return json.c_str();
 }
@@ -982,7 +1013,15 @@ int main() {
   lab.window = glfwCreateWindow(1280, 800, "Normals Lab", nullptr, nullptr);
   if (!lab.window) return 1;
   glfwMakeContextCurrent(lab.window);
-  // Installed before ImGui's, which chains to it.
+  // Installed before ImGui's, which chain to them.
+  glfwSetMouseButtonCallback(lab.window, [](GLFWwindow* window, int button, int action, int) {
+    if (button != GLFW_MOUSE_BUTTON_LEFT || action != GLFW_PRESS) return;
+    double x = 0, y = 0;
+    glfwGetCursorPos(window, &x, &y);
+    const double now = emscripten_get_now();
+    if (now - lab.lastClickTime < 400.0 && std::abs(x - lab.lastClickX) < 6 && std::abs(y - lab.lastClickY) < 6) lab.doubleClicked = true;
+    lab.lastClickTime = now, lab.lastClickX = x, lab.lastClickY = y;
+  });
   glfwSetKeyCallback(lab.window, [](GLFWwindow*, int key, int, int action, int mods) {
     if (action == GLFW_PRESS) lab.keyPresses.emplace_back(key, mods);
   });

@@ -153,6 +153,46 @@ try {
     await other.close();
   });
 
+  await check('double-click sets the orbit centre, and a large file shows its reading progress', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:2:random-flips:1')));
+    await frames(1);
+    const target = async () => (await page.evaluate(() => location.hash)).match(/cam=[^,]*,[^,]*,[^,]*,([^&]*)/)[1];
+    const before = await target();
+    await page.mouse.dblclick(760, 420);
+    await frames(2);
+    assert.notEqual(await target(), before, 'double-click did not move the orbit centre');
+    await page.keyboard.press('r');
+    // Reading progress: the status line names the file and a percentage while it reads.
+    await page.evaluate(() => {
+      window.__statusSeen = [];
+      new MutationObserver(() => window.__statusSeen.push(document.getElementById('status').textContent))
+        .observe(document.getElementById('status'), { childList: true, characterData: true, subtree: true });
+    });
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'nl-e2e-'));
+    const file = path.join(dir, 'large.obj');
+    const rows = [];
+    const n = 300;  // a 300 × 300 grid: 90,000 vertices, about 6 MB
+    for (let j = 0; j < n; ++j) for (let i = 0; i < n; ++i) rows.push(`v ${i / n} ${j / n} ${Math.sin(i / 17) * 0.01}`);
+    for (let j = 0; j + 1 < n; ++j) for (let i = 0; i + 1 < n; ++i) rows.push(`f ${j * n + i + 1} ${j * n + i + 2} ${(j + 1) * n + i + 2} ${(j + 1) * n + i + 1}`);
+    fs.writeFileSync(file, rows.join('\n') + '\n');
+    await page.setInputFiles('#file', file);
+    await page.waitForFunction(() => window.normalsLab.state().mesh === 'obj:large.obj', null, { timeout: 60000 });
+    const seen = await page.evaluate(() => window.__statusSeen);
+    assert.ok(seen.some((t) => /^Reading large\.obj: \d+%$/.test(t)), `no progress shown: ${JSON.stringify(seen)}`);
+    assert.equal((await state()).faces, (n - 1) * (n - 1));
+  });
+
+  await check('the presentation scale travels in the link and scales the panel', async () => {
+    const base = await page.evaluate(() => location.href.split('#')[0]);
+    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    await other.goto(base + '#mesh=icosphere:2:regular:1&ui=2.00');
+    await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
+    await other.evaluate(() => window.normalsLab.ready);
+    assert.equal((await other.evaluate(() => window.normalsLab.state())).uiScale, 2);
+    await other.screenshot({ path: path.join(shots, 'presentation-scale.png') });
+    await other.close();
+  });
+
   await check('a file dropped on the page loads', async () => {
     await page.evaluate(() => {
       const data = new DataTransfer();
