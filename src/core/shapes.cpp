@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "random.h"
+#include "surfaces.h"
 #include "tessellation.h"
 
 namespace ddg {
@@ -125,32 +126,9 @@ PolygonSoup gridPlane(int nx, int ny, bool quads, Diagonals diagonals, std::uint
 }
 
 PolygonSoup cube(int n, bool quads, Diagonals diagonals, std::uint64_t seed) {
-  PolygonSoup s;
-  Random rng(seed);
-  std::map<std::array<int, 3>, Index> ids;  // shared vertices along the cube's edges
-  auto vertex = [&](const std::array<int, 3>& g) {
-    auto [it, fresh] = ids.try_emplace(g, Index(s.positions.size()));
-    if (fresh) s.positions.push_back(Vec3(2.0 * g[0] / n - 1.0, 2.0 * g[1] / n - 1.0, 2.0 * g[2] / n - 1.0));
-    return it->second;
-  };
-  // Each face: a normal axis, its side, and two in-plane axes (u, v) with u × v pointing outward.
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side < 2; ++side) {
-      int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      if (side == 0) std::swap(u, v);
-      for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-          auto at = [&](int a, int b) {
-            std::array<int, 3> g{};
-            g[axis] = side * n;
-            g[u] = a;
-            g[v] = b;
-            return vertex(g);
-          };
-          addQuad(s, at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1), quads, diagonalAC(diagonals, i, j, rng));
-        }
-    }
-  return s;
+  // The catalogue's cube (surfaces.h), which also knows its reference normals.
+  const Tessellation t = diagonals == Diagonals::Regular ? Tessellation::Regular : diagonals == Diagonals::Alternating ? Tessellation::Alternating : Tessellation::RandomFlips;
+  return makeShape("cube", {n, quads ? Tessellation::Regular : t, seed, quads}).soup;
 }
 
 }  // namespace ddg
