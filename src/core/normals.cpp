@@ -18,10 +18,9 @@ constexpr std::array<std::string_view, kSchemeCount> kNames = {"equally weighted
 constexpr unsigned bit(std::size_t s) { return 1u << s; }
 constexpr unsigned kAll = (1u << kSchemeCount) - 1;
 
-// The per-scheme terms of one corner at p, given its face's frame and the frame of the face across
-// the outgoing edge p → next (null on the boundary); only the schemes in `mask` are computed.
-std::array<Vec3, kSchemeCount> terms(const FaceFrame& face, const FaceFrame* across, const Vec3& p, const Vec3& next, const Vec3& prev,
-                                     unsigned mask = kAll) {
+// The per-scheme terms of one corner at p of a polygon (not the Gauss-curvature term, which needs
+// the face across an edge: faceCornerTerms adds it); only the schemes in `mask` are computed.
+std::array<Vec3, kSchemeCount> terms(const FaceFrame& face, const Vec3& p, const Vec3& next, const Vec3& prev, unsigned mask) {
   std::array<Vec3, kSchemeCount> t{};
   if (face.degenerate) return t;
   const Vec3 u = next - p, w = prev - p;
@@ -36,11 +35,6 @@ std::array<Vec3, kSchemeCount> terms(const FaceFrame& face, const FaceFrame* acr
   }
   if (mask & bit(3)) t[3] = 0.5 * glm::cross(next - prev, face.normal);
   if (mask & bit(4)) t[4] = c / (glm::dot(u, u) * glm::dot(w, w));
-  if ((mask & bit(5)) && across && !across->degenerate) {
-    const Vec3 e = glm::normalize(u);
-    const double dihedral = std::atan2(glm::dot(e, glm::cross(face.normal, across->normal)), glm::dot(face.normal, across->normal));
-    t[5] = -0.5 * dihedral * e;
-  }
   return t;
 }
 
@@ -82,7 +76,7 @@ void faceCornerTerms(const SurfaceMesh& mesh, Index f, const FaceFrame& frame, c
       const Vec3& p = P[mesh.tailVertex(h)];
       const Vec3& next = P[mesh.tailVertex(k + 1 == degree ? b : h + 1)];
       const Vec3& prev = P[mesh.tailVertex(k == 0 ? e - 1 : h - 1)];
-      const auto t = terms(frame, nullptr, p, next, prev, mask & ~bit(5));
+      const auto t = terms(frame, p, next, prev, mask & ~bit(5));
       for (std::size_t s = 0; s < kSchemeCount; ++s) out[k].term[s] = t[s], out[k].magnitude[s] = glm::length(t[s]);
       gauss(h, next - p, out[k]);
     }
