@@ -11,6 +11,7 @@ set(NL_CORE_TESTS
   shared_meshes_test.cpp
   study_test.cpp
   surfaces_test.cpp
+  tessellation_test.cpp
 )
 
 if(EMSCRIPTEN)

@@ -13,4 +13,8 @@ namespace ddg {
 //! Vertex positions are untouched. Returns the number of edges flipped.
 std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count);
 
+//! Flips the edge between vertices a and b by the same rule; false (and the soup untouched) when
+//! there is no such interior edge between two triangles, or when the other diagonal is an edge already.
+bool flipEdge(PolygonSoup& soup, Index a, Index b);
+
 }  // namespace ddg

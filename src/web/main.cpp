@@ -93,7 +93,9 @@ struct Lab {
   Vec3 vectorArea{0.0};
   // The tessellation lab: how far each scheme's normals moved at the last edge flips.
   std::string flipReport;
+  std::array<double, ddg::kSchemeCount> movedMax{};  // per scheme, the largest angle a normal moved
   int flipSeed = 1;
+  bool edgeTool = false;
   bool readyReported = false;
   long frame = 0;
   std::string lastHash;
@@ -161,7 +163,7 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   lab.hoverVertex = lab.dragVertex = -1;
   lab.dragging = false;
   lab.undo.clear();
-  if (!keepView) lab.flipReport.clear();
+  if (!keepView) lab.flipReport.clear(), lab.movedMax = {};
   lab.renderer.setOverlay({}, {});
   lab.attributesDirty = lab.glyphsDirty = lab.fitHeatRange = true;
 }
@@ -207,6 +209,8 @@ const Scene kScenes[] = {
      [] { return ddg::oneRing(6, 0.4); }},
 };
 
+void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCount>& before, const std::string& what);
+
 // Procedural ids: SHAPE:RESOLUTION:TESSELLATION:SEED[:quads], e.g. cube:2:random-flips:1 (the CLI's
 // generate options). The exact normals come along, for the heatmap.
 bool loadProcedural(const std::string& id) {
@@ -229,11 +233,15 @@ bool loadProcedural(const std::string& id) {
   try {
     ddg::ShapeMesh shape = ddg::makeShape(p[0], options);
     ddg::SurfaceMesh m{shape.soup};
+    // The same vertices under another tessellation: keep the view, and say how far each scheme moved.
+    const bool sameVertices = lab.mesh && lab.mesh->positions() == m.positions();
+    const auto before = sameVertices ? lab.normals : std::array<ddg::VertexNormals, ddg::kSchemeCount>{};
     const ddg::Tessellation t = options.tessellation.value_or(ddg::tessellationsOf(p[0]).front());
     const int resolution = options.resolution > 0 ? options.resolution : ddg::defaultResolution(p[0]);
     setMesh(std::move(m), p[0] + ":" + std::to_string(resolution) + ":" + std::string(ddg::tessellationId(t)) + ":" + std::to_string(options.seed) +
                               (options.quads ? ":quads" : ""),
-            std::move(shape.exact));
+            std::move(shape.exact), sameVertices);
+    if (sameVertices) reportRetriangulation(before, "tessellation now " + std::string(ddg::tessellationId(t)));
     return true;
   } catch (const std::exception& e) {
     lab.error = e.what();
@@ -293,7 +301,7 @@ Ray rayThrough(double mx, double my) {
 // casts the ray because WebGL cannot read depth back.
 struct Hit {
   double t = INFINITY;
-  int vertex = -1;
+  int vertex = -1, face = -1;
 };
 Hit castRay(const Ray& ray) {
   Hit hit;
@@ -314,6 +322,7 @@ Hit castRay(const Ray& ray) {
       const double v = glm::dot(d, r) / det, t = glm::dot(e2, r) / det;
       if (u < 0 || v < 0 || u + v > 1 || t <= 0 || t >= hit.t) continue;
       hit.t = t;
+      hit.face = int(f);
       const Vec3 at = o + t * d;
       double nearest = INFINITY;
       for (Index c : i)
@@ -477,6 +486,27 @@ void cotanLabels() {
 }
 
 // The tessellation lab: flip random edges (no vertex moves) and say how far each scheme's normals moved.
+// How far each scheme's normals moved from `before` to the current mesh (same vertices, other
+// triangles): the tessellation lab's report, for the panel and for state().
+void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCount>& before, const std::string& what) {
+  char line[160];
+  lab.flipReport = what + ", no vertex moved; each scheme's normals moved by:\n";
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+    const auto st = ddg::angleStatistics(ddg::anglesBetween(before[s], lab.normals[s]));
+    lab.movedMax[s] = st.max;
+    std::snprintf(line, sizeof line, "%-17s mean %8.4f°  max %8.4f°\n", std::string(ddg::schemeName(ddg::kSchemes[s])).c_str(), st.mean, st.max);
+    lab.flipReport += line;
+  }
+}
+
+// The tessellation lab: flip edges (at random, seeded; or the one clicked) without moving a vertex.
+void retriangulate(ddg::PolygonSoup soup, const std::string& what) {
+  const auto before = lab.normals;
+  auto exact = lab.exact;
+  setMesh(ddg::SurfaceMesh{std::move(soup)}, lab.meshId.find("+flips") == std::string::npos ? lab.meshId + "+flips" : lab.meshId, std::move(exact), true);
+  reportRetriangulation(before, what);
+}
+
 int flipEdges(std::uint64_t seed, std::size_t count) {
   if (!lab.mesh || !lab.mesh->isTriangleMesh()) {
     lab.error = "edge flips need a triangle mesh";
@@ -484,17 +514,33 @@ int flipEdges(std::uint64_t seed, std::size_t count) {
   }
   ddg::PolygonSoup soup = lab.mesh->soup();
   const std::size_t flipped = ddg::flipRandomEdges(soup, seed, count);
-  const auto before = lab.normals;
-  auto exact = lab.exact;
-  setMesh(ddg::SurfaceMesh{soup}, lab.meshId.find("+flips") == std::string::npos ? lab.meshId + "+flips" : lab.meshId, std::move(exact), true);
-  char line[160];
-  lab.flipReport = std::to_string(flipped) + " edges flipped, no vertex moved; each scheme's normals moved by:\n";
-  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
-    const auto st = ddg::angleStatistics(ddg::anglesBetween(before[s], lab.normals[s]));
-    std::snprintf(line, sizeof line, "%-17s mean %8.4f°  max %8.4f°\n", std::string(ddg::schemeName(ddg::kSchemes[s])).c_str(), st.mean, st.max);
-    lab.flipReport += line;
-  }
+  retriangulate(std::move(soup), std::to_string(flipped) + " edges flipped");
   return int(flipped);
+}
+
+// The edge tool: flips the polygon edge nearest to where the mouse ray meets the surface.
+void flipEdgeAt(double mx, double my) {
+  const Ray ray = rayThrough(mx, my);
+  const Hit hit = castRay(ray);
+  if (hit.face < 0) return;
+  const auto& m = *lab.mesh;
+  const Vec3 at = ray.origin + hit.t * ray.direction;
+  double best = INFINITY;
+  Index a = 0, b = 0;
+  const Index f = Index(hit.face);
+  for (Index h = m.faceStart()[f]; h < m.faceStart()[f + 1]; ++h) {
+    const Vec3 p = m.position(m.tailVertex(h)), q = m.position(m.tipVertex(h));
+    const double t = std::clamp(glm::dot(at - p, q - p) / std::max(glm::dot(q - p, q - p), 1e-300), 0.0, 1.0);
+    if (const double d = glm::length(at - (p + t * (q - p))); d < best) best = d, a = m.tailVertex(h), b = m.tipVertex(h);
+  }
+  ddg::PolygonSoup soup = m.soup();
+  if (!ddg::flipEdge(soup, a, b)) {
+    lab.error = "edge " + std::to_string(a + 1) + "-" + std::to_string(b + 1) +
+                " cannot flip: it is on the boundary or beside a polygon, or the other diagonal is an edge already";
+    return;
+  }
+  lab.error.clear();
+  retriangulate(std::move(soup), "edge " + std::to_string(a + 1) + "-" + std::to_string(b + 1) + " flipped");
 }
 
 std::string hashState() {
@@ -565,7 +611,8 @@ void handleInput() {
       if (key == GLFW_KEY_G) lab.glyphs = !lab.glyphs, lab.glyphsDirty = true;
       if (key == GLFW_KEY_H) lab.heatmap = !lab.heatmap, lab.attributesDirty = true;
       if (key == GLFW_KEY_R) lab.camera.reset(lab.camera.sceneRadius);
-      if (key == GLFW_KEY_D) lab.dragTool = !lab.dragTool;
+      if (key == GLFW_KEY_D) lab.dragTool = !lab.dragTool, lab.edgeTool = false;
+      if (key == GLFW_KEY_E) lab.edgeTool = !lab.edgeTool, lab.dragTool = false;
       if (key == GLFW_KEY_Z && (mods & (GLFW_MOD_CONTROL | GLFW_MOD_SUPER))) undoLastMove();
     }
   lab.keyPresses.clear();
@@ -575,6 +622,7 @@ void handleInput() {
   }
   if (io.WantCaptureMouse && !lab.dragging) return;
   const ImVec2 d = io.MouseDelta;
+  if (lab.edgeTool && ImGui::IsMouseClicked(0)) flipEdgeAt(io.MousePos.x, io.MousePos.y);
   if (lab.dragTool && ImGui::IsMouseClicked(0)) {
     const int v = pick(io.MousePos.x, io.MousePos.y);
     if (v >= 0) {
@@ -598,8 +646,9 @@ void handleInput() {
     }
   } else {
     // Orbit with the left button (or the right one in the drag tool), pan with the right or Shift.
-    const bool orbit = lab.dragTool ? ImGui::IsMouseDown(1) || ImGui::IsMouseDown(0) : ImGui::IsMouseDown(0) && !io.KeyShift;
-    const bool pan = !lab.dragTool && (ImGui::IsMouseDown(1) || (ImGui::IsMouseDown(0) && io.KeyShift));
+    const bool tool = lab.dragTool || lab.edgeTool;
+    const bool orbit = tool ? ImGui::IsMouseDown(1) || ImGui::IsMouseDown(0) : ImGui::IsMouseDown(0) && !io.KeyShift;
+    const bool pan = !tool && (ImGui::IsMouseDown(1) || (ImGui::IsMouseDown(0) && io.KeyShift));
     if (pan) lab.camera.pan(d.x, d.y, float(lab.height));
     else if (orbit) lab.camera.orbit(d.x, d.y);
   }
@@ -789,7 +838,7 @@ void panel() {
   }
 
   if (ImGui::CollapsingHeader("Drag a vertex: the area gradient", ImGuiTreeNodeFlags_DefaultOpen)) {
-    if (ImGui::Checkbox("drag tool (D)", &lab.dragTool)) {}
+    if (ImGui::Checkbox("drag tool (D)", &lab.dragTool)) lab.edgeTool = false;
     ImGui::SameLine();
     if (ImGui::Button("undo (Ctrl+Z)")) undoLastMove();
     ImGui::SameLine();
@@ -818,7 +867,9 @@ void panel() {
   }
 
   if (ImGui::CollapsingHeader("Tessellation lab")) {
-    ImGui::TextWrapped("Flip edges of the triangulation without moving any vertex, and see which schemes' normals move.");
+    ImGui::TextWrapped("Flip edges of the triangulation without moving any vertex - at random, or by clicking one with the "
+                       "edge tool - or pick another tessellation of a shape above, and see which schemes' normals move.");
+    if (ImGui::Checkbox("edge tool (E): click an edge to flip it", &lab.edgeTool)) lab.dragTool = false;
     if (ImGui::Button("flip 10 random edges")) flipEdges(std::uint64_t(lab.flipSeed++), 10);
     ImGui::SameLine();
     if (ImGui::Button("flip 10%")) flipEdges(std::uint64_t(lab.flipSeed++), lab.mesh->nEdges() / 10);
@@ -829,7 +880,7 @@ void panel() {
     if (ImGui::SliderFloat("UI scale (projector)", &lab.uiScale, 0.75f, 3.0f, "%.2f")) {}
     ImGui::TextDisabled("left-drag orbit, right/shift-drag pan, wheel zoom");
     ImGui::TextDisabled("double-click: orbit about that point, R: reset");
-    ImGui::TextDisabled("keys 1-6 schemes, W wireframe, F flat, G glyphs, H heatmap, D drag tool");
+    ImGui::TextDisabled("keys 1-6 schemes, W wireframe, F flat, G glyphs, H heatmap, D drag, E edge tool");
     if (ImGui::Button("Copy link to this view")) EM_ASM(navigator.clipboard && navigator.clipboard.writeText(location.href););
   }
   lab.panelRight = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x;
@@ -897,6 +948,13 @@ std::string number(double x) {
   return buf;
 }
 std::string vec(const Vec3& v) { return "[" + number(v.x) + "," + number(v.y) + "," + number(v.z) + "]"; }
+
+// The last retriangulation's largest normal movement per scheme, as {"scheme": degrees, ...}.
+std::string moved() {
+  std::string out = "{";
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) out += (s ? ",\"" : "\"") + std::string(ddg::schemeId(ddg::kSchemes[s])) + "\":" + number(lab.movedMax[s]);
+  return out + "}";
+}
 
 std::string jsonEscape(const std::string& s) {
   std::string out;
@@ -996,9 +1054,9 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          ",\"heatmap\":" + (lab.heatmap ? "true" : "false") + ",\"hoverVertex\":" + (lab.hoverVertex < 0 ? std::string("null") : std::to_string(lab.hoverVertex)) +
          ",\"stats\":" + stats + ",\"undefined\":" +
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
-         ",\"error\":\"" + jsonEscape(lab.error) + "\",\"tool\":\"" + (lab.dragTool ? "drag" : "orbit") + "\",\"area\":" + number(lab.area) +
+         ",\"error\":\"" + jsonEscape(lab.error) + "\",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
-         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + "}";
   return json.c_str();
 }

@@ -399,6 +399,34 @@ try {
     await page.keyboard.press('d');
   });
 
+  await check('switching tessellation reports how far each scheme moved; the edge tool flips the clicked edge', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cylinder:8:regular:1')));
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cylinder:8:random-flips:1')));
+    const s = await state();
+    assert.ok(s.moved['equally-weighted'] > 1, JSON.stringify(s.moved));
+    assert.ok(s.moved['angle-weighted'] < 1e-9, JSON.stringify(s.moved));  // planar quads: angle weighting does not care
+    // The edge tool: click the surface near the middle of the free view.
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
+    await page.mouse.move(900, 400);
+    await page.keyboard.press('e');
+    await page.waitForFunction(() => window.normalsLab.state().tool === 'edge');
+    const faces = (await state()).faces;
+    const before = await page.evaluate(() => window.normalsLab.vertexNormal(0, 'equally-weighted'));
+    await page.mouse.move(745, 375);
+    await frames(1);
+    await page.mouse.down();
+    await frames(1);
+    await page.mouse.up();
+    await page.waitForFunction(() => window.normalsLab.state().mesh.endsWith('+flips'), null, { timeout: 30000 });
+    const after = await state();
+    assert.equal(after.faces, faces);
+    assert.ok(Object.values(after.moved).some((deg) => deg > 0), JSON.stringify(after.moved));
+    await shot('edge-flip');
+    await page.keyboard.press('e');
+    await page.waitForFunction(() => window.normalsLab.state().tool === 'orbit');
+    assert.ok(before);
+  });
+
   await check('high-DPI screens and window resizes get a canvas of device pixels', async () => {
     const hidpi = await browser.newPage({ viewport: { width: 800, height: 600 }, deviceScaleFactor: 2 });
     hidpi.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
