@@ -27,12 +27,7 @@ std::array<Vec3, kSchemeCount> terms(const FaceFrame& face, const Vec3& p, const
   const Vec3 c = glm::cross(u, w);
   if (mask & bit(0)) t[0] = face.normal;
   if (mask & bit(1)) t[1] = face.vectorArea;
-  if (mask & bit(2)) {
-    // The tip angle (as tipAngle computes it, reusing the cross product): reflex where the corner
-    // turns against the face's normal.
-    const double theta = std::atan2(glm::length(c), glm::dot(u, w));
-    t[2] = (glm::dot(c, face.normal) < 0.0 ? 2.0 * std::numbers::pi - theta : theta) * face.normal;
-  }
+  if (mask & bit(2)) t[2] = tipAngle(p, next, prev, face.normal) * face.normal;  // reflex where the corner turns back
   if (mask & bit(3)) t[3] = 0.5 * glm::cross(next - prev, face.normal);
   if (mask & bit(4)) t[4] = c / (glm::dot(u, u) * glm::dot(w, w));
   return t;

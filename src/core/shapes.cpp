@@ -47,7 +47,7 @@ PolygonSoup icosphere(int level, double radius) {
   return s;
 }
 
-PolygonSoup irregularSphere(int level, std::uint64_t seed) {
+PolygonSoup jitteredIcosphere(int level, std::uint64_t seed) {
   PolygonSoup s = icosphere(level, 1.0);
   Random rng(seed);
   // Up to 0.3 edge lengths in the tangent plane (the icosahedron's edge is 1.05 on the unit sphere),
@@ -58,6 +58,11 @@ PolygonSoup irregularSphere(int level, std::uint64_t seed) {
     for (int k = 0; k < 3; ++k) d[k] = rng.uniform(-amount, amount);  // in order: a call's arguments have none
     p = glm::normalize(p + d - glm::dot(d, p) * p);
   }
+  return s;
+}
+
+PolygonSoup irregularSphere(int level, std::uint64_t seed) {
+  PolygonSoup s = jitteredIcosphere(level, seed);
   flipRandomEdges(s, seed, s.nFaces() / 8);
   return s;
 }

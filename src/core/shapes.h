@@ -12,6 +12,9 @@ enum class Diagonals { Regular, Alternating, Random };
 
 //! Icosahedron subdivided `level` times (each triangle into four), vertices on the sphere of radius r.
 PolygonSoup icosphere(int level, double radius = 1.0);
+//! An icosphere subdivided `level` times with each vertex moved at random (seeded) within the tangent
+//! plane, up to 0.3 edge lengths, and projected back onto the unit sphere; connectivity unchanged.
+PolygonSoup jitteredIcosphere(int level, std::uint64_t seed);
 //! An icosphere whose vertices are moved at random (seeded) and projected back onto the unit sphere,
 //! with an eighth of its edges flipped: irregular triangles, every vertex still on the sphere (where
 //! the sphere-inscribed normal is exact).

@@ -195,8 +195,7 @@ ShapeMesh schwarzLantern(int n) {
 
 ShapeMesh icosphereMesh(int level, Tessellation t, std::uint64_t seed) {
   ShapeMesh m;
-  PolygonSoup s = t == Tessellation::Jitter ? irregularSphere(level, seed) : icosphere(level);
-  if (t == Tessellation::Jitter) s.faceVertices = icosphere(level).faceVertices;  // jittered vertices, regular connectivity
+  PolygonSoup s = t == Tessellation::Jitter ? jitteredIcosphere(level, seed) : icosphere(level);
   if (t == Tessellation::RandomFlips) flipRandomEdges(s, seed, s.nFaces() / 8);
   for (const Vec3& p : s.positions) addPoint(m, {p, glm::normalize(p), 1.0, 1.0}, false);
   m.soup.faceVertices = std::move(s.faceVertices);
