@@ -336,14 +336,19 @@ Hit castRay(const Ray& ray) {
 int pick(double mx, double my) { return castRay(rayThrough(mx, my)).vertex; }
 
 // Canvas pixel of vertex v, or nothing when it is behind the camera, off the canvas or hidden.
-std::optional<glm::vec2> screenPosition(Index v) {
-  const glm::vec4 clip = viewProjection() * glm::vec4(glm::vec3(lab.mesh->position(v) - lab.origin), 1.0f);
+// Canvas pixel of point x (mesh coordinates), or nothing when it is behind the camera.
+std::optional<glm::vec2> project(const Vec3& x) {
+  const glm::vec4 clip = viewProjection() * glm::vec4(glm::vec3(x - lab.origin), 1.0f);
   if (clip.w <= 0.0f) return std::nullopt;
-  const glm::vec2 ndc(clip.x / clip.w, clip.y / clip.w);
-  if (std::abs(ndc.x) > 1.0f || std::abs(ndc.y) > 1.0f) return std::nullopt;
   const Viewport vp = viewport();
-  const glm::vec2 px(vp.x0 + (ndc.x + 1.0f) * 0.5f * vp.width, (1.0f - ndc.y) * 0.5f * vp.height);
-  const Ray ray = rayThrough(px.x, px.y);
+  return glm::vec2(vp.x0 + (clip.x / clip.w + 1.0f) * 0.5f * vp.width, (1.0f - clip.y / clip.w) * 0.5f * vp.height);
+}
+
+std::optional<glm::vec2> screenPosition(Index v) {
+  const auto px = project(lab.mesh->position(v));
+  const Viewport vp = viewport();
+  if (!px || px->x < vp.x0 || px->x > vp.x0 + vp.width || px->y < 0.0f || px->y > vp.height) return std::nullopt;
+  const Ray ray = rayThrough(px->x, px->y);
   const double distance = glm::length(lab.mesh->position(v) - ray.origin);
   if (castRay(ray).t < distance - 1e-3 * lab.camera.sceneRadius) return std::nullopt;  // something is in front
   return px;
@@ -470,22 +475,18 @@ void cotanLabels() {
   if (lab.scene < 0 || std::string(kScenes[lab.scene].id) != "one-ring" || lab.dragVertex < 0) return;
   const auto& m = *lab.mesh;
   const Index v = Index(lab.dragVertex);
-  const glm::mat4 vp = viewProjection();
-  const Viewport view = viewport();
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c) {
     const Index h = *c;
     const double weight = ddg::cotanOpposite(m, h) + (m.isBoundary(h) ? 0.0 : ddg::cotanOpposite(m, m.twin(h)));
-    const glm::vec4 clip = vp * glm::vec4(glm::vec3(0.5 * (m.position(v) + m.position(m.tipVertex(h))) - lab.origin), 1.0f);
-    if (clip.w <= 0.0f) continue;
-    const ImVec2 at(view.x0 + (clip.x / clip.w + 1.0f) * 0.5f * view.width, (1.0f - clip.y / clip.w) * 0.5f * view.height);
+    const auto at = project(0.5 * (m.position(v) + m.position(m.tipVertex(h))));
+    if (!at) continue;
     char text[32];
     std::snprintf(text, sizeof text, "%.3f", weight);
-    dl->AddText(at, IM_COL32(20, 20, 30, 255), text);
+    dl->AddText(ImVec2(at->x, at->y), IM_COL32(20, 20, 30, 255), text);
   }
 }
 
-// The tessellation lab: flip random edges (no vertex moves) and say how far each scheme's normals moved.
 // How far each scheme's normals moved from `before` to the current mesh (same vertices, other
 // triangles): the tessellation lab's report, for the panel and for state().
 void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCount>& before, const std::string& what) {
