@@ -37,10 +37,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 add_subdirectory(src/core)
+add_subdirectory(src/cli)  # under Emscripten too: node runs it, e.g. to compare the WASM kernels with native
 if(EMSCRIPTEN)
   add_subdirectory(src/web)
 else()
-  add_subdirectory(src/cli)
   if(NL_BUILD_TESTS)
     add_subdirectory(bench)
   endif()

@@ -1,6 +1,13 @@
-// Google Benchmark suite: the plain-loop floor, each scheme, the five in one call, a local update,
-// on a 1,310,720-face icosphere and a 1,048,576-face torus. Run build/native/bin/normals_bench.
+// Google Benchmark suite: the plain-loop floor, each scheme, the five in one call (one and two
+// threads), a local update, on a 1,310,720-face icosphere and a 1,048,576-face torus; and, where
+// Debian's libopenmesh-dev is installed, OpenMesh 9 on the same meshes. Each case reports `x_floor`,
+// its time over the plain loop's measured in the same process (the machines are noisy: ratios travel
+// better than milliseconds). Run build/native/bin/normals_bench.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
 
 #include <glm/geometric.hpp>
 
@@ -9,29 +16,67 @@
 #include "shapes.h"
 #include "surfaces.h"
 
+#ifdef NL_HAVE_OPENMESH
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#endif
+
 namespace {
 
 const ddg::SurfaceMesh& mesh(int which) {
-  static const ddg::SurfaceMesh icosphere{ddg::icosphere(8)};                                      // 1,310,720 faces
-  static const ddg::SurfaceMesh torus{ddg::makeShape("torus", {512, ddg::Tessellation::Regular, 1}).soup};  // 2·512² quads → 1,048,576 triangles
+  static const ddg::SurfaceMesh icosphere{ddg::icosphere(8)};                                                // 1,310,720 faces
+  static const ddg::SurfaceMesh torus{ddg::makeShape("torus", {512, ddg::Tessellation::Regular, 1}).soup};  // 2·512² triangles
   return which == 0 ? icosphere : torus;
+}
+
+// The floor: an indexed face loop summing raw cross products into the vertices (no normalisation).
+void plainLoop(const ddg::SurfaceMesh& m, std::vector<ddg::Vec3>& raw) {
+  std::fill(raw.begin(), raw.end(), ddg::Vec3(0.0));
+  const auto& P = m.positions();
+  const ddg::Index* fv = m.faceVertices().data();
+  for (ddg::Index f = 0; f < m.nFaces(); ++f) {
+    const ddg::Index a = fv[3 * f], b = fv[3 * f + 1], c = fv[3 * f + 2];
+    const ddg::Vec3 n = glm::cross(P[b] - P[a], P[c] - P[a]);
+    raw[a] += n, raw[b] += n, raw[c] += n;
+  }
+  benchmark::DoNotOptimize(raw.data());
+}
+
+// Median milliseconds of the floor on mesh `which`, measured once per process.
+double floorMs(int which) {
+  static std::map<int, double> cache;
+  if (!cache.count(which)) {
+    std::vector<ddg::Vec3> raw(mesh(which).nVertices());
+    std::vector<double> ms;
+    for (int r = 0; r < 9; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      plainLoop(mesh(which), raw);
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::sort(ms.begin(), ms.end());
+    cache[which] = ms[ms.size() / 2];
+  }
+  return cache[which];
+}
+
+// Times the loop body by hand and reports it as a multiple of the floor.
+template <class F>
+void measure(benchmark::State& state, int which, F&& body) {
+  const double floor = floorMs(which);
+  body();  // warm: the first call allocates (fresh pages cost more than the arithmetic)
+  double total = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    body();
+    total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+  state.counters["x_floor"] = total / double(state.iterations()) / floor;
+  state.counters["faces"] = double(mesh(which).nFaces());
 }
 
 void PlainLoop(benchmark::State& state) {
   const auto& m = mesh(int(state.range(0)));
   std::vector<ddg::Vec3> raw(m.nVertices());
-  const auto& P = m.positions();
-  const ddg::Index* fv = m.faceVertices().data();
-  for (auto _ : state) {
-    std::fill(raw.begin(), raw.end(), ddg::Vec3(0.0));
-    for (ddg::Index f = 0; f < m.nFaces(); ++f) {
-      const ddg::Index a = fv[3 * f], b = fv[3 * f + 1], c = fv[3 * f + 2];
-      const ddg::Vec3 n = glm::cross(P[b] - P[a], P[c] - P[a]);
-      raw[a] += n, raw[b] += n, raw[c] += n;
-    }
-    benchmark::DoNotOptimize(raw.data());
-  }
-  state.counters["faces"] = double(m.nFaces());
+  measure(state, int(state.range(0)), [&] { plainLoop(m, raw); });
 }
 
 void OneScheme(benchmark::State& state) {
@@ -39,10 +84,10 @@ void OneScheme(benchmark::State& state) {
   const auto s = ddg::kSchemes[std::size_t(state.range(1))];
   ddg::NormalsWorkspace workspace;  // reused, as the app does
   std::array<ddg::VertexNormals, ddg::kSchemeCount> out;
-  for (auto _ : state) {
-    ddg::vertexNormalsInto(m, {s}, workspace, out);
-    benchmark::DoNotOptimize(out[0].normal.data());
-  }
+  measure(state, int(state.range(0)), [&] {
+    ddg::vertexNormalsInto(m, {s}, workspace, out, unsigned(state.range(2)));
+    benchmark::DoNotOptimize(out[std::size_t(s)].normal.data());
+  });
   state.SetLabel(std::string(ddg::schemeId(s)));
 }
 
@@ -51,10 +96,11 @@ void FiveInOneCall(benchmark::State& state) {
   using S = ddg::Scheme;
   ddg::NormalsWorkspace workspace;
   std::array<ddg::VertexNormals, ddg::kSchemeCount> out;
-  for (auto _ : state) {
-    ddg::vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, workspace, out);
+  measure(state, int(state.range(0)), [&] {
+    ddg::vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, workspace, out,
+                           unsigned(state.range(1)));
     benchmark::DoNotOptimize(out[0].normal.data());
-  }
+  });
 }
 
 void LocalUpdate(benchmark::State& state) {
@@ -68,10 +114,53 @@ void LocalUpdate(benchmark::State& state) {
   }
 }
 
+#ifdef NL_HAVE_OPENMESH
+struct OpenMeshTraits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+  VertexAttributes(OpenMesh::Attributes::Normal);
+  FaceAttributes(OpenMesh::Attributes::Normal);
+};
+using OpenMeshTriMesh = OpenMesh::TriMesh_ArrayKernelT<OpenMeshTraits>;
+
+OpenMeshTriMesh& openMesh(int which) {
+  static std::map<int, OpenMeshTriMesh> cache;
+  if (!cache.count(which)) {
+    OpenMeshTriMesh& om = cache[which];
+    const auto& m = mesh(which);
+    std::vector<OpenMeshTriMesh::VertexHandle> vh;
+    for (const ddg::Vec3& p : m.positions()) vh.push_back(om.add_vertex(OpenMeshTriMesh::Point(p.x, p.y, p.z)));
+    const ddg::Index* fv = m.faceVertices().data();
+    for (ddg::Index f = 0; f < m.nFaces(); ++f) om.add_face(vh[fv[3 * f]], vh[fv[3 * f + 1]], vh[fv[3 * f + 2]]);
+  }
+  return cache[which];
+}
+
+// update_normals: face normals, then each vertex the normalised sum of its faces' (equally weighted).
+void OpenMeshUpdateNormals(benchmark::State& state) {
+  auto& om = openMesh(int(state.range(0)));
+  measure(state, int(state.range(0)), [&] { om.update_normals(); });
+}
+
+// calc_vertex_normal_correct: the sum of the sectors' cross products (area weighted).
+void OpenMeshAreaWeighted(benchmark::State& state) {
+  auto& om = openMesh(int(state.range(0)));
+  measure(state, int(state.range(0)), [&] {
+    for (auto v : om.vertices()) {
+      OpenMeshTriMesh::Normal n;
+      om.calc_vertex_normal_correct(v, n);
+      om.set_normal(v, n);
+    }
+  });
+}
+BENCHMARK(OpenMeshUpdateNormals)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(OpenMeshAreaWeighted)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+#endif
+
 }  // namespace
 
 BENCHMARK(PlainLoop)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(OneScheme)->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4}})->Unit(benchmark::kMillisecond);
-BENCHMARK(FiveInOneCall)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(OneScheme)->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4}, {1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(FiveInOneCall)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(LocalUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

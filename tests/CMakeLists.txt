@@ -2,6 +2,7 @@
 # the native ctest runs it), so every run proves the core portable.
 set(NL_CORE_TESTS
   analysis_test.cpp
+  angle_test.cpp
   corpus_test.cpp
   geometry_test.cpp
   homework_test.cpp

@@ -158,7 +158,10 @@ TEST(Cli, BenchPrintsOneJsonObjectWithEveryMeasurement) {
     EXPECT_GT(std::atof(r.out.c_str() + at + std::strlen(key) + 3), 0.0) << key;
   }
   EXPECT_EQ(lines(r.out).size(), 1u);
-  EXPECT_EQ(run("bench x.obj --threads 2").status, 2);
+  const CliRun two = run("bench " + writeMesh("bench.obj", SurfaceMesh{icosphere(2)}) + " --repeat 1 --threads 2");
+  ASSERT_EQ(two.status, 0) << two.err;
+  EXPECT_NE(two.out.find("\"threads\":2,"), std::string::npos) << two.out;
+  EXPECT_EQ(run("bench x.obj --threads 0").status, 2);
 }
 
 TEST(Cli, ShippedMeshesAreWhatTheGeneratorWrites) {

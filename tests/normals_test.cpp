@@ -181,6 +181,60 @@ TEST(Normals, LocalUpdatesAfterRandomMovesEqualAFullRecompute) {
   }
 }
 
+TEST(Normals, LocalUpdatesOnATriangleMeshAreBitExact) {
+  // The triangle kernel's per-vertex code adds each vertex's corner terms in the order the pass does.
+  SurfaceMesh m{test::irregularSphere(3, 1.0, 31)};
+  auto normals = allVertexNormals(m);
+  Random rng(37);
+  for (int move = 0; move < 100; ++move) {
+    const Index v = Index(rng.next() % m.nVertices());
+    m.setPosition(v, m.position(v) * (1.0 + rng.uniform(-0.2, 0.2)));
+    updateNormalsAround(m, v, normals);
+  }
+  const auto full = allVertexNormals(m);
+  for (std::size_t k = 0; k < kSchemeCount; ++k) {
+    EXPECT_EQ(normals[k].defined, full[k].defined) << schemeId(kSchemes[k]);
+    EXPECT_EQ(normals[k].normal, full[k].normal) << schemeId(kSchemes[k]);
+  }
+}
+
+TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswer) {
+  // Large enough (81,920 faces) for the pass to start a second thread; jittered so that the
+  // vertices' sums differ in every digit.
+  PolygonSoup s = icosphere(6);
+  test::jitter(s, 0.002, 41);
+  const SurfaceMesh m{s};
+  const auto reference = allVertexNormals(m);
+  using S = Scheme;
+  NormalsWorkspace ws;
+  std::array<VertexNormals, kSchemeCount> out;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    // The five of the homework, then a subset without code of its own (computed with all schemes).
+    vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, threads);
+    for (std::size_t k = 0; k < 5; ++k) {
+      ASSERT_EQ(out[k].defined, reference[k].defined);
+      for (Index v = 0; v < m.nVertices(); ++v) {
+        if (threads == 1)
+          ASSERT_EQ(out[k].normal[v], reference[k].normal[v]);
+        else  // the terms are grouped by thread: equal within rounding (the mean-curvature sums cancel most)
+          ASSERT_LT(glm::length(out[k].normal[v] - reference[k].normal[v]), 1e-12) << threads << " threads, " << schemeId(kSchemes[k]);
+      }
+    }
+    std::array<VertexNormals, kSchemeCount> pair;
+    vertexNormalsInto(m, {S::AngleWeighted, S::GaussCurvature}, ws, pair, threads);
+    EXPECT_TRUE(pair[0].normal.empty());  // not asked, not written
+    for (std::size_t k : {std::size_t(2), std::size_t(5)}) {
+      ASSERT_EQ(pair[k].defined, reference[k].defined);
+      for (Index v = 0; v < m.nVertices(); ++v) {
+        if (threads == 1)
+          ASSERT_EQ(pair[k].normal[v], reference[k].normal[v]);
+        else
+          ASSERT_LT(glm::length(pair[k].normal[v] - reference[k].normal[v]), 1e-12) << threads << " threads, " << schemeId(kSchemes[k]);
+      }
+    }
+  }
+}
+
 TEST(Normals, StraightCornerHasNoSphereInscribedNormal) {
   // Vertex 1 sits on the straight side of a pentagon and in no other face: e_next × e_prev = 0.
   PolygonSoup s;

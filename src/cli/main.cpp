@@ -86,7 +86,6 @@ Arguments parseArguments(int argc, char** argv) {
       a.shape.seed = std::uint64_t(integer(arg, value(), 0, 2147483647));
     } else if (arg == "--threads") {
       a.threads = integer(arg, value(), 1, 64);
-      if (a.threads != 1) throw UsageError{"--threads: the kernels run on one thread so far"};
     } else if (arg == "--repeat") {
       a.repeat = integer(arg, value(), 1, 1000);
     } else if (arg == "--levels") {
@@ -214,7 +213,7 @@ void printBench(const ddg::SurfaceMesh& mesh, int threads, int repeat) {
   std::array<ddg::VertexNormals, ddg::kSchemeCount> out;
   for (Scheme s : {Scheme::EquallyWeighted, Scheme::AreaWeighted, Scheme::AngleWeighted, Scheme::MeanCurvature, Scheme::SphereInscribed}) {
     const double ms = medianMs(repeat, [&] {
-      ddg::vertexNormalsInto(mesh, {s}, workspace, out);
+      ddg::vertexNormalsInto(mesh, {s}, workspace, out, unsigned(threads));
       sink = sink + out[std::size_t(s)].normal[0].x;
     });
     std::snprintf(field, sizeof field, ",\"%s\":%.3f", std::string(ddg::schemeId(s)).c_str(), ms);
@@ -222,7 +221,7 @@ void printBench(const ddg::SurfaceMesh& mesh, int threads, int repeat) {
   }
   const double all = medianMs(repeat, [&] {
     ddg::vertexNormalsInto(mesh, {Scheme::EquallyWeighted, Scheme::AreaWeighted, Scheme::AngleWeighted, Scheme::MeanCurvature, Scheme::SphereInscribed},
-                           workspace, out);
+                           workspace, out, unsigned(threads));
     sink = sink + out[0].normal[0].x;
   });
   std::snprintf(field, sizeof field, ",\"all\":%.3f", all);

@@ -13,3 +13,15 @@ add_library(ddg_core STATIC
 target_include_directories(ddg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ddg_core PUBLIC nl_thirdparty)
 target_compile_options(ddg_core PRIVATE ${NL_WARNINGS})
+# No code here traps on floating-point exceptions or reads errno; saying so lets the compiler turn
+# the kernels' selects (degenerate faces, angleOf's octants) into vector blends and sqrt into one
+# instruction without a libm fallback. Results are unchanged (IEEE operations, no reassociation).
+target_compile_options(ddg_core PRIVATE -fno-trapping-math -fno-math-errno)
+if(EMSCRIPTEN)
+  # WASM SIMD (128-bit: two doubles) for the same vectorised loops; one thread (no pthreads build,
+  # which would need cross-origin isolation headers from every server that hosts the page).
+  target_compile_options(ddg_core PUBLIC -msimd128)
+else()
+  find_package(Threads REQUIRED)
+  target_link_libraries(ddg_core PUBLIC Threads::Threads)
+endif()

@@ -1,5 +1,7 @@
 #include "geometry.h"
 
+#include "angle.h"
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -68,12 +70,12 @@ double signedArea(std::span<const Vec3> polygon, const Vec3& q, const Vec3& n) {
   return 0.5 * sum;
 }
 
-double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)); }
+double angleBetween(const Vec3& a, const Vec3& b) { return angleOf(glm::length(glm::cross(a, b)), glm::dot(a, b)); }
 
 double tipAngle(const Vec3& p, const Vec3& next, const Vec3& prev, const Vec3& n) {
   const Vec3 u = next - p, w = prev - p;
   const Vec3 c = glm::cross(u, w);
-  const double theta = std::atan2(glm::length(c), glm::dot(u, w));
+  const double theta = angleOf(glm::length(c), glm::dot(u, w));
   return glm::dot(c, n) < 0.0 ? 2.0 * std::numbers::pi - theta : theta;
 }
 

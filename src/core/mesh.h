@@ -108,6 +108,9 @@ public:
   std::size_t vertexDegree(Index v) const { return cornerStart_[v + 1] - cornerStart_[v]; }
   const Index* cornersBegin(Index v) const { return corners_.data() + cornerStart_[v]; }
   const Index* cornersEnd(Index v) const { return corners_.data() + cornerStart_[v + 1]; }
+  //! Vertex v's corners are corners()[cornerStart()[v] .. cornerStart()[v+1]).
+  const std::vector<Index>& cornerStart() const { return cornerStart_; }
+  const std::vector<Index>& corners() const { return corners_; }
   bool isBoundaryVertex(Index v) const;
   bool isIsolated(Index v) const { return vertexDegree(v) == 0; }
   bool isTriangleMesh() const { return nHalfedges() == 3 * nFaces(); }

@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <bit>
 #include <numbers>
+#include <thread>
+
 #include <glm/geometric.hpp>
 
+#include "angle.h"
 #include "geometry.h"
 
 namespace ddg {
@@ -19,7 +23,7 @@ constexpr unsigned bit(std::size_t s) { return 1u << s; }
 constexpr unsigned kAll = (1u << kSchemeCount) - 1;
 
 // The per-scheme terms of one corner at p of a polygon (not the Gauss-curvature term, which needs
-// the face across an edge: faceCornerTerms adds it); only the schemes in `mask` are computed.
+// the face across an edge: gaussTerm adds it); only the schemes in `mask` are computed.
 std::array<Vec3, kSchemeCount> terms(const FaceFrame& face, const Vec3& p, const Vec3& next, const Vec3& prev, unsigned mask) {
   std::array<Vec3, kSchemeCount> t{};
   if (face.degenerate) return t;
@@ -39,14 +43,23 @@ struct CornerTerms {
   std::array<double, kSchemeCount> magnitude{};
 };
 
-// The terms of every corner of face f, computed together. The whole-mesh pass and the per-vertex
-// functions both call this, so that they agree to the last bit. On a triangle the face's quantities
-// are shared by its three corners: n = 2 × vector area is every corner's (u × w), |n| gives the tip
-// angles' sines, the third angle is π minus the other two unless that is small (where subtracting
-// would lose its digits), and the terms' lengths are known without a square root. Other polygons go
-// corner by corner. frameOf(g) gives face g's frame (the face across an edge, for the Gauss term).
-template <class FrameOf>
-void faceCornerTerms(const SurfaceMesh& mesh, Index f, const FaceFrame& frame, const FrameOf& frameOf, unsigned mask, std::vector<CornerTerms>& out) {
+// The Gauss-curvature term of the corner at the tail of h: −½ φ ê for its outgoing edge, φ the signed
+// dihedral angle between h's face and the face across that edge.
+void gaussTerm(const SurfaceMesh& mesh, Index h, CornerTerms& t) {
+  t.term[5] = Vec3(0.0), t.magnitude[5] = 0.0;
+  if (mesh.isBoundary(h)) return;
+  const FaceFrame here = faceFrame(mesh, mesh.face(h)), across = faceFrame(mesh, mesh.face(mesh.twin(h)));
+  if (here.degenerate || across.degenerate) return;
+  const Vec3& normal = here.normal;
+  const auto& P = mesh.positions();
+  const Vec3 ehat = glm::normalize(P[mesh.tipVertex(h)] - P[mesh.tailVertex(h)]);
+  const double sine = glm::dot(ehat, glm::cross(normal, across.normal));
+  const double dihedral = std::copysign(angleOf(std::abs(sine), glm::dot(normal, across.normal)), sine);
+  t.term[5] = -0.5 * dihedral * ehat, t.magnitude[5] = 0.5 * std::abs(dihedral);
+}
+
+// The terms of every corner of polygon f, corner by corner (triangle meshes take the kernel below).
+void polygonCornerTerms(const SurfaceMesh& mesh, Index f, const FaceFrame& frame, unsigned mask, std::vector<CornerTerms>& out) {
   const Index b = mesh.faceStart()[f], e = mesh.faceStart()[f + 1], degree = e - b;
   // Only the schemes in `mask` are written (and read by the callers): no clearing of the others.
   out.resize(degree);
@@ -55,55 +68,77 @@ void faceCornerTerms(const SurfaceMesh& mesh, Index f, const FaceFrame& frame, c
     return;
   }
   const auto& P = mesh.positions();
-  auto gauss = [&](Index h, const Vec3& edge, CornerTerms& t) {
-    if (!(mask & bit(5))) return;
-    t.term[5] = Vec3(0.0), t.magnitude[5] = 0.0;
-    if (mesh.isBoundary(h)) return;
-    const FaceFrame across = frameOf(mesh.face(mesh.twin(h)));
-    if (across.degenerate) return;
-    const Vec3 ehat = glm::normalize(edge);
-    const double dihedral = std::atan2(glm::dot(ehat, glm::cross(frame.normal, across.normal)), glm::dot(frame.normal, across.normal));
-    t.term[5] = -0.5 * dihedral * ehat, t.magnitude[5] = 0.5 * std::abs(dihedral);
+  for (Index k = 0; k < degree; ++k) {
+    const Index h = b + k;
+    const Vec3& p = P[mesh.tailVertex(h)];
+    const Vec3& next = P[mesh.tailVertex(k + 1 == degree ? b : h + 1)];
+    const Vec3& prev = P[mesh.tailVertex(k == 0 ? e - 1 : h - 1)];
+    const auto t = terms(frame, p, next, prev, mask & ~bit(5));
+    for (std::size_t s = 0; s < kSchemeCount; ++s) out[k].term[s] = t[s], out[k].magnitude[s] = glm::length(t[s]);
+    if (mask & bit(5)) gaussTerm(mesh, h, out[k]);
+  }
+}
+
+// ---- The triangle kernel --------------------------------------------------------------------------
+// On a triangle mesh the pass goes over the faces in blocks: each block's triangles are copied into
+// structure-of-arrays buffers, one straight-line loop the compiler vectorises computes every corner
+// term of every face (angleOf needs no libm call; the face's vector area, edge lengths and area are
+// shared by its three corners), and the terms are scattered into per-vertex sums, in face order. A
+// vertex's corners are listed in face order too, so the per-vertex functions and the local update,
+// which run the same face code on one face at a time and add in that order, agree with the pass to
+// the bit.
+
+constexpr int kBlock = 64;  // faces per block: the buffers stay in L1/L2
+
+// A block's triangles and their corner terms, in two objects so that compilers see that writing the
+// terms cannot change the triangles (clang will not vectorise otherwise).
+struct TriangleBlock {
+  alignas(64) double ax[kBlock], ay[kBlock], az[kBlock], bx[kBlock], by[kBlock], bz[kBlock], cx[kBlock], cy[kBlock], cz[kBlock];
+};
+struct TermBlock {
+  alignas(64) double term[5][3][kBlock][4];  // scheme (not Gauss), corner a/b/c, face, x/y/z/length
+};
+
+// Where triangle k of the block is read from.
+inline void loadTriangle(TriangleBlock& B, int k, const Vec3& a, const Vec3& b, const Vec3& c) {
+  B.ax[k] = a.x, B.ay[k] = a.y, B.az[k] = a.z, B.bx[k] = b.x, B.by[k] = b.y, B.bz[k] = b.z, B.cx[k] = c.x, B.cy[k] = c.y, B.cz[k] = c.z;
+}
+
+// The terms of the three corners a, b, c of triangle k of the block, for the schemes in Mask.
+template <unsigned Mask>
+[[gnu::always_inline]] inline void triangleFaceTerms(const TriangleBlock& B, TermBlock& T, int k) {
+  const Vec3 a(B.ax[k], B.ay[k], B.az[k]), b(B.bx[k], B.by[k], B.bz[k]), c(B.cx[k], B.cy[k], B.cz[k]);
+  const Vec3 ab = b - a, bc = c - b, ca = a - c;
+  const double lab = glm::dot(ab, ab), lbc = glm::dot(bc, bc), lca = glm::dot(ca, ca);  // squared lengths
+  const Vec3 vectorArea = 0.5 * glm::cross(ab, c - a);  // as faceFrame computes it
+  const double area = std::sqrt(glm::dot(vectorArea, vectorArea));
+  const bool degenerate = !(area > kDegenerateFaceRatio * ((lab + lbc) + lca));
+  const Vec3 normal = vectorArea * (1.0 / area);
+  auto put = [&](std::size_t s, int corner, const Vec3& v, double length) {  // selects, not branches
+    double* d = T.term[s][corner][k];  // x, y, z, length side by side: one vector add per scheme later
+    d[0] = degenerate ? 0.0 : v.x, d[1] = degenerate ? 0.0 : v.y, d[2] = degenerate ? 0.0 : v.z, d[3] = degenerate ? 0.0 : length;
   };
-  if (degree != 3) {
-    for (Index k = 0; k < degree; ++k) {
-      const Index h = b + k;
-      const Vec3& p = P[mesh.tailVertex(h)];
-      const Vec3& next = P[mesh.tailVertex(k + 1 == degree ? b : h + 1)];
-      const Vec3& prev = P[mesh.tailVertex(k == 0 ? e - 1 : h - 1)];
-      const auto t = terms(frame, p, next, prev, mask & ~bit(5));
-      for (std::size_t s = 0; s < kSchemeCount; ++s) out[k].term[s] = t[s], out[k].magnitude[s] = glm::length(t[s]);
-      gauss(h, next - p, out[k]);
-    }
-    return;
+  if constexpr ((Mask & bit(0)) != 0)
+    for (int corner = 0; corner < 3; ++corner) put(0, corner, normal, 1.0);
+  if constexpr ((Mask & bit(1)) != 0)
+    for (int corner = 0; corner < 3; ++corner) put(1, corner, vectorArea, area);
+  if constexpr ((Mask & bit(2)) != 0) {
+    // At a the edges are ab and −ca, so the cosine side is −ab·ca; |u × w| = 2 area at every corner.
+    const double ta = angleOf(2.0 * area, -glm::dot(ab, ca)), tb = angleOf(2.0 * area, -glm::dot(bc, ab)), tc = angleOf(2.0 * area, -glm::dot(ca, bc));
+    put(2, 0, ta * normal, ta), put(2, 1, tb * normal, tb), put(2, 2, tc * normal, tc);
   }
-  const Vec3 &a = P[mesh.tailVertex(b)], &bv = P[mesh.tailVertex(b + 1)], &c = P[mesh.tailVertex(b + 2)];
-  const Vec3 ab = bv - a, ac = c - a, bc = c - bv;
-  const Vec3 n = 2.0 * frame.vectorArea;
-  const double twiceArea = 2.0 * frame.area;
-  const double len2[3] = {glm::dot(ab, ab), glm::dot(bc, bc), glm::dot(ac, ac)};          // edges ab, bc, ca
-  const double u2[3] = {len2[0], len2[1], len2[2]}, w2[3] = {len2[2], len2[0], len2[1]};  // each corner's two edges
-  double theta[3] = {0.0, 0.0, 0.0};
-  if (mask & bit(2)) {
-    theta[0] = std::atan2(twiceArea, glm::dot(ab, ac));
-    theta[1] = std::atan2(twiceArea, -glm::dot(ab, bc));
-    theta[2] = std::numbers::pi - theta[0] - theta[1];
-    if (theta[2] < 0.01) theta[2] = std::atan2(twiceArea, glm::dot(ac, bc));
+  if constexpr ((Mask & bit(3)) != 0) {
+    // ½ (p_next − p_prev) × N: the opposite edges are b − c, c − a, a − b.
+    put(3, 0, 0.5 * glm::cross(-bc, normal), 0.5 * std::sqrt(lbc));
+    put(3, 1, 0.5 * glm::cross(-ca, normal), 0.5 * std::sqrt(lca));
+    put(3, 2, 0.5 * glm::cross(-ab, normal), 0.5 * std::sqrt(lab));
   }
-  const Vec3 opposite[3] = {-bc, ac, -ab};  // p_next − p_prev at a, b, c
-  const double oppositeLength2[3] = {len2[1], len2[2], len2[0]};
-  const Vec3 outgoing[3] = {ab, bc, -ac};
-  for (int k = 0; k < 3; ++k) {
-    CornerTerms& t = out[std::size_t(k)];
-    if (mask & bit(0)) t.term[0] = frame.normal, t.magnitude[0] = 1.0;
-    if (mask & bit(1)) t.term[1] = frame.vectorArea, t.magnitude[1] = frame.area;
-    if (mask & bit(2)) t.term[2] = theta[k] * frame.normal, t.magnitude[2] = theta[k];
-    if (mask & bit(3)) t.term[3] = 0.5 * glm::cross(opposite[k], frame.normal), t.magnitude[3] = 0.5 * std::sqrt(oppositeLength2[k]);
-    if (mask & bit(4)) {
-      const double weight = 1.0 / (u2[k] * w2[k]);
-      t.term[4] = weight * n, t.magnitude[4] = weight * twiceArea;
-    }
-    gauss(b + Index(k), outgoing[k], t);
+  if constexpr ((Mask & bit(4)) != 0) {
+    // (u × w) / (|u|² |w|²) with u × w = 2 × vector area.
+    const double wa = 1.0 / (lab * lca), wb = 1.0 / (lbc * lab), wc = 1.0 / (lca * lbc);
+    put(4, 0, (2.0 * wa) * vectorArea, wa * (2.0 * area));
+    put(4, 1, (2.0 * wb) * vectorArea, wb * (2.0 * area));
+    put(4, 2, (2.0 * wc) * vectorArea, wc * (2.0 * area));
   }
 }
 
@@ -116,31 +151,194 @@ struct Accumulator {
   }
 };
 
-std::optional<Vec3> unitOrUndefined(const Vec3& sum, double magnitude) {
+inline std::optional<Vec3> unitOrUndefined(const Vec3& sum, double magnitude) {
+  const double len2 = glm::dot(sum, sum);
+  // Far from underflow and overflow, one square root and one division give the unit vector.
+  if (len2 > 1e-280 && len2 < 1e280) {
+    const double len = std::sqrt(len2);
+    if (!(len > kCancellation * magnitude)) return std::nullopt;
+    return sum * (1.0 / len);
+  }
   const double len = glm::length(sum);
   if (!(len > kCancellation * magnitude) || !(len > 0.0)) return std::nullopt;
-  // Scale to the largest component first: sums of tiny terms (the sphere-inscribed weights of a mesh
-  // with coordinates near 1e75 are near 1e-150) would lose digits to underflow when squared.
+  // Otherwise scale to the largest component first: sums of tiny terms (the sphere-inscribed weights
+  // of a mesh with coordinates near 1e75 are near 1e-150) would lose digits to underflow when squared.
   const Vec3 scaled = sum / std::max({std::abs(sum.x), std::abs(sum.y), std::abs(sum.z)});
   return scaled / glm::length(scaled);
 }
 
+// Where the kernel writes: vertex v's normal under scheme s goes to normal[s][v − first].
+struct NormalsView {
+  std::array<Vec3*, kSchemeCount> normal{};
+  std::array<std::uint8_t*, kSchemeCount> defined{};
+  Index first = 0;
+  NormalsView() = default;
+  NormalsView(std::array<VertexNormals, kSchemeCount>& out, Index first_) : first(first_) {
+    for (std::size_t s = 0; s < kSchemeCount; ++s) normal[s] = out[s].normal.data(), defined[s] = out[s].defined.data();
+  }
+  void set(std::size_t s, Index v, const std::optional<Vec3>& n) const {
+    normal[s][v - first] = n.value_or(Vec3(0.0));
+    defined[s][v - first] = n ? 1 : 0;
+  }
+};
+
+// A vertex's sums hold four doubles per scheme in Mask (x, y, z and the sum of the terms' lengths).
+template <unsigned Mask>
+constexpr int kStride = 4 * std::popcount(Mask);
+template <unsigned Mask>
+constexpr int slot(std::size_t s) {
+  return 4 * std::popcount(Mask & (bit(s) - 1));
+}
+
+// Adds corner `corner` of triangle k of the block (halfedge h) to one vertex's sums.
+template <unsigned Mask>
+[[gnu::always_inline]] inline void addCorner(const SurfaceMesh& mesh, const TermBlock& T, int k, int corner, Index h, double* sums) {
+  for (std::size_t s = 0; s < 5; ++s)
+    if (Mask & bit(s))
+      for (int i = 0; i < 4; ++i) sums[slot<Mask>(s) + i] += T.term[s][corner][k][i];
+  if constexpr ((Mask & bit(5)) != 0) {
+    CornerTerms g;
+    gaussTerm(mesh, h, g);
+    double* d = sums + slot<Mask>(5);
+    d[0] += g.term[5].x, d[1] += g.term[5].y, d[2] += g.term[5].z, d[3] += g.magnitude[5];
+  }
+}
+
+// Scatters the corner terms of the faces [fBegin, fEnd) into `sums` (kStride per vertex).
+template <unsigned Mask>
+[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, Index fBegin, Index fEnd, double* sums) {
+  TriangleBlock B{};  // zeros: a last, partial block computes its unused lanes on degenerate triangles
+  TermBlock T;
+  const Index* fv = mesh.faceVertices().data();
+  const Vec3* P = mesh.positions().data();
+  for (Index f0 = fBegin; f0 < fEnd; f0 += kBlock) {
+    const int n = int(std::min<Index>(kBlock, fEnd - f0));
+    const Index* v = fv + 3 * std::size_t(f0);
+    for (int k = 0; k < n; ++k) loadTriangle(B, k, P[v[3 * k]], P[v[3 * k + 1]], P[v[3 * k + 2]]);
+    // All kBlock lanes, a constant trip count: both compilers vectorise it without an epilogue.
+    for (int k = 0; k < kBlock; ++k) triangleFaceTerms<Mask & ~bit(5)>(B, T, k);
+    for (int k = 0; k < n; ++k)
+      for (int corner = 0; corner < 3; ++corner)
+        addCorner<Mask>(mesh, T, k, corner, 3 * (f0 + Index(k)) + Index(corner), sums + std::size_t(kStride<Mask>) * v[3 * k + corner]);
+  }
+}
+
+// The normals of the vertices [vBegin, vEnd) from the sums of `parts` arrays, added in order.
+template <unsigned Mask>
+[[gnu::always_inline]] inline void normalizeSums(const std::vector<double*>& parts, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out) {
+  for (Index v = vBegin; v < vEnd; ++v) {
+    double total[kStride<Mask>];
+    const double* first = parts[0] + std::size_t(kStride<Mask>) * v;
+    for (int i = 0; i < kStride<Mask>; ++i) total[i] = first[i];
+    for (std::size_t p = 1; p < parts.size(); ++p)
+      for (int i = 0; i < kStride<Mask>; ++i) total[i] += parts[p][std::size_t(kStride<Mask>) * v + i];
+    for (std::size_t s = 0; s < kSchemeCount; ++s)
+      if ((Mask & bit(s)) && (asked & bit(s))) {  // a mask without code of its own computes more
+        const double* d = total + slot<Mask>(s);
+        out.set(s, v, unitOrUndefined(Vec3(d[0], d[1], d[2]), d[3]));
+      }
+  }
+}
+
+// Every scheme's normal at vertex v of a triangle mesh: its corners' terms, by the face code of the
+// pass, added in face order as the pass adds them.
+template <unsigned Mask>
+[[gnu::always_inline]] inline void triangleVertexNormals(const SurfaceMesh& mesh, Index v, const NormalsView& out) {
+  TriangleBlock B;
+  TermBlock T;
+  const auto& P = mesh.positions();
+  double sums[kStride<Mask>] = {};
+  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) {
+    const Index f3 = *c - *c % 3;
+    loadTriangle(B, 0, P[mesh.tailVertex(f3)], P[mesh.tailVertex(f3 + 1)], P[mesh.tailVertex(f3 + 2)]);
+    triangleFaceTerms<Mask & ~bit(5)>(B, T, 0);
+    addCorner<Mask>(mesh, T, 0, int(*c - f3), *c, sums);
+  }
+  double* part = sums - std::size_t(kStride<Mask>) * v;  // so that part + stride·v is `sums`
+  normalizeSums<Mask>({part}, v, v + 1, Mask, out);
+}
+
+// The masks the app, the CLI and the benchmarks ask for get code of their own (only those terms
+// computed); any other is computed with all schemes and the others dropped. On x86-64 with GCC the
+// functions below are compiled twice, for AVX2 and for the baseline, and picked when the program
+// loads: the AVX2 code computes 4 faces at once instead of 2.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define NL_TARGET_CLONES [[gnu::target_clones("avx2", "default")]]
+#else
+#define NL_TARGET_CLONES
+#endif
+constexpr unsigned kFive = kAll & ~bit(5);
+// The masks with code of their own; any other is computed as kAll.
+constexpr unsigned dispatched(unsigned mask) {
+  return (mask == bit(0) || mask == bit(1) || mask == bit(2) || mask == bit(3) || mask == bit(4) || mask == kFive) ? mask : kAll;
+}
+// Calls NAME<mask>(ARGS) for the dispatched mask. A switch, not a lambda: a lambda's body would be
+// compiled once, for the baseline, outside the AVX2 clone.
+#define NL_DISPATCH(mask, NAME, ...)                          \
+  switch (dispatched(mask)) {                                 \
+    case bit(0): return NAME<bit(0)>(__VA_ARGS__);            \
+    case bit(1): return NAME<bit(1)>(__VA_ARGS__);            \
+    case bit(2): return NAME<bit(2)>(__VA_ARGS__);            \
+    case bit(3): return NAME<bit(3)>(__VA_ARGS__);            \
+    case bit(4): return NAME<bit(4)>(__VA_ARGS__);            \
+    case kFive: return NAME<kFive>(__VA_ARGS__);              \
+    default: return NAME<kAll>(__VA_ARGS__);                  \
+  }
+
+int strideOf(unsigned mask) { return 4 * std::popcount(dispatched(mask)); }
+
+NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, Index fBegin, Index fEnd, double* sums) {
+  NL_DISPATCH(mask, scatterTriangles, mesh, fBegin, fEnd, sums)
+}
+NL_TARGET_CLONES void normalizeSums(unsigned mask, const std::vector<double*>& parts, Index vBegin, Index vEnd, const NormalsView& out) {
+  NL_DISPATCH(mask, normalizeSums, parts, vBegin, vEnd, mask, out)
+}
+NL_TARGET_CLONES void triangleVertexNormals(const SurfaceMesh& mesh, Index v, const NormalsView& out) { triangleVertexNormals<kAll>(mesh, v, out); }
+
+// The terms of the corner at the tail of halfedge h of a triangle mesh, by the kernel's code.
+CornerTerms triangleCornerTermsOf(const SurfaceMesh& mesh, Index h) {
+  const Index f3 = h - h % 3;
+  const auto& P = mesh.positions();
+  TriangleBlock B;
+  TermBlock T;
+  loadTriangle(B, 0, P[mesh.tailVertex(f3)], P[mesh.tailVertex(f3 + 1)], P[mesh.tailVertex(f3 + 2)]);
+  triangleFaceTerms<kFive>(B, T, 0);
+  CornerTerms t;
+  for (std::size_t s = 0; s < 5; ++s) {
+    const double* d = T.term[s][h - f3][0];
+    t.term[s] = Vec3(d[0], d[1], d[2]), t.magnitude[s] = d[3];
+  }
+  gaussTerm(mesh, h, t);
+  return t;
+}
+
 CornerTerms termsOfCorner(const SurfaceMesh& mesh, Index h, std::vector<CornerTerms>& buffer) {
+  if (mesh.isTriangleMesh()) return triangleCornerTermsOf(mesh, h);
   const Index f = mesh.face(h);
-  faceCornerTerms(mesh, f, faceFrame(mesh, f), [&mesh](Index g) { return faceFrame(mesh, g); }, kAll, buffer);
+  polygonCornerTerms(mesh, f, faceFrame(mesh, f), kAll, buffer);
   return buffer[h - mesh.faceStart()[f]];
 }
 
-Accumulator accumulateVertex(const SurfaceMesh& mesh, Index v) {
+// The sums of vertex v's corner terms on a mesh with polygons.
+Accumulator accumulatePolygonVertex(const SurfaceMesh& mesh, Index v) {
   Accumulator acc;
   std::vector<CornerTerms> buffer;
   for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) acc.add(termsOfCorner(mesh, *c, buffer));
   return acc;
 }
 
+// Every scheme's normal at vertex v, into `out`.
+void normalsAtVertex(const SurfaceMesh& mesh, Index v, const NormalsView& out) {
+  if (mesh.isTriangleMesh()) return triangleVertexNormals(mesh, v, out);
+  const Accumulator acc = accumulatePolygonVertex(mesh, v);
+  for (std::size_t s = 0; s < kSchemeCount; ++s) out.set(s, v, unitOrUndefined(acc.sum[s], acc.magnitude[s]));
+}
+
 std::optional<Vec3> normalOf(const SurfaceMesh& mesh, Index v, Scheme s) {
-  const Accumulator acc = accumulateVertex(mesh, v);
-  return unitOrUndefined(acc.sum[std::size_t(s)], acc.magnitude[std::size_t(s)]);
+  std::array<VertexNormals, kSchemeCount> one;
+  for (auto& n : one) n.normal.resize(1), n.defined.resize(1);
+  normalsAtVertex(mesh, v, NormalsView(one, v));
+  return one[std::size_t(s)].at(0);
 }
 }  // namespace
 
@@ -168,30 +366,20 @@ std::optional<Vec3> vertexNormal(const SurfaceMesh& mesh, Index v, Scheme s) { r
 std::size_t VertexNormals::countUndefined() const { return std::size_t(std::count(defined.begin(), defined.end(), std::uint8_t(0))); }
 
 namespace {
-// The whole-mesh pass for the schemes in `mask`: one pass over the faces scattering every corner's
-// terms; the other schemes' arrays are left empty. Sums and term lengths are kept only for the
-// schemes asked for, and face frames only when the Gauss-curvature normal reads them across edges:
-// freshly allocated memory costs more here than the arithmetic.
-void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, NormalsWorkspace& ws, std::array<VertexNormals, kSchemeCount>& out) {
+// The polygon-mesh pass for the schemes in `mask`: one pass over the faces scattering every corner's
+// terms into the workspace's sums, then one normalisation per vertex.
+void polygonNormalsInto(const SurfaceMesh& mesh, unsigned mask, NormalsWorkspace& ws, std::array<VertexNormals, kSchemeCount>& out) {
   const Index nV = mesh.nVertices();
   auto& sum = ws.sum;
   auto& magnitude = ws.magnitude;
   for (std::size_t s = 0; s < kSchemeCount; ++s)
     if (mask & bit(s)) sum[s].assign(nV, Vec3(0.0)), magnitude[s].assign(nV, 0.0);
-  // Frames are kept only when the Gauss-curvature term reads them across edges.
-  auto& frames = ws.frames;
-  frames.clear();
-  if (mask & bit(std::size_t(Scheme::GaussCurvature))) {
-    frames.resize(mesh.nFaces());
-    for (Index f = 0; f < mesh.nFaces(); ++f) frames[f] = faceFrame(mesh, f);
-  }
-  const auto frameOf = [&frames](Index g) { return frames[g]; };
   const Index* fv = mesh.faceVertices().data();
   std::vector<CornerTerms> corner;
   for (Index f = 0; f < mesh.nFaces(); ++f) {
-    const FaceFrame frame = frames.empty() ? faceFrame(mesh, f) : frames[f];
+    const FaceFrame frame = faceFrame(mesh, f);
     if (frame.degenerate) continue;
-    faceCornerTerms(mesh, f, frame, frameOf, mask, corner);
+    polygonCornerTerms(mesh, f, frame, mask, corner);
     const Index b = mesh.faceStart()[f];
     for (Index k = 0; k < corner.size(); ++k) {
       const Index v = fv[b + k];
@@ -200,31 +388,59 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, NormalsWorkspa
     }
   }
   for (std::size_t s = 0; s < kSchemeCount; ++s) {
-    if (!(mask & bit(s))) {
-      out[s].normal.clear(), out[s].defined.clear();
-      continue;
-    }
-    out[s].normal.resize(nV);
-    out[s].defined.resize(nV);
-    for (Index v = 0; v < nV; ++v) {
-      const auto n = unitOrUndefined(sum[s][v], magnitude[s][v]);
-      out[s].normal[v] = n.value_or(Vec3(0.0));
-      out[s].defined[v] = n ? 1 : 0;
-    }
+    if (!(mask & bit(s))) continue;
+    const NormalsView view(out, 0);
+    for (Index v = 0; v < nV; ++v) view.set(s, v, unitOrUndefined(sum[s][v], magnitude[s][v]));
   }
+}
+
+// Runs f(0), …, f(count − 1) at once, f(0) on the calling thread.
+template <class F>
+void onThreads(unsigned count, const F& f) {
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < count; ++t) pool.emplace_back([&f, t] { f(t); });
+  f(0);
+  for (auto& thread : pool) thread.join();
+}
+
+// The whole-mesh pass for the schemes in `mask`.
+void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threads, NormalsWorkspace& ws,
+                          std::array<VertexNormals, kSchemeCount>& out) {
+  const Index nV = mesh.nVertices();
+  // The other schemes' arrays are left as they are: clearing them would mean zeroing them on the
+  // next call that asks for them, which costs as much as a scheme.
+  for (std::size_t s = 0; s < kSchemeCount; ++s)
+    if (mask & bit(s)) out[s].normal.resize(nV), out[s].defined.resize(nV);
+  if (!mesh.isTriangleMesh()) return polygonNormalsInto(mesh, mask, ws, out);
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+  threads = 1;  // a WASM build without pthreads has no second thread to start
+#endif
+  // Below ~32k faces per thread starting one costs more than it saves.
+  threads = std::clamp<unsigned>(std::min<unsigned>(threads, mesh.nFaces() / 32768), 1u, 64u);
+  const std::size_t size = std::size_t(strideOf(mask)) * nV;
+  ws.triangleSums.resize(threads);
+  std::vector<double*> parts(threads);
+  // Thread t zeroes and fills its own sums over its share of the faces; then the vertices are split
+  // and each thread adds the parts and normalises. With one thread the sums are exactly those of the
+  // per-vertex functions; with more, each vertex's terms are grouped by thread (equal within rounding).
+  auto fill = [&](unsigned t) {
+    ws.triangleSums[t].assign(size, 0.0);
+    parts[t] = ws.triangleSums[t].data();
+    scatterTriangles(mesh, mask, Index(std::uint64_t(mesh.nFaces()) * t / threads), Index(std::uint64_t(mesh.nFaces()) * (t + 1) / threads), parts[t]);
+  };
+  const NormalsView view(out, 0);
+  auto normalize = [&](unsigned t) { normalizeSums(mask, parts, Index(std::uint64_t(nV) * t / threads), Index(std::uint64_t(nV) * (t + 1) / threads), view); };
+  onThreads(threads, fill);
+  onThreads(threads, normalize);
 }
 
 std::array<VertexNormals, kSchemeCount> normalsOfSchemes(const SurfaceMesh& mesh, unsigned mask) {
   NormalsWorkspace ws;
   std::array<VertexNormals, kSchemeCount> out;
-  normalsOfSchemesInto(mesh, mask, ws, out);
+  normalsOfSchemesInto(mesh, mask, 1, ws, out);
   return out;
 }
-}  // namespace
 
-std::array<VertexNormals, kSchemeCount> allVertexNormals(const SurfaceMesh& mesh) { return normalsOfSchemes(mesh, kAll); }
-
-namespace {
 unsigned maskOf(std::initializer_list<Scheme> schemes) {
   unsigned mask = 0;
   for (Scheme s : schemes) mask |= bit(std::size_t(s));
@@ -232,13 +448,15 @@ unsigned maskOf(std::initializer_list<Scheme> schemes) {
 }
 }  // namespace
 
+std::array<VertexNormals, kSchemeCount> allVertexNormals(const SurfaceMesh& mesh) { return normalsOfSchemes(mesh, kAll); }
+
 std::array<VertexNormals, kSchemeCount> vertexNormalsOf(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes) {
   return normalsOfSchemes(mesh, maskOf(schemes));
 }
 
 void vertexNormalsInto(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes, NormalsWorkspace& workspace,
-                       std::array<VertexNormals, kSchemeCount>& out) {
-  normalsOfSchemesInto(mesh, maskOf(schemes), workspace, out);
+                       std::array<VertexNormals, kSchemeCount>& out, unsigned threads) {
+  normalsOfSchemesInto(mesh, maskOf(schemes), threads, workspace, out);
 }
 
 std::vector<Index> updateNormalsAround(const SurfaceMesh& mesh, Index v, std::array<VertexNormals, kSchemeCount>& normals) {
@@ -249,14 +467,8 @@ std::vector<Index> updateNormalsAround(const SurfaceMesh& mesh, Index v, std::ar
   }
   std::sort(affected.begin(), affected.end());
   affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
-  for (Index u : affected) {
-    const Accumulator acc = accumulateVertex(mesh, u);
-    for (std::size_t s = 0; s < kSchemeCount; ++s) {
-      const auto n = unitOrUndefined(acc.sum[s], acc.magnitude[s]);
-      normals[s].normal[u] = n.value_or(Vec3(0.0));
-      normals[s].defined[u] = n ? 1 : 0;
-    }
-  }
+  const NormalsView view(normals, 0);
+  for (Index u : affected) normalsAtVertex(mesh, u, view);
   return affected;
 }
 

@@ -76,11 +76,13 @@ std::array<VertexNormals, kSchemeCount> vertexNormalsOf(const SurfaceMesh& mesh,
 struct NormalsWorkspace {
   std::array<std::vector<Vec3>, kSchemeCount> sum;
   std::array<std::vector<double>, kSchemeCount> magnitude;
-  std::vector<FaceFrame> frames;
+  std::vector<std::vector<double>> triangleSums;  //!< per thread: the triangle pass's per-vertex sums
 };
-//! The same pass into `out`, reusing `out`'s and the workspace's memory.
+//! The same pass into `out`, reusing `out`'s and the workspace's memory, on up to `threads` threads
+//! (triangle meshes; the result does not depend on the count). The other schemes' arrays in `out`
+//! are left as they were.
 void vertexNormalsInto(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes, NormalsWorkspace& workspace,
-                       std::array<VertexNormals, kSchemeCount>& out);
+                       std::array<VertexNormals, kSchemeCount>& out, unsigned threads = 1);
 
 //! After vertex v has moved: recomputes in place the normals of every vertex that shares a face with
 //! v — exactly those that can change (their faces' normals, areas and angles, and the dihedral angles
