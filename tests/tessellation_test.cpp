@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
+#include "geometry.h"
+#include "random.h"
 #include "shapes.h"
 
 namespace ddg {
@@ -54,6 +58,72 @@ TEST(Tessellation, RandomFlipsKeepAValidMeshAndEveryVertex) {
   PolygonSoup same = icosphere(2);
   flipRandomEdges(same, 5, 40);
   EXPECT_EQ(same.faceVertices, s.faceVertices);  // the seed names the result
+}
+
+}  // namespace
+}  // namespace ddg
+
+namespace ddg {
+namespace {
+
+// The faces' vertex lists, one vector per face.
+std::vector<std::vector<Index>> facesOf(const PolygonSoup& s) {
+  std::vector<std::vector<Index>> faces;
+  for (Index f = 0; f < s.nFaces(); ++f) faces.emplace_back(s.faceVertices.begin() + s.faceStart[f], s.faceVertices.begin() + s.faceStart[f + 1]);
+  return faces;
+}
+
+TEST(Tessellation, DelaunayRetriangulationOfARegionLeavesEveryInteriorEdgeDelaunay) {
+  // A grid with diagonals at random and its points moved at random in the plane (by up to 0.35 of
+  // the spacing): no four points cocircular, many edges not Delaunay.
+  PolygonSoup s = gridPlane(12, 12, false, Diagonals::Random, 3);
+  Random rng(9);
+  for (Vec3& p : s.positions) p += Vec3(rng.uniform(-0.03, 0.03), rng.uniform(-0.03, 0.03), 0.0);
+  const SurfaceMesh before{s};
+  const std::vector<Index> region = faceRegion(before, 130, 2);
+  ASSERT_GT(region.size(), 20u);
+  PolygonSoup t = s;
+  const RegionReport r = retriangulateRegion(t, region, RegionTriangulation::Delaunay);
+  EXPECT_GT(r.flips, 0u);
+  EXPECT_EQ(r.polygonsSplit, 0u);
+  EXPECT_EQ(t.positions, s.positions);  // no vertex moved
+  const SurfaceMesh after{t};           // still a valid mesh
+  std::vector<std::uint8_t> in(after.nFaces(), 0);
+  for (Index f : region) in[f] = 1;  // triangles keep their ids through flips
+  std::size_t checked = 0;
+  for (Index h = 0; h < after.nHalfedges(); ++h) {
+    if (after.isBoundary(h) || !in[after.face(h)] || !in[after.face(after.twin(h))]) continue;
+    const Vec3 &a = after.position(after.tailVertex(h)), &b = after.position(after.tipVertex(h));
+    const Vec3 &c = after.position(after.tailVertex(after.prev(h))), &d = after.position(after.tailVertex(after.prev(after.twin(h))));
+    EXPECT_LE(angleBetween(a - c, b - c) + angleBetween(a - d, b - d), std::numbers::pi + 1e-9);
+    ++checked;
+  }
+  EXPECT_GT(checked, 20u);
+  // Outside the region, every face is as it was.
+  const auto fs = facesOf(s), ft = facesOf(t);
+  for (Index f = 0; f < s.nFaces(); ++f)
+    if (!in[f]) EXPECT_EQ(fs[f], ft[f]) << "face " << f;
+}
+
+TEST(Tessellation, RetriangulatingARegionOfQuadsSplitsOnlyItsPolygons) {
+  PolygonSoup s = gridPlane(6, 6, true);
+  const std::vector<Index> region = faceRegion(SurfaceMesh{s}, 14, 1);  // a 3 × 3 block of quads
+  EXPECT_EQ(region.size(), 9u);
+  PolygonSoup t = s;
+  const RegionReport r = retriangulateRegion(t, region, RegionTriangulation::Random, 7);
+  EXPECT_EQ(r.polygonsSplit, 9u);
+  EXPECT_EQ(t.nFaces(), s.nFaces() + 9);  // each quad became two triangles
+  const SurfaceMesh m{t};
+  std::size_t triangles = 0, quads = 0;
+  for (Index f = 0; f < m.nFaces(); ++f) (m.faceDegree(f) == 3 ? triangles : quads) += 1;
+  EXPECT_EQ(triangles, 18u);
+  EXPECT_EQ(quads, 27u);
+  // The same seed gives the same triangles; another seed (almost surely) others.
+  PolygonSoup again = s, other = s;
+  retriangulateRegion(again, region, RegionTriangulation::Random, 7);
+  retriangulateRegion(other, region, RegionTriangulation::Random, 8);
+  EXPECT_EQ(again.faceVertices, t.faceVertices);
+  EXPECT_NE(other.faceVertices, t.faceVertices);
 }
 
 }  // namespace

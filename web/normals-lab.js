@@ -125,12 +125,9 @@
     loadFile,
     loadShipped,
     // Where vertex i is on the page, in CSS pixels ({x, y}), or null when it is not visible.
-    vertexScreenPosition: (i) => {
-      const p = Module._nl_vertex_screen(i) / 8, a = Module.HEAPF64;
-      if (!a[p + 2]) return null;
-      const r = canvas.getBoundingClientRect(), scale = r.width / canvas.width;
-      return { x: r.left + a[p] * scale, y: r.top + a[p + 1] * scale };
-    },
+    vertexScreenPosition: (i) => toPage(Module._nl_vertex_screen(i)),
+    // Where Exercise 2.1's point q is on the page ({x, y}), or null outside that scene.
+    sceneQScreenPosition: () => toPage(Module._nl_scene_q_screen()),
     vertexPosition: (i) => {
       const p = Module._nl_vertex_position(i) / 8, a = Module.HEAPF64;
       return [a[p], a[p + 1], a[p + 2]];
@@ -143,9 +140,22 @@
       return a[p + 3] ? [a[p], a[p + 1], a[p + 2]] : null;
     },
     flipEdges: (seed, count) => Module._nl_flip_edges(seed, count),
+    // Retriangulates the faces within `rings` rings of face `face` (0-based), 'delaunay' or 'random',
+    // no vertex moving: {polygonsSplit, flips}, or null for a face that does not exist.
+    retriangulateRegion: (face, rings = 2, mode = 'delaunay') => {
+      const p = Module._nl_retriangulate_region(face, rings, mode === 'random' ? 1 : 0) / 8, a = Module.HEAPF64;
+      return a[p] < 0 ? null : { polygonsSplit: a[p], flips: a[p + 1] };
+    },
     openFilePicker: () => fileInput.click(),
     get maxFileBytes() { return maxFileBytes; },
     set maxFileBytes(n) { maxFileBytes = n; },
   };
+  // A canvas position the core returned ([x, y, visible] in device pixels) as CSS pixels of the page.
+  function toPage(address) {
+    const p = address / 8, a = Module.HEAPF64;
+    if (!a[p + 2]) return null;
+    const r = canvas.getBoundingClientRect(), scale = r.width / canvas.width;
+    return { x: r.left + a[p] * scale, y: r.top + a[p + 1] * scale };
+  }
   window.normalsLab = api;
 })();

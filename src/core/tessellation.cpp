@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <optional>
+#include <numbers>
 #include <unordered_set>
+#include <utility>
 
+#include "geometry.h"
 #include "random.h"
 
 namespace ddg {
@@ -42,11 +45,15 @@ bool flipEdge(PolygonSoup& soup, Index a, Index b) {
   return false;
 }
 
-std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count) {
-  Random rng(seed);
+namespace {
+// Rounds of flips. Each round builds the connectivity, lists the interior edges (`order` may shuffle
+// them), and flips every one that `wants(mesh, h)` and whose two faces no flip of this round has
+// touched (the connectivity no longer describes those). Stops after `maxFlips` flips, after a round
+// that flips nothing, or after `maxRounds` rounds. Face ids survive flips, so callers can track faces.
+template <class Wants, class Order>
+std::size_t flipInRounds(PolygonSoup& soup, std::size_t maxFlips, int maxRounds, const Wants& wants, const Order& order) {
   std::size_t flipped = 0;
-  // Flip in rounds: each round flips edges of disjoint faces on one connectivity, then rebuilds it.
-  for (int round = 0; round < 64 && flipped < count; ++round) {
+  for (int round = 0; round < maxRounds && flipped < maxFlips; ++round) {
     const SurfaceMesh mesh{soup};
     std::unordered_set<std::uint64_t> edges;
     auto key = [](Index a, Index b) { return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b); };
@@ -54,13 +61,13 @@ std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t c
     std::vector<Index> candidates;
     for (Index h = 0; h < mesh.nHalfedges(); ++h)
       if (!mesh.isBoundary(h) && h < mesh.twin(h)) candidates.push_back(h);
-    rng.shuffle(candidates);
+    order(candidates);
     std::vector<std::uint8_t> touched(mesh.nFaces(), 0);
     const std::size_t before = flipped;
     for (Index h : candidates) {
-      if (flipped >= count) break;
+      if (flipped >= maxFlips) break;
       const Index f = mesh.face(h), g = mesh.face(mesh.twin(h));
-      if (touched[f] || touched[g]) continue;  // this round's connectivity no longer describes them
+      if (touched[f] || touched[g] || !wants(mesh, h)) continue;
       const Index a = mesh.tailVertex(h), b = mesh.tipVertex(h);
       if (!flipInPlace(mesh, h, soup, [&](Index c, Index d) { return edges.count(key(c, d)) != 0; })) continue;
       edges.erase(key(a, b));
@@ -71,6 +78,75 @@ std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t c
     if (flipped == before) break;
   }
   return flipped;
+}
+
+}  // namespace
+
+std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count) {
+  Random rng(seed);
+  return flipInRounds(soup, count, 64, [](const SurfaceMesh&, Index) { return true; }, [&](std::vector<Index>& c) { rng.shuffle(c); });
+}
+
+std::vector<Index> faceRegion(const SurfaceMesh& mesh, Index face, int rings) {
+  std::vector<std::uint8_t> in(mesh.nFaces(), 0), seen(mesh.nVertices(), 0);
+  std::vector<Index> region{face};
+  in[face] = 1;
+  for (int ring = 0; ring < rings; ++ring) {
+    const std::size_t end = region.size();
+    for (std::size_t i = 0; i < end; ++i)
+      for (Index h = mesh.faceStart()[region[i]]; h < mesh.faceStart()[region[i] + 1]; ++h) {
+        const Index v = mesh.tailVertex(h);
+        if (std::exchange(seen[v], 1)) continue;
+        for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c)
+          if (!std::exchange(in[mesh.face(*c)], 1)) region.push_back(mesh.face(*c));
+      }
+  }
+  std::sort(region.begin(), region.end());
+  return region;
+}
+
+RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how, std::uint64_t seed) {
+  RegionReport report;
+  // Polygons of the region become fans from their first corner; every triangle of the region is tracked.
+  std::vector<std::uint8_t> inRegion(soup.nFaces(), 0);
+  for (Index f : faces)
+    if (f < soup.nFaces()) inRegion[f] = 1;
+  PolygonSoup out;
+  out.positions = std::move(soup.positions);
+  std::vector<std::uint8_t> tracked;
+  for (Index f = 0; f < soup.nFaces(); ++f) {
+    const Index b = soup.faceStart[f], e = soup.faceStart[f + 1];
+    if (!inRegion[f] || e - b == 3) {
+      out.addFace(std::vector<Index>(soup.faceVertices.begin() + b, soup.faceVertices.begin() + e));
+      tracked.push_back(inRegion[f]);
+      continue;
+    }
+    ++report.polygonsSplit;
+    for (Index k = b + 1; k + 1 < e; ++k) {
+      out.addFace({soup.faceVertices[b], soup.faceVertices[k], soup.faceVertices[k + 1]});
+      tracked.push_back(1);
+    }
+  }
+  soup = std::move(out);
+  auto inside = [&](const SurfaceMesh& mesh, Index h) { return tracked[mesh.face(h)] && tracked[mesh.face(mesh.twin(h))]; };
+  if (how == RegionTriangulation::Delaunay) {
+    // Lawson's flips: an edge whose opposite angles sum to more than π is not locally Delaunay.
+    auto notDelaunay = [&](const SurfaceMesh& mesh, Index h) {
+      if (!inside(mesh, h)) return false;
+      const Vec3 &a = mesh.position(mesh.tailVertex(h)), &b = mesh.position(mesh.tipVertex(h));
+      const Vec3 &c = mesh.position(mesh.tailVertex(mesh.prev(h))), &d = mesh.position(mesh.tailVertex(mesh.prev(mesh.twin(h))));
+      return angleBetween(a - c, b - c) + angleBetween(a - d, b - d) > std::numbers::pi + 1e-12;
+    };
+    report.flips = flipInRounds(soup, ~std::size_t(0), 1000, notDelaunay, [](std::vector<Index>&) {});
+  } else {
+    // About half of the region's interior edges, in a seeded random order.
+    const SurfaceMesh mesh{soup};
+    std::size_t interior = 0;
+    for (Index h = 0; h < mesh.nHalfedges(); ++h) interior += !mesh.isBoundary(h) && h < mesh.twin(h) && inside(mesh, h);
+    Random rng(seed);
+    report.flips = flipInRounds(soup, (interior + 1) / 2, 64, inside, [&](std::vector<Index>& c) { rng.shuffle(c); });
+  }
+  return report;
 }
 
 }  // namespace ddg

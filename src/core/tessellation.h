@@ -2,6 +2,7 @@
 //! Changing a triangulation without moving a vertex: the lever of every tessellation-dependence demo.
 
 #include <cstdint>
+#include <vector>
 
 #include "mesh.h"
 
@@ -16,5 +17,21 @@ std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t c
 //! Flips the edge between vertices a and b by the same rule; false (and the soup untouched) when
 //! there is no such interior edge between two triangles, or when the other diagonal is an edge already.
 bool flipEdge(PolygonSoup& soup, Index a, Index b);
+
+//! The faces within `rings` rings of face `face`: the face, then every face sharing a vertex with the
+//! region so far, `rings` times. Sorted.
+std::vector<Index> faceRegion(const SurfaceMesh& mesh, Index face, int rings);
+
+enum class RegionTriangulation : std::uint8_t {
+  Delaunay,  //!< flip until every interior edge is locally Delaunay (opposite angles sum ≤ π)
+  Random     //!< flip about half of the interior edges, in a seeded random order
+};
+struct RegionReport {
+  std::size_t polygonsSplit = 0, flips = 0;
+};
+//! Retriangulates a region of faces without moving a vertex: its polygons become fans of triangles
+//! (from each polygon's first corner), then edges with a region triangle on both sides are flipped.
+//! Faces outside the region keep their vertices and order; the region's triangles follow the split.
+RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how, std::uint64_t seed = 1);
 
 }  // namespace ddg

@@ -96,6 +96,11 @@ struct Lab {
   std::array<double, ddg::kSchemeCount> movedMax{};  // per scheme, the largest angle a normal moved
   int flipSeed = 1;
   bool edgeTool = false;
+  // Region retriangulation: the tool (click a face), how many rings around it, Delaunay or random.
+  bool regionTool = false;
+  int regionRings = 2;
+  int regionMode = 0;  // 0 Delaunay, 1 random
+  bool draggingQ = false;  // Exercise 2.1: q follows the mouse
   bool readyReported = false;
   long frame = 0;
   std::string lastHash;
@@ -544,6 +549,36 @@ void flipEdgeAt(double mx, double my) {
   retriangulate(std::move(soup), "edge " + std::to_string(a + 1) + "-" + std::to_string(b + 1) + " flipped");
 }
 
+// The region tool: retriangulates the faces within lab.regionRings rings of `face`, no vertex moving.
+ddg::RegionReport retriangulateRegionAround(Index face, int rings, ddg::RegionTriangulation how) {
+  const auto& m = *lab.mesh;
+  const std::vector<Index> region = ddg::faceRegion(m, face, rings);
+  ddg::PolygonSoup soup = m.soup();
+  const ddg::RegionReport r = ddg::retriangulateRegion(soup, region, how, std::uint64_t(lab.flipSeed++));
+  lab.error.clear();
+  retriangulate(std::move(soup), std::to_string(region.size()) + " faces around face " + std::to_string(face + 1) + " retriangulated (" +
+                                     (how == ddg::RegionTriangulation::Delaunay ? "Delaunay" : "random") + "): " + std::to_string(r.polygonsSplit) +
+                                     " polygons split, " + std::to_string(r.flips) + " edges flipped");
+  return r;
+}
+
+void retriangulateRegionAt(double mx, double my) {
+  const Hit hit = castRay(rayThrough(mx, my));
+  if (hit.face < 0) return;
+  retriangulateRegionAround(Index(hit.face), lab.regionRings, lab.regionMode == 0 ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random);
+}
+
+// Exercise 2.1's q: where the view ray through a pixel meets the polygon's plane z = 0.
+std::optional<glm::vec2> pointOnPolygonPlane(double mx, double my) {
+  const Ray ray = rayThrough(mx, my);
+  if (std::abs(ray.direction.z) < 1e-9) return std::nullopt;
+  const double t = -ray.origin.z / ray.direction.z;
+  if (t <= 0.0) return std::nullopt;
+  const Vec3 at = ray.origin + t * ray.direction;
+  return glm::vec2(float(at.x), float(at.y));
+}
+bool polygonScene() { return lab.scene >= 0 && std::string(kScenes[lab.scene].id) == "polygon"; }
+
 std::string hashState() {
   char cam[160];
   std::snprintf(cam, sizeof cam, "%.3f,%.3f,%.4g,%.4g,%.4g,%.4g", lab.camera.yaw, lab.camera.pitch, lab.camera.distance, lab.camera.target.x,
@@ -612,8 +647,9 @@ void handleInput() {
       if (key == GLFW_KEY_G) lab.glyphs = !lab.glyphs, lab.glyphsDirty = true;
       if (key == GLFW_KEY_H) lab.heatmap = !lab.heatmap, lab.attributesDirty = true;
       if (key == GLFW_KEY_R) lab.camera.reset(lab.camera.sceneRadius);
-      if (key == GLFW_KEY_D) lab.dragTool = !lab.dragTool, lab.edgeTool = false;
-      if (key == GLFW_KEY_E) lab.edgeTool = !lab.edgeTool, lab.dragTool = false;
+      if (key == GLFW_KEY_D) lab.dragTool = !lab.dragTool, lab.edgeTool = lab.regionTool = false;
+      if (key == GLFW_KEY_E) lab.edgeTool = !lab.edgeTool, lab.dragTool = lab.regionTool = false;
+      if (key == GLFW_KEY_T) lab.regionTool = !lab.regionTool, lab.dragTool = lab.edgeTool = false;
       if (key == GLFW_KEY_Z && (mods & (GLFW_MOD_CONTROL | GLFW_MOD_SUPER))) undoLastMove();
     }
   lab.keyPresses.clear();
@@ -621,9 +657,19 @@ void handleInput() {
     lab.dragging = false;
     lab.attributesDirty = true;  // the statistics, over the whole mesh, once the drag ends
   }
-  if (io.WantCaptureMouse && !lab.dragging) return;
+  if (lab.draggingQ && !ImGui::IsMouseDown(0)) lab.draggingQ = false;
+  if (io.WantCaptureMouse && !lab.dragging && !lab.draggingQ) return;
   const ImVec2 d = io.MouseDelta;
   if (lab.edgeTool && ImGui::IsMouseClicked(0)) flipEdgeAt(io.MousePos.x, io.MousePos.y);
+  if (lab.regionTool && ImGui::IsMouseClicked(0)) retriangulateRegionAt(io.MousePos.x, io.MousePos.y);
+  // Exercise 2.1: a press near q grabs it (24 CSS pixels); then q follows the mouse in the plane z = 0.
+  if (polygonScene() && !lab.dragTool && ImGui::IsMouseClicked(0))
+    if (const auto at = project(Vec3(lab.sceneQ.x, lab.sceneQ.y, 0.0)))
+      lab.draggingQ = glm::length(*at - glm::vec2(io.MousePos.x, io.MousePos.y)) < 24.0f * lab.pixelRatio;
+  if (lab.draggingQ) {
+    if (const auto q = pointOnPolygonPlane(io.MousePos.x, io.MousePos.y)) lab.sceneQ = glm::clamp(*q, glm::vec2(-3.0f), glm::vec2(5.0f));
+    return;
+  }
   if (lab.dragTool && ImGui::IsMouseClicked(0)) {
     const int v = pick(io.MousePos.x, io.MousePos.y);
     if (v >= 0) {
@@ -647,7 +693,7 @@ void handleInput() {
     }
   } else {
     // Orbit with the left button (or the right one in the drag tool), pan with the right or Shift.
-    const bool tool = lab.dragTool || lab.edgeTool;
+    const bool tool = lab.dragTool || lab.edgeTool || lab.regionTool;
     const bool orbit = tool ? ImGui::IsMouseDown(1) || ImGui::IsMouseDown(0) : ImGui::IsMouseDown(0) && !io.KeyShift;
     const bool pan = !tool && (ImGui::IsMouseDown(1) || (ImGui::IsMouseDown(0) && io.KeyShift));
     if (pan) lab.camera.pan(d.x, d.y, float(lab.height));
@@ -829,6 +875,7 @@ void panel() {
       ImGui::TextWrapped("%s", kScenes[lab.scene].text);
       if (std::string(kScenes[lab.scene].id) == "polygon") {
         ImGui::DragFloat2("q", &lab.sceneQ.x, 0.01f, -3.0f, 5.0f);
+        ImGui::TextDisabled("or grab q (where the triangles meet) on the canvas");
         const std::vector<Vec3> polygon = ddg::facePolygon(*lab.mesh, 0);
         ImGui::Text("sum of signed areas %.12f", ddg::signedArea(polygon, Vec3(lab.sceneQ.x, lab.sceneQ.y, 0.0), Vec3(0, 0, 1)));
         ImGui::Text("polygon area        %.12f", glm::length(ddg::vectorArea(polygon)));
@@ -870,10 +917,16 @@ void panel() {
   if (ImGui::CollapsingHeader("Tessellation lab")) {
     ImGui::TextWrapped("Flip edges of the triangulation without moving any vertex - at random, or by clicking one with the "
                        "edge tool - or pick another tessellation of a shape above, and see which schemes' normals move.");
-    if (ImGui::Checkbox("edge tool (E): click an edge to flip it", &lab.edgeTool)) lab.dragTool = false;
+    if (ImGui::Checkbox("edge tool (E): click an edge to flip it", &lab.edgeTool)) lab.dragTool = lab.regionTool = false;
     if (ImGui::Button("flip 10 random edges")) flipEdges(std::uint64_t(lab.flipSeed++), 10);
     ImGui::SameLine();
     if (ImGui::Button("flip 10%")) flipEdges(std::uint64_t(lab.flipSeed++), lab.mesh->nEdges() / 10);
+    if (ImGui::Checkbox("region tool (T): click a face to retriangulate around it", &lab.regionTool)) lab.dragTool = lab.edgeTool = false;
+    ImGui::SliderInt("rings around the face", &lab.regionRings, 0, 8);
+    ImGui::RadioButton("Delaunay", &lab.regionMode, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("random flips", &lab.regionMode, 1);
+    ImGui::TextDisabled("polygons in the region become triangles; then its edges flip");
     if (!lab.flipReport.empty()) ImGui::TextUnformatted(lab.flipReport.c_str());
   }
 
@@ -881,7 +934,7 @@ void panel() {
     if (ImGui::SliderFloat("UI scale (projector)", &lab.uiScale, 0.75f, 3.0f, "%.2f")) {}
     ImGui::TextDisabled("left-drag orbit, right/shift-drag pan, wheel zoom");
     ImGui::TextDisabled("double-click: orbit about that point, R: reset");
-    ImGui::TextDisabled("keys 1-6 schemes, W wireframe, F flat, G glyphs, H heatmap, D drag, E edge tool");
+    ImGui::TextDisabled("keys 1-6 schemes, W wireframe, F flat, G glyphs, H heatmap, D drag, E edge tool, T region tool");
     if (ImGui::Button("Copy link to this view")) EM_ASM(navigator.clipboard && navigator.clipboard.writeText(location.href););
   }
   lab.panelRight = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x;
@@ -1041,6 +1094,26 @@ EMSCRIPTEN_KEEPALIVE const double* nl_vertex_normal(int i, const char* scheme) {
 //! Flips up to `count` random edges (seeded), no vertex moving; returns how many were flipped.
 EMSCRIPTEN_KEEPALIVE int nl_flip_edges(int seed, int count) { return flipEdges(std::uint64_t(std::max(seed, 0)), std::size_t(std::max(count, 0))); }
 
+//! Retriangulates the faces within `rings` rings of face `face` (0-based), Delaunay (mode 0) or by
+//! random flips (mode 1); returns [polygons split, edges flipped], or [-1, -1] for a bad face.
+EMSCRIPTEN_KEEPALIVE const double* nl_retriangulate_region(int face, int rings, int mode) {
+  static double out[2];
+  out[0] = out[1] = -1;
+  if (!lab.mesh || face < 0 || Index(face) >= lab.mesh->nFaces()) return out;
+  const auto r = retriangulateRegionAround(Index(face), std::clamp(rings, 0, 64), mode == 0 ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random);
+  out[0] = double(r.polygonsSplit), out[1] = double(r.flips);
+  return out;
+}
+
+//! Canvas position (device pixels) of Exercise 2.1's q: [x, y, visible].
+EMSCRIPTEN_KEEPALIVE const double* nl_scene_q_screen() {
+  static double out[3];
+  out[0] = out[1] = out[2] = 0.0;
+  if (lab.mesh && polygonScene())
+    if (const auto p = project(Vec3(lab.sceneQ.x, lab.sceneQ.y, 0.0))) out[0] = p->x, out[1] = p->y, out[2] = 1.0;
+  return out;
+}
+
 //! The state that matters, as JSON.
 EMSCRIPTEN_KEEPALIVE const char* nl_state() {
   static std::string json;
@@ -1049,16 +1122,22 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
                 lab.heatA == kExact ? "exact" : std::string(ddg::schemeId(ddg::Scheme(lab.heatA))).c_str(),
                 lab.heatB == kExact ? "exact" : std::string(ddg::schemeId(ddg::Scheme(lab.heatB))).c_str(), lab.stats.mean, lab.stats.rms, lab.stats.p95,
                 lab.stats.max, lab.stats.count, lab.stats.undefined);
+  std::string polygonJson;
+  if (lab.mesh && polygonScene()) {
+    const std::vector<Vec3> polygon = ddg::facePolygon(*lab.mesh, 0);
+    polygonJson = ",\"sceneQ\":[" + number(lab.sceneQ.x) + "," + number(lab.sceneQ.y) + "],\"signedAreaSum\":" +
+                  number(ddg::signedArea(polygon, Vec3(lab.sceneQ.x, lab.sceneQ.y, 0.0), Vec3(0, 0, 1))) + ",\"polygonArea\":" + number(glm::length(ddg::vectorArea(polygon)));
+  }
   json = "{\"mesh\":\"" + jsonEscape(lab.meshId) + "\",\"vertices\":" + std::to_string(lab.mesh ? lab.mesh->nVertices() : 0) +
          ",\"faces\":" + std::to_string(lab.mesh ? lab.mesh->nFaces() : 0) + ",\"scheme\":\"" + std::string(ddg::schemeId(ddg::Scheme(lab.scheme))) +
          "\",\"wireframe\":" + (lab.wireframe ? "true" : "false") + ",\"flat\":" + (lab.flat ? "true" : "false") + ",\"glyphs\":" + (lab.glyphs ? "true" : "false") +
          ",\"heatmap\":" + (lab.heatmap ? "true" : "false") + ",\"hoverVertex\":" + (lab.hoverVertex < 0 ? std::string("null") : std::to_string(lab.hoverVertex)) +
          ",\"stats\":" + stats + ",\"undefined\":" +
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
-         ",\"error\":\"" + jsonEscape(lab.error) + "\",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : "orbit") + "\",\"area\":" + number(lab.area) +
+         ",\"error\":\"" + jsonEscape(lab.error) + "\",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
          ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
-         (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + "}";
+         (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + polygonJson + "}";
   return json.c_str();
 }
 

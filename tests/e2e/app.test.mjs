@@ -427,6 +427,63 @@ try {
     assert.ok(before);
   });
 
+  await check('Exercise 2.1: q dragged on the canvas, even outside the polygon, keeps the signed areas summing to its area', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:polygon')));
+    await frames(2);
+    const s0 = await state();
+    assert.equal(s0.tool, 'orbit');
+    assert.ok(Math.abs(s0.polygonArea - 3) < 1e-12, `polygon area ${s0.polygonArea}`);  // the L of the scene: 2·1 + 1·1
+    const at = await page.evaluate(() => window.normalsLab.sceneQScreenPosition());
+    assert.ok(at, 'q is not on the canvas');
+    const camera = () => page.evaluate(() => location.hash.match(/cam=[^&]*/)[0]);
+    const cam0 = await camera();
+    await page.mouse.move(at.x, at.y);
+    await frames(1);
+    await page.mouse.down();
+    await frames(1);
+    await page.mouse.move(at.x + 420, at.y, { steps: 6 });
+    await frames(1);
+    await page.mouse.up();
+    await frames(2);
+    const s1 = await state();
+    const moved = Math.hypot(s1.sceneQ[0] - s0.sceneQ[0], s1.sceneQ[1] - s0.sceneQ[1]);
+    assert.ok(moved > 0.5, `q moved by ${moved}: ${JSON.stringify(s0.sceneQ)} → ${JSON.stringify(s1.sceneQ)}`);
+    const outside = s1.sceneQ[0] > 2 || s1.sceneQ[1] < 0 || (s1.sceneQ[0] > 1 && s1.sceneQ[1] > 1);
+    assert.ok(outside, `q ${JSON.stringify(s1.sceneQ)} is still inside the polygon`);
+    assert.ok(Math.abs(s1.signedAreaSum - s1.polygonArea) < 1e-9, `sum ${s1.signedAreaSum} vs area ${s1.polygonArea}`);
+    assert.equal(await camera(), cam0);  // grabbing q does not orbit
+    await shot('exercise-polygon');
+  });
+
+  await check('the region tool retriangulates the faces around the clicked one: polygons split, no vertex moves', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:3:regular:1:quads')));
+    const s0 = await state();
+    const p0 = await page.evaluate(() => { const out = []; for (let v = 0; v < window.normalsLab.state().vertices; ++v) out.push(window.normalsLab.vertexPosition(v)); return out; });
+    await page.mouse.move(900, 400);
+    await page.keyboard.press('t');
+    await page.waitForFunction(() => window.normalsLab.state().tool === 'region');
+    await page.mouse.move(745, 375);
+    await frames(1);
+    await page.mouse.down();
+    await frames(1);
+    await page.mouse.up();
+    await page.waitForFunction(() => window.normalsLab.state().mesh.endsWith('+flips'), null, { timeout: 30000 });
+    const s1 = await state();
+    assert.ok(s1.faces > s0.faces, `faces ${s0.faces} → ${s1.faces}`);  // quads became triangle pairs
+    assert.equal(s1.vertices, s0.vertices);
+    const p1 = await page.evaluate(() => { const out = []; for (let v = 0; v < window.normalsLab.state().vertices; ++v) out.push(window.normalsLab.vertexPosition(v)); return out; });
+    assert.deepEqual(p1, p0);
+    assert.ok(s1.moved['equally-weighted'] > 0.1, JSON.stringify(s1.moved));  // splitting quads tilts equal weights
+    await shot('region');
+    await page.keyboard.press('t');
+    await page.waitForFunction(() => window.normalsLab.state().tool === 'orbit');
+    // The same through the API, Delaunay on a triangle mesh; a face that does not exist is refused.
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('plane:8:random-flips:2')));
+    const r = await page.evaluate(() => window.normalsLab.retriangulateRegion(40, 3, 'delaunay'));
+    assert.ok(r && r.polygonsSplit === 0 && r.flips >= 0, JSON.stringify(r));
+    assert.equal(await page.evaluate(() => window.normalsLab.retriangulateRegion(1e6)), null);
+  });
+
   await check('high-DPI screens and window resizes get a canvas of device pixels', async () => {
     const hidpi = await browser.newPage({ viewport: { width: 800, height: 600 }, deviceScaleFactor: 2 });
     hidpi.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
