@@ -9,6 +9,7 @@ set(NL_CORE_TESTS
   mesh_test.cpp
   normals_test.cpp
   obj_io_test.cpp
+  ray_cast_test.cpp
   shared_meshes_test.cpp
   study_test.cpp
   surfaces_test.cpp

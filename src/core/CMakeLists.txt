@@ -5,6 +5,7 @@ add_library(ddg_core STATIC
   mesh.cpp
   normals.cpp
   obj_io.cpp
+  ray_cast.cpp
   shapes.cpp
   study.cpp
   surfaces.cpp

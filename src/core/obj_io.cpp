@@ -1,6 +1,7 @@
 #include "obj_io.h"
 
-#include <cerrno>
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -41,16 +42,16 @@ struct LineIndex {
   std::vector<std::pair<std::size_t, std::string>> materialLibraries;
 };
 
+// Plain loops, not find_first_of: that calls memchr on the set once per character of the text.
+bool isBlank(char c) { return c == ' ' || c == '\t'; }
+
 std::string_view nextToken(std::string_view& rest) {
-  std::size_t b = rest.find_first_not_of(" \t");
-  if (b == std::string_view::npos) {
-    rest = {};
-    return {};
-  }
-  rest.remove_prefix(b);
-  std::size_t e = rest.find_first_of(" \t");
-  std::string_view token = rest.substr(0, e);
-  rest.remove_prefix(e == std::string_view::npos ? rest.size() : e);
+  std::size_t b = 0;
+  while (b < rest.size() && isBlank(rest[b])) ++b;
+  std::size_t e = b;
+  while (e < rest.size() && !isBlank(rest[e])) ++e;
+  const std::string_view token = rest.substr(b, e - b);
+  rest.remove_prefix(e);
   return token;
 }
 
@@ -69,24 +70,29 @@ double readCoordinate(std::string_view token, const std::string& name, std::size
 }
 
 void checkFaceIndex(std::string_view token, const std::string& name, std::size_t line, std::size_t verticesSoFar) {
-  std::string s(token.substr(0, token.find('/')));
-  char* end = nullptr;
-  errno = 0;
-  const long long i = std::strtoll(s.c_str(), &end, 10);
-  if (s.empty() || end == s.c_str() || *end != '\0' || errno == ERANGE) throw InputError(name, line, "cannot read '" + std::string(token) + "' as a vertex index");
+  const std::string_view s = token.substr(0, token.find('/'));
+  long long i = 0;
+  // from_chars: no allocation, no locale, no errno (a million-face file has millions of indices).
+  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), i);
+  if (s.empty() || error != std::errc() || end != s.data() + s.size()) throw InputError(name, line, "cannot read '" + std::string(token) + "' as a vertex index");
   if (i == 0) throw InputError(name, line, "vertex index 0 (OBJ indices start at 1)");
   if (i < 0 && -i > static_cast<long long>(verticesSoFar))
-    throw InputError(name, line, "relative index " + s + " reaches before the first vertex (" + std::to_string(verticesSoFar) + " defined so far)");
-  if (i > 0x7fffffffLL) throw InputError(name, line, "vertex index " + s + " is out of range");
+    throw InputError(name, line, "relative index " + std::string(s) + " reaches before the first vertex (" + std::to_string(verticesSoFar) + " defined so far)");
+  if (i > 0x7fffffffLL) throw InputError(name, line, "vertex index " + std::string(s) + " is out of range");
 }
 
 LineIndex indexLines(std::string_view text, const std::string& name) {
   LineIndex index;
+  // Room for what the file can hold, so that nothing is copied while it grows: the face text is at
+  // most the file, and a file of L lines has at most L vertices and L faces.
+  const std::size_t lines = std::size_t(std::count(text.begin(), text.end(), '\n')) + 1;
+  index.faceText.reserve(text.size() + 3 * lines);
+  index.vertexLine.reserve(lines), index.faceLine.reserve(lines), index.faceDegree.reserve(lines);
   std::size_t lineNumber = 0, pos = 0;
   while (pos < text.size()) {
     // Lines end at \n, \r\n or a lone \r, as tinyobjloader reads them.
-    std::size_t end = text.find_first_of("\r\n", pos);
-    if (end == std::string_view::npos) end = text.size();
+    std::size_t end = pos;
+    while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
     std::string_view line = text.substr(pos, end - pos);
     pos = end + (end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n' ? 2 : 1);
     ++lineNumber;

@@ -28,6 +28,7 @@
 #include "imgui_impl_opengl3.h"
 #include "normals.h"
 #include "obj_io.h"
+#include "ray_cast.h"
 #include "renderer.h"
 #include "shapes.h"
 #include "surfaces.h"
@@ -49,6 +50,7 @@ struct Lab {
   OrbitCamera camera;
 
   std::optional<ddg::SurfaceMesh> mesh;
+  std::optional<ddg::TriangleBvh> bvh;  // for picking, refitted as vertices move
   std::string meshId;
   Vec3 origin{0.0};
   double meanEdge = 1.0;
@@ -89,6 +91,7 @@ struct Lab {
   // Exercise scenes: the current one (or none), Exercise 2.1's point q, the mesh's total vector area.
   int scene = -1;
   double recomputeMs = 0.0, localUpdateMs = 0.0, glyphMs = 0.0;  // the panel's performance line
+  double parseMs = 0.0, setupMs = 0.0, bvhMs = 0.0, moveMs = 0.0;   // the last OBJ parse, mesh set-up, hierarchy build, vertex move
   glm::vec2 sceneQ{0.3f, 0.4f};
   Vec3 vectorArea{0.0};
   // The tessellation lab: how far each scheme's normals moved at the last edge flips.
@@ -139,6 +142,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 
 void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNormals> exact, bool keepView = false) {
+  const double setupStart = emscripten_get_now();
   Vec3 lo(INFINITY), hi(-INFINITY);
   for (const Vec3& p : mesh.positions()) {
     lo = glm::min(lo, p);
@@ -157,6 +161,9 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   lab.exact = std::move(exact);
   if (!lab.exact && lab.heatB == kExact) lab.heatB = int(ddg::Scheme::AngleWeighted);
   lab.renderer.setMesh(mesh, lab.origin);
+  const double bvhStart = emscripten_get_now();
+  lab.bvh.emplace(mesh);
+  lab.bvhMs = emscripten_get_now() - bvhStart;
   if (!keepView) lab.camera.reset(std::max(float(0.5 * glm::length(hi - lo)), 1e-6f));
   lab.area = ddg::totalArea(mesh);
   lab.volume = ddg::enclosedVolume(mesh);
@@ -171,6 +178,7 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   if (!keepView) lab.flipReport.clear(), lab.movedMax = {};
   lab.renderer.setOverlay({}, {});
   lab.attributesDirty = lab.glyphsDirty = lab.fitHeatRange = true;
+  lab.setupMs = emscripten_get_now() - setupStart;
 }
 
 // The homework's exercises as small scenes: a mesh, one paragraph, the formula it demonstrates.
@@ -268,25 +276,52 @@ void updateAttributes() {
   lab.attributesDirty = false;
 }
 
+// Glyphs sit in fixed slots, one per (shown scheme, every glyphStride-th vertex), so that a drag
+// rewrites only the moved vertices' slots; an undefined normal's slot is a segment of length zero.
+std::vector<std::size_t> glyphSchemes() {
+  std::vector<std::size_t> shown;
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s)
+    if (lab.allGlyphs || int(s) == lab.scheme) shown.push_back(s);
+  return shown;
+}
+std::size_t glyphSlotsPerScheme() { return (lab.mesh->nVertices() + Index(lab.glyphStride) - 1) / Index(lab.glyphStride); }
+void glyphEnds(std::size_t s, Index v, float (&out)[12]) {
+  const auto& n = lab.normals[s];
+  const glm::vec3 c = kSchemeColors[s];
+  const glm::vec3 p(lab.mesh->position(v) - lab.origin);
+  const glm::vec3 q = n.defined[v] ? p + float(lab.glyphLength * lab.meanEdge) * glm::vec3(n.normal[v]) : p;
+  const float ends[12] = {p.x, p.y, p.z, c.x, c.y, c.z, q.x, q.y, q.z, c.x, c.y, c.z};
+  std::copy(std::begin(ends), std::end(ends), out);
+}
+
 void updateGlyphs() {
   const double t0 = emscripten_get_now();
   static std::vector<float> data;  // reused: a large mesh's glyphs are tens of megabytes
   data.clear();
-  const float length = float(lab.glyphLength * lab.meanEdge);
-  const auto& P = lab.mesh->positions();
-  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
-    if (!lab.allGlyphs && int(s) != lab.scheme) continue;
-    const auto& n = lab.normals[s];
-    const glm::vec3 c = kSchemeColors[s];
+  float ends[12];
+  for (std::size_t s : glyphSchemes())
     for (Index v = 0; v < lab.mesh->nVertices(); v += Index(lab.glyphStride)) {
-      if (!n.defined[v]) continue;
-      const glm::vec3 p(P[v] - lab.origin), q = p + length * glm::vec3(n.normal[v]);
-      data.insert(data.end(), {p.x, p.y, p.z, c.x, c.y, c.z, q.x, q.y, q.z, c.x, c.y, c.z});
+      glyphEnds(s, v, ends);
+      data.insert(data.end(), std::begin(ends), std::end(ends));
     }
-  }
   lab.renderer.setGlyphs(data);
   lab.glyphsDirty = false;
   lab.glyphMs = emscripten_get_now() - t0;
+}
+
+// The glyphs of vertices whose normals changed, rewritten in their slots.
+void updateGlyphsOf(const std::vector<Index>& vertices) {
+  if (!lab.glyphs || lab.glyphsDirty) return;  // rebuilt in full before the next draw anyway
+  const auto shown = glyphSchemes();
+  const std::size_t perScheme = glyphSlotsPerScheme();
+  float ends[12];
+  for (Index v : vertices) {
+    if (v % Index(lab.glyphStride)) continue;
+    for (std::size_t k = 0; k < shown.size(); ++k) {
+      glyphEnds(shown[k], v, ends);
+      lab.renderer.updateGlyph(k * perScheme + v / Index(lab.glyphStride), ends);
+    }
+  }
 }
 
 // The view ray through a pixel, in the mesh's coordinates.
@@ -303,7 +338,7 @@ Ray rayThrough(double mx, double my) {
 }
 
 // The first triangle (of the drawing fans) the ray hits: its distance and nearest corner. The CPU
-// casts the ray because WebGL cannot read depth back.
+// casts the ray (through the mesh's hierarchy) because WebGL cannot read depth back.
 struct Hit {
   double t = INFINITY;
   int vertex = -1, face = -1;
@@ -311,29 +346,13 @@ struct Hit {
 Hit castRay(const Ray& ray) {
   Hit hit;
   if (!lab.mesh) return hit;
-  const auto& m = *lab.mesh;
-  const Vec3 &o = ray.origin, &d = ray.direction;
-  for (Index f = 0; f < m.nFaces(); ++f) {
-    const Index h0 = m.faceHalfedge(f);
-    for (Index k = 1; k + 1 < m.faceDegree(f); ++k) {
-      const Index i[3] = {m.tailVertex(h0), m.tailVertex(h0 + k), m.tailVertex(h0 + k + 1)};
-      const Vec3 e1 = m.position(i[1]) - m.position(i[0]), e2 = m.position(i[2]) - m.position(i[0]);
-      const Vec3 q = glm::cross(d, e2);
-      const double det = glm::dot(e1, q);
-      if (std::abs(det) < 1e-300) continue;
-      const Vec3 s = o - m.position(i[0]);
-      const double u = glm::dot(s, q) / det;
-      const Vec3 r = glm::cross(s, e1);
-      const double v = glm::dot(d, r) / det, t = glm::dot(e2, r) / det;
-      if (u < 0 || v < 0 || u + v > 1 || t <= 0 || t >= hit.t) continue;
-      hit.t = t;
-      hit.face = int(f);
-      const Vec3 at = o + t * d;
-      double nearest = INFINITY;
-      for (Index c : i)
-        if (double dist = glm::length(m.position(c) - at); dist < nearest) nearest = dist, hit.vertex = int(c);
-    }
-  }
+  const ddg::RayHit r = lab.bvh->cast(*lab.mesh, ray.origin, ray.direction);
+  if (r.face == ddg::kNone) return hit;
+  hit.t = r.t, hit.face = int(r.face);
+  const Vec3 at = ray.origin + r.t * ray.direction;
+  double nearest = INFINITY;
+  for (Index c : r.triangle)
+    if (const double dist = glm::length(lab.mesh->position(c) - at); dist < nearest) nearest = dist, hit.vertex = int(c);
   return hit;
 }
 
@@ -362,6 +381,7 @@ std::optional<glm::vec2> screenPosition(Index v) {
 // Moves vertex v to p: the totals by their local change, the normals of the vertices it touches,
 // and their drawing, all in place (nothing else on the mesh changes).
 void moveVertex(Index v, const Vec3& p) {
+  const double moveStart = emscripten_get_now();
   auto& m = *lab.mesh;
   const Vec3 old = m.position(v);
   auto vectorAreaAround = [&] {
@@ -380,6 +400,7 @@ void moveVertex(Index v, const Vec3& p) {
     return;
   }
   lab.renderer.updateVertex(v, glm::vec3(p - lab.origin));
+  lab.bvh->refitAround(m, v);
   const auto& selected = lab.normals[std::size_t(lab.scheme)];
   const double t0 = emscripten_get_now();
   const auto affected = ddg::updateNormalsAround(m, v, lab.normals);
@@ -389,7 +410,8 @@ void moveVertex(Index v, const Vec3& p) {
     const float value = a && b ? float(ddg::angleBetween(*a, *b) * 180.0 / M_PI) : 0.0f;
     lab.renderer.updateVertexAttributes(u, selected.normal[u], value, lab.heatmap ? std::uint8_t(a && b) : selected.defined[u]);
   }
-  if (lab.glyphs) lab.glyphsDirty = true;
+  updateGlyphsOf(affected);
+  lab.moveMs = emscripten_get_now() - moveStart;
 }
 
 void undoLastMove() {
@@ -773,7 +795,8 @@ void panel() {
   ImGui::SetNextWindowSize(ImVec2(380 * k, 0), relayout);
   ImGui::Begin("Normals Lab");
   ImGui::Text("%s: %u vertices, %u faces", lab.meshId.c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
-  ImGui::TextDisabled("six schemes: %.1f ms per recompute; local update %.3f ms; glyphs %.1f ms", lab.recomputeMs, lab.localUpdateMs, lab.glyphMs);
+  ImGui::TextDisabled("six schemes: %.1f ms per recompute; a vertex move %.3f ms (normals %.3f); glyphs %.1f ms", lab.recomputeMs, lab.moveMs,
+                      lab.localUpdateMs, lab.glyphMs);
   if (!lab.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1));
     ImGui::TextWrapped("%s", lab.error.c_str());
@@ -1029,7 +1052,9 @@ EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, cons
   static std::string message;
   try {
     ddg::ObjReadReport report;
+    const double t0 = emscripten_get_now();
     ddg::SurfaceMesh m = ddg::readObjFromBuffer(std::string_view(bytes, std::size_t(length)), name, &report);
+    lab.parseMs = emscripten_get_now() - t0;
     // A shipped mesh can be named in a link (file:NAME); an uploaded one only for the record (obj:NAME).
     setMesh(std::move(m), std::string(shipped ? "file:" : "obj:") + name, std::nullopt);
     lab.error.clear();
@@ -1136,7 +1161,8 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
-         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
+         ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + number(lab.moveMs) + ",\"localUpdateMs\":" + number(lab.localUpdateMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + polygonJson + "}";
   return json.c_str();
 }

@@ -109,6 +109,10 @@ void Renderer::setLines(Lines& l, const std::vector<float>& interleaved) {
 }
 
 void Renderer::setGlyphs(const std::vector<float>& interleaved) { setLines(glyphs_, interleaved); }
+void Renderer::updateGlyph(std::size_t segment, const float (&ends)[12]) {
+  glBindBuffer(GL_ARRAY_BUFFER, glyphs_.vbo);
+  glBufferSubData(GL_ARRAY_BUFFER, GLintptr(segment * sizeof ends), sizeof ends, ends);
+}
 void Renderer::setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) { setLines(overlay_, points, colors); }
 
 void Renderer::updateVertex(ddg::Index v, const glm::vec3& position) {

@@ -25,6 +25,8 @@ public:
   void setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined);
   //! Glyph segments, interleaved as the GPU reads them: x y z r g b per end, two ends per segment.
   void setGlyphs(const std::vector<float>& interleaved);
+  //! One glyph segment (12 floats, as above) rewritten in place.
+  void updateGlyph(std::size_t segment, const float (&ends)[12]);
   //! Segments drawn over everything (the drag demo's gradient arrows), same layout as the glyphs.
   void setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
   //! A moved vertex: its position, and its shading attributes, changed in place (no full upload).

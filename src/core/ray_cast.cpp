@@ -1,0 +1,161 @@
+#include "ray_cast.h"
+
+#include <algorithm>
+#include <array>
+
+#include <glm/geometric.hpp>
+
+namespace ddg {
+namespace {
+
+// Möller–Trumbore: the ray parameter where it crosses triangle abc, or INFINITY when it misses.
+double crossing(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 e1 = b - a, e2 = c - a;
+  const Vec3 q = glm::cross(d, e2);
+  const double det = glm::dot(e1, q);
+  if (std::abs(det) < 1e-300) return INFINITY;  // parallel to the triangle's plane
+  const Vec3 s = o - a;
+  const double u = glm::dot(s, q) / det;
+  const Vec3 r = glm::cross(s, e1);
+  const double v = glm::dot(d, r) / det, t = glm::dot(e2, r) / det;
+  return u < 0 || v < 0 || u + v > 1 || !(t > 0) ? INFINITY : t;
+}
+
+// Calls f(face, a, b, c) for every fan triangle of the mesh, in face order.
+template <class F>
+void forEachFanTriangle(const SurfaceMesh& mesh, const F& f) {
+  for (Index face = 0; face < mesh.nFaces(); ++face) {
+    const Index h0 = mesh.faceHalfedge(face);
+    for (Index k = 1; k + 1 < mesh.faceDegree(face); ++k) f(face, mesh.tailVertex(h0), mesh.tailVertex(h0 + k), mesh.tailVertex(h0 + k + 1));
+  }
+}
+
+}  // namespace
+
+RayHit castRayBruteForce(const SurfaceMesh& mesh, const Vec3& origin, const Vec3& direction) {
+  RayHit hit;
+  forEachFanTriangle(mesh, [&](Index face, Index a, Index b, Index c) {
+    const double t = crossing(origin, direction, mesh.position(a), mesh.position(b), mesh.position(c));
+    if (t < hit.t) hit.t = t, hit.face = face, hit.triangle[0] = a, hit.triangle[1] = b, hit.triangle[2] = c;
+  });
+  return hit;
+}
+
+TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
+  forEachFanTriangle(mesh, [&](Index face, Index a, Index b, Index c) {
+    corners_.insert(corners_.end(), {a, b, c});
+    face_.push_back(face);
+  });
+  const std::uint32_t n = std::uint32_t(face_.size());
+  order_.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) order_[i] = i;
+  leafOf_.assign(n, 0);
+  std::vector<Vec3> centroid(n);
+  for (std::uint32_t i = 0; i < n; ++i)
+    centroid[i] = (mesh.position(corners_[3 * i]) + mesh.position(corners_[3 * i + 1]) + mesh.position(corners_[3 * i + 2])) / 3.0;
+  nodes_.reserve(2 * (n / 2 + 1));
+  nodes_.push_back(Node{Vec3(0.0), Vec3(0.0), 0, n, 0, ~0u});
+  // Split each node at the median centroid of its longest axis, until 4 triangles or fewer remain.
+  std::vector<std::uint32_t> work{0};
+  while (!work.empty()) {
+    const std::uint32_t i = work.back();
+    work.pop_back();
+    Node node = nodes_[i];
+    if (node.count <= 4) {
+      fitLeaf(mesh, nodes_[i]);
+      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) leafOf_[order_[k]] = i;
+      continue;
+    }
+    Vec3 lo(INFINITY), hi(-INFINITY);
+    for (std::uint32_t k = node.first; k < node.first + node.count; ++k) lo = glm::min(lo, centroid[order_[k]]), hi = glm::max(hi, centroid[order_[k]]);
+    const Vec3 extent = hi - lo;
+    const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+    const std::uint32_t half = node.count / 2;
+    auto* begin = order_.data() + node.first;
+    std::nth_element(begin, begin + half, begin + node.count, [&](std::uint32_t a, std::uint32_t b) { return centroid[a][axis] < centroid[b][axis]; });
+    const std::uint32_t left = std::uint32_t(nodes_.size());
+    nodes_.push_back(Node{Vec3(0.0), Vec3(0.0), node.first, half, 0, i});
+    nodes_.push_back(Node{Vec3(0.0), Vec3(0.0), node.first + half, node.count - half, 0, i});
+    nodes_[i].count = 0, nodes_[i].left = left;
+    work.push_back(left);
+    work.push_back(left + 1);
+  }
+  // Inner boxes, children before parents: children always come after their parent in nodes_.
+  for (std::size_t i = nodes_.size(); i-- > 0;)
+    if (nodes_[i].count == 0) {
+      const Node &a = nodes_[nodes_[i].left], &b = nodes_[nodes_[i].left + 1];
+      nodes_[i].lo = glm::min(a.lo, b.lo), nodes_[i].hi = glm::max(a.hi, b.hi);
+    }
+}
+
+void TriangleBvh::fitLeaf(const SurfaceMesh& mesh, Node& n) const {
+  n.lo = Vec3(INFINITY), n.hi = Vec3(-INFINITY);
+  for (std::uint32_t k = n.first; k < n.first + n.count; ++k)
+    for (int j = 0; j < 3; ++j) n.lo = glm::min(n.lo, mesh.position(corners_[3 * order_[k] + j])), n.hi = glm::max(n.hi, mesh.position(corners_[3 * order_[k] + j]));
+}
+
+RayHit TriangleBvh::cast(const SurfaceMesh& mesh, const Vec3& origin, const Vec3& direction) const {
+  RayHit hit;
+  if (nodes_.empty() || face_.empty()) return hit;
+  const Vec3 inv = 1.0 / direction;  // ±inf along an axis the ray does not move on: the slab test copes
+  // Where the ray enters the node's box (or INFINITY if it misses it or only beyond the best hit).
+  auto enter = [&](const Node& n) {
+    double t0 = 0.0, t1 = hit.t;
+    for (int a = 0; a < 3; ++a) {
+      double lo = (n.lo[a] - origin[a]) * inv[a], hi = (n.hi[a] - origin[a]) * inv[a];
+      if (lo > hi) std::swap(lo, hi);
+      if (std::isnan(lo) || std::isnan(hi)) continue;  // 0 · inf: the origin lies on the slab's plane
+      t0 = std::max(t0, lo), t1 = std::min(t1, hi);
+    }
+    return t0 <= t1 ? t0 : INFINITY;
+  };
+  std::vector<std::uint32_t> stack{0};
+  while (!stack.empty()) {
+    const Node& n = nodes_[stack.back()];
+    stack.pop_back();
+    if (enter(n) == INFINITY) continue;
+    if (n.count) {
+      for (std::uint32_t k = n.first; k < n.first + n.count; ++k) {
+        const std::uint32_t tri = order_[k];
+        const Index* c = &corners_[3 * tri];
+        const double t = crossing(origin, direction, mesh.position(c[0]), mesh.position(c[1]), mesh.position(c[2]));
+        // Ties go to the earlier face, as in the brute force (which keeps the first of equal t).
+        if (t < hit.t || (t == hit.t && t < INFINITY && face_[tri] < hit.face))
+          hit.t = t, hit.face = face_[tri], hit.triangle[0] = c[0], hit.triangle[1] = c[1], hit.triangle[2] = c[2];
+      }
+      continue;
+    }
+    // The nearer child is visited first (pushed last), so the farther one is often pruned.
+    const double a = enter(nodes_[n.left]), b = enter(nodes_[n.left + 1]);
+    if (a <= b) {
+      if (b < INFINITY) stack.push_back(n.left + 1);
+      if (a < INFINITY) stack.push_back(n.left);
+    } else {
+      if (a < INFINITY) stack.push_back(n.left);
+      stack.push_back(n.left + 1);
+    }
+  }
+  return hit;
+}
+
+void TriangleBvh::refitAround(const SurfaceMesh& mesh, Index v) {
+  // The leaves holding a triangle of a face around v; their boxes, then their ancestors' boxes.
+  std::vector<std::uint32_t> leaves;
+  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) {
+    const Index f = mesh.face(*c);
+    // Triangles are numbered face by face: face f's fan starts after all earlier faces' fans.
+    const auto first = std::lower_bound(face_.begin(), face_.end(), f) - face_.begin();
+    for (auto t = std::size_t(first); t < face_.size() && face_[t] == f; ++t) leaves.push_back(leafOf_[t]);
+  }
+  std::sort(leaves.begin(), leaves.end());
+  leaves.erase(std::unique(leaves.begin(), leaves.end()), leaves.end());
+  for (std::uint32_t leaf : leaves) {
+    fitLeaf(mesh, nodes_[leaf]);
+    for (std::uint32_t p = nodes_[leaf].parent; p != ~0u; p = nodes_[p].parent) {
+      const Node &a = nodes_[nodes_[p].left], &b = nodes_[nodes_[p].left + 1];
+      nodes_[p].lo = glm::min(a.lo, b.lo), nodes_[p].hi = glm::max(a.hi, b.hi);
+    }
+  }
+}
+
+}  // namespace ddg

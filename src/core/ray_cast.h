@@ -1,0 +1,48 @@
+#pragma once
+//! Ray casts against a mesh's faces (for picking: WebGL cannot read depth back), through a bounding
+//! volume hierarchy over the triangles of each face's fan, refitted in place when a vertex moves.
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "mesh.h"
+
+namespace ddg {
+
+//! Where a ray first meets the mesh: its parameter t (origin + t · direction), the face, and the
+//! three vertices of the fan triangle hit. face == kNone when the ray misses.
+struct RayHit {
+  double t = INFINITY;
+  Index face = kNone;
+  Index triangle[3] = {kNone, kNone, kNone};
+};
+
+//! The first hit of a ray, by testing every triangle: the reference the hierarchy is tested against.
+RayHit castRayBruteForce(const SurfaceMesh& mesh, const Vec3& origin, const Vec3& direction);
+
+class TriangleBvh {
+public:
+  //! Builds the hierarchy over mesh's fan triangles (median splits, up to 4 triangles a leaf).
+  explicit TriangleBvh(const SurfaceMesh& mesh);
+  //! The first hit of the ray origin + t · direction, t > 0: the brute force's answer, faster.
+  RayHit cast(const SurfaceMesh& mesh, const Vec3& origin, const Vec3& direction) const;
+  //! After vertex v moved: refits the boxes of the triangles around it and of their ancestors.
+  void refitAround(const SurfaceMesh& mesh, Index v);
+  std::size_t nodeCount() const { return nodes_.size(); }
+
+private:
+  struct Node {
+    Vec3 lo, hi;
+    std::uint32_t first = 0, count = 0;  // a leaf's triangles: order_[first, first + count); count 0: inner node
+    std::uint32_t left = 0, parent = ~0u;  // an inner node's children are left and left + 1
+  };
+  void fitLeaf(const SurfaceMesh& mesh, Node& n) const;
+  std::vector<Node> nodes_;
+  std::vector<std::uint32_t> order_;   // triangle ids, grouped by leaf
+  std::vector<Index> corners_;         // three vertices per triangle
+  std::vector<Index> face_;            // each triangle's face
+  std::vector<std::uint32_t> leafOf_;  // each triangle's leaf
+};
+
+}  // namespace ddg

@@ -1,0 +1,68 @@
+// Measures the web app on a large mesh in headless Chromium (not a test: it prints what it timed).
+// Usage: node large_mesh.mjs SITE_DIR MESH.obj
+// e.g.   build/native/bin/normals-lab generate icosphere --resolution 8 -o /tmp/ico8.obj
+//        node tests/e2e/large_mesh.mjs build/web/site /tmp/ico8.obj
+// Prints one JSON object: the OBJ's read (fetch + parse + set-up) in the page, the app's own timings
+// (parse, set-up, picking hierarchy, six-scheme recompute), and per vertex move while dragging with
+// the mouse, without and with glyphs (the slowest step of ten; the app times moveVertex itself).
+import { chromium } from 'playwright-core';
+import http from 'node:http';
+import fs from 'node:fs';
+import path from 'node:path';
+
+const [site, mesh] = process.argv.slice(2);
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.css': 'text/css' };
+const server = http.createServer((req, res) => {
+  const name = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+  const file = name === '/meshes/large.obj' ? mesh : path.join(site, name.replace(/\/$/, '/index.html'));
+  fs.readFile(file, (err, data) => {
+    if (err) { res.writeHead(404); res.end(); return; }
+    res.writeHead(200, { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' });
+    res.end(data);
+  });
+});
+await new Promise((r) => server.listen(0, '127.0.0.1', r));
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking',
+         '--disable-component-update', '--disable-sync', '--no-first-run'],
+});
+try {
+  const page = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+  await page.goto(`http://127.0.0.1:${server.address().port}/`);
+  await page.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
+  await page.evaluate(() => window.normalsLab.ready);
+  const state = () => page.evaluate(() => window.normalsLab.state());
+  const frames = async (n) => { const f = (await state()).frame; await page.waitForFunction((t) => window.normalsLab.state().frame >= t, f + n, { timeout: 600000 }); };
+  const readMs = await page.evaluate(async () => { const t0 = performance.now(); await window.normalsLab.loadShipped('large.obj'); return performance.now() - t0; });
+  const loaded = await state();
+  if (!loaded.mesh.startsWith('file:large')) throw new Error(`not loaded: ${loaded.error}`);
+  const drag = async () => {
+    await page.mouse.move(745, 375);
+    await frames(2);
+    const v = (await state()).hoverVertex;
+    await page.mouse.down();
+    await frames(1);
+    let slowest = 0, normals = 0;
+    for (let k = 1; k <= 10; ++k) {
+      await page.mouse.move(745 + 2 * k, 375 - k);
+      await frames(1);
+      const s = await state();
+      slowest = Math.max(slowest, s.moveMs), normals = Math.max(normals, s.localUpdateMs);
+    }
+    await page.mouse.up();
+    await frames(1);
+    return { vertex: v, dragged: (await state()).dragVertex, slowestMoveMs: slowest, slowestNormalsUpdateMs: normals };
+  };
+  await page.keyboard.press('d');
+  const plain = await drag();
+  await page.keyboard.press('g');
+  await frames(2);
+  const glyphMs = (await state()).glyphMs;
+  const withGlyphs = await drag();
+  console.log(JSON.stringify({ vertices: loaded.vertices, faces: loaded.faces, objReadInPageMs: readMs, parseMs: loaded.parseMs, setupMs: loaded.setupMs,
+    bvhMs: loaded.bvhMs, sixSchemesMs: loaded.recomputeMs, drag: plain, glyphBuildMs: glyphMs, dragWithGlyphs: withGlyphs }));
+} finally {
+  await browser.close();
+  server.close();
+}
