@@ -44,11 +44,13 @@ struct CornerTerms {
 };
 
 // The Gauss-curvature term of the corner at the tail of h: −½ φ ê for its outgoing edge, φ the signed
-// dihedral angle between h's face and the face across that edge.
-void gaussTerm(const SurfaceMesh& mesh, Index h, CornerTerms& t) {
+// dihedral angle between h's face and the face across that edge. `frames`, where given, holds every
+// face's faceFrame (the whole-mesh pass computes them once; the same values, so the same bits).
+void gaussTerm(const SurfaceMesh& mesh, Index h, CornerTerms& t, const FaceFrame* frames = nullptr) {
   t.term[5] = Vec3(0.0), t.magnitude[5] = 0.0;
   if (mesh.isBoundary(h)) return;
-  const FaceFrame here = faceFrame(mesh, mesh.face(h)), across = faceFrame(mesh, mesh.face(mesh.twin(h)));
+  auto frameOf = [&](Index f) { return frames ? frames[f] : faceFrame(mesh, f); };
+  const FaceFrame here = frameOf(mesh.face(h)), across = frameOf(mesh.face(mesh.twin(h)));
   if (here.degenerate || across.degenerate) return;
   const Vec3& normal = here.normal;
   const auto& P = mesh.positions();
@@ -192,13 +194,14 @@ constexpr int slot(std::size_t s) {
 
 // Adds corner `corner` of triangle k of the block (halfedge h) to one vertex's sums.
 template <unsigned Mask>
-[[gnu::always_inline]] inline void addCorner(const SurfaceMesh& mesh, const TermBlock& T, int k, int corner, Index h, double* sums) {
+[[gnu::always_inline]] inline void addCorner(const SurfaceMesh& mesh, const TermBlock& T, int k, int corner, Index h, double* sums,
+                                             const FaceFrame* frames) {
   for (std::size_t s = 0; s < 5; ++s)
     if (Mask & bit(s))
       for (int i = 0; i < 4; ++i) sums[slot<Mask>(s) + i] += T.term[s][corner][k][i];
   if constexpr ((Mask & bit(5)) != 0) {
     CornerTerms g;
-    gaussTerm(mesh, h, g);
+    gaussTerm(mesh, h, g, frames);
     double* d = sums + slot<Mask>(5);
     d[0] += g.term[5].x, d[1] += g.term[5].y, d[2] += g.term[5].z, d[3] += g.magnitude[5];
   }
@@ -206,7 +209,7 @@ template <unsigned Mask>
 
 // Scatters the corner terms of the faces [fBegin, fEnd) into `sums` (kStride per vertex).
 template <unsigned Mask>
-[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, Index fBegin, Index fEnd, double* sums) {
+[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, Index fBegin, Index fEnd, double* sums, const FaceFrame* frames) {
   TriangleBlock B{};  // zeros: a last, partial block computes its unused lanes on degenerate triangles
   TermBlock T;
   const Index* fv = mesh.faceVertices().data();
@@ -219,7 +222,7 @@ template <unsigned Mask>
     for (int k = 0; k < kBlock; ++k) triangleFaceTerms<Mask & ~bit(5)>(B, T, k);
     for (int k = 0; k < n; ++k)
       for (int corner = 0; corner < 3; ++corner)
-        addCorner<Mask>(mesh, T, k, corner, 3 * (f0 + Index(k)) + Index(corner), sums + std::size_t(kStride<Mask>) * v[3 * k + corner]);
+        addCorner<Mask>(mesh, T, k, corner, 3 * (f0 + Index(k)) + Index(corner), sums + std::size_t(kStride<Mask>) * v[3 * k + corner], frames);
   }
 }
 
@@ -252,7 +255,7 @@ template <unsigned Mask>
     const Index f3 = *c - *c % 3;
     loadTriangle(B, 0, P[mesh.tailVertex(f3)], P[mesh.tailVertex(f3 + 1)], P[mesh.tailVertex(f3 + 2)]);
     triangleFaceTerms<Mask & ~bit(5)>(B, T, 0);
-    addCorner<Mask>(mesh, T, 0, int(*c - f3), *c, sums);
+    addCorner<Mask>(mesh, T, 0, int(*c - f3), *c, sums, nullptr);
   }
   double* part = sums - std::size_t(kStride<Mask>) * v;  // so that part + stride·v is `sums`
   normalizeSums<Mask>({part}, v, v + 1, Mask, out);
@@ -287,8 +290,8 @@ constexpr unsigned dispatched(unsigned mask) {
 
 int strideOf(unsigned mask) { return 4 * std::popcount(dispatched(mask)); }
 
-NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, Index fBegin, Index fEnd, double* sums) {
-  NL_DISPATCH(mask, scatterTriangles, mesh, fBegin, fEnd, sums)
+NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, Index fBegin, Index fEnd, double* sums, const FaceFrame* frames) {
+  NL_DISPATCH(mask, scatterTriangles, mesh, fBegin, fEnd, sums, frames)
 }
 NL_TARGET_CLONES void normalizeSums(unsigned mask, const std::vector<double*>& parts, Index vBegin, Index vEnd, const NormalsView& out) {
   NL_DISPATCH(mask, normalizeSums, parts, vBegin, vEnd, mask, out)
@@ -423,13 +426,21 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   // Thread t zeroes and fills its own sums over its share of the faces; then the vertices are split
   // and each thread adds the parts and normalises. With one thread the sums are exactly those of the
   // per-vertex functions; with more, each vertex's terms are grouped by thread (equal within rounding).
+  // The Gauss-curvature term reads the frames of both faces at every edge: computed once here.
+  const bool frames = dispatched(mask) & bit(5);
+  if (frames) ws.frames.resize(mesh.nFaces());
+  auto fitFrames = [&](unsigned t) {
+    for (Index f = Index(std::uint64_t(mesh.nFaces()) * t / threads); f < Index(std::uint64_t(mesh.nFaces()) * (t + 1) / threads); ++f) ws.frames[f] = faceFrame(mesh, f);
+  };
   auto fill = [&](unsigned t) {
     ws.triangleSums[t].assign(size, 0.0);
     parts[t] = ws.triangleSums[t].data();
-    scatterTriangles(mesh, mask, Index(std::uint64_t(mesh.nFaces()) * t / threads), Index(std::uint64_t(mesh.nFaces()) * (t + 1) / threads), parts[t]);
+    scatterTriangles(mesh, mask, Index(std::uint64_t(mesh.nFaces()) * t / threads), Index(std::uint64_t(mesh.nFaces()) * (t + 1) / threads), parts[t],
+                     frames ? ws.frames.data() : nullptr);
   };
   const NormalsView view(out, 0);
   auto normalize = [&](unsigned t) { normalizeSums(mask, parts, Index(std::uint64_t(nV) * t / threads), Index(std::uint64_t(nV) * (t + 1) / threads), view); };
+  if (frames) onThreads(threads, fitFrames);
   onThreads(threads, fill);
   onThreads(threads, normalize);
 }

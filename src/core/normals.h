@@ -77,6 +77,7 @@ struct NormalsWorkspace {
   std::array<std::vector<Vec3>, kSchemeCount> sum;
   std::array<std::vector<double>, kSchemeCount> magnitude;
   std::vector<std::vector<double>> triangleSums;  //!< per thread: the triangle pass's per-vertex sums
+  std::vector<FaceFrame> frames;                  //!< every face's frame, for the Gauss-curvature term
 };
 //! The same pass into `out`, reusing `out`'s and the workspace's memory, on up to `threads` threads
 //! (triangle meshes; the result does not depend on the count). The other schemes' arrays in `out`
