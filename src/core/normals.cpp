@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <bit>
 #include <numbers>
 #include <thread>
@@ -196,9 +197,17 @@ constexpr int slot(std::size_t s) {
 template <unsigned Mask>
 [[gnu::always_inline]] inline void addCorner(const SurfaceMesh& mesh, const TermBlock& T, int k, int corner, Index h, double* sums,
                                              const FaceFrame* frames) {
+  // x, y, z and length side by side in both: one 4-wide add per scheme (GCC/clang vector types,
+  // lowered to two 2-wide adds where AVX is not available; element-wise, so the same sums).
+  typedef double Quad __attribute__((vector_size(32), aligned(8)));
   for (std::size_t s = 0; s < 5; ++s)
-    if (Mask & bit(s))
-      for (int i = 0; i < 4; ++i) sums[slot<Mask>(s) + i] += T.term[s][corner][k][i];
+    if (Mask & bit(s)) {
+      Quad acc, term;
+      std::memcpy(&acc, sums + slot<Mask>(s), sizeof acc);
+      std::memcpy(&term, T.term[s][corner][k], sizeof term);
+      acc += term;
+      std::memcpy(sums + slot<Mask>(s), &acc, sizeof acc);
+    }
   if constexpr ((Mask & bit(5)) != 0) {
     CornerTerms g;
     gaussTerm(mesh, h, g, frames);
