@@ -235,6 +235,23 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswer) {
   }
 }
 
+TEST(Normals, TheFiveInOneCallStayWithinTwiceTheMeshAndItsNormals) {
+  // The speed issue's memory bound: what the pass holds (its sums and the normals it writes) is at
+  // most twice the positions, the faces and one normal array per scheme.
+  const SurfaceMesh m{icosphere(5)};
+  using S = Scheme;
+  NormalsWorkspace ws;
+  std::array<VertexNormals, kSchemeCount> out;
+  vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out);
+  std::size_t held = 0, normals = 0;
+  for (const auto& sums : ws.triangleSums) held += sums.capacity() * sizeof(double);
+  held += ws.frames.capacity() * sizeof(FaceFrame);
+  for (std::size_t k = 0; k < 5; ++k) normals += out[k].normal.capacity() * sizeof(Vec3) + out[k].defined.capacity();
+  const std::size_t mesh = m.positions().size() * sizeof(Vec3) + m.faceVertices().size() * sizeof(Index);
+  EXPECT_GT(held, 0u);
+  EXPECT_LE(held + normals, 2 * (mesh + normals)) << held << " bytes of sums, " << normals << " of normals, " << mesh << " of mesh";
+}
+
 TEST(Normals, StraightCornerHasNoSphereInscribedNormal) {
   // Vertex 1 sits on the straight side of a pentagon and in no other face: e_next × e_prev = 0.
   PolygonSoup s;

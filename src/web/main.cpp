@@ -264,13 +264,19 @@ bool loadProcedural(const std::string& id) {
 
 const ddg::VertexNormals& heatNormals(int which) { return which == kExact ? *lab.exact : lab.normals[std::size_t(which)]; }
 
-void updateAttributes() {
-  const auto& selected = lab.normals[std::size_t(lab.scheme)];
-  const ddg::VertexAngles angles = ddg::anglesBetween(heatNormals(lab.heatA), heatNormals(lab.heatB));
+// The heatmap's statistics and histogram over the whole mesh; returns the angles they came from.
+ddg::VertexAngles updateStatistics() {
+  ddg::VertexAngles angles = ddg::anglesBetween(heatNormals(lab.heatA), heatNormals(lab.heatB));
   lab.stats = ddg::angleStatistics(angles);
   if (lab.fitHeatRange) lab.heatMax = float(std::max(lab.stats.p95, 1e-3)), lab.fitHeatRange = false;  // a new mesh or pair
   const auto counts = ddg::angleHistogram(angles, 32, 0.0, lab.heatMax);
   lab.histogram.assign(counts.begin(), counts.end());
+  return angles;
+}
+
+void updateAttributes() {
+  const auto& selected = lab.normals[std::size_t(lab.scheme)];
+  const ddg::VertexAngles angles = updateStatistics();
   std::vector<float> values(angles.degrees.begin(), angles.degrees.end());
   lab.renderer.setVertexAttributes(selected.normal, values, lab.heatmap ? angles.defined : selected.defined);
   lab.attributesDirty = false;
@@ -411,6 +417,10 @@ void moveVertex(Index v, const Vec3& p) {
     lab.renderer.updateVertexAttributes(u, selected.normal[u], value, lab.heatmap ? std::uint8_t(a && b) : selected.defined[u]);
   }
   updateGlyphsOf(affected);
+  // The statistics cover the whole mesh: every move on meshes up to kLiveStatistics vertices (a few
+  // milliseconds), once the drag ends on larger ones.
+  constexpr Index kLiveStatistics = 200000;
+  if (m.nVertices() <= kLiveStatistics) updateStatistics();
   lab.moveMs = emscripten_get_now() - moveStart;
 }
 

@@ -315,9 +315,12 @@ try {
     await frames(1);
     await page.mouse.down();
     await frames(2);
-    const g0 = (await state()).areaGradient;  // the gradient where the drag starts
+    const s0 = await state();
+    const g0 = s0.areaGradient;  // the gradient where the drag starts
     await page.mouse.move(at.x + 6, at.y - 4, { steps: 3 });
     await frames(1);
+    // The heatmap's statistics follow the drag before the button is released (a small mesh).
+    assert.notEqual((await state()).stats.mean, s0.stats.mean, 'the statistics did not follow the drag');
     await page.mouse.up();
     await frames(2);
     const s = await state();
