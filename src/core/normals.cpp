@@ -97,14 +97,31 @@ constexpr int kBlock = 64;  // faces per block: the buffers stay in L1/L2
 // terms cannot change the triangles (clang will not vectorise otherwise).
 struct TriangleBlock {
   alignas(64) double ax[kBlock], ay[kBlock], az[kBlock], bx[kBlock], by[kBlock], bz[kBlock], cx[kBlock], cy[kBlock], cz[kBlock];
+  // For the Gauss-curvature term: the unit normal of the face across edge ab, bc, ca, and whether
+  // there is one (1) or the edge is a boundary or that face degenerate (0).
+  alignas(64) double nx[3][kBlock], ny[3][kBlock], nz[3][kBlock], across[3][kBlock];
 };
 struct TermBlock {
-  alignas(64) double term[5][3][kBlock][4];  // scheme (not Gauss), corner a/b/c, face, x/y/z/length
+  alignas(64) double term[kSchemeCount][3][kBlock][4];  // scheme, corner a/b/c, face, x/y/z/length
 };
 
 // Where triangle k of the block is read from.
 inline void loadTriangle(TriangleBlock& B, int k, const Vec3& a, const Vec3& b, const Vec3& c) {
   B.ax[k] = a.x, B.ay[k] = a.y, B.az[k] = a.z, B.bx[k] = b.x, B.by[k] = b.y, B.bz[k] = b.z, B.cx[k] = c.x, B.cy[k] = c.y, B.cz[k] = c.z;
+}
+
+// The faces across the edges of face f (triangle k of the block): frames[g] where given (the pass
+// computes them once), faceFrame otherwise — the same values.
+inline void loadNeighbours(TriangleBlock& B, int k, const SurfaceMesh& mesh, Index f, const FaceFrame* frames) {
+  for (Index j = 0; j < 3; ++j) {
+    const Index h = 3 * f + j;
+    FaceFrame across;  // degenerate: no term
+    if (!mesh.isBoundary(h)) {
+      const Index g = mesh.face(mesh.twin(h));
+      across = frames ? frames[g] : faceFrame(mesh, g);
+    }
+    B.nx[j][k] = across.normal.x, B.ny[j][k] = across.normal.y, B.nz[j][k] = across.normal.z, B.across[j][k] = across.degenerate ? 0.0 : 1.0;
+  }
 }
 
 // The terms of the three corners a, b, c of triangle k of the block, for the schemes in Mask.
@@ -117,9 +134,10 @@ template <unsigned Mask>
   const double area = std::sqrt(glm::dot(vectorArea, vectorArea));
   const bool degenerate = !(area > kDegenerateFaceRatio * ((lab + lbc) + lca));
   const Vec3 normal = vectorArea * (1.0 / area);
-  auto put = [&](std::size_t s, int corner, const Vec3& v, double length) {  // selects, not branches
+  auto put = [&](std::size_t s, int corner, const Vec3& v, double length, bool none = false) {  // selects, not branches
     double* d = T.term[s][corner][k];  // x, y, z, length side by side: one vector add per scheme later
-    d[0] = degenerate ? 0.0 : v.x, d[1] = degenerate ? 0.0 : v.y, d[2] = degenerate ? 0.0 : v.z, d[3] = degenerate ? 0.0 : length;
+    const bool zero = degenerate || none;
+    d[0] = zero ? 0.0 : v.x, d[1] = zero ? 0.0 : v.y, d[2] = zero ? 0.0 : v.z, d[3] = zero ? 0.0 : length;
   };
   if constexpr ((Mask & bit(0)) != 0)
     for (int corner = 0; corner < 3; ++corner) put(0, corner, normal, 1.0);
@@ -142,6 +160,17 @@ template <unsigned Mask>
     put(4, 0, (2.0 * wa) * vectorArea, wa * (2.0 * area));
     put(4, 1, (2.0 * wb) * vectorArea, wb * (2.0 * area));
     put(4, 2, (2.0 * wc) * vectorArea, wc * (2.0 * area));
+  }
+  if constexpr ((Mask & bit(5)) != 0) {
+    // Each corner carries its outgoing edge (ab at a, bc at b, ca at c): −½ φ ê, φ the signed dihedral.
+    auto gauss = [&](int j, const Vec3& edge, double length2) {  // called three times, not looped: the loop above stays flat
+      const Vec3 other(B.nx[j][k], B.ny[j][k], B.nz[j][k]);
+      const Vec3 ehat = edge * (1.0 / std::sqrt(length2));
+      const double sine = glm::dot(ehat, glm::cross(normal, other));
+      const double dihedral = std::copysign(angleOf(std::abs(sine), glm::dot(normal, other)), sine);
+      put(5, j, -0.5 * dihedral * ehat, 0.5 * std::abs(dihedral), B.across[j][k] == 0.0);
+    };
+    gauss(0, ab, lab), gauss(1, bc, lbc), gauss(2, ca, lca);
   }
 }
 
@@ -195,12 +224,11 @@ constexpr int slot(std::size_t s) {
 
 // Adds corner `corner` of triangle k of the block (halfedge h) to one vertex's sums.
 template <unsigned Mask>
-[[gnu::always_inline]] inline void addCorner(const SurfaceMesh& mesh, const TermBlock& T, int k, int corner, Index h, double* sums,
-                                             const FaceFrame* frames) {
+[[gnu::always_inline]] inline void addCorner(const TermBlock& T, int k, int corner, double* sums) {
   // x, y, z and length side by side in both: one 4-wide add per scheme (GCC/clang vector types,
   // lowered to two 2-wide adds where AVX is not available; element-wise, so the same sums).
   typedef double Quad __attribute__((vector_size(32), aligned(8)));
-  for (std::size_t s = 0; s < 5; ++s)
+  for (std::size_t s = 0; s < kSchemeCount; ++s)
     if (Mask & bit(s)) {
       Quad acc, term;
       std::memcpy(&acc, sums + slot<Mask>(s), sizeof acc);
@@ -208,12 +236,6 @@ template <unsigned Mask>
       acc += term;
       std::memcpy(sums + slot<Mask>(s), &acc, sizeof acc);
     }
-  if constexpr ((Mask & bit(5)) != 0) {
-    CornerTerms g;
-    gaussTerm(mesh, h, g, frames);
-    double* d = sums + slot<Mask>(5);
-    d[0] += g.term[5].x, d[1] += g.term[5].y, d[2] += g.term[5].z, d[3] += g.magnitude[5];
-  }
 }
 
 // Scatters the corner terms of the faces [fBegin, fEnd) into `sums` (kStride per vertex).
@@ -227,11 +249,12 @@ template <unsigned Mask>
     const int n = int(std::min<Index>(kBlock, fEnd - f0));
     const Index* v = fv + 3 * std::size_t(f0);
     for (int k = 0; k < n; ++k) loadTriangle(B, k, P[v[3 * k]], P[v[3 * k + 1]], P[v[3 * k + 2]]);
+    if constexpr ((Mask & bit(5)) != 0)
+      for (int k = 0; k < n; ++k) loadNeighbours(B, k, mesh, f0 + Index(k), frames);
     // All kBlock lanes, a constant trip count: both compilers vectorise it without an epilogue.
-    for (int k = 0; k < kBlock; ++k) triangleFaceTerms<Mask & ~bit(5)>(B, T, k);
+    for (int k = 0; k < kBlock; ++k) triangleFaceTerms<Mask>(B, T, k);
     for (int k = 0; k < n; ++k)
-      for (int corner = 0; corner < 3; ++corner)
-        addCorner<Mask>(mesh, T, k, corner, 3 * (f0 + Index(k)) + Index(corner), sums + std::size_t(kStride<Mask>) * v[3 * k + corner], frames);
+      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(T, k, corner, sums + std::size_t(kStride<Mask>) * v[3 * k + corner]);
   }
 }
 
@@ -263,8 +286,9 @@ template <unsigned Mask>
   for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) {
     const Index f3 = *c - *c % 3;
     loadTriangle(B, 0, P[mesh.tailVertex(f3)], P[mesh.tailVertex(f3 + 1)], P[mesh.tailVertex(f3 + 2)]);
-    triangleFaceTerms<Mask & ~bit(5)>(B, T, 0);
-    addCorner<Mask>(mesh, T, 0, int(*c - f3), *c, sums, nullptr);
+    if constexpr ((Mask & bit(5)) != 0) loadNeighbours(B, 0, mesh, f3 / 3, nullptr);
+    triangleFaceTerms<Mask>(B, T, 0);
+    addCorner<Mask>(T, 0, int(*c - f3), sums);
   }
   double* part = sums - std::size_t(kStride<Mask>) * v;  // so that part + stride·v is `sums`
   normalizeSums<Mask>({part}, v, v + 1, Mask, out);
@@ -314,13 +338,13 @@ CornerTerms triangleCornerTermsOf(const SurfaceMesh& mesh, Index h) {
   TriangleBlock B;
   TermBlock T;
   loadTriangle(B, 0, P[mesh.tailVertex(f3)], P[mesh.tailVertex(f3 + 1)], P[mesh.tailVertex(f3 + 2)]);
-  triangleFaceTerms<kFive>(B, T, 0);
+  loadNeighbours(B, 0, mesh, f3 / 3, nullptr);
+  triangleFaceTerms<kAll>(B, T, 0);
   CornerTerms t;
-  for (std::size_t s = 0; s < 5; ++s) {
+  for (std::size_t s = 0; s < kSchemeCount; ++s) {
     const double* d = T.term[s][h - f3][0];
     t.term[s] = Vec3(d[0], d[1], d[2]), t.magnitude[s] = d[3];
   }
-  gaussTerm(mesh, h, t);
   return t;
 }
 
