@@ -258,15 +258,18 @@ template <unsigned Mask>
   }
 }
 
-// The normals of the vertices [vBegin, vEnd) from the sums of `parts` arrays, added in order.
+// The normals of the vertices [vBegin, vEnd) from the sums of `parts` arrays, added in order; each
+// array holds the sums of the vertices from `first` on.
 template <unsigned Mask>
-[[gnu::always_inline]] inline void normalizeSums(const std::vector<double*>& parts, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out) {
+[[gnu::always_inline]] inline void normalizeSums(const std::vector<double*>& parts, Index first, Index vBegin, Index vEnd, unsigned asked,
+                                                 const NormalsView& out) {
   for (Index v = vBegin; v < vEnd; ++v) {
     double total[kStride<Mask>];
-    const double* first = parts[0] + std::size_t(kStride<Mask>) * v;
-    for (int i = 0; i < kStride<Mask>; ++i) total[i] = first[i];
+    const std::size_t at = std::size_t(kStride<Mask>) * (v - first);
+    const double* sums = parts[0] + at;
+    for (int i = 0; i < kStride<Mask>; ++i) total[i] = sums[i];
     for (std::size_t p = 1; p < parts.size(); ++p)
-      for (int i = 0; i < kStride<Mask>; ++i) total[i] += parts[p][std::size_t(kStride<Mask>) * v + i];
+      for (int i = 0; i < kStride<Mask>; ++i) total[i] += parts[p][at + i];
     for (std::size_t s = 0; s < kSchemeCount; ++s)
       if ((Mask & bit(s)) && (asked & bit(s))) {  // a mask without code of its own computes more
         const double* d = total + slot<Mask>(s);
@@ -290,8 +293,7 @@ template <unsigned Mask>
     triangleFaceTerms<Mask>(B, T, 0);
     addCorner<Mask>(T, 0, int(*c - f3), sums);
   }
-  double* part = sums - std::size_t(kStride<Mask>) * v;  // so that part + stride·v is `sums`
-  normalizeSums<Mask>({part}, v, v + 1, Mask, out);
+  normalizeSums<Mask>({sums}, v, v, v + 1, Mask, out);
 }
 
 // The masks the app, the CLI and the benchmarks ask for get code of their own (only those terms
@@ -327,7 +329,7 @@ NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, I
   NL_DISPATCH(mask, scatterTriangles, mesh, fBegin, fEnd, sums, frames)
 }
 NL_TARGET_CLONES void normalizeSums(unsigned mask, const std::vector<double*>& parts, Index vBegin, Index vEnd, const NormalsView& out) {
-  NL_DISPATCH(mask, normalizeSums, parts, vBegin, vEnd, mask, out)
+  NL_DISPATCH(mask, normalizeSums, parts, 0, vBegin, vEnd, mask, out)
 }
 NL_TARGET_CLONES void triangleVertexNormals(const SurfaceMesh& mesh, Index v, const NormalsView& out) { triangleVertexNormals<kAll>(mesh, v, out); }
 

@@ -55,6 +55,7 @@ struct Lab {
   Vec3 origin{0.0};
   double meanEdge = 1.0;
   std::array<ddg::VertexNormals, ddg::kSchemeCount> normals;
+  ddg::NormalsWorkspace workspace;
   std::optional<ddg::VertexNormals> exact;  // procedural shapes whose true normal is known
 
   int scheme = int(ddg::Scheme::AngleWeighted);
@@ -155,7 +156,9 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   {
     // The performance line: what one full recompute of all six schemes costs on this mesh, here.
     const double t0 = emscripten_get_now();
-    lab.normals = ddg::allVertexNormals(mesh);
+    using S = ddg::Scheme;  // into the arrays of the last mesh: no fresh memory to fault in
+    ddg::vertexNormalsInto(mesh, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed, S::GaussCurvature},
+                           lab.workspace, lab.normals);
     lab.recomputeMs = emscripten_get_now() - t0;
   }
   lab.exact = std::move(exact);

@@ -402,6 +402,20 @@ try {
     await page.keyboard.press('d');
   });
 
+  // Picks a tessellation-lab tool by its key and clicks the surface near the middle of the free view;
+  // resolves once the mesh has been retriangulated.
+  const retriangulateWith = async (key, tool) => {
+    await page.mouse.move(900, 400);
+    await page.keyboard.press(key);
+    await page.waitForFunction((t) => window.normalsLab.state().tool === t, tool);
+    await page.mouse.move(745, 375);
+    await frames(1);
+    await page.mouse.down();
+    await frames(1);
+    await page.mouse.up();
+    await page.waitForFunction(() => window.normalsLab.state().mesh.endsWith('+flips'), null, { timeout: 30000 });
+  };
+
   await check('switching tessellation reports how far each scheme moved; the edge tool flips the clicked edge', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cylinder:8:regular:1')));
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cylinder:8:random-flips:1')));
@@ -410,17 +424,9 @@ try {
     assert.ok(s.moved['angle-weighted'] < 1e-9, JSON.stringify(s.moved));  // planar quads: angle weighting does not care
     // The edge tool: click the surface near the middle of the free view.
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
-    await page.mouse.move(900, 400);
-    await page.keyboard.press('e');
-    await page.waitForFunction(() => window.normalsLab.state().tool === 'edge');
     const faces = (await state()).faces;
     const before = await page.evaluate(() => window.normalsLab.vertexNormal(0, 'equally-weighted'));
-    await page.mouse.move(745, 375);
-    await frames(1);
-    await page.mouse.down();
-    await frames(1);
-    await page.mouse.up();
-    await page.waitForFunction(() => window.normalsLab.state().mesh.endsWith('+flips'), null, { timeout: 30000 });
+    await retriangulateWith('e', 'edge');
     const after = await state();
     assert.equal(after.faces, faces);
     assert.ok(Object.values(after.moved).some((deg) => deg > 0), JSON.stringify(after.moved));
@@ -462,15 +468,7 @@ try {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:3:regular:1:quads')));
     const s0 = await state();
     const p0 = await page.evaluate(() => { const out = []; for (let v = 0; v < window.normalsLab.state().vertices; ++v) out.push(window.normalsLab.vertexPosition(v)); return out; });
-    await page.mouse.move(900, 400);
-    await page.keyboard.press('t');
-    await page.waitForFunction(() => window.normalsLab.state().tool === 'region');
-    await page.mouse.move(745, 375);
-    await frames(1);
-    await page.mouse.down();
-    await frames(1);
-    await page.mouse.up();
-    await page.waitForFunction(() => window.normalsLab.state().mesh.endsWith('+flips'), null, { timeout: 30000 });
+    await retriangulateWith('t', 'region');
     const s1 = await state();
     assert.ok(s1.faces > s0.faces, `faces ${s0.faces} → ${s1.faces}`);  // quads became triangle pairs
     assert.equal(s1.vertices, s0.vertices);
