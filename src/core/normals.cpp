@@ -245,6 +245,16 @@ template <unsigned Mask>
   TermBlock T;
   const Index* fv = mesh.faceVertices().data();
   const Vec3* P = mesh.positions().data();
+  if constexpr (Mask == bit(0) || Mask == bit(1) || Mask == bit(4)) {
+    // Too little arithmetic to pay for the block's copies: face by face, the same code on lane 0.
+    for (Index f = fBegin; f < fEnd; ++f) {
+      const Index* v = fv + 3 * std::size_t(f);
+      loadTriangle(B, 0, P[v[0]], P[v[1]], P[v[2]]);
+      triangleFaceTerms<Mask>(B, T, 0);
+      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(T, 0, corner, sums + std::size_t(kStride<Mask>) * v[corner]);
+    }
+    return;
+  }
   for (Index f0 = fBegin; f0 < fEnd; f0 += kBlock) {
     const int n = int(std::min<Index>(kBlock, fEnd - f0));
     const Index* v = fv + 3 * std::size_t(f0);
