@@ -81,8 +81,9 @@ struct NormalsWorkspace {
   bool sumsCleared = false;                       //!< the last pass left triangleSums zero
 };
 //! The same pass into `out`, reusing `out`'s and the workspace's memory, on up to `threads` threads
-//! (triangle meshes; the result does not depend on the count). The other schemes' arrays in `out`
-//! are left as they were.
+//! (triangle meshes of at least 32,768 faces per thread). With one thread the result is bit for bit
+//! that of the per-vertex functions; with more, each vertex's terms are summed per thread first
+//! (equal within rounding). The other schemes' arrays in `out` are left as they were.
 void vertexNormalsInto(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes, NormalsWorkspace& workspace,
                        std::array<VertexNormals, kSchemeCount>& out, unsigned threads = 1);
 
