@@ -269,8 +269,7 @@ template <unsigned Mask>
 }
 
 // The normals of the vertices [vBegin, vEnd) from the sums of `parts` arrays, added in order; each
-// array holds the sums of the vertices from `first` on. The sums read are left zero, ready for the
-// next pass: cheaper here, where their cache lines are at hand, than a separate pass clearing them.
+// array holds the sums of the vertices from `first` on.
 template <unsigned Mask>
 [[gnu::always_inline]] inline void normalizeSums(const std::vector<double*>& parts, Index first, Index vBegin, Index vEnd, unsigned asked,
                                                  const NormalsView& out) {
@@ -281,7 +280,6 @@ template <unsigned Mask>
     for (int i = 0; i < kStride<Mask>; ++i) total[i] = sums[i];
     for (std::size_t p = 1; p < parts.size(); ++p)
       for (int i = 0; i < kStride<Mask>; ++i) total[i] += parts[p][at + i];
-    for (double* part : parts) std::fill_n(part + at, kStride<Mask>, 0.0);
     for (std::size_t s = 0; s < kSchemeCount; ++s)
       if ((Mask & bit(s)) && (asked & bit(s))) {  // a mask without code of its own computes more
         const double* d = total + slot<Mask>(s);
@@ -480,7 +478,7 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
     for (Index f = Index(std::uint64_t(mesh.nFaces()) * t / threads); f < Index(std::uint64_t(mesh.nFaces()) * (t + 1) / threads); ++f) ws.frames[f] = faceFrame(mesh, f);
   };
   auto fill = [&](unsigned t) {
-    if (ws.triangleSums[t].size() != size || !ws.sumsCleared) ws.triangleSums[t].assign(size, 0.0);
+    ws.triangleSums[t].assign(size, 0.0);
     parts[t] = ws.triangleSums[t].data();
     scatterTriangles(mesh, mask, Index(std::uint64_t(mesh.nFaces()) * t / threads), Index(std::uint64_t(mesh.nFaces()) * (t + 1) / threads), parts[t],
                      frames ? ws.frames.data() : nullptr);
@@ -488,10 +486,8 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   const NormalsView view(out, 0);
   auto normalize = [&](unsigned t) { normalizeSums(mask, parts, Index(std::uint64_t(nV) * t / threads), Index(std::uint64_t(nV) * (t + 1) / threads), view); };
   if (frames) onThreads(threads, fitFrames);
-  ws.sumsCleared = false;
   onThreads(threads, fill);
   onThreads(threads, normalize);
-  ws.sumsCleared = true;  // normalize cleared every part
 }
 
 std::array<VertexNormals, kSchemeCount> normalsOfSchemes(const SurfaceMesh& mesh, unsigned mask) {

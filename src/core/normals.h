@@ -78,7 +78,6 @@ struct NormalsWorkspace {
   std::array<std::vector<double>, kSchemeCount> magnitude;
   std::vector<std::vector<double>> triangleSums;  //!< per thread: the triangle pass's per-vertex sums
   std::vector<FaceFrame> frames;                  //!< every face's frame, for the Gauss-curvature term
-  bool sumsCleared = false;                       //!< the last pass left triangleSums zero
 };
 //! The same pass into `out`, reusing `out`'s and the workspace's memory, on up to `threads` threads
 //! (triangle meshes of at least 32,768 faces per thread). With one thread the result is bit for bit
