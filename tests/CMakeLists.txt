@@ -4,6 +4,7 @@ set(NL_CORE_TESTS
   analysis_test.cpp
   angle_test.cpp
   corpus_test.cpp
+  decimal_test.cpp
   geometry_test.cpp
   homework_test.cpp
   mesh_test.cpp

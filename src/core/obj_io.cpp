@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "decimal.h"
 #include "geometry.h"
 
 #define TINYOBJLOADER_IMPLEMENTATION
@@ -56,13 +57,18 @@ std::string_view nextToken(std::string_view& rest) {
 }
 
 double readCoordinate(std::string_view token, const std::string& name, std::size_t line, std::size_t vertex) {
-  char s[64];
-  if (token.size() >= sizeof s) throw InputError(name, line, "cannot read '" + std::string(token.substr(0, 40)) + "...' as a coordinate");
-  std::memcpy(s, token.data(), token.size());
-  s[token.size()] = '\0';
-  char* end = nullptr;
-  const double x = std::strtod(s, &end);
-  if (end == s || *end != '\0') throw InputError(name, line, "cannot read '" + std::string(token) + "' as a coordinate");
+  double x = 0.0;
+  if (const auto fast = readShortDecimal(token)) {  // most coordinates: exact without strtod
+    x = *fast;
+  } else {
+    char s[64];
+    if (token.size() >= sizeof s) throw InputError(name, line, "cannot read '" + std::string(token.substr(0, 40)) + "...' as a coordinate");
+    std::memcpy(s, token.data(), token.size());
+    s[token.size()] = '\0';
+    char* end = nullptr;
+    x = std::strtod(s, &end);
+    if (end == s || *end != '\0') throw InputError(name, line, "cannot read '" + std::string(token) + "' as a coordinate");
+  }
   if (!std::isfinite(x)) throw InputError(name, line, "vertex " + std::to_string(vertex + 1) + " has a non-finite coordinate (" + std::string(token) + ")");
   if (std::abs(x) > kMaxCoordinate)
     throw InputError(name, line, "vertex " + std::to_string(vertex + 1) + " has a coordinate beyond ±1e75 (" + std::string(token) + "): its products would overflow");
