@@ -29,8 +29,9 @@ namespace {
 // Where each vertex and face of the file is, so that errors found after parsing can name their line.
 // tinyobjloader keeps no line numbers, reads "nan" or "abc" as 0 and drops faces with fewer than
 // three vertices with an unlocated warning: this pass catches those before it parses. It also keeps
-// the coordinates, read by strtod: tinyobjloader's own number parser is not correctly rounded (one or
-// two units in the last place off), which would break exact round trips of %.17g output.
+// the coordinates, read exactly (readShortDecimal, else strtod): tinyobjloader's own number parser is
+// not correctly rounded (one or two units in the last place off), which would break exact round
+// trips of %.17g output.
 //
 // tinyobjloader is then given only what it is needed for, the face lines, with a stub `v` line per
 // vertex so that relative indices resolve: its parsers for the other statements have undefined
