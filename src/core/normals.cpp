@@ -45,13 +45,12 @@ struct CornerTerms {
 };
 
 // The Gauss-curvature term of the corner at the tail of h: −½ φ ê for its outgoing edge, φ the signed
-// dihedral angle between h's face and the face across that edge. `frames`, where given, holds every
-// face's faceFrame (the whole-mesh pass computes them once; the same values, so the same bits).
-void gaussTerm(const SurfaceMesh& mesh, Index h, CornerTerms& t, const FaceFrame* frames = nullptr) {
+// dihedral angle between h's face and the face across that edge (polygon meshes; triangles have it
+// in the kernel's face code).
+void gaussTerm(const SurfaceMesh& mesh, Index h, CornerTerms& t) {
   t.term[5] = Vec3(0.0), t.magnitude[5] = 0.0;
   if (mesh.isBoundary(h)) return;
-  auto frameOf = [&](Index f) { return frames ? frames[f] : faceFrame(mesh, f); };
-  const FaceFrame here = frameOf(mesh.face(h)), across = frameOf(mesh.face(mesh.twin(h)));
+  const FaceFrame here = faceFrame(mesh, mesh.face(h)), across = faceFrame(mesh, mesh.face(mesh.twin(h)));
   if (here.degenerate || across.degenerate) return;
   const Vec3& normal = here.normal;
   const auto& P = mesh.positions();
@@ -122,6 +121,15 @@ inline void loadNeighbours(TriangleBlock& B, int k, const SurfaceMesh& mesh, Ind
     }
     B.nx[j][k] = across.normal.x, B.ny[j][k] = across.normal.y, B.nz[j][k] = across.normal.z, B.across[j][k] = across.degenerate ? 0.0 : 1.0;
   }
+}
+
+// Triangle f alone, into lane 0 (with its neighbours, computed, when Mask has the Gauss term): the
+// per-vertex functions' way into the kernel's face code.
+template <unsigned Mask>
+inline void loadOneTriangle(TriangleBlock& B, const SurfaceMesh& mesh, Index f) {
+  const auto& P = mesh.positions();
+  loadTriangle(B, 0, P[mesh.tailVertex(3 * f)], P[mesh.tailVertex(3 * f + 1)], P[mesh.tailVertex(3 * f + 2)]);
+  if constexpr ((Mask & bit(5)) != 0) loadNeighbours(B, 0, mesh, f, nullptr);
 }
 
 // The terms of the three corners a, b, c of triangle k of the block, for the schemes in Mask.
@@ -204,7 +212,6 @@ struct NormalsView {
   std::array<Vec3*, kSchemeCount> normal{};
   std::array<std::uint8_t*, kSchemeCount> defined{};
   Index first = 0;
-  NormalsView() = default;
   NormalsView(std::array<VertexNormals, kSchemeCount>& out, Index first_) : first(first_) {
     for (std::size_t s = 0; s < kSchemeCount; ++s) normal[s] = out[s].normal.data(), defined[s] = out[s].defined.data();
   }
@@ -294,14 +301,11 @@ template <unsigned Mask>
 [[gnu::always_inline]] inline void triangleVertexNormals(const SurfaceMesh& mesh, Index v, const NormalsView& out) {
   TriangleBlock B;
   TermBlock T;
-  const auto& P = mesh.positions();
   double sums[kStride<Mask>] = {};
   for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) {
-    const Index f3 = *c - *c % 3;
-    loadTriangle(B, 0, P[mesh.tailVertex(f3)], P[mesh.tailVertex(f3 + 1)], P[mesh.tailVertex(f3 + 2)]);
-    if constexpr ((Mask & bit(5)) != 0) loadNeighbours(B, 0, mesh, f3 / 3, nullptr);
+    loadOneTriangle<Mask>(B, mesh, *c / 3);
     triangleFaceTerms<Mask>(B, T, 0);
-    addCorner<Mask>(T, 0, int(*c - f3), sums);
+    addCorner<Mask>(T, 0, int(*c % 3), sums);
   }
   normalizeSums<Mask>({sums}, v, v, v + 1, Mask, out);
 }
@@ -345,16 +349,13 @@ NL_TARGET_CLONES void triangleVertexNormals(const SurfaceMesh& mesh, Index v, co
 
 // The terms of the corner at the tail of halfedge h of a triangle mesh, by the kernel's code.
 CornerTerms triangleCornerTermsOf(const SurfaceMesh& mesh, Index h) {
-  const Index f3 = h - h % 3;
-  const auto& P = mesh.positions();
   TriangleBlock B;
   TermBlock T;
-  loadTriangle(B, 0, P[mesh.tailVertex(f3)], P[mesh.tailVertex(f3 + 1)], P[mesh.tailVertex(f3 + 2)]);
-  loadNeighbours(B, 0, mesh, f3 / 3, nullptr);
+  loadOneTriangle<kAll>(B, mesh, h / 3);
   triangleFaceTerms<kAll>(B, T, 0);
   CornerTerms t;
   for (std::size_t s = 0; s < kSchemeCount; ++s) {
-    const double* d = T.term[s][h - f3][0];
+    const double* d = T.term[s][h % 3][0];
     t.term[s] = Vec3(d[0], d[1], d[2]), t.magnitude[s] = d[3];
   }
   return t;
@@ -435,12 +436,14 @@ void polygonNormalsInto(const SurfaceMesh& mesh, unsigned mask, NormalsWorkspace
         if (mask & bit(s)) sum[s][v] += corner[k].term[s], magnitude[s][v] += corner[k].magnitude[s];
     }
   }
-  for (std::size_t s = 0; s < kSchemeCount; ++s) {
-    if (!(mask & bit(s))) continue;
-    const NormalsView view(out, 0);
-    for (Index v = 0; v < nV; ++v) view.set(s, v, unitOrUndefined(sum[s][v], magnitude[s][v]));
-  }
+  const NormalsView view(out, 0);
+  for (std::size_t s = 0; s < kSchemeCount; ++s)
+    if (mask & bit(s))
+      for (Index v = 0; v < nV; ++v) view.set(s, v, unitOrUndefined(sum[s][v], magnitude[s][v]));
 }
+
+// Where thread t's share of n items begins (share t runs to shareStart(n, t + 1, threads)).
+Index shareStart(Index n, unsigned t, unsigned threads) { return Index(std::uint64_t(n) * t / threads); }
 
 // Runs f(0), …, f(count − 1) at once, f(0) on the calling thread.
 template <class F>
@@ -475,16 +478,16 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   const bool frames = dispatched(mask) & bit(5);
   if (frames) ws.frames.resize(mesh.nFaces());
   auto fitFrames = [&](unsigned t) {
-    for (Index f = Index(std::uint64_t(mesh.nFaces()) * t / threads); f < Index(std::uint64_t(mesh.nFaces()) * (t + 1) / threads); ++f) ws.frames[f] = faceFrame(mesh, f);
+    for (Index f = shareStart(mesh.nFaces(), t, threads); f < shareStart(mesh.nFaces(), t + 1, threads); ++f) ws.frames[f] = faceFrame(mesh, f);
   };
   auto fill = [&](unsigned t) {
     ws.triangleSums[t].assign(size, 0.0);
     parts[t] = ws.triangleSums[t].data();
-    scatterTriangles(mesh, mask, Index(std::uint64_t(mesh.nFaces()) * t / threads), Index(std::uint64_t(mesh.nFaces()) * (t + 1) / threads), parts[t],
+    scatterTriangles(mesh, mask, shareStart(mesh.nFaces(), t, threads), shareStart(mesh.nFaces(), t + 1, threads), parts[t],
                      frames ? ws.frames.data() : nullptr);
   };
   const NormalsView view(out, 0);
-  auto normalize = [&](unsigned t) { normalizeSums(mask, parts, Index(std::uint64_t(nV) * t / threads), Index(std::uint64_t(nV) * (t + 1) / threads), view); };
+  auto normalize = [&](unsigned t) { normalizeSums(mask, parts, shareStart(nV, t, threads), shareStart(nV, t + 1, threads), view); };
   if (frames) onThreads(threads, fitFrames);
   onThreads(threads, fill);
   onThreads(threads, normalize);
