@@ -225,6 +225,18 @@ const Scene kScenes[] = {
      [] { return ddg::oneRing(6, 0.4); }},
 };
 
+bool polygonScene() { return lab.scene >= 0 && std::string(kScenes[lab.scene].id) == "polygon"; }
+// Exercise 2.1's point q, in the polygon's plane.
+Vec3 sceneQPoint() { return Vec3(lab.sceneQ.x, lab.sceneQ.y, 0.0); }
+// Exercise 2.1's two numbers: the signed areas of the triangles (q, p_i, p_i+1) summed, and the area.
+struct SignedAreas {
+  double sum, area;
+};
+SignedAreas exerciseSignedAreas() {
+  const std::vector<Vec3> polygon = ddg::facePolygon(*lab.mesh, 0);
+  return {ddg::signedArea(polygon, sceneQPoint(), Vec3(0, 0, 1)), glm::length(ddg::vectorArea(polygon))};
+}
+
 void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCount>& before, const std::string& what);
 
 // Procedural ids: SHAPE:RESOLUTION:TESSELLATION:SEED[:quads], e.g. cube:2:random-flips:1 (the CLI's
@@ -487,7 +499,7 @@ void sceneOverlay(std::vector<glm::vec3>& points, std::vector<glm::vec3>& colors
   const std::string id = kScenes[lab.scene].id;
   if (id == "polygon") {
     const std::vector<Vec3> polygon = ddg::facePolygon(m, 0);
-    const Vec3 q(lab.sceneQ.x, lab.sceneQ.y, 0.0);
+    const Vec3 q = sceneQPoint();
     for (std::size_t i = 0; i < polygon.size(); ++i) {
       const Vec3 &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
       const bool positive = glm::cross(a - q, b - q).z >= 0.0;
@@ -612,7 +624,6 @@ std::optional<glm::vec2> pointOnPolygonPlane(double mx, double my) {
   const Vec3 at = ray.origin + t * ray.direction;
   return glm::vec2(float(at.x), float(at.y));
 }
-bool polygonScene() { return lab.scene >= 0 && std::string(kScenes[lab.scene].id) == "polygon"; }
 
 std::string hashState() {
   char cam[160];
@@ -699,7 +710,7 @@ void handleInput() {
   if (lab.regionTool && ImGui::IsMouseClicked(0)) retriangulateRegionAt(io.MousePos.x, io.MousePos.y);
   // Exercise 2.1: a press near q grabs it (24 CSS pixels); then q follows the mouse in the plane z = 0.
   if (polygonScene() && !lab.dragTool && ImGui::IsMouseClicked(0))
-    if (const auto at = project(Vec3(lab.sceneQ.x, lab.sceneQ.y, 0.0)))
+    if (const auto at = project(sceneQPoint()))
       lab.draggingQ = glm::length(*at - glm::vec2(io.MousePos.x, io.MousePos.y)) < 24.0f * lab.pixelRatio;
   if (lab.draggingQ) {
     if (const auto q = pointOnPolygonPlane(io.MousePos.x, io.MousePos.y)) lab.sceneQ = glm::clamp(*q, glm::vec2(-3.0f), glm::vec2(5.0f));
@@ -909,12 +920,12 @@ void panel() {
     if (lab.scene >= 0) {
       ImGui::Separator();
       ImGui::TextWrapped("%s", kScenes[lab.scene].text);
-      if (std::string(kScenes[lab.scene].id) == "polygon") {
+      if (polygonScene()) {
         ImGui::DragFloat2("q", &lab.sceneQ.x, 0.01f, -3.0f, 5.0f);
         ImGui::TextDisabled("or grab q (where the triangles meet) on the canvas");
-        const std::vector<Vec3> polygon = ddg::facePolygon(*lab.mesh, 0);
-        ImGui::Text("sum of signed areas %.12f", ddg::signedArea(polygon, Vec3(lab.sceneQ.x, lab.sceneQ.y, 0.0), Vec3(0, 0, 1)));
-        ImGui::Text("polygon area        %.12f", glm::length(ddg::vectorArea(polygon)));
+        const SignedAreas areas = exerciseSignedAreas();
+        ImGui::Text("sum of signed areas %.12f", areas.sum);
+        ImGui::Text("polygon area        %.12f", areas.area);
       }
       const Vec3& a = lab.vectorArea;
       ImGui::Text("vector area (% .6f, % .6f, % .6f)", a.x, a.y, a.z);
@@ -1148,7 +1159,7 @@ EMSCRIPTEN_KEEPALIVE const double* nl_scene_q_screen() {
   static double out[3];
   out[0] = out[1] = out[2] = 0.0;
   if (lab.mesh && polygonScene())
-    if (const auto p = project(Vec3(lab.sceneQ.x, lab.sceneQ.y, 0.0))) out[0] = p->x, out[1] = p->y, out[2] = 1.0;
+    if (const auto p = project(sceneQPoint())) out[0] = p->x, out[1] = p->y, out[2] = 1.0;
   return out;
 }
 
@@ -1162,9 +1173,9 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
                 lab.stats.max, lab.stats.count, lab.stats.undefined);
   std::string polygonJson;
   if (lab.mesh && polygonScene()) {
-    const std::vector<Vec3> polygon = ddg::facePolygon(*lab.mesh, 0);
-    polygonJson = ",\"sceneQ\":[" + number(lab.sceneQ.x) + "," + number(lab.sceneQ.y) + "],\"signedAreaSum\":" +
-                  number(ddg::signedArea(polygon, Vec3(lab.sceneQ.x, lab.sceneQ.y, 0.0), Vec3(0, 0, 1))) + ",\"polygonArea\":" + number(glm::length(ddg::vectorArea(polygon)));
+    const SignedAreas areas = exerciseSignedAreas();
+    polygonJson = ",\"sceneQ\":[" + number(lab.sceneQ.x) + "," + number(lab.sceneQ.y) + "],\"signedAreaSum\":" + number(areas.sum) +
+                  ",\"polygonArea\":" + number(areas.area);
   }
   json = "{\"mesh\":\"" + jsonEscape(lab.meshId) + "\",\"vertices\":" + std::to_string(lab.mesh ? lab.mesh->nVertices() : 0) +
          ",\"faces\":" + std::to_string(lab.mesh ? lab.mesh->nFaces() : 0) + ",\"scheme\":\"" + std::string(ddg::schemeId(ddg::Scheme(lab.scheme))) +
