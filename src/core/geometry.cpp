@@ -1,12 +1,12 @@
 #include "geometry.h"
 
-#include "angle.h"
-
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
+
+#include "angle.h"
 
 namespace ddg {
 

@@ -1,6 +1,7 @@
 #include "obj_io.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
