@@ -467,12 +467,13 @@ try {
   await check('the region tool retriangulates the faces around the clicked one: polygons split, no vertex moves', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:3:regular:1:quads')));
     const s0 = await state();
-    const p0 = await page.evaluate(() => { const out = []; for (let v = 0; v < window.normalsLab.state().vertices; ++v) out.push(window.normalsLab.vertexPosition(v)); return out; });
+    const positions = () => page.evaluate(() => { const out = []; for (let v = 0; v < window.normalsLab.state().vertices; ++v) out.push(window.normalsLab.vertexPosition(v)); return out; });
+    const p0 = await positions();
     await retriangulateWith('t', 'region');
     const s1 = await state();
     assert.ok(s1.faces > s0.faces, `faces ${s0.faces} → ${s1.faces}`);  // quads became triangle pairs
     assert.equal(s1.vertices, s0.vertices);
-    const p1 = await page.evaluate(() => { const out = []; for (let v = 0; v < window.normalsLab.state().vertices; ++v) out.push(window.normalsLab.vertexPosition(v)); return out; });
+    const p1 = await positions();
     assert.deepEqual(p1, p0);
     assert.ok(s1.moved['equally-weighted'] > 0.1, JSON.stringify(s1.moved));  // splitting quads tilts equal weights
     await shot('region');
