@@ -2,16 +2,19 @@
 // threads), a local update, on a 1,310,720-face icosphere and a 1,048,576-face torus; and, where
 // Debian's libopenmesh-dev is installed, OpenMesh 9 on the same meshes. Each case reports `x_floor`,
 // its time over the plain loop's measured in the same process (the machines are noisy: ratios travel
-// better than milliseconds). Run build/native/bin/normals_bench.
+// better than milliseconds). Also the OBJ reader on the icosphere. Run build/native/bin/normals_bench.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <map>
+#include <sstream>
 
 #include <glm/geometric.hpp>
 
 #include "normals.h"
+#include "obj_io.h"
 #include "random.h"
 #include "shapes.h"
 #include "surfaces.h"
@@ -114,6 +117,33 @@ void LocalUpdate(benchmark::State& state) {
   }
 }
 
+// The icosphere as OBJ text: as normals-lab writes it (17 significant digits), or with six decimals
+// (what most exporters and scanners write).
+const std::string& objText(int digits) {
+  static std::map<int, std::string> cache;
+  if (!cache.count(digits)) {
+    std::ostringstream out;
+    if (digits == 17) {
+      ddg::writeObj(out, mesh(0));
+    } else {
+      char line[96];
+      for (const ddg::Vec3& p : mesh(0).positions()) out.write(line, std::snprintf(line, sizeof line, "v %.6f %.6f %.6f\n", p.x, p.y, p.z));
+      const ddg::Index* fv = mesh(0).faceVertices().data();
+      for (ddg::Index f = 0; f < mesh(0).nFaces(); ++f) out << "f " << fv[3 * f] + 1 << ' ' << fv[3 * f + 1] + 1 << ' ' << fv[3 * f + 2] + 1 << '\n';
+    }
+    cache[digits] = out.str();
+  }
+  return cache[digits];
+}
+
+// Reading the 1,310,720-face icosphere from memory: the whole reader (line index, coordinates, faces,
+// connectivity), as the app does with a dropped file.
+void ReadObj(benchmark::State& state) {
+  const std::string& text = objText(int(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(ddg::readObjFromBuffer(text, "icosphere.obj").nFaces());
+  state.counters["MB"] = double(text.size()) / 1e6;
+}
+
 #ifdef NL_HAVE_OPENMESH
 struct OpenMeshTraits : OpenMesh::DefaultTraits {
   using Point = OpenMesh::Vec3d;
@@ -163,4 +193,5 @@ BENCHMARK(PlainLoop)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(OneScheme)->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(FiveInOneCall)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(LocalUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(ReadObj)->Arg(17)->Arg(6)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -41,7 +41,7 @@ struct LineIndex {
   std::vector<std::size_t> vertexLine, faceLine;
   std::vector<Vec3> positions;
   std::string faceText;
-  std::vector<Index> faceDegree;  // tinyobjloader stores degrees as unsigned char: a 300-gon would wrap
+  std::size_t corners = 0;  // of all faces: the room their indices take
   std::vector<std::pair<std::size_t, std::string>> materialLibraries;
 };
 
@@ -95,7 +95,7 @@ LineIndex indexLines(std::string_view text, const std::string& name) {
   // most the file, and a file of L lines has at most L vertices and L faces.
   const std::size_t lines = std::size_t(std::count(text.begin(), text.end(), '\n')) + 1;
   index.faceText.reserve(text.size() + 3 * lines);
-  index.vertexLine.reserve(lines), index.faceLine.reserve(lines), index.faceDegree.reserve(lines);
+  index.vertexLine.reserve(lines), index.faceLine.reserve(lines);
   std::size_t lineNumber = 0, pos = 0;
   while (pos < text.size()) {
     // Lines end at \n, \r\n or a lone \r, as tinyobjloader reads them.
@@ -121,7 +121,7 @@ LineIndex indexLines(std::string_view text, const std::string& name) {
       for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest), ++n) checkFaceIndex(t, name, lineNumber, index.vertexLine.size());
       if (n < 3) throw InputError(name, lineNumber, "a face needs at least 3 vertices, this one has " + std::to_string(n));
       index.faceLine.push_back(lineNumber);
-      index.faceDegree.push_back(Index(n));
+      index.corners += std::size_t(n);
       index.faceText.append(line.data(), line.size()).push_back('\n');
     } else if (keyword == "mtllib") {
       for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest)) index.materialLibraries.emplace_back(lineNumber, std::string(t));
@@ -164,10 +164,24 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
   // Nothing to parse further (ten million vertices and no face end here, before a second copy).
   if (index.faceLine.empty()) throw InputError(name, 0, "the mesh has no faces");
 
-  tinyobj::attrib_t attrib;
-  std::vector<tinyobj::shape_t> shapes;
-  std::vector<tinyobj::material_t> materials;
-  std::string warn, err;
+  // tinyobjloader's streaming interface: it hands over each face's indices as it reads them, with no
+  // per-face containers of its own (its LoadObj builds them and copies them into shapes: 70% of the
+  // read). The indices come raw, as written: relative ones are resolved against the stub vertices.
+  struct Faces {
+    PolygonSoup soup;
+    std::int64_t verticesSoFar = 0;
+  } faces;
+  faces.soup.faceVertices.reserve(index.corners), faces.soup.faceStart.reserve(index.faceLine.size() + 1);
+  tinyobj::callback_t callback;
+  callback.vertex_cb = [](void* data, tinyobj::real_t, tinyobj::real_t, tinyobj::real_t, tinyobj::real_t) { ++static_cast<Faces*>(data)->verticesSoFar; };
+  callback.index_cb = [](void* data, tinyobj::index_t* corners, int n) {
+    Faces& fs = *static_cast<Faces*>(data);
+    for (int k = 0; k < n; ++k) {
+      const std::int64_t i = corners[k].vertex_index;  // checked by the line index: nonzero, in range
+      fs.soup.faceVertices.push_back(Index(i > 0 ? i - 1 : fs.verticesSoFar + i));
+    }
+    fs.soup.faceStart.push_back(Index(fs.soup.faceVertices.size()));
+  };
   // tinyobjloader reads from a stream; a view over the face text avoids one more copy.
   struct ViewBuffer : std::streambuf {
     ViewBuffer(std::string_view s) {
@@ -176,21 +190,17 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
     }
   } buffer(index.faceText);
   std::istream in(&buffer);
+  std::string warn, err;
   // No material reader: materials play no part in normals, and their lines were reported above.
-  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, nullptr, /*triangulate=*/false))
+  if (!tinyobj::LoadObjWithCallback(in, callback, &faces, nullptr, &warn, &err))
     throw InputError(name, 0, err.empty() ? std::string("cannot parse the file") : err.substr(0, err.find('\n')));
 
-  PolygonSoup soup;
-  if (attrib.vertices.size() != 3 * index.positions.size())
-    throw InputError(name, 0, "read " + std::to_string(attrib.vertices.size() / 3) + " vertices, expected " + std::to_string(index.positions.size()));
+  PolygonSoup& soup = faces.soup;
+  if (std::size_t(faces.verticesSoFar) != index.positions.size())
+    throw InputError(name, 0, "read " + std::to_string(faces.verticesSoFar) + " vertices, expected " + std::to_string(index.positions.size()));
+  if (soup.nFaces() != index.faceLine.size())
+    throw InputError(name, 0, "read " + std::to_string(soup.nFaces()) + " faces, expected " + std::to_string(index.faceLine.size()));
   soup.positions = std::move(index.positions);
-  // Shapes (one per g/o group) come in file order, so concatenating them keeps faces in file order;
-  // the face sizes come from the line index (see faceDegree).
-  for (const auto& shape : shapes)
-    for (const auto& corner : shape.mesh.indices) soup.faceVertices.push_back(corner.vertex_index < 0 ? kNone : Index(corner.vertex_index));
-  for (Index n : index.faceDegree) soup.faceStart.push_back(soup.faceStart.back() + n);
-  if (soup.faceStart.back() != soup.faceVertices.size())
-    throw InputError(name, 0, "read " + std::to_string(soup.faceVertices.size()) + " face corners, expected " + std::to_string(soup.faceStart.back()));
   try {
     SurfaceMesh mesh(std::move(soup));
     if (report) reportDegenerateFaces(mesh, index, name, *report);
