@@ -1,8 +1,37 @@
 #include "decimal.h"
 
+#include <cmath>
 #include <cstdint>
 
 namespace ddg {
+
+namespace {
+
+__extension__ typedef unsigned __int128 Wide;  // GCC and Clang (natively and in WebAssembly)
+
+int bitLength(Wide x) {
+  const std::uint64_t high = std::uint64_t(x >> 64);
+  return high ? 128 - __builtin_clzll(high) : 64 - __builtin_clzll(std::uint64_t(x));
+}
+
+// The double nearest q·2^binaryExponent (q > 0), ties to even; `inexact` says the true value is a
+// little above q (a nonzero remainder was dropped). No overflow or underflow in the ranges used here.
+double roundToDouble(Wide q, bool inexact, int binaryExponent) {
+  const int drop = bitLength(q) - 53;
+  if (drop <= 0) return std::ldexp(double(std::uint64_t(q)), binaryExponent);  // exact (and then not inexact)
+  Wide kept = q >> drop;
+  const Wide rest = q & ((Wide(1) << drop) - 1), half = Wide(1) << (drop - 1);
+  if (rest > half || (rest == half && (inexact || (kept & 1)))) ++kept;  // 2^53 after a carry is still exact
+  return std::ldexp(double(std::uint64_t(kept)), binaryExponent + drop);
+}
+
+constexpr std::uint64_t pow10Integer(int k) {
+  std::uint64_t p = 1;
+  while (k-- > 0) p *= 10;
+  return p;
+}
+
+}  // namespace
 
 std::optional<double> readShortDecimal(std::string_view text) {
   // Powers of ten that doubles hold exactly.
@@ -44,10 +73,23 @@ std::optional<double> readShortDecimal(std::string_view text) {
   }
   if (i != text.size()) return std::nullopt;
   if (digits == 0) return negative ? -0.0 : 0.0;
-  if (digits > kExactIntegers || exponent < -22 || exponent > 22) return std::nullopt;
-  // One correctly rounded operation on exact operands: the nearest double, as strtod gives.
-  const double w = double(digits);
-  const double x = exponent >= 0 ? w * kPow10[exponent] : w / kPow10[-exponent];
+  double x = 0.0;
+  if (digits <= kExactIntegers && exponent >= -22 && exponent <= 22) {
+    // One correctly rounded operation on exact operands: the nearest double, as strtod gives.
+    const double w = double(digits);
+    x = exponent >= 0 ? w * kPow10[exponent] : w / kPow10[-exponent];
+  } else if (exponent >= 0 && exponent <= 19) {
+    x = roundToDouble(Wide(digits) * pow10Integer(exponent), false, 0);  // < 2^64 · 10^19 < 2^128: exact
+  } else if (exponent < 0 && exponent >= -19) {
+    // digits / 10^k: the digits shifted up to bit 127 make a quotient of at least 64 bits, and the
+    // remainder says whether anything was cut off below them.
+    const std::uint64_t divisor = pow10Integer(-exponent);
+    const int shift = 64 + __builtin_clzll(digits);
+    const Wide numerator = Wide(digits) << shift;
+    x = roundToDouble(numerator / divisor, numerator % divisor != 0, -shift);
+  } else {
+    return std::nullopt;
+  }
   return negative ? -x : x;
 }
 

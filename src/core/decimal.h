@@ -1,17 +1,18 @@
 #pragma once
-//! Reading short decimal numbers exactly without strtod: the OBJ reader's fast path. WebAssembly's
-//! strtod (musl, with software long doubles) reads 2 million numbers in about 3 s in node here,
-//! twenty times glibc's time.
+//! Reading decimal numbers of up to 19 significant digits exactly without strtod: the OBJ reader's
+//! fast path. WebAssembly's strtod (musl, with software long doubles) reads 2 million numbers in
+//! about 3 s in node here, twenty times glibc's time.
 
 #include <optional>
 #include <string_view>
 
 namespace ddg {
 
-//! The double nearest the decimal `text` ([+-]digits[.digits][(e|E)[+-]digits]) when that can be had
-//! with one exact IEEE operation: at most 2^53 as an integer of its significant digits and a power of
-//! ten up to 10^22 (Clinger's fast path), so the result is strtod's to the bit. Nothing for anything
-//! else (longer numbers, larger exponents, "nan", hexadecimal, junk): the caller asks strtod.
+//! The double nearest the decimal `text` ([+-]digits[.digits][(e|E)[+-]digits]), ties to even — strtod's
+//! answer to the bit — when its significant digits fit in 64 bits and its power of ten is at most
+//! 10^±19 (10^±22 for up to 2^53): one exact IEEE operation where that suffices (Clinger's fast
+//! path), else exact 128-bit integer arithmetic. Nothing for anything else (20 or more digits,
+//! larger exponents, "nan", hexadecimal, junk): the caller asks strtod.
 std::optional<double> readShortDecimal(std::string_view text);
 
 }  // namespace ddg
