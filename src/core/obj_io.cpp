@@ -34,9 +34,9 @@ namespace {
 // not correctly rounded (one or two units in the last place off), which would break exact round
 // trips of %.17g output.
 //
-// tinyobjloader is then given only what it is needed for, the face lines, with a stub `v` line per
-// vertex so that relative indices resolve: its parsers for the other statements have undefined
-// behaviour on hostile input (a `vw` joint id beyond int, found by the fuzzer).
+// tinyobjloader is then given only what it is needed for, the face lines, each rewritten as its
+// vertices' checked absolute indices: its parsers for the other statements have undefined behaviour
+// on hostile input (a `vw` joint id beyond int, found by the fuzzer).
 struct LineIndex {
   std::vector<std::size_t> vertexLine, faceLine;
   std::vector<Vec3> positions;
@@ -77,7 +77,8 @@ double readCoordinate(std::string_view token, const std::string& name, std::size
   return x;
 }
 
-void checkFaceIndex(std::string_view token, const std::string& name, std::size_t line, std::size_t verticesSoFar) {
+// The vertex a face's index token names, checked, as a 1-based absolute index (relative ones resolved).
+std::int64_t faceIndex(std::string_view token, const std::string& name, std::size_t line, std::size_t verticesSoFar) {
   const std::string_view s = token.substr(0, token.find('/'));
   long long i = 0;
   // from_chars: no allocation, no locale, no errno (a million-face file has millions of indices).
@@ -87,14 +88,16 @@ void checkFaceIndex(std::string_view token, const std::string& name, std::size_t
   if (i < 0 && -i > static_cast<long long>(verticesSoFar))
     throw InputError(name, line, "relative index " + std::string(s) + " reaches before the first vertex (" + std::to_string(verticesSoFar) + " defined so far)");
   if (i > 0x7fffffffLL) throw InputError(name, line, "vertex index " + std::string(s) + " is out of range");
+  return i > 0 ? i : static_cast<long long>(verticesSoFar) + i + 1;
 }
 
 LineIndex indexLines(std::string_view text, const std::string& name) {
   LineIndex index;
-  // Room for what the file can hold, so that nothing is copied while it grows: the face text is at
-  // most the file, and a file of L lines has at most L vertices and L faces.
+  // Room for what the file can hold, so that nothing is copied while it grows: a file of L lines has
+  // at most L vertices and L faces, and the face text is shorter than the file unless relative
+  // indices (written out in full) make it longer, when it grows.
   const std::size_t lines = std::size_t(std::count(text.begin(), text.end(), '\n')) + 1;
-  index.faceText.reserve(text.size() + 3 * lines);
+  index.faceText.reserve(text.size() + lines);
   index.vertexLine.reserve(lines), index.faceLine.reserve(lines);
   std::size_t lineNumber = 0, pos = 0;
   while (pos < text.size()) {
@@ -115,14 +118,22 @@ LineIndex indexLines(std::string_view text, const std::string& name) {
       if (n < 3) throw InputError(name, lineNumber, "a vertex needs 3 coordinates, this one has " + std::to_string(n));
       index.vertexLine.push_back(lineNumber);
       index.positions.push_back(p);
-      index.faceText += "v \n";
     } else if (keyword == "f") {
+      // The face as tinyobjloader is given it: its vertices' absolute indices only (what it would
+      // otherwise read of texture and normal references, and stub vertex lines for relative indices,
+      // is more text through its character-by-character reader for nothing used).
+      std::string& out = index.faceText;
+      out += 'f';
       int n = 0;
-      for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest), ++n) checkFaceIndex(t, name, lineNumber, index.vertexLine.size());
+      for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest), ++n) {
+        char digits[24];
+        out += ' ';
+        out.append(digits, std::to_chars(digits, digits + sizeof digits, faceIndex(t, name, lineNumber, index.vertexLine.size())).ptr);
+      }
       if (n < 3) throw InputError(name, lineNumber, "a face needs at least 3 vertices, this one has " + std::to_string(n));
+      out += '\n';
       index.faceLine.push_back(lineNumber);
       index.corners += std::size_t(n);
-      index.faceText.append(line.data(), line.size()).push_back('\n');
     } else if (keyword == "mtllib") {
       for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest)) index.materialLibraries.emplace_back(lineNumber, std::string(t));
     }
@@ -166,21 +177,14 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
 
   // tinyobjloader's streaming interface: it hands over each face's indices as it reads them, with no
   // per-face containers of its own (its LoadObj builds them and copies them into shapes: 70% of the
-  // read). The indices come raw, as written: relative ones are resolved against the stub vertices.
-  struct Faces {
-    PolygonSoup soup;
-    std::int64_t verticesSoFar = 0;
-  } faces;
-  faces.soup.faceVertices.reserve(index.corners), faces.soup.faceStart.reserve(index.faceLine.size() + 1);
+  // read).
+  PolygonSoup soup;
+  soup.faceVertices.reserve(index.corners), soup.faceStart.reserve(index.faceLine.size() + 1);
   tinyobj::callback_t callback;
-  callback.vertex_cb = [](void* data, tinyobj::real_t, tinyobj::real_t, tinyobj::real_t, tinyobj::real_t) { ++static_cast<Faces*>(data)->verticesSoFar; };
   callback.index_cb = [](void* data, tinyobj::index_t* corners, int n) {
-    Faces& fs = *static_cast<Faces*>(data);
-    for (int k = 0; k < n; ++k) {
-      const std::int64_t i = corners[k].vertex_index;  // checked by the line index: nonzero, in range
-      fs.soup.faceVertices.push_back(Index(i > 0 ? i - 1 : fs.verticesSoFar + i));
-    }
-    fs.soup.faceStart.push_back(Index(fs.soup.faceVertices.size()));
+    PolygonSoup& faces = *static_cast<PolygonSoup*>(data);
+    for (int k = 0; k < n; ++k) faces.faceVertices.push_back(Index(corners[k].vertex_index - 1));  // absolute, checked above
+    faces.faceStart.push_back(Index(faces.faceVertices.size()));
   };
   // tinyobjloader reads from a stream; a view over the face text avoids one more copy.
   struct ViewBuffer : std::streambuf {
@@ -192,12 +196,9 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
   std::istream in(&buffer);
   std::string warn, err;
   // No material reader: materials play no part in normals, and their lines were reported above.
-  if (!tinyobj::LoadObjWithCallback(in, callback, &faces, nullptr, &warn, &err))
+  if (!tinyobj::LoadObjWithCallback(in, callback, &soup, nullptr, &warn, &err))
     throw InputError(name, 0, err.empty() ? std::string("cannot parse the file") : err.substr(0, err.find('\n')));
 
-  PolygonSoup& soup = faces.soup;
-  if (std::size_t(faces.verticesSoFar) != index.positions.size())
-    throw InputError(name, 0, "read " + std::to_string(faces.verticesSoFar) + " vertices, expected " + std::to_string(index.positions.size()));
   if (soup.nFaces() != index.faceLine.size())
     throw InputError(name, 0, "read " + std::to_string(soup.nFaces()) + " faces, expected " + std::to_string(index.faceLine.size()));
   soup.positions = std::move(index.positions);
