@@ -198,9 +198,10 @@ TEST(Normals, LocalUpdatesOnATriangleMeshAreBitExact) {
   }
 }
 
-TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswer) {
-  // Large enough (81,920 faces) for the pass to start a second thread; jittered so that the
-  // vertices' sums differ in every digit.
+TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
+  // Large enough (81,920 faces) for the pass to start two threads (32,768 faces each at least);
+  // jittered so that the vertices' sums differ in every digit. The subdivision numbers the new vertices after the old, so many
+  // faces have corners in two threads' vertex ranges.
   PolygonSoup s = icosphere(6);
   test::jitter(s, 0.002, 41);
   const SurfaceMesh m{s};
@@ -208,48 +209,47 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswer) {
   using S = Scheme;
   NormalsWorkspace ws;
   std::array<VertexNormals, kSchemeCount> out;
-  for (unsigned threads : {1u, 2u, 3u}) {
+  for (unsigned threads : {1u, 2u}) {
     // The five of the homework, then a subset without code of its own (computed with all schemes).
     vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, threads);
+    ASSERT_EQ(ws.triangleSums.size(), threads);  // the threads did start
     for (std::size_t k = 0; k < 5; ++k) {
       ASSERT_EQ(out[k].defined, reference[k].defined);
-      for (Index v = 0; v < m.nVertices(); ++v) {
-        if (threads == 1)
-          ASSERT_EQ(out[k].normal[v], reference[k].normal[v]);
-        else  // the terms are grouped by thread: equal within rounding (the mean-curvature sums cancel most)
-          ASSERT_LT(glm::length(out[k].normal[v] - reference[k].normal[v]), 1e-12) << threads << " threads, " << schemeId(kSchemes[k]);
-      }
+      ASSERT_EQ(out[k].normal, reference[k].normal) << threads << " threads, " << schemeId(kSchemes[k]);
     }
     std::array<VertexNormals, kSchemeCount> pair;
     vertexNormalsInto(m, {S::AngleWeighted, S::GaussCurvature}, ws, pair, threads);
     EXPECT_TRUE(pair[0].normal.empty());  // not asked, not written
     for (std::size_t k : {std::size_t(2), std::size_t(5)}) {
       ASSERT_EQ(pair[k].defined, reference[k].defined);
-      for (Index v = 0; v < m.nVertices(); ++v) {
-        if (threads == 1)
-          ASSERT_EQ(pair[k].normal[v], reference[k].normal[v]);
-        else
-          ASSERT_LT(glm::length(pair[k].normal[v] - reference[k].normal[v]), 1e-12) << threads << " threads, " << schemeId(kSchemes[k]);
-      }
+      ASSERT_EQ(pair[k].normal, reference[k].normal) << threads << " threads, " << schemeId(kSchemes[k]);
+    }
+    for (std::size_t k : {std::size_t(0), std::size_t(1), std::size_t(4)}) {  // the face-by-face code of one scheme
+      std::array<VertexNormals, kSchemeCount> one;
+      vertexNormalsInto(m, {kSchemes[k]}, ws, one, threads);
+      ASSERT_EQ(one[k].normal, reference[k].normal) << threads << " threads, " << schemeId(kSchemes[k]);
     }
   }
 }
 
 TEST(Normals, TheFiveInOneCallStayWithinTwiceTheMeshAndItsNormals) {
   // The speed issue's memory bound: what the pass holds (its sums and the normals it writes) is at
-  // most twice the positions, the faces and one normal array per scheme.
-  const SurfaceMesh m{icosphere(5)};
+  // most twice the positions, the faces and one normal array per scheme, on one thread or two.
+  const SurfaceMesh m{icosphere(6)};
   using S = Scheme;
-  NormalsWorkspace ws;
-  std::array<VertexNormals, kSchemeCount> out;
-  vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out);
-  std::size_t held = 0, normals = 0;
-  for (const auto& sums : ws.triangleSums) held += sums.capacity() * sizeof(double);
-  held += ws.frames.capacity() * sizeof(FaceFrame);
-  for (std::size_t k = 0; k < 5; ++k) normals += out[k].normal.capacity() * sizeof(Vec3) + out[k].defined.capacity();
-  const std::size_t mesh = m.positions().size() * sizeof(Vec3) + m.faceVertices().size() * sizeof(Index);
-  EXPECT_GT(held, 0u);
-  EXPECT_LE(held + normals, 2 * (mesh + normals)) << held << " bytes of sums, " << normals << " of normals, " << mesh << " of mesh";
+  for (unsigned threads : {1u, 2u}) {
+    NormalsWorkspace ws;
+    std::array<VertexNormals, kSchemeCount> out;
+    vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, threads);
+    ASSERT_EQ(ws.triangleSums.size(), threads);
+    std::size_t held = 0, normals = 0;
+    for (const auto& sums : ws.triangleSums) held += sums.capacity() * sizeof(double);
+    held += ws.frames.capacity() * sizeof(FaceFrame);
+    for (std::size_t k = 0; k < 5; ++k) normals += out[k].normal.capacity() * sizeof(Vec3) + out[k].defined.capacity();
+    const std::size_t mesh = m.positions().size() * sizeof(Vec3) + m.faceVertices().size() * sizeof(Index);
+    EXPECT_GT(held, 0u);
+    EXPECT_LE(held + normals, 2 * (mesh + normals)) << threads << " threads: " << held << " bytes of sums, " << normals << " of normals, " << mesh << " of mesh";
+  }
 }
 
 TEST(Normals, StraightCornerHasNoSphereInscribedNormal) {

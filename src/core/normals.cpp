@@ -245,48 +245,58 @@ template <unsigned Mask>
     }
 }
 
-// Scatters the corner terms of the faces [fBegin, fEnd) into `sums` (kStride per vertex).
+// The vertices [begin, end) whose sums one call of the pass fills: sums[kStride · (v − begin)] for v
+// in the range, then one slot more where the corners of other vertices go (and are not read).
+struct VertexRange {
+  Index begin, end;
+  bool has(Index v) const { return v - begin < end - begin; }  // unsigned: below begin wraps around
+  Index slot(Index v) const { return has(v) ? v - begin : end - begin; }
+};
+
+// Scatters the corner terms of every face with a corner in `range` into `sums`, in face order.
 template <unsigned Mask>
-[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, Index fBegin, Index fEnd, double* sums, const FaceFrame* frames) {
-  TriangleBlock B{};  // zeros: a last, partial block computes its unused lanes on degenerate triangles
+[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, VertexRange range, double* sums, const FaceFrame* frames) {
+  TriangleBlock B{};  // zeros: a last, partial first block computes its unused lanes on degenerate triangles
   TermBlock T;
   const Index* fv = mesh.faceVertices().data();
   const Vec3* P = mesh.positions().data();
+  const Index nF = mesh.nFaces();
+  const bool whole = range.begin == 0 && range.end == mesh.nVertices();
+  auto touches = [&](const Index* v) { return whole || range.has(v[0]) || range.has(v[1]) || range.has(v[2]); };
+  auto at = [&](Index v) { return sums + std::size_t(kStride<Mask>) * range.slot(v); };
   if constexpr (Mask == bit(0) || Mask == bit(1) || Mask == bit(4)) {
     // Too little arithmetic to pay for the block's copies: face by face, the same code on lane 0.
-    for (Index f = fBegin; f < fEnd; ++f) {
+    for (Index f = 0; f < nF; ++f) {
       const Index* v = fv + 3 * std::size_t(f);
+      if (!touches(v)) continue;
       loadTriangle(B, 0, P[v[0]], P[v[1]], P[v[2]]);
       triangleFaceTerms<Mask>(B, T, 0);
-      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(T, 0, corner, sums + std::size_t(kStride<Mask>) * v[corner]);
+      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(T, 0, corner, at(v[corner]));
     }
     return;
   }
-  for (Index f0 = fBegin; f0 < fEnd; f0 += kBlock) {
-    const int n = int(std::min<Index>(kBlock, fEnd - f0));
-    const Index* v = fv + 3 * std::size_t(f0);
-    for (int k = 0; k < n; ++k) loadTriangle(B, k, P[v[3 * k]], P[v[3 * k + 1]], P[v[3 * k + 2]]);
+  Index face[kBlock];
+  for (Index f = 0; f < nF;) {
+    int n = 0;
+    for (; f < nF && n < kBlock; ++f) {
+      const Index* v = fv + 3 * std::size_t(f);
+      if (touches(v)) face[n] = f, loadTriangle(B, n++, P[v[0]], P[v[1]], P[v[2]]);
+    }
     if constexpr ((Mask & bit(5)) != 0)
-      for (int k = 0; k < n; ++k) loadNeighbours(B, k, mesh, f0 + Index(k), frames);
+      for (int k = 0; k < n; ++k) loadNeighbours(B, k, mesh, face[k], frames);
     // All kBlock lanes, a constant trip count: both compilers vectorise it without an epilogue.
     for (int k = 0; k < kBlock; ++k) triangleFaceTerms<Mask>(B, T, k);
     for (int k = 0; k < n; ++k)
-      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(T, k, corner, sums + std::size_t(kStride<Mask>) * v[3 * k + corner]);
+      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(T, k, corner, at(fv[3 * std::size_t(face[k]) + corner]));
   }
 }
 
-// The normals of the vertices [vBegin, vEnd) from the sums of `parts` arrays, added in order; each
-// array holds the sums of the vertices from `first` on.
+// The normals of the vertices [vBegin, vEnd) from `sums`, which hold the sums of the vertices from
+// `first` on.
 template <unsigned Mask>
-[[gnu::always_inline]] inline void normalizeSums(const std::vector<double*>& parts, Index first, Index vBegin, Index vEnd, unsigned asked,
-                                                 const NormalsView& out) {
+[[gnu::always_inline]] inline void normalizeSums(const double* sums, Index first, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out) {
   for (Index v = vBegin; v < vEnd; ++v) {
-    double total[kStride<Mask>];
-    const std::size_t at = std::size_t(kStride<Mask>) * (v - first);
-    const double* sums = parts[0] + at;
-    for (int i = 0; i < kStride<Mask>; ++i) total[i] = sums[i];
-    for (std::size_t p = 1; p < parts.size(); ++p)
-      for (int i = 0; i < kStride<Mask>; ++i) total[i] += parts[p][at + i];
+    const double* total = sums + std::size_t(kStride<Mask>) * (v - first);
     for (std::size_t s = 0; s < kSchemeCount; ++s)
       if ((Mask & bit(s)) && (asked & bit(s))) {  // a mask without code of its own computes more
         const double* d = total + slot<Mask>(s);
@@ -307,7 +317,7 @@ template <unsigned Mask>
     triangleFaceTerms<Mask>(B, T, 0);
     addCorner<Mask>(T, 0, int(*c % 3), sums);
   }
-  normalizeSums<Mask>({sums}, v, v, v + 1, Mask, out);
+  normalizeSums<Mask>(sums, v, v, v + 1, Mask, out);
 }
 
 // The masks the app, the CLI and the benchmarks ask for get code of their own (only those terms
@@ -339,11 +349,11 @@ constexpr unsigned dispatched(unsigned mask) {
 
 int strideOf(unsigned mask) { return 4 * std::popcount(dispatched(mask)); }
 
-NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, Index fBegin, Index fEnd, double* sums, const FaceFrame* frames) {
-  NL_DISPATCH(mask, scatterTriangles, mesh, fBegin, fEnd, sums, frames)
+NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, VertexRange range, double* sums, const FaceFrame* frames) {
+  NL_DISPATCH(mask, scatterTriangles, mesh, range, sums, frames)
 }
-NL_TARGET_CLONES void normalizeSums(unsigned mask, const std::vector<double*>& parts, Index vBegin, Index vEnd, const NormalsView& out) {
-  NL_DISPATCH(mask, normalizeSums, parts, 0, vBegin, vEnd, mask, out)
+NL_TARGET_CLONES void normalizeSums(unsigned mask, const double* sums, VertexRange range, const NormalsView& out) {
+  NL_DISPATCH(mask, normalizeSums, sums, range.begin, range.begin, range.end, mask, out)
 }
 NL_TARGET_CLONES void triangleVertexNormals(const SurfaceMesh& mesh, Index v, const NormalsView& out) { triangleVertexNormals<kAll>(mesh, v, out); }
 
@@ -468,29 +478,27 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
 #endif
   // Below ~32k faces per thread starting one costs more than it saves.
   threads = std::clamp<unsigned>(std::min<unsigned>(threads, mesh.nFaces() / 32768), 1u, 64u);
-  const std::size_t size = std::size_t(strideOf(mask)) * nV;
-  ws.triangleSums.resize(threads);
-  std::vector<double*> parts(threads);
-  // Thread t zeroes and fills its own sums over its share of the faces; then the vertices are split
-  // and each thread adds the parts and normalises. With one thread the sums are exactly those of the
-  // per-vertex functions; with more, each vertex's terms are grouped by thread (equal within rounding).
+  // Each thread owns a range of the vertices: it adds the terms of every corner of its vertices, in
+  // face order, into sums of its own (faces with corners in two ranges are computed twice), and
+  // normalises them. So every vertex's sum is added in the order the per-vertex functions add it
+  // (the same bits on any number of threads), and the sums take one array's memory in all.
   // The Gauss-curvature term reads the frames of both faces at every edge: computed once here.
   const bool frames = dispatched(mask) & bit(5);
   if (frames) ws.frames.resize(mesh.nFaces());
   auto fitFrames = [&](unsigned t) {
     for (Index f = shareStart(mesh.nFaces(), t, threads); f < shareStart(mesh.nFaces(), t + 1, threads); ++f) ws.frames[f] = faceFrame(mesh, f);
   };
-  auto fill = [&](unsigned t) {
-    ws.triangleSums[t].assign(size, 0.0);
-    parts[t] = ws.triangleSums[t].data();
-    scatterTriangles(mesh, mask, shareStart(mesh.nFaces(), t, threads), shareStart(mesh.nFaces(), t + 1, threads), parts[t],
-                     frames ? ws.frames.data() : nullptr);
-  };
+  ws.triangleSums.resize(threads);
   const NormalsView view(out, 0);
-  auto normalize = [&](unsigned t) { normalizeSums(mask, parts, shareStart(nV, t, threads), shareStart(nV, t + 1, threads), view); };
+  auto fillAndNormalize = [&](unsigned t) {
+    const VertexRange range{shareStart(nV, t, threads), shareStart(nV, t + 1, threads)};
+    std::vector<double>& sums = ws.triangleSums[t];
+    sums.assign(std::size_t(strideOf(mask)) * (range.end - range.begin + 1), 0.0);
+    scatterTriangles(mesh, mask, range, sums.data(), frames ? ws.frames.data() : nullptr);
+    normalizeSums(mask, sums.data(), range, view);
+  };
   if (frames) onThreads(threads, fitFrames);
-  onThreads(threads, fill);
-  onThreads(threads, normalize);
+  onThreads(threads, fillAndNormalize);
 }
 
 std::array<VertexNormals, kSchemeCount> normalsOfSchemes(const SurfaceMesh& mesh, unsigned mask) {
