@@ -3,7 +3,7 @@
 (function () {
   'use strict';
   // Files larger than this are refused before reading: reading needs about six times the file's size
-  // of the WebAssembly heap (its copy, the line index, tinyobjloader's arrays, the mesh, six normals),
+  // of the WebAssembly heap (its copy, the line index and face text, the mesh, six normals),
   // and the heap is at most 2 GiB. (normalsLab.maxFileBytes changes it, for tests.)
   let maxFileBytes = 256 * 1024 * 1024;
   const megabytes = (n) => (n < 1048576 ? `${n} bytes` : `${(n / 1048576).toFixed(0)} MB`);
