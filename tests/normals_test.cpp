@@ -198,6 +198,16 @@ TEST(Normals, LocalUpdatesOnATriangleMeshAreBitExact) {
   }
 }
 
+// How many threads the pass starts when asked for `threads` on a large enough mesh: the WebAssembly
+// build has no pthreads, so one.
+unsigned threadsStarted([[maybe_unused]] unsigned threads) {
+#ifdef __EMSCRIPTEN__
+  return 1u;
+#else
+  return threads;
+#endif
+}
+
 TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   // Large enough (81,920 faces) for the pass to start two threads (32,768 faces each at least);
   // jittered so that the vertices' sums differ in every digit. The subdivision numbers the new vertices after the old, so many
@@ -212,7 +222,7 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   for (unsigned threads : {1u, 2u}) {
     // The five of the homework, then a subset without code of its own (computed with all schemes).
     vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, threads);
-    ASSERT_EQ(ws.triangleSums.size(), threads);  // the threads did start
+    ASSERT_EQ(ws.triangleSums.size(), threadsStarted(threads));  // the threads did start
     for (std::size_t k = 0; k < 5; ++k) {
       ASSERT_EQ(out[k].defined, reference[k].defined);
       ASSERT_EQ(out[k].normal, reference[k].normal) << threads << " threads, " << schemeId(kSchemes[k]);
@@ -241,7 +251,7 @@ TEST(Normals, TheFiveInOneCallStayWithinTwiceTheMeshAndItsNormals) {
     NormalsWorkspace ws;
     std::array<VertexNormals, kSchemeCount> out;
     vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, threads);
-    ASSERT_EQ(ws.triangleSums.size(), threads);
+    ASSERT_EQ(ws.triangleSums.size(), threadsStarted(threads));
     std::size_t held = 0, normals = 0;
     for (const auto& sums : ws.triangleSums) held += sums.capacity() * sizeof(double);
     held += ws.frames.capacity() * sizeof(FaceFrame);
