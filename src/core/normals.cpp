@@ -292,17 +292,32 @@ template <unsigned Mask>
 }
 
 // The normals of the vertices [vBegin, vEnd) from `sums`, which hold the sums of the vertices from
-// `first` on.
+// `first` on. unitOrUndefined's arithmetic without its branches; the rare sums whose squared length
+// is out of its one-square-root range (zero ones: undefined normals) go to it afterwards.
 template <unsigned Mask>
 [[gnu::always_inline]] inline void normalizeSums(const double* sums, Index first, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out) {
+  auto squaredLength = [](const double* t) { return (t[0] * t[0] + t[1] * t[1]) + t[2] * t[2]; };  // glm::dot's order
+  auto inRange = [](double len2) { return len2 > 1e-280 && len2 < 1e280; };
+  bool outOfRange = false;
   for (Index v = vBegin; v < vEnd; ++v) {
     const double* total = sums + std::size_t(kStride<Mask>) * (v - first);
     for (std::size_t s = 0; s < kSchemeCount; ++s)
       if ((Mask & bit(s)) && (asked & bit(s))) {  // a mask without code of its own computes more
-        const double* d = total + slot<Mask>(s);
-        out.set(s, v, unitOrUndefined(Vec3(d[0], d[1], d[2]), d[3]));
+        const double* t = total + slot<Mask>(s);
+        const double len2 = squaredLength(t), len = std::sqrt(len2), inverse = 1.0 / len;
+        outOfRange |= !inRange(len2);
+        const bool unit = len > kCancellation * t[3];
+        out.normal[s][v - out.first] = Vec3(unit ? t[0] * inverse : 0.0, unit ? t[1] * inverse : 0.0, unit ? t[2] * inverse : 0.0);
+        out.defined[s][v - out.first] = unit ? 1 : 0;
       }
   }
+  if (outOfRange)
+    for (Index v = vBegin; v < vEnd; ++v)
+      for (std::size_t s = 0; s < kSchemeCount; ++s)
+        if ((Mask & bit(s)) && (asked & bit(s))) {
+          const double* t = sums + std::size_t(kStride<Mask>) * (v - first) + slot<Mask>(s);
+          if (!inRange(squaredLength(t))) out.set(s, v, unitOrUndefined(Vec3(t[0], t[1], t[2]), t[3]));
+        }
 }
 
 // Every scheme's normal at vertex v of a triangle mesh: its corners' terms, by the face code of the
