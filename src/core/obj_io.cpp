@@ -101,13 +101,19 @@ LineIndex indexLines(std::string_view text, const std::string& name) {
   index.vertexLine.reserve(lines), index.faceLine.reserve(lines);
   std::size_t lineNumber = 0, pos = 0;
   while (pos < text.size()) {
-    // Lines end at \n, \r\n or a lone \r, as tinyobjloader reads them.
+    // Lines end at \n, \r\n or a lone \r, as tinyobjloader reads them. One look at each character
+    // finds the end and any NUL: the three are below '\016', which few characters of a text are.
     std::size_t end = pos;
-    while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
+    bool binary = false;
+    for (; end < text.size(); ++end) {
+      const unsigned char c = static_cast<unsigned char>(text[end]);
+      if (c < 14 && (c == '\n' || c == '\r')) break;
+      binary |= c == 0;
+    }
     std::string_view line = text.substr(pos, end - pos);
     pos = end + (end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n' ? 2 : 1);
     ++lineNumber;
-    if (line.find('\0') != std::string_view::npos) throw InputError(name, lineNumber, "binary data (a NUL byte): this is not an OBJ text file");
+    if (binary) throw InputError(name, lineNumber, "binary data (a NUL byte): this is not an OBJ text file");
     std::string_view rest = line;
     const std::string_view keyword = nextToken(rest);
     if (keyword == "v") {
