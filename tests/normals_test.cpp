@@ -222,7 +222,7 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   for (unsigned threads : {1u, 2u}) {
     // The five of the homework, then a subset without code of its own (computed with all schemes).
     vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, threads);
-    ASSERT_EQ(ws.triangleSums.size(), threadsStarted(threads));  // the threads did start
+    ASSERT_EQ(ws.threads, threadsStarted(threads));  // the threads did start
     for (std::size_t k = 0; k < 5; ++k) {
       ASSERT_EQ(out[k].defined, reference[k].defined);
       ASSERT_EQ(out[k].normal, reference[k].normal) << threads << " threads, " << schemeId(kSchemes[k]);
@@ -240,6 +240,27 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
       ASSERT_EQ(one[k].normal, reference[k].normal) << threads << " threads, " << schemeId(kSchemes[k]);
     }
   }
+  // Vertices numbered at random, and two isolated ones: most faces now have corners of both threads'
+  // vertices, and are computed by both.
+  Random rng(43);
+  std::vector<Index> to(s.positions.size() + 2);
+  for (Index v = 0; v < to.size(); ++v) to[v] = v;
+  for (Index v = Index(to.size()) - 1; v > 0; --v) std::swap(to[v], to[rng.next() % (v + 1)]);
+  PolygonSoup shuffled;
+  shuffled.positions.resize(to.size(), Vec3(7.0));
+  for (Index v = 0; v < s.positions.size(); ++v) shuffled.positions[to[v]] = s.positions[v];
+  shuffled.faceStart = s.faceStart;
+  for (Index i : s.faceVertices) shuffled.faceVertices.push_back(to[i]);
+  const SurfaceMesh mixed{shuffled};
+  const auto mixedReference = allVertexNormals(mixed);
+  vertexNormalsInto(mixed, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 2);
+  ASSERT_EQ(ws.threads, threadsStarted(2));
+  for (std::size_t k = 0; k < 5; ++k) {
+    ASSERT_EQ(out[k].defined, mixedReference[k].defined);
+    ASSERT_EQ(out[k].normal, mixedReference[k].normal) << schemeId(kSchemes[k]);
+    EXPECT_EQ(out[k].countUndefined(), 2u);
+    for (Index v = 0; v < s.positions.size(); v += 997) EXPECT_EQ(out[k].normal[to[v]], reference[k].normal[v]);
+  }
 }
 
 TEST(Normals, TheFiveInOneCallStayWithinTwiceTheMeshAndItsNormals) {
@@ -251,10 +272,9 @@ TEST(Normals, TheFiveInOneCallStayWithinTwiceTheMeshAndItsNormals) {
     NormalsWorkspace ws;
     std::array<VertexNormals, kSchemeCount> out;
     vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, threads);
-    ASSERT_EQ(ws.triangleSums.size(), threadsStarted(threads));
-    std::size_t held = 0, normals = 0;
-    for (const auto& sums : ws.triangleSums) held += sums.capacity() * sizeof(double);
-    held += ws.frames.capacity() * sizeof(FaceFrame);
+    ASSERT_EQ(ws.threads, threadsStarted(threads));
+    std::size_t normals = 0;
+    const std::size_t held = ws.triangleSums.capacity() * sizeof(double) + ws.owner.capacity() + ws.frames.capacity() * sizeof(FaceFrame);
     for (std::size_t k = 0; k < 5; ++k) normals += out[k].normal.capacity() * sizeof(Vec3) + out[k].defined.capacity();
     const std::size_t mesh = m.positions().size() * sizeof(Vec3) + m.faceVertices().size() * sizeof(Index);
     EXPECT_GT(held, 0u);

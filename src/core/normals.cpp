@@ -245,28 +245,34 @@ template <unsigned Mask>
     }
 }
 
-// The vertices [begin, end) whose sums one call of the pass fills: sums[kStride · (v − begin)] for v
-// in the range, then one slot more where the corners of other vertices go (and are not read).
-struct VertexRange {
-  Index begin, end;
-  bool has(Index v) const { return v - begin < end - begin; }  // unsigned: below begin wraps around
-  Index slot(Index v) const { return has(v) ? v - begin : end - begin; }
+// Vertices go to threads in runs of this many: threads never write the same cache line of sums.
+constexpr Index kOwnerRun = 8;
+
+// Which corners one thread of the pass adds, and where: with one thread all of them, into
+// sums[kStride · v]; with more, thread t adds the corners of the vertices owner[v / kOwnerRun] == t
+// gives it and sends the others to its own slot `sink` (written, never read). It looks at the faces
+// [fBegin, fEnd).
+struct CornerShare {
+  Index fBegin, fEnd;
+  const std::uint8_t* owner = nullptr;  // none: every vertex is this thread's
+  std::uint8_t thread = 0;
+  Index sink = 0;
+  bool mine(Index v) const { return !owner || owner[v / kOwnerRun] == thread; }
+  Index slot(Index v) const { return mine(v) ? v : sink; }
 };
 
-// Scatters the corner terms of every face with a corner in `range` into `sums`, in face order.
+// Scatters the corner terms of the faces of `share` into `sums`, in face order.
 template <unsigned Mask>
-[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, VertexRange range, double* sums, const FaceFrame* frames) {
+[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, const CornerShare& share, double* sums, const FaceFrame* frames) {
   TriangleBlock B{};  // zeros: a last, partial first block computes its unused lanes on degenerate triangles
   TermBlock T;
   const Index* fv = mesh.faceVertices().data();
   const Vec3* P = mesh.positions().data();
-  const Index nF = mesh.nFaces();
-  const bool whole = range.begin == 0 && range.end == mesh.nVertices();
-  auto touches = [&](const Index* v) { return whole || range.has(v[0]) || range.has(v[1]) || range.has(v[2]); };
-  auto at = [&](Index v) { return sums + std::size_t(kStride<Mask>) * range.slot(v); };
+  auto touches = [&](const Index* v) { return !share.owner || share.mine(v[0]) || share.mine(v[1]) || share.mine(v[2]); };
+  auto at = [&](Index v) { return sums + std::size_t(kStride<Mask>) * share.slot(v); };
   if constexpr (Mask == bit(0) || Mask == bit(1) || Mask == bit(4)) {
     // Too little arithmetic to pay for the block's copies: face by face, the same code on lane 0.
-    for (Index f = 0; f < nF; ++f) {
+    for (Index f = share.fBegin; f < share.fEnd; ++f) {
       const Index* v = fv + 3 * std::size_t(f);
       if (!touches(v)) continue;
       loadTriangle(B, 0, P[v[0]], P[v[1]], P[v[2]]);
@@ -276,9 +282,9 @@ template <unsigned Mask>
     return;
   }
   Index face[kBlock];
-  for (Index f = 0; f < nF;) {
+  for (Index f = share.fBegin; f < share.fEnd;) {
     int n = 0;
-    for (; f < nF && n < kBlock; ++f) {
+    for (; f < share.fEnd && n < kBlock; ++f) {
       const Index* v = fv + 3 * std::size_t(f);
       if (touches(v)) face[n] = f, loadTriangle(B, n++, P[v[0]], P[v[1]], P[v[2]]);
     }
@@ -364,11 +370,11 @@ constexpr unsigned dispatched(unsigned mask) {
 
 int strideOf(unsigned mask) { return 4 * std::popcount(dispatched(mask)); }
 
-NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, VertexRange range, double* sums, const FaceFrame* frames) {
-  NL_DISPATCH(mask, scatterTriangles, mesh, range, sums, frames)
+NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, const CornerShare& share, double* sums, const FaceFrame* frames) {
+  NL_DISPATCH(mask, scatterTriangles, mesh, share, sums, frames)
 }
-NL_TARGET_CLONES void normalizeSums(unsigned mask, const double* sums, VertexRange range, const NormalsView& out) {
-  NL_DISPATCH(mask, normalizeSums, sums, range.begin, range.begin, range.end, mask, out)
+NL_TARGET_CLONES void normalizeSums(unsigned mask, const double* sums, Index vBegin, Index vEnd, const NormalsView& out) {
+  NL_DISPATCH(mask, normalizeSums, sums, 0, vBegin, vEnd, mask, out)
 }
 NL_TARGET_CLONES void triangleVertexNormals(const SurfaceMesh& mesh, Index v, const NormalsView& out) { triangleVertexNormals<kAll>(mesh, v, out); }
 
@@ -470,6 +476,14 @@ void polygonNormalsInto(const SurfaceMesh& mesh, unsigned mask, NormalsWorkspace
 // Where thread t's share of n items begins (share t runs to shareStart(n, t + 1, threads)).
 Index shareStart(Index n, unsigned t, unsigned threads) { return Index(std::uint64_t(n) * t / threads); }
 
+// The share holding item i: floor(i · threads / n), or the next one where the shares' rounding down
+// starts that one at or before i.
+unsigned shareOf(Index n, Index i, unsigned threads) {
+  unsigned t = unsigned(std::uint64_t(i) * threads / n);
+  if (t + 1 < threads && shareStart(n, t + 1, threads) <= i) ++t;
+  return t;
+}
+
 // Runs f(0), …, f(count − 1) at once, f(0) on the calling thread.
 template <class F>
 void onThreads(unsigned count, const F& f) {
@@ -493,27 +507,57 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
 #endif
   // Below ~32k faces per thread starting one costs more than it saves.
   threads = std::clamp<unsigned>(std::min<unsigned>(threads, mesh.nFaces() / 32768), 1u, 64u);
-  // Each thread owns a range of the vertices: it adds the terms of every corner of its vertices, in
-  // face order, into sums of its own (faces with corners in two ranges are computed twice), and
-  // normalises them. So every vertex's sum is added in the order the per-vertex functions add it
-  // (the same bits on any number of threads), and the sums take one array's memory in all.
-  // The Gauss-curvature term reads the frames of both faces at every edge: computed once here.
+  // Every run of kOwnerRun vertices belongs to the thread whose share of the faces holds the run's
+  // first face; each thread adds, in face order, the corners of its own vertices only, over the faces
+  // from its vertices' first to their last (faces with corners of two threads' vertices are computed
+  // by both: few, where faces and vertices are numbered alike, as meshes are). So every vertex's sum
+  // is added in the order the per-vertex functions add it (the same bits on any number of threads),
+  // into one array. The Gauss-curvature term reads the frames of both faces at every edge: computed
+  // once here.
+  const Index nF = mesh.nFaces();
   const bool frames = dispatched(mask) & bit(5);
-  if (frames) ws.frames.resize(mesh.nFaces());
-  auto fitFrames = [&](unsigned t) {
-    for (Index f = shareStart(mesh.nFaces(), t, threads); f < shareStart(mesh.nFaces(), t + 1, threads); ++f) ws.frames[f] = faceFrame(mesh, f);
+  if (frames) ws.frames.resize(nF);
+  const std::size_t stride = std::size_t(strideOf(mask));
+  ws.triangleSums.resize(stride * (std::size_t(nV) + threads));  // and a sink slot per thread
+  ws.threads = threads;
+  const Index runs = (nV + kOwnerRun - 1) / kOwnerRun;
+  if (threads > 1) ws.owner.resize(runs);
+  // The faces each thread looks at, as found by each part of the vertices: [part p][thread u].
+  std::vector<std::pair<Index, Index>> window(std::size_t(threads) * threads, {nF, 0});
+  auto prepare = [&](unsigned t) {
+    const Index vBegin = shareStart(nV, t, threads), vEnd = shareStart(nV, t + 1, threads);
+    std::fill(ws.triangleSums.begin() + std::ptrdiff_t(stride * vBegin), ws.triangleSums.begin() + std::ptrdiff_t(stride * vEnd), 0.0);
+    std::fill_n(ws.triangleSums.begin() + std::ptrdiff_t(stride * (nV + t)), stride, 0.0);
+    if (frames)
+      for (Index f = shareStart(nF, t, threads); f < shareStart(nF, t + 1, threads); ++f) ws.frames[f] = faceFrame(mesh, f);
+    if (threads == 1) return;
+    for (Index r = shareStart(runs, t, threads); r < shareStart(runs, t + 1, threads); ++r) {
+      Index first = nF, last = 0;  // the run's first and last face (corners are listed in face order; a triangle's corners are 3f, 3f+1, 3f+2)
+      for (Index v = r * kOwnerRun; v < std::min(nV, (r + 1) * kOwnerRun); ++v)
+        if (mesh.cornersBegin(v) != mesh.cornersEnd(v)) first = std::min(first, *mesh.cornersBegin(v) / 3), last = std::max(last, mesh.cornersEnd(v)[-1] / 3);
+      const unsigned u = first < nF ? shareOf(nF, first, threads) : 0;  // a run of isolated vertices: thread 0, no faces
+      ws.owner[r] = std::uint8_t(u);
+      auto& [b, e] = window[std::size_t(t) * threads + u];
+      if (first < nF) b = std::min(b, first), e = std::max(e, last + 1);
+    }
   };
-  ws.triangleSums.resize(threads);
+  auto scatter = [&](unsigned t) {
+    CornerShare share{0, nF};
+    if (threads > 1) {
+      share.fBegin = nF, share.fEnd = 0;
+      for (unsigned p = 0; p < threads; ++p) {
+        const auto [b, e] = window[std::size_t(p) * threads + t];
+        share.fBegin = std::min(share.fBegin, b), share.fEnd = std::max(share.fEnd, e);
+      }
+      share.owner = ws.owner.data(), share.thread = std::uint8_t(t), share.sink = nV + t;
+    }
+    scatterTriangles(mesh, mask, share, ws.triangleSums.data(), frames ? ws.frames.data() : nullptr);
+  };
   const NormalsView view(out, 0);
-  auto fillAndNormalize = [&](unsigned t) {
-    const VertexRange range{shareStart(nV, t, threads), shareStart(nV, t + 1, threads)};
-    std::vector<double>& sums = ws.triangleSums[t];
-    sums.assign(std::size_t(strideOf(mask)) * (range.end - range.begin + 1), 0.0);
-    scatterTriangles(mesh, mask, range, sums.data(), frames ? ws.frames.data() : nullptr);
-    normalizeSums(mask, sums.data(), range, view);
-  };
-  if (frames) onThreads(threads, fitFrames);
-  onThreads(threads, fillAndNormalize);
+  auto normalize = [&](unsigned t) { normalizeSums(mask, ws.triangleSums.data(), shareStart(nV, t, threads), shareStart(nV, t + 1, threads), view); };
+  onThreads(threads, prepare);
+  onThreads(threads, scatter);
+  onThreads(threads, normalize);
 }
 
 std::array<VertexNormals, kSchemeCount> normalsOfSchemes(const SurfaceMesh& mesh, unsigned mask) {

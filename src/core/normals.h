@@ -76,13 +76,15 @@ std::array<VertexNormals, kSchemeCount> vertexNormalsOf(const SurfaceMesh& mesh,
 struct NormalsWorkspace {
   std::array<std::vector<Vec3>, kSchemeCount> sum;
   std::array<std::vector<double>, kSchemeCount> magnitude;
-  std::vector<std::vector<double>> triangleSums;  //!< per thread: the triangle pass's sums of its vertex range
+  std::vector<double> triangleSums;  //!< the triangle pass's per-vertex sums (one slot more per thread)
+  std::vector<std::uint8_t> owner;   //!< with more than one thread: which one adds the corners of each run of vertices
+  unsigned threads = 0;              //!< how many threads the last triangle pass ran on
   std::vector<FaceFrame> frames;                  //!< every face's frame, for the Gauss-curvature term
 };
 //! The same pass into `out`, reusing `out`'s and the workspace's memory, on up to `threads` threads
-//! (triangle meshes of at least 32,768 faces per thread, each owning a range of the vertices). On
-//! any number of threads the result is bit for bit that of the per-vertex functions. The other
-//! schemes' arrays in `out` are left as they were.
+//! (triangle meshes of at least 32,768 faces per thread, each adding the corners of the runs of
+//! vertices first seen in its share of the faces). On any number of threads the result is bit for bit that
+//! of the per-vertex functions. The other schemes' arrays in `out` are left as they were.
 void vertexNormalsInto(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes, NormalsWorkspace& workspace,
                        std::array<VertexNormals, kSchemeCount>& out, unsigned threads = 1);
 
