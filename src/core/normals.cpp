@@ -245,7 +245,8 @@ template <unsigned Mask>
     }
 }
 
-// Vertices go to threads in runs of this many: threads never write the same cache line of sums.
+// Vertices go to threads in runs of this many, so that threads seldom write the same cache line of
+// sums (only where two runs meet).
 constexpr Index kOwnerRun = 8;
 
 // Which corners one thread of the pass adds, and where: with one thread all of them, into
