@@ -54,7 +54,9 @@ SurfaceMesh::SurfaceMesh(PolygonSoup soup)
       throw MeshError(MeshError::Kind::CoordinateTooLarge, -1, v, str({"vertex ", num(v), " has a coordinate beyond ±1e75"}));
   }
 
-  halfedgeFace_.resize(faceVertices_.size());
+  const Index nH = Index(faceVertices_.size());
+  halfedgeFace_.resize(nH);
+  std::vector<Index> tip(nH);  // tipVertex(h), read many times below: one pass here, not a face lookup each time
   for (Index f = 0; f < nF; ++f) {
     const Index b = faceStart_[f], e = faceStart_[f + 1];
     if (e < b + 3)
@@ -65,16 +67,16 @@ SurfaceMesh::SurfaceMesh(PolygonSoup soup)
         throw MeshError(MeshError::Kind::IndexOutOfRange, f, faceVertices_[h],
                         str({"face ", num(f), " uses vertex ", num(faceVertices_[h]), " but there are ", num(nV), " vertices"}));
       halfedgeFace_[h] = f;
+      tip[h] = faceVertices_[h + 1 < e ? h + 1 : b];
     }
     checkNoRepeatedVertex(faceVertices_.data() + b, faceVertices_.data() + e, f);
   }
 
   // Pair halfedges into edges: bucket every halfedge by its smaller endpoint (counting sort, linear
   // time), then sort each small bucket by the larger endpoint.
-  const Index nH = nHalfedges();
   std::vector<Index> bucketStart(std::size_t(nV) + 1, 0);
-  auto lo = [&](Index h) { return std::min(tailVertex(h), tipVertex(h)); };
-  auto hi = [&](Index h) { return std::max(tailVertex(h), tipVertex(h)); };
+  auto lo = [&](Index h) { return std::min(faceVertices_[h], tip[h]); };
+  auto hi = [&](Index h) { return std::max(faceVertices_[h], tip[h]); };
   for (Index h = 0; h < nH; ++h) ++bucketStart[lo(h) + 1];
   std::partial_sum(bucketStart.begin(), bucketStart.end(), bucketStart.begin());
   std::vector<Index> bucket(nH);
