@@ -191,10 +191,13 @@ struct Accumulator {
   }
 };
 
+// Far from underflow and overflow (a squared length in this range), one square root and one
+// division give the unit vector.
+inline bool inOneSquareRootRange(double len2) { return len2 > 1e-280 && len2 < 1e280; }
+
 inline std::optional<Vec3> unitOrUndefined(const Vec3& sum, double magnitude) {
   const double len2 = glm::dot(sum, sum);
-  // Far from underflow and overflow, one square root and one division give the unit vector.
-  if (len2 > 1e-280 && len2 < 1e280) {
+  if (inOneSquareRootRange(len2)) {
     const double len = std::sqrt(len2);
     if (!(len > kCancellation * magnitude)) return std::nullopt;
     return sum * (1.0 / len);
@@ -304,7 +307,6 @@ template <unsigned Mask>
 template <unsigned Mask>
 [[gnu::always_inline]] inline void normalizeSums(const double* sums, Index first, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out) {
   auto squaredLength = [](const double* t) { return (t[0] * t[0] + t[1] * t[1]) + t[2] * t[2]; };  // glm::dot's order
-  auto inRange = [](double len2) { return len2 > 1e-280 && len2 < 1e280; };
   bool outOfRange = false;
   for (Index v = vBegin; v < vEnd; ++v) {
     const double* total = sums + std::size_t(kStride<Mask>) * (v - first);
@@ -312,7 +314,7 @@ template <unsigned Mask>
       if ((Mask & bit(s)) && (asked & bit(s))) {  // a mask without code of its own computes more
         const double* t = total + slot<Mask>(s);
         const double len2 = squaredLength(t), len = std::sqrt(len2), inverse = 1.0 / len;
-        outOfRange |= !inRange(len2);
+        outOfRange |= !inOneSquareRootRange(len2);
         const bool unit = len > kCancellation * t[3];
         out.normal[s][v - out.first] = Vec3(unit ? t[0] * inverse : 0.0, unit ? t[1] * inverse : 0.0, unit ? t[2] * inverse : 0.0);
         out.defined[s][v - out.first] = unit ? 1 : 0;
@@ -323,7 +325,7 @@ template <unsigned Mask>
       for (std::size_t s = 0; s < kSchemeCount; ++s)
         if ((Mask & bit(s)) && (asked & bit(s))) {
           const double* t = sums + std::size_t(kStride<Mask>) * (v - first) + slot<Mask>(s);
-          if (!inRange(squaredLength(t))) out.set(s, v, unitOrUndefined(Vec3(t[0], t[1], t[2]), t[3]));
+          if (!inOneSquareRootRange(squaredLength(t))) out.set(s, v, unitOrUndefined(Vec3(t[0], t[1], t[2]), t[3]));
         }
 }
 
