@@ -100,8 +100,18 @@ struct TriangleBlock {
   // there is one (1) or the edge is a boundary or that face degenerate (0).
   alignas(64) double nx[3][kBlock], ny[3][kBlock], nz[3][kBlock], across[3][kBlock];
 };
+// Four of the five terms are a face's unit normal or vector area scaled per corner, so a block keeps
+// those two once per face with the corners' scale factors beside them (the corner's term is formed
+// as it is added): a third of the strided stores a term per corner and scheme would take.
 struct TermBlock {
-  alignas(64) double term[kSchemeCount][3][kBlock][4];  // scheme, corner a/b/c, face, x/y/z/length
+  struct Face {  // one record a face: every store of the face loop has the same stride, which clang needs to vectorise it
+    double unit[4];         // (N, 1): equally weighted; × θ, angle weighted
+    double area[4];         // (A N, A): area weighted; × 2w, sphere inscribed
+    double angle[3];        // θ at corner a, b, c
+    double sphere[3];       // 2w = 2 / (|u|² |w|²) at corner a, b, c
+    double corner[2][3][4];  // mean curvature, Gauss curvature: corner a/b/c, x/y/z/length
+  };
+  alignas(64) Face face[kBlock];
 };
 
 // Where triangle k of the block is read from.
@@ -142,32 +152,28 @@ template <unsigned Mask>
   const double area = std::sqrt(glm::dot(vectorArea, vectorArea));
   const bool degenerate = !(area > kDegenerateFaceRatio * ((lab + lbc) + lca));
   const Vec3 normal = vectorArea * (1.0 / area);
-  auto put = [&](std::size_t s, int corner, const Vec3& v, double length, bool none = false) {  // selects, not branches
-    double* d = T.term[s][corner][k];  // x, y, z, length side by side: one vector add per scheme later
-    const bool zero = degenerate || none;
+  auto put = [&](double* d, const Vec3& v, double length, bool none = false) {  // selects, not branches
+    const bool zero = degenerate || none;  // x, y, z and length side by side: one vector add later
     d[0] = zero ? 0.0 : v.x, d[1] = zero ? 0.0 : v.y, d[2] = zero ? 0.0 : v.z, d[3] = zero ? 0.0 : length;
   };
-  if constexpr ((Mask & bit(0)) != 0)
-    for (int corner = 0; corner < 3; ++corner) put(0, corner, normal, 1.0);
-  if constexpr ((Mask & bit(1)) != 0)
-    for (int corner = 0; corner < 3; ++corner) put(1, corner, vectorArea, area);
+  auto scale = [&](double* d, double atA, double atB, double atC) {  // zero too: 2w is infinite on a zero edge
+    d[0] = degenerate ? 0.0 : atA, d[1] = degenerate ? 0.0 : atB, d[2] = degenerate ? 0.0 : atC;
+  };
+  if constexpr ((Mask & (bit(0) | bit(2))) != 0) put(T.face[k].unit, normal, 1.0);
+  if constexpr ((Mask & (bit(1) | bit(4))) != 0) put(T.face[k].area, vectorArea, area);
   if constexpr ((Mask & bit(2)) != 0) {
     // At a the edges are ab and −ca, so the cosine side is −ab·ca; |u × w| = 2 area at every corner.
-    const double ta = angleOf(2.0 * area, -glm::dot(ab, ca)), tb = angleOf(2.0 * area, -glm::dot(bc, ab)), tc = angleOf(2.0 * area, -glm::dot(ca, bc));
-    put(2, 0, ta * normal, ta), put(2, 1, tb * normal, tb), put(2, 2, tc * normal, tc);
+    scale(T.face[k].angle, angleOf(2.0 * area, -glm::dot(ab, ca)), angleOf(2.0 * area, -glm::dot(bc, ab)), angleOf(2.0 * area, -glm::dot(ca, bc)));
   }
   if constexpr ((Mask & bit(3)) != 0) {
     // ½ (p_next − p_prev) × N: the opposite edges are b − c, c − a, a − b.
-    put(3, 0, 0.5 * glm::cross(-bc, normal), 0.5 * std::sqrt(lbc));
-    put(3, 1, 0.5 * glm::cross(-ca, normal), 0.5 * std::sqrt(lca));
-    put(3, 2, 0.5 * glm::cross(-ab, normal), 0.5 * std::sqrt(lab));
+    put(T.face[k].corner[0][0], 0.5 * glm::cross(-bc, normal), 0.5 * std::sqrt(lbc));
+    put(T.face[k].corner[0][1], 0.5 * glm::cross(-ca, normal), 0.5 * std::sqrt(lca));
+    put(T.face[k].corner[0][2], 0.5 * glm::cross(-ab, normal), 0.5 * std::sqrt(lab));
   }
   if constexpr ((Mask & bit(4)) != 0) {
-    // (u × w) / (|u|² |w|²) with u × w = 2 × vector area.
-    const double wa = 1.0 / (lab * lca), wb = 1.0 / (lbc * lab), wc = 1.0 / (lca * lbc);
-    put(4, 0, (2.0 * wa) * vectorArea, wa * (2.0 * area));
-    put(4, 1, (2.0 * wb) * vectorArea, wb * (2.0 * area));
-    put(4, 2, (2.0 * wc) * vectorArea, wc * (2.0 * area));
+    // (u × w) / (|u|² |w|²) with u × w = 2 × vector area: 2w times (A N, A).
+    scale(T.face[k].sphere, 2.0 / (lab * lca), 2.0 / (lbc * lab), 2.0 / (lca * lbc));
   }
   if constexpr ((Mask & bit(5)) != 0) {
     // Each corner carries its outgoing edge (ab at a, bc at b, ca at c): −½ φ ê, φ the signed dihedral.
@@ -176,7 +182,7 @@ template <unsigned Mask>
       const Vec3 ehat = edge * (1.0 / std::sqrt(length2));
       const double sine = glm::dot(ehat, glm::cross(normal, other));
       const double dihedral = std::copysign(angleOf(std::abs(sine), glm::dot(normal, other)), sine);
-      put(5, j, -0.5 * dihedral * ehat, 0.5 * std::abs(dihedral), B.across[j][k] == 0.0);
+      put(T.face[k].corner[1][j], -0.5 * dihedral * ehat, 0.5 * std::abs(dihedral), B.across[j][k] == 0.0);
     };
     gauss(0, ab, lab), gauss(1, bc, lbc), gauss(2, ca, lca);
   }
@@ -232,17 +238,32 @@ constexpr int slot(std::size_t s) {
   return 4 * std::popcount(Mask & (bit(s) - 1));
 }
 
+// x, y, z and length side by side: one 4-wide add per scheme (GCC/clang vector types, lowered to
+// two 2-wide adds where AVX is not available; element-wise, so the same sums).
+typedef double Quad __attribute__((vector_size(32), aligned(8)));
+[[gnu::always_inline]] inline void load(Quad& q, const double* d) { std::memcpy(&q, d, sizeof q); }
+
+// Scheme s's term of corner `corner` of triangle k of the block: (x, y, z, length). (Out through a
+// reference: returning a 32-byte vector from baseline code would change the ABI.)
+[[gnu::always_inline]] inline void cornerTerm(const TermBlock& T, std::size_t s, int corner, int k, Quad& t) {
+  const TermBlock::Face& f = T.face[k];
+  switch (s) {
+    case 0: return load(t, f.unit);
+    case 1: return load(t, f.area);
+    case 2: load(t, f.unit), t *= f.angle[corner]; return;
+    case 3: return load(t, f.corner[0][corner]);
+    case 4: load(t, f.area), t *= f.sphere[corner]; return;
+    default: return load(t, f.corner[1][corner]);
+  }
+}
+
 // Adds corner `corner` of triangle k of the block (halfedge h) to one vertex's sums.
 template <unsigned Mask>
 [[gnu::always_inline]] inline void addCorner(const TermBlock& T, int k, int corner, double* sums) {
-  // x, y, z and length side by side in both: one 4-wide add per scheme (GCC/clang vector types,
-  // lowered to two 2-wide adds where AVX is not available; element-wise, so the same sums).
-  typedef double Quad __attribute__((vector_size(32), aligned(8)));
   for (std::size_t s = 0; s < kSchemeCount; ++s)
     if (Mask & bit(s)) {
       Quad acc, term;
-      std::memcpy(&acc, sums + slot<Mask>(s), sizeof acc);
-      std::memcpy(&term, T.term[s][corner][k], sizeof term);
+      load(acc, sums + slot<Mask>(s)), cornerTerm(T, s, corner, k, term);
       acc += term;
       std::memcpy(sums + slot<Mask>(s), &acc, sizeof acc);
     }
@@ -389,7 +410,8 @@ CornerTerms triangleCornerTermsOf(const SurfaceMesh& mesh, Index h) {
   triangleFaceTerms<kAll>(B, T, 0);
   CornerTerms t;
   for (std::size_t s = 0; s < kSchemeCount; ++s) {
-    const double* d = T.term[s][h % 3][0];
+    Quad d;
+    cornerTerm(T, s, int(h % 3), 0, d);
     t.term[s] = Vec3(d[0], d[1], d[2]), t.magnitude[s] = d[3];
   }
   return t;
