@@ -19,6 +19,10 @@ target_compile_options(ddg_core PRIVATE ${NL_WARNINGS})
 # the kernels' selects (degenerate faces, angleOf's octants) into vector blends and sqrt into one
 # instruction without a libm fallback. Results are unchanged (IEEE operations, no reassociation).
 target_compile_options(ddg_core PRIVATE -fno-trapping-math -fno-math-errno)
+# No fused multiply-adds either: GCC contracts a * b + c into one where the target has FMA (the
+# AVX-512 clone of the kernels does), which rounds once instead of twice: the kernels' vector and
+# one-face code, and every machine, must agree to the bit.
+target_compile_options(ddg_core PRIVATE -ffp-contract=off)
 if(EMSCRIPTEN)
   # WASM SIMD (128-bit: two doubles) for the same vectorised loops; one thread (no pthreads build,
   # which would need cross-origin isolation headers from every server that hosts the page).

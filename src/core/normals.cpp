@@ -367,10 +367,11 @@ template <unsigned Mask>
 
 // The masks the app, the CLI and the benchmarks ask for get code of their own (only those terms
 // computed); any other is computed with all schemes and the others dropped. On x86-64 with GCC the
-// functions below are compiled twice, for AVX2 and for the baseline, and picked when the program
-// loads: the AVX2 code computes 4 faces at once instead of 2.
+// functions below are compiled three times, for AVX-512, AVX2 and the baseline, and picked when the
+// program loads: 8, 4 or 2 faces at once, with the same bits (the core is built without FMA
+// contraction).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define NL_TARGET_CLONES [[gnu::target_clones("avx2", "default")]]
+#define NL_TARGET_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]
 #else
 #define NL_TARGET_CLONES
 #endif
