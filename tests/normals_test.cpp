@@ -274,7 +274,7 @@ TEST(Normals, TheFiveInOneCallStayWithinTwiceTheMeshAndItsNormals) {
     vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, threads);
     ASSERT_EQ(ws.threads, threadsStarted(threads));
     std::size_t normals = 0;
-    const std::size_t held = ws.triangleSums.capacity() * sizeof(double) + ws.owner.capacity() + ws.frames.capacity() * sizeof(FaceFrame);
+    const std::size_t held = ws.triangleSums.capacity() * sizeof(double) + ws.owner.capacity() + ws.faceNormals.capacity() * sizeof(Vec3);
     for (std::size_t k = 0; k < 5; ++k) normals += out[k].normal.capacity() * sizeof(Vec3) + out[k].defined.capacity();
     const std::size_t mesh = m.positions().size() * sizeof(Vec3) + m.faceVertices().size() * sizeof(Index);
     EXPECT_GT(held, 0u);

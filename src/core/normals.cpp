@@ -119,17 +119,18 @@ inline void loadTriangle(TriangleBlock& B, int k, const Vec3& a, const Vec3& b, 
   B.ax[k] = a.x, B.ay[k] = a.y, B.az[k] = a.z, B.bx[k] = b.x, B.by[k] = b.y, B.bz[k] = b.z, B.cx[k] = c.x, B.cy[k] = c.y, B.cz[k] = c.z;
 }
 
-// The faces across the edges of face f (triangle k of the block): frames[g] where given (the pass
-// computes them once), faceFrame otherwise — the same values.
-inline void loadNeighbours(TriangleBlock& B, int k, const SurfaceMesh& mesh, Index f, const FaceFrame* frames) {
+// The faces across the edges of face f (triangle k of the block): their unit normals, from
+// faceNormals where given (the pass computes them once), else computed — the same values. A zero
+// normal is a degenerate face's (faceFrame's): no term, as for a boundary edge.
+inline void loadNeighbours(TriangleBlock& B, int k, const SurfaceMesh& mesh, Index f, const Vec3* faceNormals) {
   for (Index j = 0; j < 3; ++j) {
     const Index h = 3 * f + j;
-    FaceFrame across;  // degenerate: no term
+    Vec3 across(0.0);
     if (!mesh.isBoundary(h)) {
       const Index g = mesh.face(mesh.twin(h));
-      across = frames ? frames[g] : faceFrame(mesh, g);
+      across = faceNormals ? faceNormals[g] : faceFrame(mesh, g).normal;
     }
-    B.nx[j][k] = across.normal.x, B.ny[j][k] = across.normal.y, B.nz[j][k] = across.normal.z, B.across[j][k] = across.degenerate ? 0.0 : 1.0;
+    B.nx[j][k] = across.x, B.ny[j][k] = across.y, B.nz[j][k] = across.z, B.across[j][k] = across == Vec3(0.0) ? 0.0 : 1.0;
   }
 }
 
@@ -288,7 +289,7 @@ struct CornerShare {
 
 // Scatters the corner terms of the faces of `share` into `sums`, in face order.
 template <unsigned Mask>
-[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, const CornerShare& share, double* sums, const FaceFrame* frames) {
+[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, const CornerShare& share, double* sums, const Vec3* faceNormals) {
   TriangleBlock B{};  // zeros: a last, partial first block computes its unused lanes on degenerate triangles
   TermBlock T;
   const Index* fv = mesh.faceVertices().data();
@@ -314,7 +315,7 @@ template <unsigned Mask>
       if (touches(v)) face[n] = f, loadTriangle(B, n++, P[v[0]], P[v[1]], P[v[2]]);
     }
     if constexpr ((Mask & bit(5)) != 0)
-      for (int k = 0; k < n; ++k) loadNeighbours(B, k, mesh, face[k], frames);
+      for (int k = 0; k < n; ++k) loadNeighbours(B, k, mesh, face[k], faceNormals);
     // All kBlock lanes, a constant trip count: both compilers vectorise it without an epilogue.
     for (int k = 0; k < kBlock; ++k) triangleFaceTerms<Mask>(B, T, k);
     for (int k = 0; k < n; ++k)
@@ -395,8 +396,8 @@ constexpr unsigned dispatched(unsigned mask) {
 
 int strideOf(unsigned mask) { return 4 * std::popcount(dispatched(mask)); }
 
-NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, const CornerShare& share, double* sums, const FaceFrame* frames) {
-  NL_DISPATCH(mask, scatterTriangles, mesh, share, sums, frames)
+NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, const CornerShare& share, double* sums, const Vec3* faceNormals) {
+  NL_DISPATCH(mask, scatterTriangles, mesh, share, sums, faceNormals)
 }
 NL_TARGET_CLONES void normalizeSums(unsigned mask, const double* sums, Index vBegin, Index vEnd, const NormalsView& out) {
   NL_DISPATCH(mask, normalizeSums, sums, 0, vBegin, vEnd, mask, out)
@@ -538,11 +539,11 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   // from its vertices' first to their last (faces with corners of two threads' vertices are computed
   // by both: few, where faces and vertices are numbered alike, as meshes are). So every vertex's sum
   // is added in the order the per-vertex functions add it (the same bits on any number of threads),
-  // into one array. The Gauss-curvature term reads the frames of both faces at every edge: computed
+  // into one array. The Gauss-curvature term reads the normals of both faces at every edge: computed
   // once here.
   const Index nF = mesh.nFaces();
-  const bool frames = dispatched(mask) & bit(5);
-  if (frames) ws.frames.resize(nF);
+  const bool faceNormals = dispatched(mask) & bit(5);
+  if (faceNormals) ws.faceNormals.resize(nF);
   const std::size_t stride = std::size_t(strideOf(mask));
   ws.triangleSums.resize(stride * (std::size_t(nV) + threads));  // and a sink slot per thread
   ws.threads = threads;
@@ -554,8 +555,8 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
     const Index vBegin = shareStart(nV, t, threads), vEnd = shareStart(nV, t + 1, threads);
     std::fill(ws.triangleSums.begin() + std::ptrdiff_t(stride * vBegin), ws.triangleSums.begin() + std::ptrdiff_t(stride * vEnd), 0.0);
     std::fill_n(ws.triangleSums.begin() + std::ptrdiff_t(stride * (nV + t)), stride, 0.0);
-    if (frames)
-      for (Index f = shareStart(nF, t, threads); f < shareStart(nF, t + 1, threads); ++f) ws.frames[f] = faceFrame(mesh, f);
+    if (faceNormals)
+      for (Index f = shareStart(nF, t, threads); f < shareStart(nF, t + 1, threads); ++f) ws.faceNormals[f] = faceFrame(mesh, f).normal;
     if (threads == 1) return;
     for (Index r = shareStart(runs, t, threads); r < shareStart(runs, t + 1, threads); ++r) {
       Index first = nF, last = 0;  // the run's first and last face (corners are listed in face order; a triangle's corners are 3f, 3f+1, 3f+2)
@@ -577,7 +578,7 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
       }
       share.owner = ws.owner.data(), share.thread = std::uint8_t(t), share.sink = nV + t;
     }
-    scatterTriangles(mesh, mask, share, ws.triangleSums.data(), frames ? ws.frames.data() : nullptr);
+    scatterTriangles(mesh, mask, share, ws.triangleSums.data(), faceNormals ? ws.faceNormals.data() : nullptr);
   };
   const NormalsView view(out, 0);
   auto normalize = [&](unsigned t) { normalizeSums(mask, ws.triangleSums.data(), shareStart(nV, t, threads), shareStart(nV, t + 1, threads), view); };

@@ -79,7 +79,7 @@ struct NormalsWorkspace {
   std::vector<double> triangleSums;  //!< the triangle pass's per-vertex sums (one slot more per thread)
   std::vector<std::uint8_t> owner;   //!< with more than one thread: which one adds the corners of each run of vertices
   unsigned threads = 0;              //!< how many threads the last triangle pass ran on
-  std::vector<FaceFrame> frames;                  //!< every face's frame, for the Gauss-curvature term
+  std::vector<Vec3> faceNormals;     //!< every face's unit normal (zero where degenerate), for the Gauss-curvature term
 };
 //! The same pass into `out`, reusing `out`'s and the workspace's memory, on up to `threads` threads
 //! (triangle meshes of at least 32,768 faces per thread, each adding the corners of the runs of

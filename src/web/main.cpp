@@ -154,12 +154,20 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   lab.meanEdge = edgeSum / std::max<Index>(mesh.nHalfedges(), 1);
   lab.origin = 0.5 * (lo + hi);
   {
-    // The performance line: what one full recompute of all six schemes costs on this mesh, here.
-    const double t0 = emscripten_get_now();
-    using S = ddg::Scheme;  // into the arrays of the last mesh: no fresh memory to fault in
-    ddg::vertexNormalsInto(mesh, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed, S::GaussCurvature},
-                           lab.workspace, lab.normals);
-    lab.recomputeMs = emscripten_get_now() - t0;
+    // The performance line: what one full recompute of all six schemes costs on this mesh, here,
+    // into the arrays of the last mesh. Where they must grow, the first call writes fresh memory
+    // (on a million faces most of its time: pages the browser hands over on first touch), so the
+    // second call is the one timed.
+    using S = ddg::Scheme;
+    auto recompute = [&] {
+      const double t0 = emscripten_get_now();
+      ddg::vertexNormalsInto(mesh, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed, S::GaussCurvature},
+                             lab.workspace, lab.normals);
+      lab.recomputeMs = emscripten_get_now() - t0;
+    };
+    const bool grows = lab.normals[0].normal.capacity() < mesh.nVertices();
+    recompute();
+    if (grows) recompute();
   }
   lab.exact = std::move(exact);
   if (!lab.exact && lab.heatB == kExact) lab.heatB = int(ddg::Scheme::AngleWeighted);
