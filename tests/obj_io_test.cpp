@@ -1,6 +1,7 @@
 // OBJ input and output.
 #include "obj_io.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -132,6 +133,29 @@ TEST(ObjIo, WriteThenReadGivesTheSameMeshAndNormalsToTheLastBit) {
     }
   EXPECT_EQ(k, m.nVertices());
   EXPECT_NE(text.find("f 1//1 "), std::string::npos);
+}
+
+TEST(ObjIo, ReadsAFileOfManyChunksAsOne) {
+  // The reader takes the text 64 KiB and tinyobjloader a megabyte of face lines at a time: across
+  // the seams (with \r\n endings too) the mesh and the line numbers must come out as from one piece.
+  const SurfaceMesh m{icosphere(6)};  // 81,920 faces: 4 MB of text
+  std::ostringstream out;
+  writeObj(out, m);
+  for (const bool crlf : {false, true}) {
+    std::string text = out.str();
+    if (crlf) {
+      std::string withCr;
+      for (char c : text) withCr += c == '\n' ? std::string("\r\n") : std::string(1, c);
+      text = withCr;
+    }
+    ASSERT_GT(text.size() - text.find("\nf "), std::size_t(1) << 20);  // the face lines: more than a megabyte
+    const SurfaceMesh back = readObjFromBuffer(text, "big.obj");
+    ASSERT_EQ(back.faceVertices(), m.faceVertices());
+    ASSERT_EQ(back.positions(), m.positions());
+    const std::size_t lines = std::size_t(std::count(text.begin(), text.end(), '\n'));
+    EXPECT_EQ(errorOf(text + "f 1 2 99999999\n"),
+              "t.obj:" + std::to_string(lines + 1) + ": face uses vertex 99999999, but there are only " + std::to_string(m.nVertices()) + " vertices");
+  }
 }
 
 TEST(ObjIo, WriteObjFileLeavesNoPartialFileWhenItCannotWrite) {

@@ -38,10 +38,11 @@ namespace {
 // vertices' checked absolute indices: its parsers for the other statements have undefined behaviour
 // on hostile input (a `vw` joint id beyond int, found by the fuzzer).
 struct LineIndex {
-  std::vector<std::size_t> vertexLine, faceLine;
+  std::vector<std::uint32_t> vertexLine, faceLine;  // 4 bytes a line: fresh memory is slow to touch in a browser
   std::vector<Vec3> positions;
   std::string faceText;
   std::size_t corners = 0;  // of all faces: the room their indices take
+  std::size_t lines = 0;    // read so far
   std::vector<std::pair<std::size_t, std::string>> materialLibraries;
 };
 
@@ -91,16 +92,13 @@ std::int64_t faceIndex(std::string_view token, const std::string& name, std::siz
   return i > 0 ? i : static_cast<long long>(verticesSoFar) + i + 1;
 }
 
-LineIndex indexLines(std::string_view text, const std::string& name) {
-  LineIndex index;
-  // Room for what the file can hold, so that nothing is copied while it grows: a file of L lines has
-  // at most L vertices and L faces, and the face text is shorter than the file unless relative
-  // indices (written out in full) make it longer, when it grows.
-  const std::size_t lines = std::size_t(std::count(text.begin(), text.end(), '\n')) + 1;
-  index.faceText.reserve(text.size() + lines);
-  index.vertexLine.reserve(lines), index.faceLine.reserve(lines);
-  std::size_t lineNumber = 0, pos = 0;
-  while (pos < text.size()) {
+// The lines that start in [pos, stop) (the last one read to its end), into `index`; returns where
+// the next line starts. A function of its own, called chunk by chunk: a browser's WebAssembly engine
+// first runs code from a quick compile and switches to its optimised code only for calls made after
+// that is ready, so a read of a large file in one call would run unoptimised throughout (three
+// times slower in V8: node --cpu-prof of the first read of a 1M-face OBJ).
+[[gnu::noinline]] std::size_t indexSomeLines(std::string_view text, std::size_t pos, std::size_t stop, const std::string& name, LineIndex& index) {
+  while (pos < text.size() && pos < stop) {
     // Lines end at \n, \r\n or a lone \r, as tinyobjloader reads them. One look at each character
     // finds the end and any NUL: the three are below '\016', which few characters of a text are.
     std::size_t end = pos;
@@ -112,7 +110,8 @@ LineIndex indexLines(std::string_view text, const std::string& name) {
     }
     std::string_view line = text.substr(pos, end - pos);
     pos = end + (end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n' ? 2 : 1);
-    ++lineNumber;
+    const std::size_t lineNumber = ++index.lines;
+    if (lineNumber > UINT32_MAX) throw InputError(name, lineNumber, "more than 4294967295 lines");
     if (binary) throw InputError(name, lineNumber, "binary data (a NUL byte): this is not an OBJ text file");
     std::string_view rest = line;
     const std::string_view keyword = nextToken(rest);
@@ -122,28 +121,44 @@ LineIndex indexLines(std::string_view text, const std::string& name) {
       int n = 0;
       for (std::string_view t = nextToken(rest); !t.empty() && n < 3; t = nextToken(rest), ++n) p[n] = readCoordinate(t, name, lineNumber, vertex);
       if (n < 3) throw InputError(name, lineNumber, "a vertex needs 3 coordinates, this one has " + std::to_string(n));
-      index.vertexLine.push_back(lineNumber);
+      index.vertexLine.push_back(std::uint32_t(lineNumber));
       index.positions.push_back(p);
     } else if (keyword == "f") {
       // The face as tinyobjloader is given it: its vertices' absolute indices only (what it would
       // otherwise read of texture and normal references, and stub vertex lines for relative indices,
-      // is more text through its character-by-character reader for nothing used).
-      std::string& out = index.faceText;
-      out += 'f';
+      // is more text through its character-by-character reader for nothing used). Written through
+      // a buffer: one append a face, not one a character.
+      char buffer[160];
+      std::size_t used = 0;
+      buffer[used++] = 'f';
       int n = 0;
       for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest), ++n) {
-        char digits[24];
-        out += ' ';
-        out.append(digits, std::to_chars(digits, digits + sizeof digits, faceIndex(t, name, lineNumber, index.vertexLine.size())).ptr);
+        if (used + 24 > sizeof buffer) index.faceText.append(buffer, used), used = 0;  // a long polygon
+        buffer[used++] = ' ';
+        used = std::size_t(std::to_chars(buffer + used, buffer + sizeof buffer, faceIndex(t, name, lineNumber, index.vertexLine.size())).ptr - buffer);
       }
       if (n < 3) throw InputError(name, lineNumber, "a face needs at least 3 vertices, this one has " + std::to_string(n));
-      out += '\n';
-      index.faceLine.push_back(lineNumber);
+      buffer[used++] = '\n';
+      index.faceText.append(buffer, used);
+      index.faceLine.push_back(std::uint32_t(lineNumber));
       index.corners += std::size_t(n);
     } else if (keyword == "mtllib") {
       for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest)) index.materialLibraries.emplace_back(lineNumber, std::string(t));
     }
   }
+  return pos;
+}
+
+LineIndex indexLines(std::string_view text, const std::string& name) {
+  LineIndex index;
+  // Room for what the file can hold, so that nothing is copied while it grows: a file of L lines has
+  // at most L vertices and L faces, and the face text is shorter than the file unless relative
+  // indices (written out in full) make it longer, when it grows.
+  const std::size_t lines = std::size_t(std::count(text.begin(), text.end(), '\n')) + 1;
+  index.faceText.reserve(text.size() + lines);
+  index.vertexLine.reserve(lines), index.faceLine.reserve(lines);
+  constexpr std::size_t kChunk = std::size_t(1) << 16;
+  for (std::size_t pos = 0; pos < text.size();) pos = indexSomeLines(text, pos, pos + kChunk, name, index);
   return index;
 }
 
@@ -192,22 +207,31 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
     for (int k = 0; k < n; ++k) faces.faceVertices.push_back(Index(corners[k].vertex_index - 1));  // absolute, checked above
     faces.faceStart.push_back(Index(faces.faceVertices.size()));
   };
-  // tinyobjloader reads from a stream; a view over the face text avoids one more copy.
+  // tinyobjloader reads from a stream; a view over the face text avoids one more copy. It is given
+  // the text a megabyte of whole lines at a time, for the browser's optimised code (indexSomeLines).
   struct ViewBuffer : std::streambuf {
     ViewBuffer(std::string_view s) {
       char* p = const_cast<char*>(s.data());
       setg(p, p, p + s.size());
     }
-  } buffer(index.faceText);
-  std::istream in(&buffer);
-  std::string warn, err;
-  // No material reader: materials play no part in normals, and their lines were reported above.
-  if (!tinyobj::LoadObjWithCallback(in, callback, &soup, nullptr, &warn, &err))
-    throw InputError(name, 0, err.empty() ? std::string("cannot parse the file") : err.substr(0, err.find('\n')));
+  };
+  const std::string_view faces = index.faceText;
+  for (std::size_t pos = 0; pos < faces.size();) {
+    const std::size_t lineEnd = faces.find('\n', std::min(faces.size() - 1, pos + (std::size_t(1) << 20)));
+    const std::size_t end = lineEnd == std::string_view::npos ? faces.size() : lineEnd + 1;
+    ViewBuffer buffer(faces.substr(pos, end - pos));
+    std::istream in(&buffer);
+    std::string warn, err;
+    // No material reader: materials play no part in normals, and their lines were reported above.
+    if (!tinyobj::LoadObjWithCallback(in, callback, &soup, nullptr, &warn, &err))
+      throw InputError(name, 0, err.empty() ? std::string("cannot parse the file") : err.substr(0, err.find('\n')));
+    pos = end;
+  }
 
   if (soup.nFaces() != index.faceLine.size())
     throw InputError(name, 0, "read " + std::to_string(soup.nFaces()) + " faces, expected " + std::to_string(index.faceLine.size()));
   soup.positions = std::move(index.positions);
+  std::string().swap(index.faceText);  // read: its memory can hold the connectivity next
   try {
     SurfaceMesh mesh(std::move(soup));
     if (report) reportDegenerateFaces(mesh, index, name, *report);
