@@ -210,8 +210,8 @@ unsigned threadsStarted([[maybe_unused]] unsigned threads) {
 
 TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   // Large enough (81,920 faces) for the pass to start two threads (32,768 faces each at least);
-  // jittered so that the vertices' sums differ in every digit. The subdivision numbers the new vertices after the old, so many
-  // faces have corners in two threads' vertex ranges.
+  // jittered so that the vertices' sums differ in every digit. Faces with corners of both threads'
+  // vertices are computed by both, each adding only its own vertices' corners.
   PolygonSoup s = icosphere(6);
   test::jitter(s, 0.002, 41);
   const SurfaceMesh m{s};

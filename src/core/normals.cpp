@@ -258,7 +258,7 @@ typedef double Quad __attribute__((vector_size(32), aligned(8)));
   }
 }
 
-// Adds corner `corner` of triangle k of the block (halfedge h) to one vertex's sums.
+// Adds corner `corner` of triangle k of the block to one vertex's sums.
 template <unsigned Mask>
 [[gnu::always_inline]] inline void addCorner(const TermBlock& T, int k, int corner, double* sums) {
   for (std::size_t s = 0; s < kSchemeCount; ++s)
