@@ -251,6 +251,10 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   for (Index v = 0; v < s.positions.size(); ++v) shuffled.positions[to[v]] = s.positions[v];
   shuffled.faceStart = s.faceStart;
   for (Index i : s.faceVertices) shuffled.faceVertices.push_back(to[i]);
+  // Each pass leaves its sums zero for the next (which does not clear them): the calls above changed
+  // the stride and the thread count between them, and the one below has more vertices.
+  EXPECT_TRUE(ws.sumsZero);
+  EXPECT_EQ(std::count(ws.triangleSums.begin(), ws.triangleSums.end(), 0.0), std::ptrdiff_t(ws.triangleSums.size()));
   const SurfaceMesh mixed{shuffled};
   const auto mixedReference = allVertexNormals(mixed);
   vertexNormalsInto(mixed, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 2);
@@ -261,6 +265,11 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
     EXPECT_EQ(out[k].countUndefined(), 2u);
     for (Index v = 0; v < s.positions.size(); v += 997) EXPECT_EQ(out[k].normal[to[v]], reference[k].normal[v]);
   }
+  // A pass cut short leaves sums behind (sumsZero false): the next clears them first.
+  std::fill(ws.triangleSums.begin(), ws.triangleSums.end(), 1.0);
+  ws.sumsZero = false;
+  vertexNormalsInto(m, {S::AngleWeighted}, ws, out, 1);
+  ASSERT_EQ(out[2].normal, reference[2].normal);
 }
 
 TEST(Normals, TheFiveInOneCallStayWithinTwiceTheMeshAndItsNormals) {

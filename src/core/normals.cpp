@@ -324,31 +324,27 @@ template <unsigned Mask>
 }
 
 // The normals of the vertices [vBegin, vEnd) from `sums`, which hold the sums of the vertices from
-// `first` on. unitOrUndefined's arithmetic without its branches; the rare sums whose squared length
-// is out of its one-square-root range (zero ones: undefined normals) go to it afterwards.
+// `first` on; unitOrUndefined's arithmetic without its branches, except for the rare sums whose
+// squared length is out of its one-square-root range (zero ones: undefined normals). Each vertex's
+// sums are cleared once read (`clear`): the pass's next call then needs no separate zeroing pass over
+// them, which on a large mesh costs as much as a scheme (the lines are in cache here, not there).
 template <unsigned Mask>
-[[gnu::always_inline]] inline void normalizeSums(const double* sums, Index first, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out) {
+[[gnu::always_inline]] inline void normalizeSums(double* sums, Index first, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out, bool clear) {
   auto squaredLength = [](const double* t) { return (t[0] * t[0] + t[1] * t[1]) + t[2] * t[2]; };  // glm::dot's order
-  bool outOfRange = false;
   for (Index v = vBegin; v < vEnd; ++v) {
-    const double* total = sums + std::size_t(kStride<Mask>) * (v - first);
+    double* total = sums + std::size_t(kStride<Mask>) * (v - first);
     for (std::size_t s = 0; s < kSchemeCount; ++s)
       if ((Mask & bit(s)) && (asked & bit(s))) {  // a mask without code of its own computes more
         const double* t = total + slot<Mask>(s);
         const double len2 = squaredLength(t), len = std::sqrt(len2), inverse = 1.0 / len;
-        outOfRange |= !inOneSquareRootRange(len2);
         const bool unit = len > kCancellation * t[3];
         out.normal[s][v - out.first] = Vec3(unit ? t[0] * inverse : 0.0, unit ? t[1] * inverse : 0.0, unit ? t[2] * inverse : 0.0);
         out.defined[s][v - out.first] = unit ? 1 : 0;
+        if (!inOneSquareRootRange(len2)) [[unlikely]]
+          out.set(s, v, unitOrUndefined(Vec3(t[0], t[1], t[2]), t[3]));
       }
+    if (clear) std::fill_n(total, kStride<Mask>, 0.0);
   }
-  if (outOfRange)
-    for (Index v = vBegin; v < vEnd; ++v)
-      for (std::size_t s = 0; s < kSchemeCount; ++s)
-        if ((Mask & bit(s)) && (asked & bit(s))) {
-          const double* t = sums + std::size_t(kStride<Mask>) * (v - first) + slot<Mask>(s);
-          if (!inOneSquareRootRange(squaredLength(t))) out.set(s, v, unitOrUndefined(Vec3(t[0], t[1], t[2]), t[3]));
-        }
 }
 
 // Every scheme's normal at vertex v of a triangle mesh: its corners' terms, by the face code of the
@@ -363,7 +359,7 @@ template <unsigned Mask>
     triangleFaceTerms<Mask>(B, T, 0);
     addCorner<Mask>(T, 0, int(*c % 3), sums);
   }
-  normalizeSums<Mask>(sums, v, v, v + 1, Mask, out);
+  normalizeSums<Mask>(sums, v, v, v + 1, Mask, out, false);
 }
 
 // The masks the app, the CLI and the benchmarks ask for get code of their own (only those terms
@@ -399,8 +395,8 @@ int strideOf(unsigned mask) { return 4 * std::popcount(dispatched(mask)); }
 NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, const CornerShare& share, double* sums, const Vec3* faceNormals) {
   NL_DISPATCH(mask, scatterTriangles, mesh, share, sums, faceNormals)
 }
-NL_TARGET_CLONES void normalizeSums(unsigned mask, const double* sums, Index vBegin, Index vEnd, const NormalsView& out) {
-  NL_DISPATCH(mask, normalizeSums, sums, 0, vBegin, vEnd, mask, out)
+NL_TARGET_CLONES void normalizeSums(unsigned mask, double* sums, Index vBegin, Index vEnd, const NormalsView& out) {
+  NL_DISPATCH(mask, normalizeSums, sums, 0, vBegin, vEnd, mask, out, true)
 }
 NL_TARGET_CLONES void triangleVertexNormals(const SurfaceMesh& mesh, Index v, const NormalsView& out) { triangleVertexNormals<kAll>(mesh, v, out); }
 
@@ -545,6 +541,11 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   const bool faceNormals = dispatched(mask) & bit(5);
   if (faceNormals) ws.faceNormals.resize(nF);
   const std::size_t stride = std::size_t(strideOf(mask));
+  // All zero between calls (normalizeSums clears what it reads, the sinks are cleared below, growing
+  // adds zeros), whatever the stride: no zeroing pass here unless a pass was cut short (an exception
+  // starting a thread).
+  if (!ws.sumsZero) std::fill(ws.triangleSums.begin(), ws.triangleSums.end(), 0.0);
+  ws.sumsZero = false;
   ws.triangleSums.resize(stride * (std::size_t(nV) + threads));  // and a sink slot per thread
   ws.threads = threads;
   const Index runs = (nV + kOwnerRun - 1) / kOwnerRun;
@@ -552,9 +553,6 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   // The faces each thread looks at, as found by each part of the vertices: [part p][thread u].
   std::vector<std::pair<Index, Index>> window(std::size_t(threads) * threads, {nF, 0});
   auto prepare = [&](unsigned t) {
-    const Index vBegin = shareStart(nV, t, threads), vEnd = shareStart(nV, t + 1, threads);
-    std::fill(ws.triangleSums.begin() + std::ptrdiff_t(stride * vBegin), ws.triangleSums.begin() + std::ptrdiff_t(stride * vEnd), 0.0);
-    std::fill_n(ws.triangleSums.begin() + std::ptrdiff_t(stride * (nV + t)), stride, 0.0);
     if (faceNormals)
       for (Index f = shareStart(nF, t, threads); f < shareStart(nF, t + 1, threads); ++f) ws.faceNormals[f] = faceFrame(mesh, f).normal;
     if (threads == 1) return;
@@ -581,10 +579,14 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
     scatterTriangles(mesh, mask, share, ws.triangleSums.data(), faceNormals ? ws.faceNormals.data() : nullptr);
   };
   const NormalsView view(out, 0);
-  auto normalize = [&](unsigned t) { normalizeSums(mask, ws.triangleSums.data(), shareStart(nV, t, threads), shareStart(nV, t + 1, threads), view); };
+  auto normalize = [&](unsigned t) {
+    normalizeSums(mask, ws.triangleSums.data(), shareStart(nV, t, threads), shareStart(nV, t + 1, threads), view);
+    std::fill_n(ws.triangleSums.begin() + std::ptrdiff_t(stride * (nV + t)), stride, 0.0);  // the sink
+  };
   onThreads(threads, prepare);
   onThreads(threads, scatter);
   onThreads(threads, normalize);
+  ws.sumsZero = true;
 }
 
 std::array<VertexNormals, kSchemeCount> normalsOfSchemes(const SurfaceMesh& mesh, unsigned mask) {

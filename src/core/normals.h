@@ -77,6 +77,7 @@ struct NormalsWorkspace {
   std::array<std::vector<Vec3>, kSchemeCount> sum;
   std::array<std::vector<double>, kSchemeCount> magnitude;
   std::vector<double> triangleSums;  //!< the triangle pass's per-vertex sums (one slot more per thread)
+  bool sumsZero = true;              //!< triangleSums is all zero, as each pass leaves it (false while one runs)
   std::vector<std::uint8_t> owner;   //!< with more than one thread: which one adds the corners of each run of vertices
   unsigned threads = 0;              //!< how many threads the last triangle pass ran on
   std::vector<Vec3> faceNormals;     //!< every face's unit normal (zero where degenerate), for the Gauss-curvature term
