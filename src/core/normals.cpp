@@ -102,16 +102,16 @@ struct TriangleBlock {
 };
 // Four of the five terms are a face's unit normal or vector area scaled per corner, so a block keeps
 // those two once per face with the corners' scale factors beside them (the corner's term is formed
-// as it is added): a third of the strided stores a term per corner and scheme would take.
+// as it is added). Structure of arrays, so the vectorised face loop stores whole vectors; the
+// scatter gathers each face's values once for its three corners (FaceTerms). Face records here
+// made the face loop transpose every value it wrote: five in one call 7-12% slower natively.
 struct TermBlock {
-  struct Face {  // one record a face: every store of the face loop has the same stride, which clang needs to vectorise it
-    double unit[4];         // (N, 1): equally weighted; × θ, angle weighted
-    double area[4];         // (A N, A): area weighted; × 2w, sphere inscribed
-    double angle[3];        // θ at corner a, b, c
-    double sphere[3];       // 2w = 2 / (|u|² |w|²) at corner a, b, c
-    double corner[2][3][4];  // mean curvature, Gauss curvature: corner a/b/c, x/y/z/length
-  };
-  alignas(64) Face face[kBlock];
+  using Quads = double[4][kBlock];  // x, y, z and length (or weight)
+  alignas(64) Quads unit;       // (N, 1): equally weighted; × θ, angle weighted
+  alignas(64) Quads area;       // (A N, A): area weighted; × 2w, sphere inscribed
+  alignas(64) double angle[3][kBlock];   // θ at corner a, b, c
+  alignas(64) double sphere[3][kBlock];  // 2w = 2 / (|u|² |w|²) at corner a, b, c
+  alignas(64) Quads corner[2][3];        // mean curvature, Gauss curvature: corner a/b/c
 };
 
 // Where triangle k of the block is read from.
@@ -153,28 +153,28 @@ template <unsigned Mask>
   const double area = std::sqrt(glm::dot(vectorArea, vectorArea));
   const bool degenerate = !(area > kDegenerateFaceRatio * ((lab + lbc) + lca));
   const Vec3 normal = vectorArea * (1.0 / area);
-  auto put = [&](double* d, const Vec3& v, double length, bool none = false) {  // selects, not branches
-    const bool zero = degenerate || none;  // x, y, z and length side by side: one vector add later
-    d[0] = zero ? 0.0 : v.x, d[1] = zero ? 0.0 : v.y, d[2] = zero ? 0.0 : v.z, d[3] = zero ? 0.0 : length;
+  auto put = [&](TermBlock::Quads& d, const Vec3& v, double length, bool none = false) {  // selects, not branches
+    const bool zero = degenerate || none;
+    d[0][k] = zero ? 0.0 : v.x, d[1][k] = zero ? 0.0 : v.y, d[2][k] = zero ? 0.0 : v.z, d[3][k] = zero ? 0.0 : length;
   };
-  auto scale = [&](double* d, double atA, double atB, double atC) {  // zero too: 2w is infinite on a zero edge
-    d[0] = degenerate ? 0.0 : atA, d[1] = degenerate ? 0.0 : atB, d[2] = degenerate ? 0.0 : atC;
+  auto scale = [&](double (&d)[3][kBlock], double atA, double atB, double atC) {  // zero too: 2w is infinite on a zero edge
+    d[0][k] = degenerate ? 0.0 : atA, d[1][k] = degenerate ? 0.0 : atB, d[2][k] = degenerate ? 0.0 : atC;
   };
-  if constexpr ((Mask & (bit(0) | bit(2))) != 0) put(T.face[k].unit, normal, 1.0);
-  if constexpr ((Mask & (bit(1) | bit(4))) != 0) put(T.face[k].area, vectorArea, area);
+  if constexpr ((Mask & (bit(0) | bit(2))) != 0) put(T.unit, normal, 1.0);
+  if constexpr ((Mask & (bit(1) | bit(4))) != 0) put(T.area, vectorArea, area);
   if constexpr ((Mask & bit(2)) != 0) {
     // At a the edges are ab and −ca, so the cosine side is −ab·ca; |u × w| = 2 area at every corner.
-    scale(T.face[k].angle, angleOf(2.0 * area, -glm::dot(ab, ca)), angleOf(2.0 * area, -glm::dot(bc, ab)), angleOf(2.0 * area, -glm::dot(ca, bc)));
+    scale(T.angle, angleOf(2.0 * area, -glm::dot(ab, ca)), angleOf(2.0 * area, -glm::dot(bc, ab)), angleOf(2.0 * area, -glm::dot(ca, bc)));
   }
   if constexpr ((Mask & bit(3)) != 0) {
     // ½ (p_next − p_prev) × N: the opposite edges are b − c, c − a, a − b.
-    put(T.face[k].corner[0][0], 0.5 * glm::cross(-bc, normal), 0.5 * std::sqrt(lbc));
-    put(T.face[k].corner[0][1], 0.5 * glm::cross(-ca, normal), 0.5 * std::sqrt(lca));
-    put(T.face[k].corner[0][2], 0.5 * glm::cross(-ab, normal), 0.5 * std::sqrt(lab));
+    put(T.corner[0][0], 0.5 * glm::cross(-bc, normal), 0.5 * std::sqrt(lbc));
+    put(T.corner[0][1], 0.5 * glm::cross(-ca, normal), 0.5 * std::sqrt(lca));
+    put(T.corner[0][2], 0.5 * glm::cross(-ab, normal), 0.5 * std::sqrt(lab));
   }
   if constexpr ((Mask & bit(4)) != 0) {
     // (u × w) / (|u|² |w|²) with u × w = 2 × vector area: 2w times (A N, A).
-    scale(T.face[k].sphere, 2.0 / (lab * lca), 2.0 / (lbc * lab), 2.0 / (lca * lbc));
+    scale(T.sphere, 2.0 / (lab * lca), 2.0 / (lbc * lab), 2.0 / (lca * lbc));
   }
   if constexpr ((Mask & bit(5)) != 0) {
     // Each corner carries its outgoing edge (ab at a, bc at b, ca at c): −½ φ ê, φ the signed dihedral.
@@ -183,7 +183,7 @@ template <unsigned Mask>
       const Vec3 ehat = edge * (1.0 / std::sqrt(length2));
       const double sine = glm::dot(ehat, glm::cross(normal, other));
       const double dihedral = std::copysign(angleOf(std::abs(sine), glm::dot(normal, other)), sine);
-      put(T.face[k].corner[1][j], -0.5 * dihedral * ehat, 0.5 * std::abs(dihedral), B.across[j][k] == 0.0);
+      put(T.corner[1][j], -0.5 * dihedral * ehat, 0.5 * std::abs(dihedral), B.across[j][k] == 0.0);
     };
     gauss(0, ab, lab), gauss(1, bc, lbc), gauss(2, ca, lca);
   }
@@ -238,33 +238,53 @@ template <unsigned Mask>
 constexpr int slot(std::size_t s) {
   return 4 * std::popcount(Mask & (bit(s) - 1));
 }
-
 // x, y, z and length side by side: one 4-wide add per scheme (GCC/clang vector types, lowered to
 // two 2-wide adds where AVX is not available; element-wise, so the same sums).
 typedef double Quad __attribute__((vector_size(32), aligned(8)));
 [[gnu::always_inline]] inline void load(Quad& q, const double* d) { std::memcpy(&q, d, sizeof q); }
 
-// Scheme s's term of corner `corner` of triangle k of the block: (x, y, z, length). (Out through a
-// reference: returning a 32-byte vector from baseline code would change the ABI.)
-[[gnu::always_inline]] inline void cornerTerm(const TermBlock& T, std::size_t s, int corner, int k, Quad& t) {
-  const TermBlock::Face& f = T.face[k];
-  switch (s) {
-    case 0: return load(t, f.unit);
-    case 1: return load(t, f.area);
-    case 2: load(t, f.unit), t *= f.angle[corner]; return;
-    case 3: return load(t, f.corner[0][corner]);
-    case 4: load(t, f.area), t *= f.sphere[corner]; return;
-    default: return load(t, f.corner[1][corner]);
+// One face's terms, gathered from the block once for its three corners (only the fields of the
+// schemes in Mask are set).
+struct FaceTerms {
+  Quad unit, area, corner[2][3];
+  double angle[3], sphere[3];
+};
+template <unsigned Mask>
+[[gnu::always_inline]] inline void faceTermsOf(const TermBlock& T, int k, FaceTerms& f) {
+  auto quad = [k](const TermBlock::Quads& d, Quad& q) {
+    const double x[4] = {d[0][k], d[1][k], d[2][k], d[3][k]};
+    load(q, x);
+  };
+  if constexpr ((Mask & (bit(0) | bit(2))) != 0) quad(T.unit, f.unit);
+  if constexpr ((Mask & (bit(1) | bit(4))) != 0) quad(T.area, f.area);
+  for (int c = 0; c < 3; ++c) {
+    if constexpr ((Mask & bit(2)) != 0) f.angle[c] = T.angle[c][k];
+    if constexpr ((Mask & bit(4)) != 0) f.sphere[c] = T.sphere[c][k];
+    if constexpr ((Mask & bit(3)) != 0) quad(T.corner[0][c], f.corner[0][c]);
+    if constexpr ((Mask & bit(5)) != 0) quad(T.corner[1][c], f.corner[1][c]);
   }
 }
 
-// Adds corner `corner` of triangle k of the block to one vertex's sums.
+// Scheme s's term of corner `corner` of a face: (x, y, z, length). (Out through a reference:
+// returning a 32-byte vector from baseline code would change the ABI.)
+[[gnu::always_inline]] inline void cornerTerm(const FaceTerms& f, std::size_t s, int corner, Quad& t) {
+  switch (s) {
+    case 0: t = f.unit; return;
+    case 1: t = f.area; return;
+    case 2: t = f.unit * f.angle[corner]; return;
+    case 3: t = f.corner[0][corner]; return;
+    case 4: t = f.area * f.sphere[corner]; return;
+    default: t = f.corner[1][corner]; return;
+  }
+}
+
+// Adds corner `corner` of a face to one vertex's sums.
 template <unsigned Mask>
-[[gnu::always_inline]] inline void addCorner(const TermBlock& T, int k, int corner, double* sums) {
+[[gnu::always_inline]] inline void addCorner(const FaceTerms& f, int corner, double* sums) {
   for (std::size_t s = 0; s < kSchemeCount; ++s)
     if (Mask & bit(s)) {
       Quad acc, term;
-      load(acc, sums + slot<Mask>(s)), cornerTerm(T, s, corner, k, term);
+      load(acc, sums + slot<Mask>(s)), cornerTerm(f, s, corner, term);
       acc += term;
       std::memcpy(sums + slot<Mask>(s), &acc, sizeof acc);
     }
@@ -303,7 +323,9 @@ template <unsigned Mask>
       if (!touches(v)) continue;
       loadTriangle(B, 0, P[v[0]], P[v[1]], P[v[2]]);
       triangleFaceTerms<Mask>(B, T, 0);
-      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(T, 0, corner, at(v[corner]));
+      FaceTerms terms;
+      faceTermsOf<Mask>(T, 0, terms);
+      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(terms, corner, at(v[corner]));
     }
     return;
   }
@@ -318,8 +340,11 @@ template <unsigned Mask>
       for (int k = 0; k < n; ++k) loadNeighbours(B, k, mesh, face[k], faceNormals);
     // All kBlock lanes, a constant trip count: both compilers vectorise it without an epilogue.
     for (int k = 0; k < kBlock; ++k) triangleFaceTerms<Mask>(B, T, k);
-    for (int k = 0; k < n; ++k)
-      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(T, k, corner, at(fv[3 * std::size_t(face[k]) + corner]));
+    for (int k = 0; k < n; ++k) {
+      FaceTerms terms;
+      faceTermsOf<Mask>(T, k, terms);
+      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(terms, corner, at(fv[3 * std::size_t(face[k]) + corner]));
+    }
   }
 }
 
@@ -357,7 +382,9 @@ template <unsigned Mask>
   for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) {
     loadOneTriangle<Mask>(B, mesh, *c / 3);
     triangleFaceTerms<Mask>(B, T, 0);
-    addCorner<Mask>(T, 0, int(*c % 3), sums);
+    FaceTerms terms;
+    faceTermsOf<Mask>(T, 0, terms);
+    addCorner<Mask>(terms, int(*c % 3), sums);
   }
   normalizeSums<Mask>(sums, v, v, v + 1, Mask, out, false);
 }
@@ -406,10 +433,12 @@ CornerTerms triangleCornerTermsOf(const SurfaceMesh& mesh, Index h) {
   TermBlock T;
   loadOneTriangle<kAll>(B, mesh, h / 3);
   triangleFaceTerms<kAll>(B, T, 0);
+  FaceTerms terms;
+  faceTermsOf<kAll>(T, 0, terms);
   CornerTerms t;
   for (std::size_t s = 0; s < kSchemeCount; ++s) {
     Quad d;
-    cornerTerm(T, s, int(h % 3), 0, d);
+    cornerTerm(terms, s, int(h % 3), d);
     t.term[s] = Vec3(d[0], d[1], d[2]), t.magnitude[s] = d[3];
   }
   return t;
