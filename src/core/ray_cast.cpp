@@ -30,6 +30,31 @@ void forEachFanTriangle(const SurfaceMesh& mesh, const F& f) {
   }
 }
 
+// x, y, z (10 bits each) interleaved, x in the lowest bit.
+std::uint32_t mortonCode(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  auto spread = [](std::uint32_t a) {  // bit k of a to bit 3k
+    a &= 0x3FF;
+    a = (a | a << 16) & 0x030000FF;
+    a = (a | a << 8) & 0x0300F00F;
+    a = (a | a << 4) & 0x030C30C3;
+    a = (a | a << 2) & 0x09249249;
+    return a;
+  };
+  return spread(x) | spread(y) << 1 | spread(z) << 2;
+}
+
+// Sorts by key, least significant byte first (four passes); stable.
+void radixSort(std::vector<std::pair<std::uint32_t, std::uint32_t>>& items) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> other(items.size());
+  for (int shift = 0; shift < 32; shift += 8) {
+    std::array<std::size_t, 257> start{};
+    for (const auto& item : items) ++start[((item.first >> shift) & 0xFF) + 1];
+    for (int b = 0; b < 256; ++b) start[b + 1] += start[b];
+    for (const auto& item : items) other[start[(item.first >> shift) & 0xFF]++] = item;
+    items.swap(other);
+  }
+}
+
 }  // namespace
 
 RayHit castRayBruteForce(const SurfaceMesh& mesh, const Vec3& origin, const Vec3& direction) {
@@ -42,38 +67,46 @@ RayHit castRayBruteForce(const SurfaceMesh& mesh, const Vec3& origin, const Vec3
 }
 
 TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
+  const std::size_t triangles = mesh.nHalfedges() - 2 * std::size_t(mesh.nFaces());  // a face of degree d has d − 2
+  corners_.reserve(3 * triangles), face_.reserve(triangles);
   forEachFanTriangle(mesh, [&](Index face, Index a, Index b, Index c) {
     corners_.insert(corners_.end(), {a, b, c});
     face_.push_back(face);
   });
   const std::uint32_t n = std::uint32_t(face_.size());
+  // The triangles in the order of their centroids along a Morton (Z-order) curve; halving a run of
+  // that order splits it in space, so the tree is built by halving runs: no per-node partitioning
+  // (median splits took 0.5–0.8 s on a million triangles natively, more in the browser).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> keyed(n);
+  {
+    Vec3 lo(INFINITY), hi(-INFINITY);  // the vertices' box holds the centroids
+    for (const Vec3& p : mesh.positions()) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    const Vec3 scale = 1023.0 / glm::max(hi - lo, Vec3(1e-300));  // 10 bits an axis: enough to order picking's boxes
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const Vec3 centroid = (mesh.position(corners_[3 * i]) + mesh.position(corners_[3 * i + 1]) + mesh.position(corners_[3 * i + 2])) / 3.0;
+      const Vec3 q = glm::clamp((centroid - lo) * scale, Vec3(0.0), Vec3(1023.0));
+      keyed[i] = {mortonCode(std::uint32_t(q.x), std::uint32_t(q.y), std::uint32_t(q.z)), i};
+    }
+  }
+  radixSort(keyed);
   order_.resize(n);
-  for (std::uint32_t i = 0; i < n; ++i) order_[i] = i;
+  for (std::uint32_t i = 0; i < n; ++i) order_[i] = keyed[i].second;
+  keyed = {};
   leafOf_.assign(n, 0);
-  std::vector<Vec3> centroid(n);
-  for (std::uint32_t i = 0; i < n; ++i)
-    centroid[i] = (mesh.position(corners_[3 * i]) + mesh.position(corners_[3 * i + 1]) + mesh.position(corners_[3 * i + 2])) / 3.0;
   nodes_.reserve(2 * (n / 2 + 1));
   nodes_.push_back(Node{Vec3(0.0), Vec3(0.0), 0, n, 0, ~0u});
-  // Split each node at the median centroid of its longest axis, until 4 triangles or fewer remain.
+  // Halve each node's run until 4 triangles or fewer remain.
   std::vector<std::uint32_t> work{0};
   while (!work.empty()) {
     const std::uint32_t i = work.back();
     work.pop_back();
-    Node node = nodes_[i];
+    const Node node = nodes_[i];
     if (node.count <= 4) {
       fitLeaf(mesh, nodes_[i]);
       for (std::uint32_t k = node.first; k < node.first + node.count; ++k) leafOf_[order_[k]] = i;
       continue;
     }
-    Vec3 lo(INFINITY), hi(-INFINITY);
-    for (std::uint32_t k = node.first; k < node.first + node.count; ++k) lo = glm::min(lo, centroid[order_[k]]), hi = glm::max(hi, centroid[order_[k]]);
-    const Vec3 extent = hi - lo;
-    const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
-    const std::uint32_t half = node.count / 2;
-    auto* begin = order_.data() + node.first;
-    std::nth_element(begin, begin + half, begin + node.count, [&](std::uint32_t a, std::uint32_t b) { return centroid[a][axis] < centroid[b][axis]; });
-    const std::uint32_t left = std::uint32_t(nodes_.size());
+    const std::uint32_t half = node.count / 2, left = std::uint32_t(nodes_.size());
     nodes_.push_back(Node{Vec3(0.0), Vec3(0.0), node.first, half, 0, i});
     nodes_.push_back(Node{Vec3(0.0), Vec3(0.0), node.first + half, node.count - half, 0, i});
     nodes_[i].count = 0, nodes_[i].left = left;

@@ -23,7 +23,7 @@ RayHit castRayBruteForce(const SurfaceMesh& mesh, const Vec3& origin, const Vec3
 
 class TriangleBvh {
 public:
-  //! Builds the hierarchy over mesh's fan triangles (median splits, up to 4 triangles a leaf).
+  //! Builds the hierarchy over mesh's fan triangles (runs of their Morton order halved, up to 4 triangles a leaf).
   explicit TriangleBvh(const SurfaceMesh& mesh);
   //! The first hit of the ray origin + t · direction, t > 0: the brute force's answer, faster.
   RayHit cast(const SurfaceMesh& mesh, const Vec3& origin, const Vec3& direction) const;
