@@ -102,7 +102,7 @@ TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
     work.pop_back();
     const Node node = nodes_[i];
     if (node.count <= 4) {
-      fitLeaf(mesh, nodes_[i]);
+      nodes_[i].lo = Vec3(INFINITY), nodes_[i].hi = Vec3(-INFINITY);
       for (std::uint32_t k = node.first; k < node.first + node.count; ++k) leafOf_[order_[k]] = i;
       continue;
     }
@@ -112,6 +112,12 @@ TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
     nodes_[i].count = 0, nodes_[i].left = left;
     work.push_back(left);
     work.push_back(left + 1);
+  }
+  // Leaf boxes, triangle by triangle: the vertices are read in face order, near one another in memory,
+  // where a leaf's own vertices are scattered over it.
+  for (std::uint32_t t = 0; t < n; ++t) {
+    Node& leaf = nodes_[leafOf_[t]];
+    for (int j = 0; j < 3; ++j) leaf.lo = glm::min(leaf.lo, mesh.position(corners_[3 * t + j])), leaf.hi = glm::max(leaf.hi, mesh.position(corners_[3 * t + j]));
   }
   // Inner boxes, children before parents: children always come after their parent in nodes_.
   for (std::size_t i = nodes_.size(); i-- > 0;)
