@@ -351,8 +351,8 @@ template <unsigned Mask>
 // The normals of the vertices [vBegin, vEnd) from `sums`, which hold the sums of the vertices from
 // `first` on; unitOrUndefined's arithmetic without its branches, except for the rare sums whose
 // squared length is out of its one-square-root range (zero ones: undefined normals). Each vertex's
-// sums are cleared once read (`clear`): the pass's next call then needs no separate zeroing pass over
-// them, which on a large mesh costs as much as a scheme (the lines are in cache here, not there).
+// sums are cleared once read (`clear`): the pass's next call then needs no zeroing pass over them
+// (the lines are in cache here; such a pass was 5-10% of the five's time on a million faces).
 template <unsigned Mask>
 [[gnu::always_inline]] inline void normalizeSums(double* sums, Index first, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out, bool clear) {
   auto squaredLength = [](const double* t) { return (t[0] * t[0] + t[1] * t[1]) + t[2] * t[2]; };  // glm::dot's order
