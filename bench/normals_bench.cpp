@@ -2,7 +2,8 @@
 // threads), a local update, on a 1,310,720-face icosphere and a 1,048,576-face torus; and, where
 // Debian's libopenmesh-dev is installed, OpenMesh 9 on the same meshes. Each case reports `x_floor`,
 // its time over the plain loop's measured in the same process (the machines are noisy: ratios travel
-// better than milliseconds). Also the OBJ reader on the icosphere. Run build/native/bin/normals_bench.
+// better than milliseconds). Also the OBJ reader on the icosphere, and the app's picking hierarchy
+// (its build, and one cast). Run build/native/bin/normals_bench.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include "normals.h"
 #include "obj_io.h"
 #include "random.h"
+#include "ray_cast.h"
 #include "shapes.h"
 #include "surfaces.h"
 
@@ -144,6 +146,23 @@ void ReadObj(benchmark::State& state) {
   state.counters["MB"] = double(text.size()) / 1e6;
 }
 
+// The picking hierarchy the app builds when a mesh loads.
+void BuildBvh(benchmark::State& state) {
+  const auto& m = mesh(int(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(ddg::TriangleBvh(m).nodeCount());
+}
+
+// One pick: a ray from a random point in front of the mesh, roughly towards it (seeded).
+void CastRay(benchmark::State& state) {
+  const auto& m = mesh(int(state.range(0)));
+  const ddg::TriangleBvh bvh(m);
+  ddg::Random rng(3);
+  for (auto _ : state) {
+    const ddg::Vec3 origin(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), 5.0), direction(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), -1.0);
+    benchmark::DoNotOptimize(bvh.cast(m, origin, direction).t);
+  }
+}
+
 #ifdef NL_HAVE_OPENMESH
 struct OpenMeshTraits : OpenMesh::DefaultTraits {
   using Point = OpenMesh::Vec3d;
@@ -194,4 +213,6 @@ BENCHMARK(OneScheme)->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4}, {1, 2}})->Unit(bench
 BENCHMARK(FiveInOneCall)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(LocalUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ReadObj)->Arg(17)->Arg(6)->Unit(benchmark::kMillisecond);
+BENCHMARK(BuildBvh)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(CastRay)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
