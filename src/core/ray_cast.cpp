@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 
 #include <glm/geometric.hpp>
 
@@ -74,9 +75,10 @@ TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
     face_.push_back(face);
   });
   const std::uint32_t n = std::uint32_t(face_.size());
-  // The triangles in the order of their centroids along a Morton (Z-order) curve; halving a run of
-  // that order splits it in space, so the tree is built by halving runs: no per-node partitioning
-  // (median splits took 0.5–0.8 s on a million triangles natively, more in the browser).
+  // The triangles in the order of their centroids along a Morton (Z-order) curve: a node is a run of
+  // that order, and cutting the run where its codes' highest differing bit changes cuts it in space,
+  // with no per-node partitioning (median splits took 0.5–0.8 s on a million triangles natively,
+  // more in the browser).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> keyed(n);
   {
     Vec3 lo(INFINITY), hi(-INFINITY);  // the vertices' box holds the centroids
@@ -91,11 +93,10 @@ TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
   radixSort(keyed);
   order_.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) order_[i] = keyed[i].second;
-  keyed = {};
   leafOf_.assign(n, 0);
   nodes_.reserve(2 * (n / 2 + 1));
   nodes_.push_back(Node{Vec3(0.0), Vec3(0.0), 0, n, 0, ~0u});
-  // Halve each node's run until 4 triangles or fewer remain.
+  // Split each node's run until 4 triangles or fewer remain.
   std::vector<std::uint32_t> work{0};
   while (!work.empty()) {
     const std::uint32_t i = work.back();
@@ -106,13 +107,23 @@ TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
       for (std::uint32_t k = node.first; k < node.first + node.count; ++k) leafOf_[order_[k]] = i;
       continue;
     }
-    const std::uint32_t half = node.count / 2, left = std::uint32_t(nodes_.size());
+    // Split where the run's codes first differ in their highest differing bit (a cut through space),
+    // or in half where they are all equal.
+    std::uint32_t half = node.count / 2;
+    const std::uint32_t a = keyed[node.first].first, b = keyed[node.first + node.count - 1].first;
+    if (a != b) {
+      const std::uint32_t bit = 1u << (31 - std::countl_zero(a ^ b));
+      const auto* begin = keyed.data() + node.first;
+      half = std::uint32_t(std::partition_point(begin, begin + node.count, [&](const auto& k) { return (k.first & bit) == 0; }) - begin);
+    }
+    const std::uint32_t left = std::uint32_t(nodes_.size());
     nodes_.push_back(Node{Vec3(0.0), Vec3(0.0), node.first, half, 0, i});
     nodes_.push_back(Node{Vec3(0.0), Vec3(0.0), node.first + half, node.count - half, 0, i});
     nodes_[i].count = 0, nodes_[i].left = left;
     work.push_back(left);
     work.push_back(left + 1);
   }
+  keyed = {};
   // Leaf boxes, triangle by triangle: the vertices are read in face order, near one another in memory,
   // where a leaf's own vertices are scattered over it.
   for (std::uint32_t t = 0; t < n; ++t) {

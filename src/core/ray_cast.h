@@ -23,7 +23,8 @@ RayHit castRayBruteForce(const SurfaceMesh& mesh, const Vec3& origin, const Vec3
 
 class TriangleBvh {
 public:
-  //! Builds the hierarchy over mesh's fan triangles (runs of their Morton order halved, up to 4 triangles a leaf).
+  //! Builds the hierarchy over mesh's fan triangles (runs of their Morton order cut at the codes'
+  //! highest differing bit, up to 4 triangles a leaf).
   explicit TriangleBvh(const SurfaceMesh& mesh);
   //! The first hit of the ray origin + t · direction, t > 0: the brute force's answer, faster.
   RayHit cast(const SurfaceMesh& mesh, const Vec3& origin, const Vec3& direction) const;
