@@ -40,6 +40,18 @@ TEST(RayCast, TheHierarchyFindsTheBruteForcesHit) {
   expectSameHits(quads, TriangleBvh(quads), 2, 1000);
 }
 
+TEST(RayCast, TrianglesSharingOneMortonCellStillFindTheHit) {
+  // A far isolated vertex stretches the box the centroids are quantised in: every triangle of the
+  // sphere falls in the same few cells (equal codes), and runs of equal codes are halved instead.
+  PolygonSoup s = icosphere(3);
+  test::jitter(s, 0.02, 7);
+  s.positions.push_back(Vec3(1e6, -1e6, 1e6));
+  const SurfaceMesh m{s};
+  const TriangleBvh bvh(m);
+  EXPECT_GT(bvh.nodeCount(), 100u);
+  expectSameHits(m, bvh, 8, 1000);
+}
+
 TEST(RayCast, RefittingAfterMovesKeepsTheHitsExact) {
   SurfaceMesh m{icosphere(3)};
   TriangleBvh bvh(m);
