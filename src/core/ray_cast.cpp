@@ -126,10 +126,7 @@ TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
   keyed = {};
   // Leaf boxes, triangle by triangle: the vertices are read in face order, near one another in memory,
   // where a leaf's own vertices are scattered over it.
-  for (std::uint32_t t = 0; t < n; ++t) {
-    Node& leaf = nodes_[leafOf_[t]];
-    for (int j = 0; j < 3; ++j) leaf.lo = glm::min(leaf.lo, mesh.position(corners_[3 * t + j])), leaf.hi = glm::max(leaf.hi, mesh.position(corners_[3 * t + j]));
-  }
+  for (std::uint32_t t = 0; t < n; ++t) growBox(mesh, nodes_[leafOf_[t]], t);
   // Inner boxes, children before parents: children always come after their parent in nodes_.
   for (std::size_t i = nodes_.size(); i-- > 0;)
     if (nodes_[i].count == 0) {
@@ -138,10 +135,13 @@ TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
     }
 }
 
+void TriangleBvh::growBox(const SurfaceMesh& mesh, Node& n, std::uint32_t triangle) const {
+  for (int j = 0; j < 3; ++j) n.lo = glm::min(n.lo, mesh.position(corners_[3 * triangle + j])), n.hi = glm::max(n.hi, mesh.position(corners_[3 * triangle + j]));
+}
+
 void TriangleBvh::fitLeaf(const SurfaceMesh& mesh, Node& n) const {
   n.lo = Vec3(INFINITY), n.hi = Vec3(-INFINITY);
-  for (std::uint32_t k = n.first; k < n.first + n.count; ++k)
-    for (int j = 0; j < 3; ++j) n.lo = glm::min(n.lo, mesh.position(corners_[3 * order_[k] + j])), n.hi = glm::max(n.hi, mesh.position(corners_[3 * order_[k] + j]));
+  for (std::uint32_t k = n.first; k < n.first + n.count; ++k) growBox(mesh, n, order_[k]);
 }
 
 RayHit TriangleBvh::cast(const SurfaceMesh& mesh, const Vec3& origin, const Vec3& direction) const {
