@@ -23,16 +23,13 @@ namespace ddg {
   const double num = wide ? a - b : a, den = wide ? a + b : b;
   const double z = num / (den > 0.0 ? den : 1.0);  // a select, not a branch: keeps the loop vectorisable
   const double s = z * z;
-  double p = 0.021135373157693246;
-  p = p * s - 0.043480522157164622;
-  p = p * s + 0.056883492268090106;
-  p = p * s - 0.066402339304294081;
-  p = p * s + 0.076899534963068575;
-  p = p * s - 0.090907730748084142;
-  p = p * s + 0.11111106180455946;
-  p = p * s - 0.14285714180976467;
-  p = p * s + 0.19999999998855111;
-  p = p * s - 0.33333333333328441;
+  // Estrin's scheme: the same polynomial as pairs (c_k + c_{k+1} s) joined by s², s⁴, s⁸ — a
+  // dependency chain of 7 operations instead of Horner's 18.
+  const double s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
+  const double q0 = -0.33333333333328441 + 0.19999999998855111 * s, q1 = -0.14285714180976467 + 0.11111106180455946 * s;
+  const double q2 = -0.090907730748084142 + 0.076899534963068575 * s, q3 = -0.066402339304294081 + 0.056883492268090106 * s;
+  const double q4 = -0.043480522157164622 + 0.021135373157693246 * s;
+  const double p = ((q0 + q1 * s2) + (q2 + q3 * s2) * s4) + q4 * s8;
   double r = z + z * (s * p);  // atan z; the leading coefficient 1 is exact
   r = wide ? kPiOver4 + (r + kPiOver4Low) : r;
   r = steep ? kPiOver2 - r + kPiOver2Low : r;
