@@ -37,15 +37,24 @@ try {
   const readMs = await page.evaluate(async () => { const t0 = performance.now(); await window.normalsLab.loadShipped('large.obj'); return performance.now() - t0; });
   const loaded = await state();
   if (!loaded.mesh.startsWith('file:large')) throw new Error(`not loaded: ${loaded.error}`);
+  // A point of the view over the mesh: the centre first, then outwards along the middle row (the
+  // centre of a torus is its hole).
+  const overMesh = async () => {
+    for (const dx of [0, 60, -60, 120, -120, 180, -180, 240, -240]) {
+      await page.mouse.move(745 + dx, 375);
+      await frames(2);
+      if ((await state()).hoverVertex !== null) return 745 + dx;
+    }
+    throw new Error('no point of the middle row is over the mesh');
+  };
   const drag = async () => {
-    await page.mouse.move(745, 375);
-    await frames(2);
+    const x = await overMesh();
     const v = (await state()).hoverVertex;
     await page.mouse.down();
     await frames(1);
     let slowest = 0, normals = 0;
     for (let k = 1; k <= 10; ++k) {
-      await page.mouse.move(745 + 2 * k, 375 - k);
+      await page.mouse.move(x + 2 * k, 375 - k);
       await frames(1);
       const s = await state();
       slowest = Math.max(slowest, s.moveMs), normals = Math.max(normals, s.localUpdateMs);
