@@ -11,6 +11,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(NL_BUILD_TESTS "Build the tests" ON)
 option(NL_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
+# OFF compiles the kernels for the baseline x86-64 only (two doubles a vector, as WebAssembly's
+# SIMD128): the native side of a same-width comparison with the WASM build.
+option(NL_KERNEL_CLONES "Compile the triangle kernels for AVX-512 and AVX2 too (x86-64, GCC)" ON)
 set(NL_SHARED_MESHES "${CMAKE_SOURCE_DIR}/../shared/meshes" CACHE PATH "Real meshes for tests (not part of the project)")
 
 # Third-party headers. Under Emscripten /usr/include must never be on the include path (glibc's

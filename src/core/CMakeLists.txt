@@ -23,6 +23,9 @@ target_compile_options(ddg_core PRIVATE -fno-trapping-math -fno-math-errno)
 # AVX-512 clone of the kernels does), which rounds once instead of twice: the kernels' vector and
 # one-face code, and every machine, must agree to the bit.
 target_compile_options(ddg_core PRIVATE -ffp-contract=off)
+if(NOT NL_KERNEL_CLONES)
+  target_compile_definitions(ddg_core PRIVATE NL_NO_KERNEL_CLONES)
+endif()
 if(EMSCRIPTEN)
   # WASM SIMD (128-bit: two doubles) for the same vectorised loops; one thread (no pthreads build,
   # which would need cross-origin isolation headers from every server that hosts the page).

@@ -393,8 +393,8 @@ template <unsigned Mask>
 // computed); any other is computed with all schemes and the others dropped. On x86-64 with GCC the
 // functions below are compiled three times, for AVX-512, AVX2 and the baseline, and picked when the
 // program loads: 8, 4 or 2 faces at once, with the same bits (the core is built without FMA
-// contraction).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+// contraction). -DNL_KERNEL_CLONES=OFF keeps the baseline only.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) && !defined(NL_NO_KERNEL_CLONES)
 #define NL_TARGET_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]
 #else
 #define NL_TARGET_CLONES
