@@ -272,6 +272,43 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   ASSERT_EQ(out[2].normal, reference[2].normal);
 }
 
+TEST(Normals, AWorkspaceKeepsWhoOwnsWhichVerticesPerMeshNotPerSize) {
+  // The threads' shares of the vertices are found once per connectivity: two meshes of the same size
+  // whose vertices are numbered differently need their own, and a moved vertex or a copy keeps them.
+  PolygonSoup s = icosphere(6);
+  test::jitter(s, 0.002, 47);
+  Random rng(53);
+  std::vector<Index> to(s.positions.size());
+  for (Index v = 0; v < to.size(); ++v) to[v] = v;
+  for (Index v = Index(to.size()) - 1; v > 0; --v) std::swap(to[v], to[rng.next() % (v + 1)]);
+  PolygonSoup renumbered = s;
+  for (Index v = 0; v < s.positions.size(); ++v) renumbered.positions[to[v]] = s.positions[v];
+  for (Index& i : renumbered.faceVertices) i = to[i];
+  SurfaceMesh m{s};
+  const SurfaceMesh other{renumbered};
+  using S = Scheme;
+  NormalsWorkspace ws;
+  std::array<VertexNormals, kSchemeCount> out;
+  auto expectThePass = [&](const SurfaceMesh& mesh, const char* what) {
+    const auto reference = allVertexNormals(mesh);
+    vertexNormalsInto(mesh, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 2);
+    ASSERT_EQ(ws.threads, threadsStarted(2));
+    for (std::size_t k = 0; k < 5; ++k) {
+      ASSERT_EQ(out[k].defined, reference[k].defined) << what << ", " << schemeId(kSchemes[k]);
+      ASSERT_EQ(out[k].normal, reference[k].normal) << what << ", " << schemeId(kSchemes[k]);
+    }
+  };
+  expectThePass(m, "first mesh");
+  expectThePass(other, "renumbered, same size");
+  expectThePass(m, "first mesh again");
+  m.setPosition(to[0] % m.nVertices(), m.position(to[0] % m.nVertices()) * 1.01);
+  expectThePass(m, "a vertex moved");
+  const SurfaceMesh copy = m;
+  EXPECT_EQ(copy.connectivityId(), m.connectivityId());
+  EXPECT_NE(other.connectivityId(), m.connectivityId());
+  expectThePass(copy, "a copy");
+}
+
 TEST(Normals, TheFiveInOneCallStayWithinTwiceTheMeshAndItsNormals) {
   // The speed issue's memory bound: what the pass holds (its sums and the normals it writes) is at
   // most twice the positions, the faces and one normal array per scheme, on one thread or two.

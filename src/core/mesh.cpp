@@ -1,6 +1,7 @@
 #include "mesh.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -46,6 +47,8 @@ SurfaceMesh::SurfaceMesh(PolygonSoup soup)
     throw std::invalid_argument("SurfaceMesh: faceStart does not describe faceVertices");
   const Index nF = nFaces();
   if (nF == 0) throw MeshError(MeshError::Kind::NoFaces, -1, -1, "the mesh has no faces");
+  static std::atomic<std::uint64_t> built{0};  // meshes may be built on several threads at once
+  connectivityId_ = ++built;
 
   for (Index v = 0; v < nV; ++v) {
     if (!isFinite(positions_[v]))

@@ -118,6 +118,10 @@ public:
   //! The face list this mesh was built from (for writing it back out).
   PolygonSoup soup() const;
 
+  //! Names this mesh's connectivity, which never changes once built: distinct for every mesh built,
+  //! kept by its copies, so that data derived from the connectivity alone can be cached by it.
+  std::uint64_t connectivityId() const { return connectivityId_; }
+
 private:
   std::vector<Vec3> positions_;
   std::vector<Index> faceVertices_;
@@ -127,6 +131,7 @@ private:
   std::vector<Index> cornerStart_;
   std::vector<Index> corners_;
   Index nEdges_ = 0;
+  std::uint64_t connectivityId_ = 0;
 };
 
 }  // namespace ddg

@@ -577,14 +577,17 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   ws.sumsZero = false;
   ws.triangleSums.resize(stride * (std::size_t(nV) + threads));  // and a sink slot per thread
   ws.threads = threads;
+  // Who owns which vertices depends on the connectivity alone: found once per mesh and thread count
+  // (1.4-2 ms a call on a million faces, 14-19% of equally weighted on two threads).
   const Index runs = (nV + kOwnerRun - 1) / kOwnerRun;
-  if (threads > 1) ws.owner.resize(runs);
+  const bool ownersKnown = threads == 1 || (ws.ownersOf == mesh.connectivityId() && ws.ownersThreads == threads);
   // The faces each thread looks at, as found by each part of the vertices: [part p][thread u].
-  std::vector<std::pair<Index, Index>> window(std::size_t(threads) * threads, {nF, 0});
+  std::vector<std::pair<Index, Index>> window;
+  if (!ownersKnown) ws.ownersOf = 0, ws.owner.resize(runs), window.assign(std::size_t(threads) * threads, {nF, 0});
   auto prepare = [&](unsigned t) {
     if (faceNormals)
       for (Index f = shareStart(nF, t, threads); f < shareStart(nF, t + 1, threads); ++f) ws.faceNormals[f] = faceFrame(mesh, f).normal;
-    if (threads == 1) return;
+    if (ownersKnown) return;
     for (Index r = shareStart(runs, t, threads); r < shareStart(runs, t + 1, threads); ++r) {
       Index first = nF, last = 0;  // the run's first and last face (corners are listed in face order; a triangle's corners are 3f, 3f+1, 3f+2)
       for (Index v = r * kOwnerRun; v < std::min(nV, (r + 1) * kOwnerRun); ++v)
@@ -595,16 +598,19 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
       if (first < nF) b = std::min(b, first), e = std::max(e, last + 1);
     }
   };
-  auto scatter = [&](unsigned t) {
-    CornerShare share{0, nF};
-    if (threads > 1) {
-      share.fBegin = nF, share.fEnd = 0;
+  if (faceNormals || !ownersKnown) onThreads(threads, prepare);
+  if (!ownersKnown) {
+    ws.faceShare.assign(threads, {nF, 0});
+    for (unsigned t = 0; t < threads; ++t)
       for (unsigned p = 0; p < threads; ++p) {
         const auto [b, e] = window[std::size_t(p) * threads + t];
-        share.fBegin = std::min(share.fBegin, b), share.fEnd = std::max(share.fEnd, e);
+        ws.faceShare[t].first = std::min(ws.faceShare[t].first, b), ws.faceShare[t].second = std::max(ws.faceShare[t].second, e);
       }
-      share.owner = ws.owner.data(), share.thread = std::uint8_t(t), share.sink = nV + t;
-    }
+    ws.ownersOf = mesh.connectivityId(), ws.ownersThreads = threads;
+  }
+  auto scatter = [&](unsigned t) {
+    CornerShare share{0, nF};
+    if (threads > 1) share = {ws.faceShare[t].first, ws.faceShare[t].second, ws.owner.data(), std::uint8_t(t), nV + t};
     scatterTriangles(mesh, mask, share, ws.triangleSums.data(), faceNormals ? ws.faceNormals.data() : nullptr);
   };
   const NormalsView view(out, 0);
@@ -612,7 +618,6 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
     normalizeSums(mask, ws.triangleSums.data(), shareStart(nV, t, threads), shareStart(nV, t + 1, threads), view);
     std::fill_n(ws.triangleSums.begin() + std::ptrdiff_t(stride * (nV + t)), stride, 0.0);  // the sink
   };
-  onThreads(threads, prepare);
   onThreads(threads, scatter);
   onThreads(threads, normalize);
   ws.sumsZero = true;
