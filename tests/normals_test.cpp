@@ -208,6 +208,21 @@ unsigned threadsStarted([[maybe_unused]] unsigned threads) {
 #endif
 }
 
+// The soup with its vertices numbered at random (vertex v becomes to[v]) and `isolated` more vertices
+// at (7, 7, 7) that no face uses.
+PolygonSoup renumbered(const PolygonSoup& s, std::uint64_t seed, Index isolated, std::vector<Index>& to) {
+  Random rng(seed);
+  to.resize(s.positions.size() + isolated);
+  for (Index v = 0; v < to.size(); ++v) to[v] = v;
+  for (Index v = Index(to.size()) - 1; v > 0; --v) std::swap(to[v], to[rng.next() % (v + 1)]);
+  PolygonSoup out;
+  out.positions.resize(to.size(), Vec3(7.0));
+  for (Index v = 0; v < s.positions.size(); ++v) out.positions[to[v]] = s.positions[v];
+  out.faceStart = s.faceStart;
+  for (Index i : s.faceVertices) out.faceVertices.push_back(to[i]);
+  return out;
+}
+
 TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   // Large enough (81,920 faces) for the pass to start two threads (32,768 faces each at least);
   // jittered so that the vertices' sums differ in every digit. Faces with corners of both threads'
@@ -242,15 +257,8 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   }
   // Vertices numbered at random, and two isolated ones: most faces now have corners of both threads'
   // vertices, and are computed by both.
-  Random rng(43);
-  std::vector<Index> to(s.positions.size() + 2);
-  for (Index v = 0; v < to.size(); ++v) to[v] = v;
-  for (Index v = Index(to.size()) - 1; v > 0; --v) std::swap(to[v], to[rng.next() % (v + 1)]);
-  PolygonSoup shuffled;
-  shuffled.positions.resize(to.size(), Vec3(7.0));
-  for (Index v = 0; v < s.positions.size(); ++v) shuffled.positions[to[v]] = s.positions[v];
-  shuffled.faceStart = s.faceStart;
-  for (Index i : s.faceVertices) shuffled.faceVertices.push_back(to[i]);
+  std::vector<Index> to;
+  const PolygonSoup shuffled = renumbered(s, 43, 2, to);
   // Each pass leaves its sums zero for the next (which does not clear them): the calls above changed
   // the stride and the thread count between them, and the one below has more vertices.
   EXPECT_TRUE(ws.sumsZero);
@@ -277,15 +285,9 @@ TEST(Normals, AWorkspaceKeepsWhoOwnsWhichVerticesPerMeshNotPerSize) {
   // whose vertices are numbered differently need their own, and a moved vertex or a copy keeps them.
   PolygonSoup s = icosphere(6);
   test::jitter(s, 0.002, 47);
-  Random rng(53);
-  std::vector<Index> to(s.positions.size());
-  for (Index v = 0; v < to.size(); ++v) to[v] = v;
-  for (Index v = Index(to.size()) - 1; v > 0; --v) std::swap(to[v], to[rng.next() % (v + 1)]);
-  PolygonSoup renumbered = s;
-  for (Index v = 0; v < s.positions.size(); ++v) renumbered.positions[to[v]] = s.positions[v];
-  for (Index& i : renumbered.faceVertices) i = to[i];
+  std::vector<Index> to;
   SurfaceMesh m{s};
-  const SurfaceMesh other{renumbered};
+  const SurfaceMesh other{renumbered(s, 53, 0, to)};
   using S = Scheme;
   NormalsWorkspace ws;
   std::array<VertexNormals, kSchemeCount> out;
@@ -301,7 +303,7 @@ TEST(Normals, AWorkspaceKeepsWhoOwnsWhichVerticesPerMeshNotPerSize) {
   expectThePass(m, "first mesh");
   expectThePass(other, "renumbered, same size");
   expectThePass(m, "first mesh again");
-  m.setPosition(to[0] % m.nVertices(), m.position(to[0] % m.nVertices()) * 1.01);
+  m.setPosition(to[0], m.position(to[0]) * 1.01);
   expectThePass(m, "a vertex moved");
   const SurfaceMesh copy = m;
   EXPECT_EQ(copy.connectivityId(), m.connectivityId());
