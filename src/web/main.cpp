@@ -819,13 +819,17 @@ void colorBar() {
 
 void panel() {
   // Layout sizes follow the UI scale (projector setting × device pixel ratio), as the font does.
-  const float k = ImGui::GetIO().FontGlobalScale;
+  const float k = lab.uiScale * lab.pixelRatio;
   static float laidOutFor = 0.0f;
   const ImGuiCond relayout = k != laidOutFor ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
   laidOutFor = k;
   ImGui::SetNextWindowPos(ImVec2(10 * k, 10 * k), relayout);
   ImGui::SetNextWindowSize(ImVec2(380 * k, 0), relayout);
   ImGui::Begin("Normals Lab");
+  // Text wraps at the panel's edge, and widgets leave room for their labels (the longest is the
+  // region tool's): nothing is cut off at any UI scale.
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
   ImGui::Text("%s: %u vertices, %u faces", lab.meshId.c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
   ImGui::TextDisabled("six schemes: %.1f ms per recompute; a vertex move %.3f ms (normals %.3f); glyphs %.1f ms", lab.recomputeMs, lab.moveMs,
                       lab.localUpdateMs, lab.glyphMs);
@@ -866,12 +870,17 @@ void panel() {
     if (!lab.shipped.empty()) {
       std::vector<const char*> names;
       for (const auto& n : lab.shipped) names.push_back(n.c_str());
+      // Narrow enough that its label and the Load button fit on the line at any UI scale.
+      const ImGuiStyle& style = ImGui::GetStyle();
+      const float load = ImGui::CalcTextSize("Load").x + 2 * style.FramePadding.x;
+      ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("teaching set").x - style.ItemInnerSpacing.x -
+                              style.ItemSpacing.x - load);
       ImGui::Combo("teaching set", &lab.shippedChoice, names.data(), int(names.size()));
       ImGui::SameLine();
       if (ImGui::Button("Load")) EM_ASM({ window.normalsLab.loadShipped(UTF8ToString($0)); }, lab.shipped[std::size_t(lab.shippedChoice)].c_str());
     }
-    ImGui::SameLine();
     if (ImGui::Button("Open OBJ...")) EM_ASM(window.normalsLab && window.normalsLab.openFilePicker(););
+    ImGui::SameLine();
     ImGui::TextDisabled("or drop an .obj file onto the page");
   }
 
@@ -993,6 +1002,8 @@ void panel() {
     if (ImGui::Button("Copy link to this view")) EM_ASM(navigator.clipboard && navigator.clipboard.writeText(location.href););
   }
   lab.panelRight = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x;
+  ImGui::PopItemWidth();
+  ImGui::PopTextWrapPos();
   ImGui::End();
 }
 
@@ -1009,6 +1020,31 @@ void resize() {
   }
 }
 
+// The UI drawn at `scale` canvas pixels per CSS pixel (projector setting × device pixel ratio): the
+// font rasterised at that size and the style's sizes scaled with it, where scaling a 13-pixel
+// atlas up blurred the text on high-DPI screens and projectors. The atlas is rebuilt only when the
+// scale passes an eighth (a slider drag rebuilds it a few times, not every frame); FontGlobalScale
+// covers the rest. Between ImGui_ImplOpenGL3_NewFrame (the GL objects exist) and ImGui::NewFrame.
+void applyUiScale(float scale) {
+  static float atlasScale = 0.0f;
+  const float steps = std::max(1.0f, std::round(scale * 8.0f)) / 8.0f;
+  ImGuiIO& io = ImGui::GetIO();
+  if (steps != atlasScale) {
+    atlasScale = steps;
+    io.Fonts->Clear();
+    ImFontConfig font;
+    font.SizePixels = 13.0f * steps;  // ProggyClean's own size, 13 pixels, times the scale
+    io.Fonts->AddFontDefault(&font);
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+    ImGuiStyle style;
+    ImGui::StyleColorsDark(&style);
+    style.ScaleAllSizes(steps);
+    ImGui::GetStyle() = style;
+  }
+  io.FontGlobalScale = scale / atlasScale;
+}
+
 void frame() {
   glfwPollEvents();
   resize();
@@ -1016,7 +1052,7 @@ void frame() {
   ImGui_ImplGlfw_NewFrame();
   ImGui::GetIO().DisplaySize = ImVec2(float(lab.width), float(lab.height));  // canvas pixels, as GLFW reports the mouse
   ImGui::GetIO().DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
-  ImGui::GetIO().FontGlobalScale = lab.uiScale * lab.pixelRatio;
+  applyUiScale(lab.uiScale * lab.pixelRatio);
   ImGui::NewFrame();
   handleInput();
   panel();
@@ -1193,7 +1229,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
-         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
          ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + number(lab.moveMs) + ",\"localUpdateMs\":" + number(lab.localUpdateMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + polygonJson + "}";
   return json.c_str();

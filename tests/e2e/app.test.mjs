@@ -188,7 +188,11 @@ try {
     await other.goto(base + '#mesh=icosphere:2:regular:1&ui=2.00');
     await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
     await other.evaluate(() => window.normalsLab.ready);
-    assert.equal((await other.evaluate(() => window.normalsLab.state())).uiScale, 2);
+    const scaled = await other.evaluate(() => window.normalsLab.state());
+    assert.equal(scaled.uiScale, 2);
+    // The font rasterised at twice its 13 pixels, not a 13-pixel atlas drawn twice as large (blurred).
+    assert.equal(scaled.fontPixels, 26);
+    assert.equal(scaled.fontScale, 1);
     await other.screenshot({ path: path.join(shots, 'presentation-scale.png') });
     await other.close();
   });
@@ -495,6 +499,8 @@ try {
     const size = () => hidpi.evaluate(() => [document.getElementById('canvas').width, document.getElementById('canvas').height]);
     await hidpi.waitForFunction(() => document.getElementById('canvas').width === 1600, null, { timeout: 30000 });
     assert.deepEqual(await size(), [1600, 1200]);
+    const sharp = await hidpi.evaluate(() => window.normalsLab.state());
+    assert.deepEqual([sharp.fontPixels, sharp.fontScale], [26, 1]);  // device pixels, as the canvas
     await hidpi.setViewportSize({ width: 640, height: 480 });
     await hidpi.waitForFunction(() => document.getElementById('canvas').width === 1280, null, { timeout: 30000 });
     assert.deepEqual(await size(), [1280, 960]);
