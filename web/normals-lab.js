@@ -120,6 +120,7 @@
     // null until the WebAssembly runtime is up (await normalsLab.ready for the first frame).
     state: () => (runtimeReady ? JSON.parse(Module.UTF8ToString(Module._nl_state())) : null),
     setScheme: (id) => Module.ccall('nl_set_scheme', 'number', ['string'], [id]) === 1,
+    setGlyphLength: (edges) => Module._nl_set_glyph_length(edges),
     loadShape: (id) => Module.ccall('nl_load_shape', 'number', ['string'], [id]) === 1,
     loadObj: (text, name = 'pasted.obj') => loadBytes(new TextEncoder().encode(text), name),
     loadFile,

@@ -61,6 +61,7 @@ struct Lab {
   int scheme = int(ddg::Scheme::AngleWeighted);
   bool wireframe = true, flat = false, glyphs = false, allGlyphs = false, heatmap = false;
   float glyphLength = 0.8f;  // × mean edge length
+  int glyphBuilds = 0;       // full glyph uploads (state(): the length slider causes none)
   int glyphStride = 1;
   int heatA = int(ddg::Scheme::EquallyWeighted), heatB = int(ddg::Scheme::AngleWeighted);
   float heatMax = 5.0f;
@@ -306,7 +307,9 @@ void updateAttributes() {
 }
 
 // Glyphs sit in fixed slots, one per (shown scheme, every glyphStride-th vertex), so that a drag
-// rewrites only the moved vertices' slots; an undefined normal's slot is a segment of length zero.
+// rewrites only the moved vertices' slots; an undefined normal's glyph has direction zero (a segment
+// of length zero). Each scheme's slots are one run, drawn in its colour; the length is the
+// renderer's uniform, so its slider rewrites no glyph.
 std::vector<std::size_t> glyphSchemes() {
   std::vector<std::size_t> shown;
   for (std::size_t s = 0; s < ddg::kSchemeCount; ++s)
@@ -314,12 +317,11 @@ std::vector<std::size_t> glyphSchemes() {
   return shown;
 }
 std::size_t glyphSlotsPerScheme() { return (lab.mesh->nVertices() + Index(lab.glyphStride) - 1) / Index(lab.glyphStride); }
-void glyphEnds(std::size_t s, Index v, float (&out)[12]) {
+void glyphOf(std::size_t s, Index v, float (&out)[kGlyphFloats]) {
   const auto& n = lab.normals[s];
-  const glm::vec3 c = kSchemeColors[s];
   const glm::vec3 p(lab.mesh->position(v) - lab.origin);
-  const glm::vec3 q = n.defined[v] ? p + float(lab.glyphLength * lab.meanEdge) * glm::vec3(n.normal[v]) : p;
-  const float ends[12] = {p.x, p.y, p.z, c.x, c.y, c.z, q.x, q.y, q.z, c.x, c.y, c.z};
+  const glm::vec3 d = n.defined[v] ? glm::vec3(n.normal[v]) : glm::vec3(0.0f);
+  const float ends[kGlyphFloats] = {p.x, p.y, p.z, d.x, d.y, d.z, p.x, p.y, p.z, d.x, d.y, d.z};
   std::copy(std::begin(ends), std::end(ends), out);
 }
 
@@ -327,13 +329,17 @@ void updateGlyphs() {
   const double t0 = emscripten_get_now();
   static std::vector<float> data;  // reused: a large mesh's glyphs are tens of megabytes
   data.clear();
-  float ends[12];
-  for (std::size_t s : glyphSchemes())
+  float glyph[kGlyphFloats];
+  std::vector<glm::vec3> colors;
+  for (std::size_t s : glyphSchemes()) {
+    colors.push_back(kSchemeColors[s]);
     for (Index v = 0; v < lab.mesh->nVertices(); v += Index(lab.glyphStride)) {
-      glyphEnds(s, v, ends);
-      data.insert(data.end(), std::begin(ends), std::end(ends));
+      glyphOf(s, v, glyph);
+      data.insert(data.end(), std::begin(glyph), std::end(glyph));
     }
-  lab.renderer.setGlyphs(data);
+  }
+  lab.renderer.setGlyphs(data, colors);
+  ++lab.glyphBuilds;
   lab.glyphsDirty = false;
   lab.glyphMs = emscripten_get_now() - t0;
 }
@@ -343,12 +349,12 @@ void updateGlyphsOf(const std::vector<Index>& vertices) {
   if (!lab.glyphs || lab.glyphsDirty) return;  // rebuilt in full before the next draw anyway
   const auto shown = glyphSchemes();
   const std::size_t perScheme = glyphSlotsPerScheme();
-  float ends[12];
+  float glyph[kGlyphFloats];
   for (Index v : vertices) {
     if (v % Index(lab.glyphStride)) continue;
     for (std::size_t k = 0; k < shown.size(); ++k) {
-      glyphEnds(shown[k], v, ends);
-      lab.renderer.updateGlyph(k * perScheme + v / Index(lab.glyphStride), ends);
+      glyphOf(shown[k], v, glyph);
+      lab.renderer.updateGlyph(k * perScheme + v / Index(lab.glyphStride), glyph);
     }
   }
 }
@@ -645,6 +651,11 @@ std::string hashState() {
     std::snprintf(ui, sizeof ui, "&ui=%.2f", lab.uiScale);
     h += ui;
   }
+  if (lab.glyphLength != 0.8f) {  // and so does the glyph length, in mean edge lengths
+    char glen[32];
+    std::snprintf(glen, sizeof glen, "&glen=%.2f", lab.glyphLength);
+    h += glen;
+  }
   return h;
 }
 
@@ -671,6 +682,7 @@ void applyHash(const std::string& hash) {
     else if (k == "hb") lab.heatB = std::clamp(std::atoi(v.c_str()), 0, kExact);
     else if (k == "cam") cam = v;
     else if (k == "ui") lab.uiScale = std::clamp(float(std::atof(v.c_str())), 0.75f, 3.0f);
+    else if (k == "glen") lab.glyphLength = std::clamp(float(std::atof(v.c_str())), 0.1f, 10.0f);
   }
   if (!lab.mesh || !meshLoaded) loadProcedural("icosphere:3:regular:1");
   if (lab.heatB == kExact && !lab.exact) lab.heatB = int(ddg::Scheme::AngleWeighted);
@@ -908,7 +920,7 @@ void panel() {
     if (ImGui::Checkbox("glyphs (G)", &lab.glyphs)) lab.glyphsDirty = true;
     ImGui::SameLine();
     if (ImGui::Checkbox("all schemes", &lab.allGlyphs)) lab.glyphsDirty = true;
-    if (ImGui::SliderFloat("glyph length", &lab.glyphLength, 0.1f, 10.0f, "%.1f edges", ImGuiSliderFlags_Logarithmic)) lab.glyphsDirty = true;
+    ImGui::SliderFloat("glyph length", &lab.glyphLength, 0.1f, 10.0f, "%.1f edges", ImGuiSliderFlags_Logarithmic);
     if (ImGui::SliderInt("every n-th vertex", &lab.glyphStride, 1, 64)) lab.glyphsDirty = true;
     ImGui::TextDisabled("magenta: undefined normal");
   }
@@ -1068,6 +1080,7 @@ void frame() {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   DrawSettings s;
   s.flat = lab.flat, s.wireframe = lab.wireframe, s.heatmap = lab.heatmap, s.glyphs = lab.glyphs;
+  s.glyphLength = float(lab.glyphLength * lab.meanEdge);
   s.heatRange = glm::vec2(0.0f, lab.heatMax);
   const Viewport vp = viewport();
   glViewport(GLint(vp.x0), 0, GLsizei(vp.width), GLsizei(vp.height));
@@ -1139,6 +1152,9 @@ EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, cons
   lab.error = message;
   return message.c_str();
 }
+
+//! Sets the glyphs' length, in mean edge lengths (clamped to the slider's 0.1-10).
+EMSCRIPTEN_KEEPALIVE void nl_set_glyph_length(double edges) { lab.glyphLength = std::clamp(float(edges), 0.1f, 10.0f); }
 
 //! Selects a scheme by CLI id; returns 0 for an unknown id.
 EMSCRIPTEN_KEEPALIVE int nl_set_scheme(const char* id) {
@@ -1229,7 +1245,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
-         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
          ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + number(lab.moveMs) + ",\"localUpdateMs\":" + number(lab.localUpdateMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + polygonJson + "}";
   return json.c_str();

@@ -48,13 +48,14 @@ void setCamera(GLuint program, const glm::mat4& view, const glm::mat4& projectio
 bool Renderer::init() {
   meshProgram_ = link(kShader_mesh_vert, kShader_mesh_frag);
   lineProgram_ = link(kShader_lines_vert, kShader_lines_frag);
-  if (!meshProgram_ || !lineProgram_) return false;
+  glyphProgram_ = link(kShader_glyphs_vert, kShader_lines_frag);
+  if (!meshProgram_ || !lineProgram_ || !glyphProgram_) return false;
   glGenVertexArrays(1, &meshVao_);
   glGenVertexArrays(1, &wireVao_);
   GLuint buffers[5];
   glGenBuffers(5, buffers);
   positionVbo_ = buffers[0], attributeVbo_ = buffers[1], triangleIbo_ = buffers[2], wireIbo_ = buffers[3], wireColorVbo_ = buffers[4];
-  initLines(glyphs_);
+  initLines(glyphs_);  // its attribute 1 is the direction, not a colour
   initLines(overlay_);
 
   glBindVertexArray(meshVao_);
@@ -99,19 +100,20 @@ void Renderer::setLines(Lines& l, const std::vector<glm::vec3>& points, const st
     const glm::vec3& c = colors[i / 2];
     data.insert(data.end(), {points[i].x, points[i].y, points[i].z, c.x, c.y, c.z});
   }
-  setLines(l, data);
-}
-
-void Renderer::setLines(Lines& l, const std::vector<float>& interleaved) {
   glBindBuffer(GL_ARRAY_BUFFER, l.vbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), GL_DYNAMIC_DRAW);
-  l.count = GLsizei(interleaved.size() / 6);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
+  l.count = GLsizei(points.size());
 }
 
-void Renderer::setGlyphs(const std::vector<float>& interleaved) { setLines(glyphs_, interleaved); }
-void Renderer::updateGlyph(std::size_t segment, const float (&ends)[12]) {
+void Renderer::setGlyphs(const std::vector<float>& glyphs, const std::vector<glm::vec3>& runColors) {
   glBindBuffer(GL_ARRAY_BUFFER, glyphs_.vbo);
-  glBufferSubData(GL_ARRAY_BUFFER, GLintptr(segment * sizeof ends), sizeof ends, ends);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(glyphs.size() * sizeof(float)), glyphs.data(), GL_DYNAMIC_DRAW);
+  glyphs_.count = GLsizei(glyphs.size() / kGlyphFloats);
+  glyphColors_ = runColors;
+}
+void Renderer::updateGlyph(std::size_t glyph, const float (&data)[kGlyphFloats]) {
+  glBindBuffer(GL_ARRAY_BUFFER, glyphs_.vbo);
+  glBufferSubData(GL_ARRAY_BUFFER, GLintptr(glyph * sizeof data), sizeof data, data);
 }
 void Renderer::setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) { setLines(overlay_, points, colors); }
 
@@ -179,9 +181,17 @@ void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const Dr
     glVertexAttrib3f(1, 0.12f, 0.12f, 0.14f);  // context state, not the VAO's: set it each time
     glDrawElements(GL_LINES, edgeIndexCount_, GL_UNSIGNED_INT, nullptr);
   }
-  if (s.glyphs && glyphs_.count > 0) {
+  if (s.glyphs && glyphs_.count > 0 && !glyphColors_.empty()) {
+    setCamera(glyphProgram_, view, projection);
+    glUniform1f(glGetUniformLocation(glyphProgram_, "uLength"), s.glyphLength);
     glBindVertexArray(glyphs_.vao);
-    glDrawArrays(GL_LINES, 0, glyphs_.count);
+    const GLsizei run = glyphs_.count / GLsizei(glyphColors_.size());
+    for (std::size_t k = 0; k < glyphColors_.size(); ++k) {
+      const glm::vec3& c = glyphColors_[k];
+      glUniform3f(glGetUniformLocation(glyphProgram_, "uColor"), c.x, c.y, c.z);
+      glDrawArrays(GL_LINES, 2 * GLint(k) * run, 2 * run);
+    }
+    glUseProgram(lineProgram_);  // the overlay below
   }
   if (overlay_.count > 0) {  // over everything: the arrows must show through the surface
     glDisable(GL_DEPTH_TEST);

@@ -13,7 +13,11 @@
 struct DrawSettings {
   bool flat = false, wireframe = true, heatmap = false, glyphs = false;
   glm::vec2 heatRange{0.0f, 1.0f};
+  float glyphLength = 1.0f;  // in the mesh's units
 };
+
+//! Floats per glyph: x y z of the vertex and of its unit normal (zero: no glyph), for each of its two ends.
+constexpr std::size_t kGlyphFloats = 12;
 
 class Renderer {
 public:
@@ -23,11 +27,11 @@ public:
   void setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin);
   //! Per-vertex shading attributes: normal, heatmap value, defined (1) or not (0).
   void setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined);
-  //! Glyph segments, interleaved as the GPU reads them: x y z r g b per end, two ends per segment.
-  void setGlyphs(const std::vector<float>& interleaved);
-  //! One glyph segment (12 floats, as above) rewritten in place.
-  void updateGlyph(std::size_t segment, const float (&ends)[12]);
-  //! Segments drawn over everything (the drag demo's gradient arrows), same layout as the glyphs.
+  //! Glyphs, kGlyphFloats each, in runs of one colour (a scheme's), drawn DrawSettings::glyphLength long.
+  void setGlyphs(const std::vector<float>& glyphs, const std::vector<glm::vec3>& runColors);
+  //! One glyph (as above) rewritten in place.
+  void updateGlyph(std::size_t glyph, const float (&data)[kGlyphFloats]);
+  //! Segments drawn over everything (the drag demo's gradient arrows): x y z r g b per end.
   void setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
   //! A moved vertex: its position, and its shading attributes, changed in place (no full upload).
   void updateVertex(ddg::Index v, const glm::vec3& position);
@@ -35,7 +39,7 @@ public:
   void draw(const glm::mat4& view, const glm::mat4& projection, const DrawSettings& s) const;
 
 private:
-  GLuint meshProgram_ = 0, lineProgram_ = 0;
+  GLuint meshProgram_ = 0, lineProgram_ = 0, glyphProgram_ = 0;
   GLuint meshVao_ = 0, positionVbo_ = 0, attributeVbo_ = 0, triangleIbo_ = 0;
   GLuint wireVao_ = 0, wireIbo_ = 0, wireColorVbo_ = 0;
   struct Lines {
@@ -44,8 +48,8 @@ private:
   };
   void initLines(Lines& l);
   void setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
-  void setLines(Lines& l, const std::vector<float>& interleaved);
-  Lines glyphs_, overlay_;
+  Lines glyphs_, overlay_;               // glyphs_.count counts glyphs, overlay_.count line ends
+  std::vector<glm::vec3> glyphColors_;   // a run of glyphs_.count / size() glyphs each
   GLsizei triangleIndexCount_ = 0, edgeIndexCount_ = 0;
   std::size_t vertexCount_ = 0;
 };

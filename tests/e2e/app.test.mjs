@@ -111,6 +111,15 @@ try {
     await page.waitForFunction(() => window.normalsLab.state().glyphs === true);
     const c = await shot('glyphs');
     assert.ok(differ(a, c), 'glyphs do not show');
+    // The glyph length is a uniform: longer glyphs, the same upload, and the link keeps the length.
+    const builds = (await state()).glyphBuilds;
+    await page.evaluate(() => window.normalsLab.setGlyphLength(2.5));
+    await page.waitForFunction(() => window.normalsLab.state().glyphLength === 2.5);
+    const longer = await shot('glyphs-longer');
+    assert.ok(differ(c, longer), 'a longer glyph length looks the same');
+    assert.equal((await state()).glyphBuilds, builds);
+    assert.match(await page.evaluate(() => location.hash), /&glen=2\.50/);
+    await page.evaluate(() => window.normalsLab.setGlyphLength(0.8));
     await page.keyboard.press('g');
     await page.waitForFunction(() => window.normalsLab.state().glyphs === false);
     const cam = async () => (await page.evaluate(() => location.hash)).match(/cam=([^&]*)/)[1];
