@@ -659,6 +659,9 @@ std::string hashState() {
   return h;
 }
 
+// v clamped to [lo, hi]; NaN (a link's "nan", a console call) gives `otherwise`, never NaN.
+float clampedOr(double v, float lo, float hi, float otherwise) { return std::isnan(v) ? otherwise : std::clamp(float(v), lo, hi); }
+
 void applyHash(const std::string& hash) {
   bool meshLoaded = false;
   std::string cam;
@@ -681,8 +684,8 @@ void applyHash(const std::string& hash) {
     else if (k == "ha") lab.heatA = std::clamp(std::atoi(v.c_str()), 0, kExact - 1);
     else if (k == "hb") lab.heatB = std::clamp(std::atoi(v.c_str()), 0, kExact);
     else if (k == "cam") cam = v;
-    else if (k == "ui") lab.uiScale = std::clamp(float(std::atof(v.c_str())), 0.75f, 3.0f);
-    else if (k == "glen") lab.glyphLength = std::clamp(float(std::atof(v.c_str())), 0.1f, 10.0f);
+    else if (k == "ui") lab.uiScale = clampedOr(std::atof(v.c_str()), 0.75f, 3.0f, 1.0f);
+    else if (k == "glen") lab.glyphLength = clampedOr(std::atof(v.c_str()), 0.1f, 10.0f, 0.8f);
   }
   if (!lab.mesh || !meshLoaded) loadProcedural("icosphere:3:regular:1");
   if (lab.heatB == kExact && !lab.exact) lab.heatB = int(ddg::Scheme::AngleWeighted);
@@ -1154,7 +1157,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, cons
 }
 
 //! Sets the glyphs' length, in mean edge lengths (clamped to the slider's 0.1-10).
-EMSCRIPTEN_KEEPALIVE void nl_set_glyph_length(double edges) { lab.glyphLength = std::clamp(float(edges), 0.1f, 10.0f); }
+EMSCRIPTEN_KEEPALIVE void nl_set_glyph_length(double edges) { lab.glyphLength = clampedOr(edges, 0.1f, 10.0f, lab.glyphLength); }
 
 //! Selects a scheme by CLI id; returns 0 for an unknown id.
 EMSCRIPTEN_KEEPALIVE int nl_set_scheme(const char* id) {

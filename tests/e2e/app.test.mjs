@@ -119,6 +119,8 @@ try {
     assert.ok(differ(c, longer), 'a longer glyph length looks the same');
     assert.equal((await state()).glyphBuilds, builds);
     assert.match(await page.evaluate(() => location.hash), /&glen=2\.50/);
+    await page.evaluate(() => window.normalsLab.setGlyphLength(NaN));  // ignored, not a NaN length
+    assert.equal((await state()).glyphLength, 2.5);
     await page.evaluate(() => window.normalsLab.setGlyphLength(0.8));
     await page.keyboard.press('g');
     await page.waitForFunction(() => window.normalsLab.state().glyphs === false);
@@ -204,6 +206,15 @@ try {
     assert.equal(scaled.fontScale, 1);
     await other.screenshot({ path: path.join(shots, 'presentation-scale.png') });
     await other.close();
+    // A link's NaN scale or glyph length falls back to the defaults (a NaN would blank the panel).
+    const odd = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    await odd.goto(base + '#mesh=icosphere:2:regular:1&ui=nan&glen=nan');
+    await odd.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
+    await odd.evaluate(() => window.normalsLab.ready);
+    const fallback = await odd.evaluate(() => window.normalsLab.state());
+    assert.deepEqual([fallback.uiScale, fallback.fontPixels], [1, 13]);
+    assert.ok(Math.abs(fallback.glyphLength - 0.8) < 1e-6, String(fallback.glyphLength));  // 0.8 as a float
+    await odd.close();
   });
 
   await check('a file dropped on the page loads', async () => {
