@@ -44,6 +44,11 @@ const glm::vec3 kSchemeColors[ddg::kSchemeCount] = {{0.902f, 0.624f, 0.0f}, {0.3
                                                     {0.835f, 0.369f, 0.0f}, {0.800f, 0.475f, 0.655f}, {0.0f, 0.447f, 0.698f}};
 constexpr int kExact = int(ddg::kSchemeCount);  // heatmap comparison against the exact normal
 
+// The glyph length, in mean edge lengths: the slider's range and the default (which links omit).
+constexpr struct {
+  float lo, hi, standard;
+} kGlyphLength{0.1f, 10.0f, 0.8f};
+
 struct Lab {
   GLFWwindow* window = nullptr;
   Renderer renderer;
@@ -60,7 +65,7 @@ struct Lab {
 
   int scheme = int(ddg::Scheme::AngleWeighted);
   bool wireframe = true, flat = false, glyphs = false, allGlyphs = false, heatmap = false;
-  float glyphLength = 0.8f;  // × mean edge length
+  float glyphLength = kGlyphLength.standard;  // × mean edge length
   int glyphBuilds = 0;       // full glyph uploads (state(): the length slider causes none)
   int glyphStride = 1;
   int heatA = int(ddg::Scheme::EquallyWeighted), heatB = int(ddg::Scheme::AngleWeighted);
@@ -114,6 +119,9 @@ struct Lab {
   float pixelRatio = 1.0f;
 };
 Lab lab;
+
+// Canvas pixels per CSS pixel of the UI: the projector setting times the device pixel ratio.
+float uiPixels() { return lab.uiScale * lab.pixelRatio; }
 
 // The part of the canvas the 3-D view uses: right of the panel when the canvas is wide enough for
 // both, so that the mesh is not hidden behind it; the whole canvas otherwise.
@@ -651,7 +659,7 @@ std::string hashState() {
     std::snprintf(ui, sizeof ui, "&ui=%.2f", lab.uiScale);
     h += ui;
   }
-  if (lab.glyphLength != 0.8f) {  // and so does the glyph length, in mean edge lengths
+  if (lab.glyphLength != kGlyphLength.standard) {  // and so does the glyph length, in mean edge lengths
     char glen[32];
     std::snprintf(glen, sizeof glen, "&glen=%.2f", lab.glyphLength);
     h += glen;
@@ -685,7 +693,7 @@ void applyHash(const std::string& hash) {
     else if (k == "hb") lab.heatB = std::clamp(std::atoi(v.c_str()), 0, kExact);
     else if (k == "cam") cam = v;
     else if (k == "ui") lab.uiScale = clampedOr(std::atof(v.c_str()), 0.75f, 3.0f, 1.0f);
-    else if (k == "glen") lab.glyphLength = clampedOr(std::atof(v.c_str()), 0.1f, 10.0f, 0.8f);
+    else if (k == "glen") lab.glyphLength = clampedOr(std::atof(v.c_str()), kGlyphLength.lo, kGlyphLength.hi, kGlyphLength.standard);
   }
   if (!lab.mesh || !meshLoaded) loadProcedural("icosphere:3:regular:1");
   if (lab.heatB == kExact && !lab.exact) lab.heatB = int(ddg::Scheme::AngleWeighted);
@@ -834,7 +842,7 @@ void colorBar() {
 
 void panel() {
   // Layout sizes follow the UI scale (projector setting × device pixel ratio), as the font does.
-  const float k = lab.uiScale * lab.pixelRatio;
+  const float k = uiPixels();
   static float laidOutFor = 0.0f;
   const ImGuiCond relayout = k != laidOutFor ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
   laidOutFor = k;
@@ -923,7 +931,7 @@ void panel() {
     if (ImGui::Checkbox("glyphs (G)", &lab.glyphs)) lab.glyphsDirty = true;
     ImGui::SameLine();
     if (ImGui::Checkbox("all schemes", &lab.allGlyphs)) lab.glyphsDirty = true;
-    ImGui::SliderFloat("glyph length", &lab.glyphLength, 0.1f, 10.0f, "%.1f edges", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("glyph length", &lab.glyphLength, kGlyphLength.lo, kGlyphLength.hi, "%.1f edges", ImGuiSliderFlags_Logarithmic);
     if (ImGui::SliderInt("every n-th vertex", &lab.glyphStride, 1, 64)) lab.glyphsDirty = true;
     ImGui::TextDisabled("magenta: undefined normal");
   }
@@ -1067,7 +1075,7 @@ void frame() {
   ImGui_ImplGlfw_NewFrame();
   ImGui::GetIO().DisplaySize = ImVec2(float(lab.width), float(lab.height));  // canvas pixels, as GLFW reports the mouse
   ImGui::GetIO().DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
-  applyUiScale(lab.uiScale * lab.pixelRatio);
+  applyUiScale(uiPixels());
   ImGui::NewFrame();
   handleInput();
   panel();
@@ -1156,8 +1164,8 @@ EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, cons
   return message.c_str();
 }
 
-//! Sets the glyphs' length, in mean edge lengths (clamped to the slider's 0.1-10).
-EMSCRIPTEN_KEEPALIVE void nl_set_glyph_length(double edges) { lab.glyphLength = clampedOr(edges, 0.1f, 10.0f, lab.glyphLength); }
+//! Sets the glyphs' length, in mean edge lengths (clamped to the slider's range).
+EMSCRIPTEN_KEEPALIVE void nl_set_glyph_length(double edges) { lab.glyphLength = clampedOr(edges, kGlyphLength.lo, kGlyphLength.hi, lab.glyphLength); }
 
 //! Selects a scheme by CLI id; returns 0 for an unknown id.
 EMSCRIPTEN_KEEPALIVE int nl_set_scheme(const char* id) {
