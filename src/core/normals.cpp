@@ -348,27 +348,79 @@ template <unsigned Mask>
   }
 }
 
-// The normals of the vertices [vBegin, vEnd) from `sums`, which hold the sums of the vertices from
-// `first` on; unitOrUndefined's arithmetic without its branches, except for the rare sums whose
-// squared length is out of its one-square-root range (zero ones: undefined normals). Each vertex's
-// sums are cleared once read (`clear`): the pass's next call then needs no zeroing pass over them
-// (the lines are in cache here; such a pass was 5-10% of the five's time on a million faces).
+// Scheme s's normals of the four vertices v … v + 3 from their sums t (x, y, z and length; each
+// vertex's `stride` doubles after the last's), computed as normalizeVertex computes them, four at a
+// time: the sums transposed into x, y, z and length vectors, the normals back into x, y, z order.
+// One at a time, each square root and division waits on the divider (3.9 ns a vertex and scheme
+// here); left to itself, the compiler vectorises the loop but moves the lanes one by one, which is
+// slower still. Only with GCC on x86-64: in WebAssembly, four lanes and two were both slower than
+// one at a time.
+#if defined(__x86_64__) && !defined(__clang__)
+[[gnu::always_inline]] inline void unitVectorsOfFour(const double* t, std::size_t stride, Index v, std::size_t s, const NormalsView& out) {
+  typedef std::int64_t Bits __attribute__((vector_size(32), aligned(8)));
+  Quad q0, q1, q2, q3;
+  load(q0, t), load(q1, t + stride), load(q2, t + 2 * stride), load(q3, t + 3 * stride);
+  const Quad xz01 = __builtin_shufflevector(q0, q1, 0, 4, 2, 6), ym01 = __builtin_shufflevector(q0, q1, 1, 5, 3, 7);
+  const Quad xz23 = __builtin_shufflevector(q2, q3, 0, 4, 2, 6), ym23 = __builtin_shufflevector(q2, q3, 1, 5, 3, 7);
+  const Quad x = __builtin_shufflevector(xz01, xz23, 0, 1, 4, 5), z = __builtin_shufflevector(xz01, xz23, 2, 3, 6, 7);
+  const Quad y = __builtin_shufflevector(ym01, ym23, 0, 1, 4, 5), m = __builtin_shufflevector(ym01, ym23, 2, 3, 6, 7);
+  const Quad len2 = (x * x + y * y) + z * z;  // glm::dot's order
+  Quad len;
+  for (int i = 0; i < 4; ++i) len[i] = std::sqrt(len2[i]);
+  const Quad inverse = 1.0 / len;
+  const Bits unit = len > kCancellation * m;  // all ones or zero, lane by lane
+  const Quad nx = Quad(Bits(x * inverse) & unit), ny = Quad(Bits(y * inverse) & unit), nz = Quad(Bits(z * inverse) & unit);
+  const Quad xy01 = __builtin_shufflevector(nx, ny, 0, 4, 1, 5), yz12 = __builtin_shufflevector(ny, nz, 1, 5, 2, 6), xy33 = __builtin_shufflevector(nx, ny, 3, 7, 3, 7);
+  const Quad o[3] = {__builtin_shufflevector(xy01, nz, 0, 1, 4, 2), __builtin_shufflevector(yz12, nx, 0, 1, 6, 2), __builtin_shufflevector(nz, xy33, 2, 4, 5, 3)};
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));  // four normals are twelve doubles in a row
+  std::memcpy(&out.normal[s][v - out.first].x, o, sizeof o);
+  for (Index i = 0; i < 4; ++i) out.defined[s][v + i - out.first] = std::uint8_t(unit[i] & 1);
+  const Bits inRange = (len2 > 1e-280) & (len2 < 1e280);  // inOneSquareRootRange
+  for (Index i = 0; i < 4; ++i)
+    if (!inRange[i]) [[unlikely]]
+      out.set(s, v + i, unitOrUndefined(Vec3(t[i * stride], t[i * stride + 1], t[i * stride + 2]), t[i * stride + 3]));
+}
+#endif
+
+// Vertex v's normals from its sums `total`, for the schemes in `asked` (a mask without code of its
+// own computes more): unitOrUndefined's arithmetic without its branches, except for the rare sums
+// whose squared length is out of its one-square-root range (zero ones: undefined normals).
 template <unsigned Mask>
-[[gnu::always_inline]] inline void normalizeSums(double* sums, Index first, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out, bool clear) {
+[[gnu::always_inline]] inline void normalizeVertex(const double* total, Index v, unsigned asked, const NormalsView& out) {
   auto squaredLength = [](const double* t) { return (t[0] * t[0] + t[1] * t[1]) + t[2] * t[2]; };  // glm::dot's order
-  for (Index v = vBegin; v < vEnd; ++v) {
+  for (std::size_t s = 0; s < kSchemeCount; ++s)
+    if ((Mask & bit(s)) && (asked & bit(s))) {
+      const double* t = total + slot<Mask>(s);
+      const double len2 = squaredLength(t), len = std::sqrt(len2), inverse = 1.0 / len;
+      const bool unit = len > kCancellation * t[3];
+      out.normal[s][v - out.first] = Vec3(unit ? t[0] * inverse : 0.0, unit ? t[1] * inverse : 0.0, unit ? t[2] * inverse : 0.0);
+      out.defined[s][v - out.first] = unit ? 1 : 0;
+      if (!inOneSquareRootRange(len2)) [[unlikely]]
+        out.set(s, v, unitOrUndefined(Vec3(t[0], t[1], t[2]), t[3]));
+    }
+}
+
+// The normals of the vertices [vBegin, vEnd) from `sums`, which hold the sums of the vertices from
+// `first` on: four vertices at a time where that has code and pays (`fourLanes`), the rest one by
+// one. Each vertex's sums are cleared once read: the pass's next call then needs no zeroing pass
+// over them (the lines are in cache here; such a pass was 5-10% of the five's time on a million
+// faces).
+template <unsigned Mask>
+[[gnu::always_inline]] inline void normalizeSums(double* sums, Index first, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out, [[maybe_unused]] bool fourLanes) {
+  Index v = vBegin;
+#if defined(__x86_64__) && !defined(__clang__)
+  for (; fourLanes && v + 4 <= vEnd; v += 4) {
     double* total = sums + std::size_t(kStride<Mask>) * (v - first);
+#pragma GCC unroll 6
     for (std::size_t s = 0; s < kSchemeCount; ++s)
-      if ((Mask & bit(s)) && (asked & bit(s))) {  // a mask without code of its own computes more
-        const double* t = total + slot<Mask>(s);
-        const double len2 = squaredLength(t), len = std::sqrt(len2), inverse = 1.0 / len;
-        const bool unit = len > kCancellation * t[3];
-        out.normal[s][v - out.first] = Vec3(unit ? t[0] * inverse : 0.0, unit ? t[1] * inverse : 0.0, unit ? t[2] * inverse : 0.0);
-        out.defined[s][v - out.first] = unit ? 1 : 0;
-        if (!inOneSquareRootRange(len2)) [[unlikely]]
-          out.set(s, v, unitOrUndefined(Vec3(t[0], t[1], t[2]), t[3]));
-      }
-    if (clear) std::fill_n(total, kStride<Mask>, 0.0);
+      if ((Mask & bit(s)) && (asked & bit(s))) unitVectorsOfFour(total + slot<Mask>(s), std::size_t(kStride<Mask>), v, s, out);
+    std::fill_n(total, 4 * kStride<Mask>, 0.0);
+  }
+#endif
+  for (; v < vEnd; ++v) {
+    double* total = sums + std::size_t(kStride<Mask>) * (v - first);
+    normalizeVertex<Mask>(total, v, asked, out);
+    std::fill_n(total, kStride<Mask>, 0.0);
   }
 }
 
@@ -386,7 +438,7 @@ template <unsigned Mask>
     faceTermsOf<Mask>(T, 0, terms);
     addCorner<Mask>(terms, int(*c % 3), sums);
   }
-  normalizeSums<Mask>(sums, v, v, v + 1, Mask, out, false);
+  normalizeVertex<Mask>(sums, v, Mask, out);
 }
 
 // The masks the app, the CLI and the benchmarks ask for get code of their own (only those terms
@@ -396,8 +448,12 @@ template <unsigned Mask>
 // contraction). -DNL_KERNEL_CLONES=OFF keeps the baseline only.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) && !defined(NL_NO_KERNEL_CLONES)
 #define NL_TARGET_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]
+// Whether the clone that runs has AVX2 or AVX-512: normalising four vertices at a time pays there,
+// not in the baseline's two-double vectors (1.2-1.4x slower).
+bool fourLanesPay() { return __builtin_cpu_supports("avx2"); }
 #else
 #define NL_TARGET_CLONES
+bool fourLanesPay() { return false; }
 #endif
 constexpr unsigned kFive = kAll & ~bit(5);
 // The masks with code of their own; any other is computed as kAll.
@@ -422,8 +478,8 @@ int strideOf(unsigned mask) { return 4 * std::popcount(dispatched(mask)); }
 NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, const CornerShare& share, double* sums, const Vec3* faceNormals) {
   NL_DISPATCH(mask, scatterTriangles, mesh, share, sums, faceNormals)
 }
-NL_TARGET_CLONES void normalizeSums(unsigned mask, double* sums, Index vBegin, Index vEnd, const NormalsView& out) {
-  NL_DISPATCH(mask, normalizeSums, sums, 0, vBegin, vEnd, mask, out, true)
+NL_TARGET_CLONES void normalizeSums(unsigned mask, double* sums, Index vBegin, Index vEnd, const NormalsView& out, bool fourLanes) {
+  NL_DISPATCH(mask, normalizeSums, sums, 0, vBegin, vEnd, mask, out, fourLanes)
 }
 NL_TARGET_CLONES void triangleVertexNormals(const SurfaceMesh& mesh, Index v, const NormalsView& out) { triangleVertexNormals<kAll>(mesh, v, out); }
 
@@ -614,8 +670,9 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
     scatterTriangles(mesh, mask, share, ws.triangleSums.data(), faceNormals ? ws.faceNormals.data() : nullptr);
   };
   const NormalsView view(out, 0);
+  static const bool fourLanes = fourLanesPay();
   auto normalize = [&](unsigned t) {
-    normalizeSums(mask, ws.triangleSums.data(), shareStart(nV, t, threads), shareStart(nV, t + 1, threads), view);
+    normalizeSums(mask, ws.triangleSums.data(), shareStart(nV, t, threads), shareStart(nV, t + 1, threads), view, fourLanes);
     std::fill_n(ws.triangleSums.begin() + std::ptrdiff_t(stride * (nV + t)), stride, 0.0);  // the sink
   };
   onThreads(threads, scatter);
