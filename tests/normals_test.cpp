@@ -249,7 +249,7 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
       ASSERT_EQ(pair[k].defined, reference[k].defined);
       ASSERT_EQ(pair[k].normal, reference[k].normal) << threads << " threads, " << schemeId(kSchemes[k]);
     }
-    for (std::size_t k : {std::size_t(0), std::size_t(1), std::size_t(4)}) {  // the face-by-face code of one scheme
+    for (std::size_t k : {std::size_t(0), std::size_t(1), std::size_t(4)}) {  // one cheap scheme alone (area and sphere face by face in WebAssembly)
       std::array<VertexNormals, kSchemeCount> one;
       vertexNormalsInto(m, {kSchemes[k]}, ws, one, threads);
       ASSERT_EQ(one[k].normal, reference[k].normal) << threads << " threads, " << schemeId(kSchemes[k]);

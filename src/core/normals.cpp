@@ -307,6 +307,19 @@ struct CornerShare {
   Index slot(Index v) const { return mine(v) ? v : sink; }
 };
 
+// Whether the schemes of Mask take the faces one by one rather than in blocks: area weighted and
+// sphere inscribed in WebAssembly, where the block's copies cost more than its two-double vectors
+// save (area 16.0-17.1 ms against 17.8-19.9 in blocks on the 1M-face torus). Everything else, and
+// everything natively, where the square roots and divisions of 4 or 8 faces at once pay: in blocks,
+// equally weighted took 15-25% less time on the 1M-face torus and the 1.3M-face icosphere, area
+// weighted and sphere inscribed 13-18% less on the torus and 0-2% more on the icosphere.
+template <unsigned Mask>
+#if defined(__x86_64__) && !defined(__clang__)
+constexpr bool kFaceByFace = false;
+#else
+constexpr bool kFaceByFace = Mask == bit(1) || Mask == bit(4);
+#endif
+
 // Scatters the corner terms of the faces of `share` into `sums`, in face order.
 template <unsigned Mask>
 [[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, const CornerShare& share, double* sums, const Vec3* faceNormals) {
@@ -316,8 +329,8 @@ template <unsigned Mask>
   const Vec3* P = mesh.positions().data();
   auto touches = [&](const Index* v) { return !share.owner || share.mine(v[0]) || share.mine(v[1]) || share.mine(v[2]); };
   auto at = [&](Index v) { return sums + std::size_t(kStride<Mask>) * share.slot(v); };
-  if constexpr (Mask == bit(0) || Mask == bit(1) || Mask == bit(4)) {
-    // Too little arithmetic to pay for the block's copies: face by face, the same code on lane 0.
+  if constexpr (kFaceByFace<Mask>) {
+    // Face by face: the block's face code on lane 0.
     for (Index f = share.fBegin; f < share.fEnd; ++f) {
       const Index* v = fv + 3 * std::size_t(f);
       if (!touches(v)) continue;
