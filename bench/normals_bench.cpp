@@ -1,13 +1,14 @@
 // Google Benchmark suite: the plain-loop floor, each scheme, the five in one call (one and two
 // threads), a local update, on a 1,310,720-face icosphere and a 1,048,576-face torus; and, where
 // Debian's libopenmesh-dev is installed, OpenMesh 9 on the same meshes. Each case reports `x_floor`,
-// its time over the plain loop's measured in the same process (the machines are noisy: ratios travel
-// better than milliseconds). Also the OBJ reader on the icosphere, and the app's picking hierarchy
+// its median time over the plain loop's, the two called in turn (the machines are noisy: ratios
+// travel better than milliseconds), and the five in one call `x_openmesh`, over OpenMesh's cheapest. Also the OBJ reader on the icosphere, and the app's picking hierarchy
 // (its build, and one cast). Run build/native/bin/normals_bench.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -16,6 +17,7 @@
 
 #include "normals.h"
 #include "obj_io.h"
+#include "plain_loop.h"
 #include "random.h"
 #include "ray_cast.h"
 #include "shapes.h"
@@ -35,47 +37,49 @@ const ddg::SurfaceMesh& mesh(int which) {
 
 // The floor: an indexed face loop summing raw cross products into the vertices (no normalisation).
 void plainLoop(const ddg::SurfaceMesh& m, std::vector<ddg::Vec3>& raw) {
-  std::fill(raw.begin(), raw.end(), ddg::Vec3(0.0));
-  const auto& P = m.positions();
-  const ddg::Index* fv = m.faceVertices().data();
-  for (ddg::Index f = 0; f < m.nFaces(); ++f) {
-    const ddg::Index a = fv[3 * f], b = fv[3 * f + 1], c = fv[3 * f + 2];
-    const ddg::Vec3 n = glm::cross(P[b] - P[a], P[c] - P[a]);
-    raw[a] += n, raw[b] += n, raw[c] += n;
-  }
+  ddg::plainLoopSums(m, raw);
   benchmark::DoNotOptimize(raw.data());
 }
 
-// Median milliseconds of the floor on mesh `which`, measured once per process.
-double floorMs(int which) {
-  static std::map<int, double> cache;
-  if (!cache.count(which)) {
-    std::vector<ddg::Vec3> raw(mesh(which).nVertices());
-    std::vector<double> ms;
-    for (int r = 0; r < 9; ++r) {
-      const auto t0 = std::chrono::steady_clock::now();
-      plainLoop(mesh(which), raw);
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    }
-    std::sort(ms.begin(), ms.end());
-    cache[which] = ms[ms.size() / 2];
-  }
-  return cache[which];
+template <class F>
+double msOf(F&& fn) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fn();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Times the loop body by hand and reports it as a multiple of the floor.
+double median(std::vector<double> ms) {
+  std::nth_element(ms.begin(), ms.begin() + std::ptrdiff_t(ms.size() / 2), ms.end());
+  return ms[ms.size() / 2];
+}
+
+// A case to compare against, run between the iterations of the one measured (its time not counted).
+struct Reference {
+  const char* counter;          // reported as the measured case's median over the reference's
+  std::function<void()> run;
+};
+
+// Times the loop body by hand, and after each call, with the timer paused, the plain loop and any
+// other reference: `x_floor` is the ratio of their medians, over calls that alternate, so that the
+// machine slowing down or speeding up for a while (a neighbour taking the memory bus or a core)
+// weighs on both alike.
 template <class F>
-void measure(benchmark::State& state, int which, F&& body) {
-  const double floor = floorMs(which);
+void measure(benchmark::State& state, int which, F&& body, std::vector<Reference> references = {}) {
+  const auto& m = mesh(which);
+  std::vector<ddg::Vec3> raw(m.nVertices());
+  references.insert(references.begin(), Reference{"x_floor", [&] { plainLoop(m, raw); }});
   body();  // warm: the first call allocates (fresh pages cost more than the arithmetic)
-  double total = 0.0;
+  for (const auto& r : references) r.run();
+  std::vector<double> ms;
+  std::vector<std::vector<double>> referenceMs(references.size());
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    body();
-    total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ms.push_back(msOf(body));
+    state.PauseTiming();
+    for (std::size_t k = 0; k < references.size(); ++k) referenceMs[k].push_back(msOf(references[k].run));
+    state.ResumeTiming();
   }
-  state.counters["x_floor"] = total / double(state.iterations()) / floor;
-  state.counters["faces"] = double(mesh(which).nFaces());
+  for (std::size_t k = 0; k < references.size(); ++k) state.counters[references[k].counter] = median(ms) / median(referenceMs[k]);
+  state.counters["faces"] = double(m.nFaces());
 }
 
 void PlainLoop(benchmark::State& state) {
@@ -96,16 +100,59 @@ void OneScheme(benchmark::State& state) {
   state.SetLabel(std::string(ddg::schemeId(s)));
 }
 
+#ifdef NL_HAVE_OPENMESH
+struct OpenMeshTraits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+  VertexAttributes(OpenMesh::Attributes::Normal);
+  FaceAttributes(OpenMesh::Attributes::Normal);
+};
+using OpenMeshTriMesh = OpenMesh::TriMesh_ArrayKernelT<OpenMeshTraits>;
+
+OpenMeshTriMesh& openMesh(int which) {
+  static std::map<int, OpenMeshTriMesh> cache;
+  if (!cache.count(which)) {
+    OpenMeshTriMesh& om = cache[which];
+    const auto& m = mesh(which);
+    std::vector<OpenMeshTriMesh::VertexHandle> vh;
+    for (const ddg::Vec3& p : m.positions()) vh.push_back(om.add_vertex(OpenMeshTriMesh::Point(p.x, p.y, p.z)));
+    const ddg::Index* fv = m.faceVertices().data();
+    for (ddg::Index f = 0; f < m.nFaces(); ++f) om.add_face(vh[fv[3 * f]], vh[fv[3 * f + 1]], vh[fv[3 * f + 2]]);
+  }
+  return cache[which];
+}
+
+// calc_vertex_normal_correct: the sum of the sectors' cross products (area weighted), OpenMesh's
+// cheapest vertex normal on these meshes.
+void openMeshAreaWeighted(OpenMeshTriMesh& om) {
+  for (auto v : om.vertices()) {
+    OpenMeshTriMesh::Normal n;
+    om.calc_vertex_normal_correct(v, n);
+    om.set_normal(v, n);
+  }
+}
+#endif
+
+// The five in one call; with OpenMesh, also `x_openmesh`: their time over OpenMesh's cheapest
+// scheme's (area weighted, one thread), the two called in turn.
 void FiveInOneCall(benchmark::State& state) {
   const auto& m = mesh(int(state.range(0)));
   using S = ddg::Scheme;
   ddg::NormalsWorkspace workspace;
   std::array<ddg::VertexNormals, ddg::kSchemeCount> out;
-  measure(state, int(state.range(0)), [&] {
-    ddg::vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, workspace, out,
-                           unsigned(state.range(1)));
-    benchmark::DoNotOptimize(out[0].normal.data());
-  });
+  std::vector<Reference> references;
+#ifdef NL_HAVE_OPENMESH
+  auto& om = openMesh(int(state.range(0)));
+  references.push_back({"x_openmesh", [&] { openMeshAreaWeighted(om); }});
+#endif
+  measure(
+      state, int(state.range(0)),
+      [&] {
+        ddg::vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, workspace, out,
+                               unsigned(state.range(1)));
+        benchmark::DoNotOptimize(out[0].normal.data());
+      },
+      references);
 }
 
 void LocalUpdate(benchmark::State& state) {
@@ -164,43 +211,15 @@ void CastRay(benchmark::State& state) {
 }
 
 #ifdef NL_HAVE_OPENMESH
-struct OpenMeshTraits : OpenMesh::DefaultTraits {
-  using Point = OpenMesh::Vec3d;
-  using Normal = OpenMesh::Vec3d;
-  VertexAttributes(OpenMesh::Attributes::Normal);
-  FaceAttributes(OpenMesh::Attributes::Normal);
-};
-using OpenMeshTriMesh = OpenMesh::TriMesh_ArrayKernelT<OpenMeshTraits>;
-
-OpenMeshTriMesh& openMesh(int which) {
-  static std::map<int, OpenMeshTriMesh> cache;
-  if (!cache.count(which)) {
-    OpenMeshTriMesh& om = cache[which];
-    const auto& m = mesh(which);
-    std::vector<OpenMeshTriMesh::VertexHandle> vh;
-    for (const ddg::Vec3& p : m.positions()) vh.push_back(om.add_vertex(OpenMeshTriMesh::Point(p.x, p.y, p.z)));
-    const ddg::Index* fv = m.faceVertices().data();
-    for (ddg::Index f = 0; f < m.nFaces(); ++f) om.add_face(vh[fv[3 * f]], vh[fv[3 * f + 1]], vh[fv[3 * f + 2]]);
-  }
-  return cache[which];
-}
-
 // update_normals: face normals, then each vertex the normalised sum of its faces' (equally weighted).
 void OpenMeshUpdateNormals(benchmark::State& state) {
   auto& om = openMesh(int(state.range(0)));
   measure(state, int(state.range(0)), [&] { om.update_normals(); });
 }
 
-// calc_vertex_normal_correct: the sum of the sectors' cross products (area weighted).
 void OpenMeshAreaWeighted(benchmark::State& state) {
   auto& om = openMesh(int(state.range(0)));
-  measure(state, int(state.range(0)), [&] {
-    for (auto v : om.vertices()) {
-      OpenMeshTriMesh::Normal n;
-      om.calc_vertex_normal_correct(v, n);
-      om.set_normal(v, n);
-    }
-  });
+  measure(state, int(state.range(0)), [&] { openMeshAreaWeighted(om); });
 }
 BENCHMARK(OpenMeshUpdateNormals)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(OpenMeshAreaWeighted)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

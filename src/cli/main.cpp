@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <algorithm>
+#include <functional>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -19,6 +20,7 @@
 
 #include "analysis.h"
 #include "normals.h"
+#include "plain_loop.h"
 #include "obj_io.h"
 #include "study.h"
 #include "surfaces.h"
@@ -185,46 +187,60 @@ double medianMs(int repeat, F&& fn) {
   return ms[ms.size() / 2];
 }
 
+// Median wall time of each case over `repeat` rounds, after one warm-up call each; every round
+// calls each case once, in turn, so that a machine slowing down or speeding up for a few seconds (a
+// neighbour taking the memory bus, a core) weighs on all cases alike and their ratios hold.
+std::vector<double> interleavedMedianMs(int repeat, const std::vector<std::function<void()>>& cases) {
+  for (const auto& fn : cases) fn();
+  std::vector<std::vector<double>> ms(cases.size());
+  for (int r = 0; r < repeat; ++r)
+    for (std::size_t c = 0; c < cases.size(); ++c) {
+      const auto t0 = std::chrono::steady_clock::now();
+      cases[c]();
+      ms[c].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+  std::vector<double> median;
+  for (auto& m : ms) {
+    std::nth_element(m.begin(), m.begin() + m.size() / 2, m.end());
+    median.push_back(m[m.size() / 2]);
+  }
+  return median;
+}
+
 void printBench(const ddg::SurfaceMesh& mesh, int threads, int repeat) {
   using ddg::Scheme;
   std::string json = "{\"vertices\":" + std::to_string(mesh.nVertices()) + ",\"faces\":" + std::to_string(mesh.nFaces()) +
                      ",\"threads\":" + std::to_string(threads) + ",\"ms\":{";
   char field[96];
   volatile double sink = 0.0;  // keeps the results alive
-  // The floor: a plain indexed face loop summing raw cross products (area-weighted, unnormalized).
+  std::vector<std::function<void()>> cases;
+  // The floor: a plain indexed face loop summing raw cross products (area weighted, not normalised).
   std::vector<ddg::Vec3> raw(mesh.nVertices());
-  const double floor = medianMs(repeat, [&] {
-    std::fill(raw.begin(), raw.end(), ddg::Vec3(0.0));
-    const auto& P = mesh.positions();
-    for (ddg::Index f = 0; f < mesh.nFaces(); ++f) {
-      const ddg::Index h0 = mesh.faceHalfedge(f);
-      const ddg::Vec3& a = P[mesh.tailVertex(h0)];
-      for (ddg::Index k = 1; k + 1 < mesh.faceDegree(f); ++k) {
-        const ddg::Vec3 n = glm::cross(P[mesh.tailVertex(h0 + k)] - a, P[mesh.tailVertex(h0 + k + 1)] - a);
-        for (ddg::Index j = 0; j < mesh.faceDegree(f); ++j) raw[mesh.tailVertex(h0 + j)] += n;
-      }
-    }
+  cases.push_back([&] {
+    ddg::plainLoopSums(mesh, raw);
     sink = sink + raw[0].x;
   });
-  std::snprintf(field, sizeof field, "\"plain-loop\":%.3f", floor);
-  json += field;
   // Steady state, as in the app: the workspace and the output are reused from call to call.
   ddg::NormalsWorkspace workspace;
   std::array<ddg::VertexNormals, ddg::kSchemeCount> out;
-  for (Scheme s : {Scheme::EquallyWeighted, Scheme::AreaWeighted, Scheme::AngleWeighted, Scheme::MeanCurvature, Scheme::SphereInscribed}) {
-    const double ms = medianMs(repeat, [&] {
+  const std::array<Scheme, 5> five = {Scheme::EquallyWeighted, Scheme::AreaWeighted, Scheme::AngleWeighted, Scheme::MeanCurvature, Scheme::SphereInscribed};
+  for (Scheme s : five)
+    cases.push_back([&, s] {
       ddg::vertexNormalsInto(mesh, {s}, workspace, out, unsigned(threads));
       sink = sink + out[std::size_t(s)].normal[0].x;
     });
-    std::snprintf(field, sizeof field, ",\"%s\":%.3f", std::string(ddg::schemeId(s)).c_str(), ms);
-    json += field;
-  }
-  const double all = medianMs(repeat, [&] {
-    ddg::vertexNormalsInto(mesh, {Scheme::EquallyWeighted, Scheme::AreaWeighted, Scheme::AngleWeighted, Scheme::MeanCurvature, Scheme::SphereInscribed},
-                           workspace, out, unsigned(threads));
+  cases.push_back([&] {
+    ddg::vertexNormalsInto(mesh, {five[0], five[1], five[2], five[3], five[4]}, workspace, out, unsigned(threads));
     sink = sink + out[0].normal[0].x;
   });
-  std::snprintf(field, sizeof field, ",\"all\":%.3f", all);
+  const std::vector<double> ms = interleavedMedianMs(repeat, cases);
+  std::snprintf(field, sizeof field, "\"plain-loop\":%.3f", ms[0]);
+  json += field;
+  for (std::size_t k = 0; k < five.size(); ++k) {
+    std::snprintf(field, sizeof field, ",\"%s\":%.3f", std::string(ddg::schemeId(five[k])).c_str(), ms[1 + k]);
+    json += field;
+  }
+  std::snprintf(field, sizeof field, ",\"all\":%.3f", ms.back());
   json += field;
   // One vertex moved (seeded), its normals updated: the median over many moves.
   ddg::SurfaceMesh moved = mesh;
