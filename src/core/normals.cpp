@@ -466,7 +466,12 @@ template <unsigned Mask>
 bool fourLanesPay() { return __builtin_cpu_supports("avx2"); }
 #else
 #define NL_TARGET_CLONES
+// Baseline code only: four lanes do not pay, but under the sanitizers, what is checked counts.
+#if defined(__SANITIZE_ADDRESS__)
+bool fourLanesPay() { return true; }
+#else
 bool fourLanesPay() { return false; }
+#endif
 #endif
 constexpr unsigned kFive = kAll & ~bit(5);
 // The masks with code of their own; any other is computed as kAll.
