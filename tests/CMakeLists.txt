@@ -2,6 +2,7 @@
 # the native ctest runs it), so every run proves the core portable.
 set(NL_CORE_TESTS
   analysis_test.cpp
+  bench_test.cpp
   angle_test.cpp
   corpus_test.cpp
   decimal_test.cpp

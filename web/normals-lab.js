@@ -121,6 +121,12 @@
     state: () => (runtimeReady ? JSON.parse(Module.UTF8ToString(Module._nl_state())) : null),
     setScheme: (id) => Module.ccall('nl_set_scheme', 'number', ['string'], [id]) === 1,
     setGlyphLength: (edges) => Module._nl_set_glyph_length(edges),
+    // Times the mesh shown as `normals-lab bench` does, `repeat` rounds: {vertices, faces, threads,
+    // ms: {plain-loop, each scheme, all, local-update}} (medians), or null with no mesh.
+    bench: (repeat = 5) => {
+      const p = Module._nl_bench(repeat);
+      return p ? JSON.parse(Module.UTF8ToString(p)) : null;
+    },
     loadShape: (id) => Module.ccall('nl_load_shape', 'number', ['string'], [id]) === 1,
     loadObj: (text, name = 'pasted.obj') => loadBytes(new TextEncoder().encode(text), name),
     loadFile,

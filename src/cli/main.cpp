@@ -9,18 +9,12 @@
 #include <vector>
 
 #include <algorithm>
-#include <functional>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
-#include <glm/geometric.hpp>
-
-#include "random.h"
-
 #include "analysis.h"
+#include "bench.h"
 #include "normals.h"
-#include "plain_loop.h"
 #include "obj_io.h"
 #include "study.h"
 #include "surfaces.h"
@@ -173,89 +167,6 @@ void printAgainst(const std::string& path, const ddg::SurfaceMesh& a, const std:
   }
 }
 
-// Median wall time of fn over `repeat` runs, after one warm-up run.
-template <class F>
-double medianMs(int repeat, F&& fn) {
-  fn();
-  std::vector<double> ms;
-  for (int r = 0; r < repeat; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    fn();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-  return ms[ms.size() / 2];
-}
-
-// Median wall time of each case over `repeat` rounds, after one warm-up call each; every round
-// calls each case once, in turn, so that a machine slowing down or speeding up for a few seconds (a
-// neighbour taking the memory bus, a core) weighs on all cases alike and their ratios hold.
-std::vector<double> interleavedMedianMs(int repeat, const std::vector<std::function<void()>>& cases) {
-  for (const auto& fn : cases) fn();
-  std::vector<std::vector<double>> ms(cases.size());
-  for (int r = 0; r < repeat; ++r)
-    for (std::size_t c = 0; c < cases.size(); ++c) {
-      const auto t0 = std::chrono::steady_clock::now();
-      cases[c]();
-      ms[c].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    }
-  std::vector<double> median;
-  for (auto& m : ms) {
-    std::nth_element(m.begin(), m.begin() + m.size() / 2, m.end());
-    median.push_back(m[m.size() / 2]);
-  }
-  return median;
-}
-
-void printBench(const ddg::SurfaceMesh& mesh, int threads, int repeat) {
-  using ddg::Scheme;
-  std::string json = "{\"vertices\":" + std::to_string(mesh.nVertices()) + ",\"faces\":" + std::to_string(mesh.nFaces()) +
-                     ",\"threads\":" + std::to_string(threads) + ",\"ms\":{";
-  char field[96];
-  volatile double sink = 0.0;  // keeps the results alive
-  std::vector<std::function<void()>> cases;
-  // The floor: a plain indexed face loop summing raw cross products (area weighted, not normalised).
-  std::vector<ddg::Vec3> raw(mesh.nVertices());
-  cases.push_back([&] {
-    ddg::plainLoopSums(mesh, raw);
-    sink = sink + raw[0].x;
-  });
-  // Steady state, as in the app: the workspace and the output are reused from call to call.
-  ddg::NormalsWorkspace workspace;
-  std::array<ddg::VertexNormals, ddg::kSchemeCount> out;
-  const std::array<Scheme, 5> five = {Scheme::EquallyWeighted, Scheme::AreaWeighted, Scheme::AngleWeighted, Scheme::MeanCurvature, Scheme::SphereInscribed};
-  for (Scheme s : five)
-    cases.push_back([&, s] {
-      ddg::vertexNormalsInto(mesh, {s}, workspace, out, unsigned(threads));
-      sink = sink + out[std::size_t(s)].normal[0].x;
-    });
-  cases.push_back([&] {
-    ddg::vertexNormalsInto(mesh, {five[0], five[1], five[2], five[3], five[4]}, workspace, out, unsigned(threads));
-    sink = sink + out[0].normal[0].x;
-  });
-  const std::vector<double> ms = interleavedMedianMs(repeat, cases);
-  std::snprintf(field, sizeof field, "\"plain-loop\":%.3f", ms[0]);
-  json += field;
-  for (std::size_t k = 0; k < five.size(); ++k) {
-    std::snprintf(field, sizeof field, ",\"%s\":%.3f", std::string(ddg::schemeId(five[k])).c_str(), ms[1 + k]);
-    json += field;
-  }
-  std::snprintf(field, sizeof field, ",\"all\":%.3f", ms.back());
-  json += field;
-  // One vertex moved (seeded), its normals updated: the median over many moves.
-  ddg::SurfaceMesh moved = mesh;
-  auto normals = ddg::allVertexNormals(moved);
-  ddg::Random rng(1);
-  const double local = medianMs(repeat * 100, [&] {
-    const ddg::Index v = ddg::Index(rng.next() % moved.nVertices());
-    moved.setPosition(v, moved.position(v) * (1.0 + 1e-3 * rng.uniform(-1.0, 1.0)));
-    sink = sink + double(ddg::updateNormalsAround(moved, v, normals).size());
-  });
-  std::snprintf(field, sizeof field, ",\"local-update\":%.4f}}", local);
-  json += field;
-  std::printf("%s\n", json.c_str());
-}
-
 std::string number(double x) {
   if (std::isnan(x)) return "n/a";
   char buf[32];
@@ -372,10 +283,14 @@ int main(int argc, char** argv) {
   }
   try {
     ddg::ObjReadReport report;
-    const ddg::SurfaceMesh mesh = ddg::readObj(args.mesh, &report);
+    ddg::SurfaceMesh mesh = ddg::readObj(args.mesh, &report);
     for (const auto& w : report.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (args.command == "normals") printNormalsCsv(ddg::vertexNormals(mesh, *args.scheme));
-    else if (args.command == "bench") printBench(mesh, args.threads, args.repeat);
+    else if (args.command == "bench") {
+      ddg::NormalsWorkspace workspace;
+      std::array<ddg::VertexNormals, ddg::kSchemeCount> normals;
+      std::printf("%s\n", ddg::benchJson(mesh, unsigned(args.threads), args.repeat, workspace, normals).c_str());
+    }
     else if (args.command == "compare" && !args.against.empty()) {
       const ddg::SurfaceMesh other = ddg::readObj(args.against, &report);
       printAgainst(args.mesh, mesh, args.against, other);

@@ -1,6 +1,7 @@
 # The portable core: geometry, connectivity, normals, OBJ I/O. No GL, no UI.
 add_library(ddg_core STATIC
   analysis.cpp
+  bench.cpp
   decimal.cpp
   geometry.cpp
   mesh.cpp

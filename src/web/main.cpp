@@ -21,6 +21,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "analysis.h"
+#include "bench.h"
 #include "camera.h"
 #include "geometry.h"
 #include "imgui.h"
@@ -1162,6 +1163,15 @@ EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, cons
   }
   lab.error = message;
   return message.c_str();
+}
+
+//! Times the normals of the mesh shown, as `normals-lab bench` does (one thread): its JSON object,
+//! or null with no mesh. The mesh and its normals end as they began.
+EMSCRIPTEN_KEEPALIVE const char* nl_bench(int repeat) {
+  static std::string json;
+  if (!lab.mesh) return nullptr;
+  json = ddg::benchJson(*lab.mesh, 1, std::clamp(repeat, 1, 1000), lab.workspace, lab.normals);
+  return json.c_str();
 }
 
 //! Sets the glyphs' length, in mean edge lengths (clamped to the slider's range).

@@ -236,6 +236,17 @@ try {
     assert.equal(s.mesh, 'obj:pyramid.obj');
   });
 
+  await check('normalsLab.bench times the mesh shown and leaves it as it was', async () => {
+    const look = () => page.evaluate(() => [0, 4].map((v) => [window.normalsLab.vertexPosition(v), window.normalsLab.vertexNormal(v, 'mean-curvature'),
+                                                             window.normalsLab.vertexNormal(v, 'angle-weighted')]));
+    const before = await look();
+    const b = await page.evaluate(() => window.normalsLab.bench(2));
+    assert.deepEqual([b.vertices, b.faces, b.threads], [5, 4, 1]);
+    for (const k of ['plain-loop', 'equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'all', 'local-update'])
+      assert.ok(Number.isFinite(b.ms[k]) && b.ms[k] >= 0, `${k}: ${b.ms[k]}`);
+    assert.deepEqual(await look(), before);  // every vertex the local update moved was put back
+  });
+
   await check('loadObj of a broken mesh returns a located error and keeps the previous mesh', async () => {
     const error = await page.evaluate(() => window.normalsLab.loadObj('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n', 'broken.obj'));
     assert.equal(error, 'broken.obj:4: face uses vertex 7, but there are only 3 vertices');

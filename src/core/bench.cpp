@@ -1,0 +1,86 @@
+#include "bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <vector>
+
+#include "plain_loop.h"
+#include "random.h"
+
+namespace ddg {
+
+namespace {
+double msSince(std::chrono::steady_clock::time_point t0) { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); }
+
+double median(std::vector<double> ms) {
+  std::nth_element(ms.begin(), ms.begin() + std::ptrdiff_t(ms.size() / 2), ms.end());
+  return ms[ms.size() / 2];
+}
+
+// Median wall time of each case over `repeat` rounds, after one warm-up call each.
+std::vector<double> interleavedMedianMs(int repeat, const std::vector<std::function<void()>>& cases) {
+  for (const auto& fn : cases) fn();
+  std::vector<std::vector<double>> ms(cases.size());
+  for (int r = 0; r < repeat; ++r)
+    for (std::size_t c = 0; c < cases.size(); ++c) {
+      const auto t0 = std::chrono::steady_clock::now();
+      cases[c]();
+      ms[c].push_back(msSince(t0));
+    }
+  std::vector<double> medians;
+  for (const auto& m : ms) medians.push_back(median(m));
+  return medians;
+}
+}  // namespace
+
+std::string benchJson(SurfaceMesh& mesh, unsigned threads, int repeat, NormalsWorkspace& workspace, std::array<VertexNormals, kSchemeCount>& normals) {
+  using S = Scheme;
+  constexpr std::array<S, 5> five = {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed};
+  // Every scheme's normals exist before the local update, which recomputes them all.
+  vertexNormalsInto(mesh, {five[0], five[1], five[2], five[3], five[4], S::GaussCurvature}, workspace, normals, threads);
+  volatile double sink = 0.0;  // keeps the results alive
+  std::vector<std::function<void()>> cases;
+  std::vector<Vec3> raw(mesh.nVertices());
+  cases.push_back([&] {
+    plainLoopSums(mesh, raw);
+    sink = sink + raw[0].x;
+  });
+  for (S s : five)
+    cases.push_back([&, s] {
+      vertexNormalsInto(mesh, {s}, workspace, normals, threads);
+      sink = sink + normals[std::size_t(s)].normal[0].x;
+    });
+  cases.push_back([&] {
+    vertexNormalsInto(mesh, {five[0], five[1], five[2], five[3], five[4]}, workspace, normals, threads);
+    sink = sink + normals[0].normal[0].x;
+  });
+  const std::vector<double> ms = interleavedMedianMs(repeat, cases);
+  // One vertex moved (seeded), its normals updated: the median over many moves, each put back after.
+  Random rng(1);
+  std::vector<double> local;
+  for (int r = 0; r < 100 * repeat; ++r) {
+    const Index v = Index(rng.next() % mesh.nVertices());
+    const Vec3 was = mesh.position(v);
+    const auto t0 = std::chrono::steady_clock::now();
+    mesh.setPosition(v, was * (1.0 + 1e-3 * rng.uniform(-1.0, 1.0)));
+    sink = sink + double(updateNormalsAround(mesh, v, normals).size());
+    local.push_back(msSince(t0));
+    mesh.setPosition(v, was);
+    updateNormalsAround(mesh, v, normals);
+  }
+  std::string json = "{\"vertices\":" + std::to_string(mesh.nVertices()) + ",\"faces\":" + std::to_string(mesh.nFaces()) +
+                     ",\"threads\":" + std::to_string(threads) + ",\"ms\":{";
+  char field[96];
+  std::snprintf(field, sizeof field, "\"plain-loop\":%.3f", ms[0]);
+  json += field;
+  for (std::size_t k = 0; k < five.size(); ++k) {
+    std::snprintf(field, sizeof field, ",\"%s\":%.3f", std::string(schemeId(five[k])).c_str(), ms[1 + k]);
+    json += field;
+  }
+  std::snprintf(field, sizeof field, ",\"all\":%.3f,\"local-update\":%.4f}}", ms.back(), median(local));
+  return json + field;
+}
+
+}  // namespace ddg
