@@ -3,8 +3,9 @@
 // e.g.   build/native/bin/normals-lab generate icosphere --resolution 8 -o /tmp/ico8.obj
 //        node tests/e2e/large_mesh.mjs build/web/site /tmp/ico8.obj
 // Prints one JSON object: the OBJ's read (fetch + parse + set-up) in the page, the app's own timings
-// (parse, set-up, picking hierarchy, six-scheme recompute), and per vertex move while dragging with
-// the mouse, without and with glyphs (the slowest step of ten; the app times moveVertex itself).
+// (parse, set-up, picking hierarchy, six-scheme recompute), normalsLab.bench(9) (the CLI's bench in
+// the page), and per vertex move while dragging with the mouse, without and with glyphs (the slowest
+// step of ten; the app times moveVertex itself).
 import { chromium } from 'playwright-core';
 import http from 'node:http';
 import fs from 'node:fs';
@@ -63,6 +64,8 @@ try {
     await frames(1);
     return { vertex: v, dragged: (await state()).dragVertex, slowestMoveMs: slowest, slowestNormalsUpdateMs: normals };
   };
+  // The kernels in the page, as `normals-lab bench FILE --repeat 9` times them (one thread).
+  const bench = await page.evaluate(() => window.normalsLab.bench(9));
   await page.keyboard.press('d');
   const plain = await drag();
   await page.keyboard.press('g');
@@ -70,7 +73,7 @@ try {
   const glyphMs = (await state()).glyphMs;
   const withGlyphs = await drag();
   console.log(JSON.stringify({ vertices: loaded.vertices, faces: loaded.faces, objReadInPageMs: readMs, parseMs: loaded.parseMs, setupMs: loaded.setupMs,
-    bvhMs: loaded.bvhMs, sixSchemesMs: loaded.recomputeMs, drag: plain, glyphBuildMs: glyphMs, dragWithGlyphs: withGlyphs }));
+    bvhMs: loaded.bvhMs, sixSchemesMs: loaded.recomputeMs, bench: bench.ms, drag: plain, glyphBuildMs: glyphMs, dragWithGlyphs: withGlyphs }));
 } finally {
   await browser.close();
   server.close();
