@@ -1166,12 +1166,18 @@ EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, cons
 }
 
 //! Times the normals of the mesh shown, as `normals-lab bench` does (one thread): its JSON object,
-//! or null with no mesh. The mesh and its normals end as they began.
+//! or null with no mesh or when it runs out of memory (said in the panel). The mesh and its normals
+//! end as they began.
 EMSCRIPTEN_KEEPALIVE const char* nl_bench(int repeat) {
   static std::string json;
   if (!lab.mesh) return nullptr;
-  json = ddg::benchJson(*lab.mesh, 1, std::clamp(repeat, 1, 1000), lab.workspace, lab.normals);
-  return json.c_str();
+  try {
+    json = ddg::benchJson(*lab.mesh, 1, std::clamp(repeat, 1, 1000), lab.workspace, lab.normals);
+    return json.c_str();
+  } catch (const std::bad_alloc&) {
+    lab.error = "bench: not enough memory to time this mesh";
+  }
+  return nullptr;
 }
 
 //! Sets the glyphs' length, in mean edge lengths (clamped to the slider's range).
