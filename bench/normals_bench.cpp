@@ -2,8 +2,9 @@
 // threads), a local update, on a 1,310,720-face icosphere and a 1,048,576-face torus; and, where
 // Debian's libopenmesh-dev is installed, OpenMesh 9 on the same meshes. Each case reports `x_floor`,
 // its median time over the plain loop's, the two called in turn (the machines are noisy: ratios
-// travel better than milliseconds), and the five in one call `x_openmesh`, over OpenMesh's cheapest. Also the OBJ reader on the icosphere, and the app's picking hierarchy
-// (its build, and one cast). Run build/native/bin/normals_bench.
+// travel better than milliseconds), and the five in one call `x_openmesh`, over OpenMesh's
+// cheapest. Also the OBJ reader on the icosphere, and the app's picking hierarchy (its build, and
+// one cast). Run build/native/bin/normals_bench.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "bench.h"
 #include "normals.h"
 #include "obj_io.h"
 #include "plain_loop.h"
@@ -48,11 +50,6 @@ double msOf(F&& fn) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-double median(std::vector<double> ms) {
-  std::nth_element(ms.begin(), ms.begin() + std::ptrdiff_t(ms.size() / 2), ms.end());
-  return ms[ms.size() / 2];
-}
-
 // A case to compare against, run between the iterations of the one measured (its time not counted).
 struct Reference {
   const char* counter;          // reported as the measured case's median over the reference's
@@ -78,7 +75,7 @@ void measure(benchmark::State& state, int which, F&& body, std::vector<Reference
     for (std::size_t k = 0; k < references.size(); ++k) referenceMs[k].push_back(msOf(references[k].run));
     state.ResumeTiming();
   }
-  for (std::size_t k = 0; k < references.size(); ++k) state.counters[references[k].counter] = median(ms) / median(referenceMs[k]);
+  for (std::size_t k = 0; k < references.size(); ++k) state.counters[references[k].counter] = ddg::medianOf(ms) / ddg::medianOf(referenceMs[k]);
   state.counters["faces"] = double(m.nFaces());
 }
 

@@ -11,13 +11,13 @@
 
 namespace ddg {
 
+double medianOf(std::vector<double> sample) {
+  std::nth_element(sample.begin(), sample.begin() + std::ptrdiff_t(sample.size() / 2), sample.end());
+  return sample[sample.size() / 2];
+}
+
 namespace {
 double msSince(std::chrono::steady_clock::time_point t0) { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); }
-
-double median(std::vector<double> ms) {
-  std::nth_element(ms.begin(), ms.begin() + std::ptrdiff_t(ms.size() / 2), ms.end());
-  return ms[ms.size() / 2];
-}
 
 // Median wall time of each case over `repeat` rounds, after one warm-up call each.
 std::vector<double> interleavedMedianMs(int repeat, const std::vector<std::function<void()>>& cases) {
@@ -30,7 +30,7 @@ std::vector<double> interleavedMedianMs(int repeat, const std::vector<std::funct
       ms[c].push_back(msSince(t0));
     }
   std::vector<double> medians;
-  for (const auto& m : ms) medians.push_back(median(m));
+  for (const auto& m : ms) medians.push_back(medianOf(m));
   return medians;
 }
 }  // namespace
@@ -79,7 +79,7 @@ std::string benchJson(SurfaceMesh& mesh, unsigned threads, int repeat, NormalsWo
     std::snprintf(field, sizeof field, ",\"%s\":%.3f", std::string(schemeId(five[k])).c_str(), ms[1 + k]);
     json += field;
   }
-  std::snprintf(field, sizeof field, ",\"all\":%.3f,\"local-update\":%.4f}}", ms.back(), median(local));
+  std::snprintf(field, sizeof field, ",\"all\":%.3f,\"local-update\":%.4f}}", ms.back(), medianOf(local));
   return json + field;
 }
 

@@ -4,11 +4,15 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "mesh.h"
 #include "normals.h"
 
 namespace ddg {
+
+//! The median of a non-empty sample (of an even count, the upper of the middle two).
+double medianOf(std::vector<double> sample);
 
 //! Times the cases on `mesh` with up to `threads` threads over `repeat` rounds, each round calling
 //! every case once, in turn, so that the machine changing pace for a while weighs on all of them
