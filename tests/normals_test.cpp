@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "surfaces.h"
 #include "test_util.h"
 
 namespace ddg {
@@ -278,6 +279,30 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   ws.sumsZero = false;
   vertexNormalsInto(m, {S::AngleWeighted}, ws, out, 1);
   ASSERT_EQ(out[2].normal, reference[2].normal);
+}
+
+TEST(Normals, TwoThreadsOnATorusLookOnlyAtTheFacesOfTheirVertices) {
+  // A torus's last band of faces closes onto its first, so the first thread's vertices have faces
+  // at both ends: it looks at those two runs and skips the middle, and the normals stay the pass's.
+  PolygonSoup s = makeShape("torus", {192, Tessellation::Regular, 1}).soup;  // 73,728 faces: two threads
+  test::jitter(s, 0.001, 59);
+  const SurfaceMesh m{s};
+  const auto reference = allVertexNormals(m);
+  NormalsWorkspace ws;
+  std::array<VertexNormals, kSchemeCount> out;
+  using S = Scheme;
+  vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 2);
+  ASSERT_EQ(ws.threads, threadsStarted(2));
+  for (std::size_t k = 0; k < 5; ++k) ASSERT_EQ(out[k].normal, reference[k].normal) << schemeId(kSchemes[k]);
+  if (ws.threads < 2) return;  // one thread looks at every face
+  ASSERT_EQ(ws.faceSpans.size(), 2u);
+  const auto& first = ws.faceSpans[0];
+  ASSERT_GE(first.size(), 2u);
+  EXPECT_EQ(first.front().first, 0u);
+  EXPECT_EQ(first.back().second, m.nFaces());
+  Index looked = 0;
+  for (const auto& [b, e] : first) looked += e - b;
+  EXPECT_LT(looked, 2 * m.nFaces() / 3) << "the first thread looks at the middle faces too";
 }
 
 TEST(Normals, AWorkspaceKeepsWhoOwnsWhichVerticesPerMeshNotPerSize) {

@@ -305,6 +305,7 @@ struct CornerShare {
   Index sink = 0;
   bool mine(Index v) const { return !owner || owner[v / kOwnerRun] == thread; }
   Index slot(Index v) const { return mine(v) ? v : sink; }
+  bool touches(const Index* v) const { return !owner || mine(v[0]) || mine(v[1]) || mine(v[2]); }  // a triangle with a corner to add
 };
 
 // Whether the schemes of Mask take the faces one by one rather than in blocks: area weighted and
@@ -327,13 +328,12 @@ template <unsigned Mask>
   TermBlock T;
   const Index* fv = mesh.faceVertices().data();
   const Vec3* P = mesh.positions().data();
-  auto touches = [&](const Index* v) { return !share.owner || share.mine(v[0]) || share.mine(v[1]) || share.mine(v[2]); };
   auto at = [&](Index v) { return sums + std::size_t(kStride<Mask>) * share.slot(v); };
   if constexpr (kFaceByFace<Mask>) {
     // Face by face: the block's face code on lane 0.
     for (Index f = share.fBegin; f < share.fEnd; ++f) {
       const Index* v = fv + 3 * std::size_t(f);
-      if (!touches(v)) continue;
+      if (!share.touches(v)) continue;
       loadTriangle(B, 0, P[v[0]], P[v[1]], P[v[2]]);
       triangleFaceTerms<Mask>(B, T, 0);
       FaceTerms terms;
@@ -347,7 +347,7 @@ template <unsigned Mask>
     int n = 0;
     for (; f < share.fEnd && n < kBlock; ++f) {
       const Index* v = fv + 3 * std::size_t(f);
-      if (touches(v)) face[n] = f, loadTriangle(B, n++, P[v[0]], P[v[1]], P[v[2]]);
+      if (share.touches(v)) face[n] = f, loadTriangle(B, n++, P[v[0]], P[v[1]], P[v[2]]);
     }
     if constexpr ((Mask & bit(5)) != 0)
       for (int k = 0; k < n; ++k) loadNeighbours(B, k, mesh, face[k], faceNormals);
@@ -674,18 +674,31 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   };
   if (faceNormals || !ownersKnown) onThreads(threads, prepare);
   if (!ownersKnown) {
-    ws.faceShare.assign(threads, {nF, 0});
-    for (unsigned t = 0; t < threads; ++t)
-      for (unsigned p = 0; p < threads; ++p) {
-        const auto [b, e] = window[std::size_t(p) * threads + t];
-        ws.faceShare[t].first = std::min(ws.faceShare[t].first, b), ws.faceShare[t].second = std::max(ws.faceShare[t].second, e);
+    // Within its window, a thread looks only at the runs of kBlock faces holding a corner of its own
+    // vertices: where the last faces close the surface onto the first (a torus), the first thread's
+    // window is every face and half of them have none. On the 1M-face torus, two threads: equally
+    // weighted 0.86x the time of looking at each, angle weighted 0.89-0.93x, the five 0.98-0.99x.
+    ws.faceSpans.assign(threads, {});
+    onThreads(threads, [&](unsigned t) {
+      Index b = nF, e = 0;
+      for (unsigned p = 0; p < threads; ++p) b = std::min(b, window[std::size_t(p) * threads + t].first), e = std::max(e, window[std::size_t(p) * threads + t].second);
+      const CornerShare share{0, 0, ws.owner.data(), std::uint8_t(t), 0};
+      auto& spans = ws.faceSpans[t];
+      for (Index f = b; f < e; f += kBlock) {
+        const Index end = std::min(e, f + kBlock);
+        bool mine = false;
+        for (Index g = f; g < end && !mine; ++g) mine = share.touches(mesh.faceVertices().data() + 3 * std::size_t(g));
+        if (!mine) continue;
+        if (!spans.empty() && spans.back().second == f) spans.back().second = end;
+        else spans.push_back({f, end});
       }
+    });
     ws.ownersOf = mesh.connectivityId(), ws.ownersThreads = threads;
   }
   auto scatter = [&](unsigned t) {
-    CornerShare share{0, nF};
-    if (threads > 1) share = {ws.faceShare[t].first, ws.faceShare[t].second, ws.owner.data(), std::uint8_t(t), nV + t};
-    scatterTriangles(mesh, mask, share, ws.triangleSums.data(), faceNormals ? ws.faceNormals.data() : nullptr);
+    if (threads == 1) return scatterTriangles(mesh, mask, CornerShare{0, nF}, ws.triangleSums.data(), faceNormals ? ws.faceNormals.data() : nullptr);
+    for (const auto& [b, e] : ws.faceSpans[t])
+      scatterTriangles(mesh, mask, CornerShare{b, e, ws.owner.data(), std::uint8_t(t), nV + t}, ws.triangleSums.data(), faceNormals ? ws.faceNormals.data() : nullptr);
   };
   const NormalsView view(out, 0);
   static const bool fourLanes = fourLanesPay();

@@ -79,8 +79,8 @@ struct NormalsWorkspace {
   std::vector<double> triangleSums;  //!< the triangle pass's per-vertex sums (one slot more per thread)
   bool sumsZero = true;              //!< triangleSums is all zero, as each pass leaves it (false while one runs)
   std::vector<std::uint8_t> owner;   //!< with more than one thread: which one adds the corners of each run of vertices
-  std::vector<std::pair<Index, Index>> faceShare;  //!< and the faces [first, last) each thread looks at
-  std::uint64_t ownersOf = 0;        //!< the connectivityId owner and faceShare were found for (0: none)
+  std::vector<std::vector<std::pair<Index, Index>>> faceSpans;  //!< and the runs of faces [first, last) each thread looks at
+  std::uint64_t ownersOf = 0;        //!< the connectivityId owner and faceSpans were found for (0: none)
   unsigned ownersThreads = 0;        //!< and for how many threads
   unsigned threads = 0;              //!< how many threads the last triangle pass ran on
   std::vector<Vec3> faceNormals;     //!< every face's unit normal (zero where degenerate), for the Gauss-curvature term
