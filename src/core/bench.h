@@ -19,7 +19,8 @@ double medianOf(std::vector<double> sample);
 //! alike; returns one JSON object, {"vertices", "faces", "threads", "ms": {"plain-loop", the five
 //! schemes' ids, "all", "local-update"}}. The passes reuse `workspace` and `normals` as the app does.
 //! The local update moves random vertices (seeded) and puts each back: mesh and normals end as they
-//! began (every normal recomputed from the same positions, so the same bits).
+//! began (every normal recomputed from the same positions, so the same bits), also when it throws
+//! std::bad_alloc (on a triangle mesh; on a polygon mesh the normals' recompute may run short too).
 std::string benchJson(SurfaceMesh& mesh, unsigned threads, int repeat, NormalsWorkspace& workspace, std::array<VertexNormals, kSchemeCount>& normals);
 
 }  // namespace ddg
