@@ -1,8 +1,10 @@
 // What the core leaves behind when memory runs out: every allocation of this program goes through
 // the operator new below, which can be told to fail from the n-th one on (a program of its own, so
 // that no other test shares it, and the sanitizers' own allocator checks stay on elsewhere).
+#include <atomic>
 #include <cstdlib>
 #include <new>
+#include <system_error>
 
 #include <gtest/gtest.h>
 
@@ -11,12 +13,14 @@
 #include "test_util.h"
 
 namespace {
-long allocationsLeft = -1;  // -1: no limit
+std::atomic<long> allocationsLeft = -1;  // -1: no limit
 }
 
 void* operator new(std::size_t size) {
-  if (allocationsLeft == 0) throw std::bad_alloc();
-  if (allocationsLeft > 0) --allocationsLeft;
+  for (long left = allocationsLeft; left >= 0;) {
+    if (left == 0) throw std::bad_alloc();
+    if (allocationsLeft.compare_exchange_weak(left, left - 1)) break;
+  }
   if (void* p = std::malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
 }
@@ -57,6 +61,40 @@ TEST(OutOfMemory, TheBenchLeavesTheMeshAndItsNormalsAsTheyWere) {
     ++failed;
   }
   EXPECT_GT(failed, 200) << "the local update's 100 moves allocate: most of the failures are there";
+}
+
+TEST(OutOfMemory, APassCutShortOnThreeThreadsLeavesTheNextOneRight) {
+  // Out of memory anywhere in a pass on three threads (its arrays growing, a thread starting, the
+  // threads finding their faces): it throws, no thread is left running, and the next pass on the
+  // same workspace (whose sums the first may have left half added) gives the normals exactly.
+  PolygonSoup s = icosphere(7);  // 327,680 faces: three threads
+  test::jitter(s, 0.0005, 13);
+  const SurfaceMesh m{s};
+  const auto reference = allVertexNormals(m);
+  using S = Scheme;
+  int failed = 0;
+  for (long n = 0;; ++n) {
+    NormalsWorkspace ws;
+    std::array<VertexNormals, kSchemeCount> out;
+    allocationsLeft = n;
+    bool threw = false;
+    try {
+      vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 3);
+    } catch (const std::bad_alloc&) {
+      threw = true;
+    } catch (const std::system_error&) {  // a thread that could not start
+      threw = true;
+    }
+    allocationsLeft = -1;
+    vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 3);
+    ASSERT_EQ(ws.threads, 3u);
+    for (std::size_t k = 0; k < 5; ++k)
+      ASSERT_TRUE(out[k].normal == reference[k].normal && out[k].defined == reference[k].defined)
+          << schemeId(kSchemes[k]) << " normals wrong after a pass out of memory at allocation " << n;
+    if (!threw) break;
+    ++failed;
+  }
+  EXPECT_GT(failed, 10) << "the pass allocates its arrays, its threads and their faces";
 }
 
 }  // namespace

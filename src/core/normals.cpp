@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <bit>
 #include <numbers>
 #include <thread>
@@ -610,13 +611,34 @@ unsigned shareOf(Index n, Index i, unsigned threads) {
   return t;
 }
 
-// Runs f(0), …, f(count − 1) at once, f(0) on the calling thread.
+// Runs f(0), …, f(count − 1) at once, f(0) on the calling thread; rethrows what one of them threw
+// (std::bad_alloc, say) once all have ended, as it does a failure to start a thread: an exception
+// left in a thread, or a thread left running, would end the program.
 template <class F>
 void onThreads(unsigned count, const F& f) {
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < count; ++t) pool.emplace_back([&f, t] { f(t); });
-  f(0);
-  for (auto& thread : pool) thread.join();
+  if (count == 1) return f(0);  // allocating nothing (the speed report's recovery counts on it)
+  std::vector<std::exception_ptr> failure(count);
+  auto run = [&](unsigned t) {
+    try {
+      f(t);
+    } catch (...) {
+      failure[t] = std::current_exception();
+    }
+  };
+  {
+    std::vector<std::thread> pool;
+    struct JoinAll {
+      std::vector<std::thread>& pool;
+      ~JoinAll() {
+        for (auto& thread : pool) thread.join();
+      }
+    } joinAll{pool};
+    pool.reserve(count - 1);
+    for (unsigned t = 1; t < count; ++t) pool.emplace_back(run, t);
+    run(0);
+  }
+  for (const auto& e : failure)
+    if (e) std::rethrow_exception(e);
 }
 
 // The whole-mesh pass for the schemes in `mask`.
