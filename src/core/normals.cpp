@@ -700,8 +700,15 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
     // vertices: where the last faces close the surface onto the first (a torus), the first thread's
     // window is every face and half of them have none. On the 1M-face torus, two threads: equally
     // weighted 0.86x the time of looking at each, angle weighted 0.89-0.93x, the five 0.98-0.99x.
-    ws.faceSpans.assign(threads, {});
+    ws.faceSpans.assign(threads, {}), ws.vertexSpans.assign(threads, {});
     onThreads(threads, [&](unsigned t) {
+      for (Index r = 0; r < runs; ++r)
+        if (ws.owner[r] == t) {
+          const Index b = r * kOwnerRun, e = std::min(nV, b + kOwnerRun);
+          auto& spans = ws.vertexSpans[t];
+          if (!spans.empty() && spans.back().second == b) spans.back().second = e;
+          else spans.push_back({b, e});
+        }
       Index b = nF, e = 0;
       for (unsigned p = 0; p < threads; ++p) b = std::min(b, window[std::size_t(p) * threads + t].first), e = std::max(e, window[std::size_t(p) * threads + t].second);
       const CornerShare share{0, 0, ws.owner.data(), std::uint8_t(t), 0};
@@ -717,19 +724,20 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
     });
     ws.ownersOf = mesh.connectivityId(), ws.ownersThreads = threads;
   }
-  auto scatter = [&](unsigned t) {
-    if (threads == 1) return scatterTriangles(mesh, mask, CornerShare{0, nF}, ws.triangleSums.data(), faceNormals ? ws.faceNormals.data() : nullptr);
-    for (const auto& [b, e] : ws.faceSpans[t])
-      scatterTriangles(mesh, mask, CornerShare{b, e, ws.owner.data(), std::uint8_t(t), nV + t}, ws.triangleSums.data(), faceNormals ? ws.faceNormals.data() : nullptr);
-  };
+  // Each thread adds its vertices' corners, then normalises its vertices: only it adds to their sums,
+  // so it need not wait for the others in between.
   const NormalsView view(out, 0);
   static const bool fourLanes = fourLanesPay();
-  auto normalize = [&](unsigned t) {
-    normalizeSums(mask, ws.triangleSums.data(), shareStart(nV, t, threads), shareStart(nV, t + 1, threads), view, fourLanes);
+  const Vec3* normals = faceNormals ? ws.faceNormals.data() : nullptr;
+  onThreads(threads, [&](unsigned t) {
+    if (threads == 1) {
+      scatterTriangles(mesh, mask, CornerShare{0, nF}, ws.triangleSums.data(), normals);
+      return normalizeSums(mask, ws.triangleSums.data(), 0, nV, view, fourLanes);
+    }
+    for (const auto& [b, e] : ws.faceSpans[t]) scatterTriangles(mesh, mask, CornerShare{b, e, ws.owner.data(), std::uint8_t(t), nV + t}, ws.triangleSums.data(), normals);
+    for (const auto& [b, e] : ws.vertexSpans[t]) normalizeSums(mask, ws.triangleSums.data(), b, e, view, fourLanes);
     std::fill_n(ws.triangleSums.begin() + std::ptrdiff_t(stride * (nV + t)), stride, 0.0);  // the sink
-  };
-  onThreads(threads, scatter);
-  onThreads(threads, normalize);
+  });
   ws.sumsZero = true;
 }
 
