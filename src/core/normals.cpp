@@ -696,10 +696,11 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   };
   if (faceNormals || !ownersKnown) onThreads(threads, prepare);
   if (!ownersKnown) {
-    // Within its window, a thread looks only at the runs of kBlock faces holding a corner of its own
-    // vertices: where the last faces close the surface onto the first (a torus), the first thread's
-    // window is every face and half of them have none. On the 1M-face torus, two threads: equally
-    // weighted 0.86x the time of looking at each, angle weighted 0.89-0.93x, the five 0.98-0.99x.
+    // Each thread's vertices, as runs; and within its window, the runs of kBlock faces it looks at,
+    // those holding a corner of its vertices: where the last faces close the surface onto the first
+    // (a torus), the first thread's window is every face and half of them have none. On the 1M-face
+    // torus, two threads: equally weighted 0.86x the time of looking at each, angle weighted
+    // 0.89-0.93x, the five 0.98-0.99x.
     ws.faceSpans.assign(threads, {}), ws.vertexSpans.assign(threads, {});
     onThreads(threads, [&](unsigned t) {
       for (Index r = 0; r < runs; ++r)
@@ -728,13 +729,13 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   // so it need not wait for the others in between.
   const NormalsView view(out, 0);
   static const bool fourLanes = fourLanesPay();
-  const Vec3* normals = faceNormals ? ws.faceNormals.data() : nullptr;
+  const Vec3* faceUnitNormals = faceNormals ? ws.faceNormals.data() : nullptr;
   onThreads(threads, [&](unsigned t) {
     if (threads == 1) {
-      scatterTriangles(mesh, mask, CornerShare{0, nF}, ws.triangleSums.data(), normals);
+      scatterTriangles(mesh, mask, CornerShare{0, nF}, ws.triangleSums.data(), faceUnitNormals);
       return normalizeSums(mask, ws.triangleSums.data(), 0, nV, view, fourLanes);
     }
-    for (const auto& [b, e] : ws.faceSpans[t]) scatterTriangles(mesh, mask, CornerShare{b, e, ws.owner.data(), std::uint8_t(t), nV + t}, ws.triangleSums.data(), normals);
+    for (const auto& [b, e] : ws.faceSpans[t]) scatterTriangles(mesh, mask, CornerShare{b, e, ws.owner.data(), std::uint8_t(t), nV + t}, ws.triangleSums.data(), faceUnitNormals);
     for (const auto& [b, e] : ws.vertexSpans[t]) normalizeSums(mask, ws.triangleSums.data(), b, e, view, fourLanes);
     std::fill_n(ws.triangleSums.begin() + std::ptrdiff_t(stride * (nV + t)), stride, 0.0);  // the sink
   });
