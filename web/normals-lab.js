@@ -154,6 +154,9 @@
       return a[p] < 0 ? null : { polygonsSplit: a[p], flips: a[p + 1] };
     },
     openFilePicker: () => fileInput.click(),
+    // For the browser tests: the n-th C++ allocation from now on (0: the next) fails, once, as when
+    // the heap cannot grow; -1 turns it off.
+    failAllocation: (n) => Module._nl_fail_allocation(n),
     get maxFileBytes() { return maxFileBytes; },
     set maxFileBytes(n) { maxFileBytes = n; },
   };

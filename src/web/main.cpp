@@ -10,6 +10,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <iterator>
 #include <optional>
@@ -34,6 +35,22 @@
 #include "shapes.h"
 #include "surfaces.h"
 #include "tessellation.h"
+
+// For the browser tests (normalsLab.failAllocation): the n-th allocation of C++ from then on throws
+// std::bad_alloc, once, as when the heap cannot grow; -1 (the default) none.
+namespace {
+long allocationsBeforeFailure = -1;
+}
+void* operator new(std::size_t size) {
+  if (allocationsBeforeFailure >= 0 && allocationsBeforeFailure-- == 0) throw std::bad_alloc();
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -152,6 +169,20 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return parts;
 }
 
+// Recomputes every scheme's normals of `mesh` into the app's arrays, timing the call (the panel's
+// "per recompute").
+void recomputeNormals(const ddg::SurfaceMesh& mesh) {
+  using S = ddg::Scheme;
+  const double t0 = emscripten_get_now();
+  ddg::vertexNormalsInto(mesh, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed, S::GaussCurvature},
+                         lab.workspace, lab.normals);
+  lab.recomputeMs = emscripten_get_now() - t0;
+}
+
+// Shows `mesh`. Out of memory (std::bad_alloc, thrown on), the mesh shown stays, whole: what can run
+// short runs before anything of it changes — the picking hierarchy into a copy of its own, the GPU
+// buffers' arrays before they are handed over — but the normals, which go into the shown mesh's
+// arrays (fresh ones would hold both meshes' at once), and are then computed again for it.
 void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNormals> exact, bool keepView = false) {
   const double setupStart = emscripten_get_now();
   Vec3 lo(INFINITY), hi(-INFINITY);
@@ -161,30 +192,30 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   }
   double edgeSum = 0.0;
   for (Index h = 0; h < mesh.nHalfedges(); ++h) edgeSum += glm::length(mesh.position(mesh.tipVertex(h)) - mesh.position(mesh.tailVertex(h)));
-  lab.meanEdge = edgeSum / std::max<Index>(mesh.nHalfedges(), 1);
-  lab.origin = 0.5 * (lo + hi);
-  {
+  const Vec3 origin = 0.5 * (lo + hi);
+  const double bvhStart = emscripten_get_now();
+  std::optional<ddg::TriangleBvh> bvh(std::in_place, mesh);
+  const double bvhMs = emscripten_get_now() - bvhStart;
+  try {
     // The performance line: what one full recompute of all six schemes costs on this mesh, here,
     // into the arrays of the last mesh. Where they must grow, the first call writes fresh memory
     // (on a million faces most of its time: pages the browser hands over on first touch), so the
     // second call is the one timed.
-    using S = ddg::Scheme;
-    auto recompute = [&] {
-      const double t0 = emscripten_get_now();
-      ddg::vertexNormalsInto(mesh, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed, S::GaussCurvature},
-                             lab.workspace, lab.normals);
-      lab.recomputeMs = emscripten_get_now() - t0;
-    };
     const bool grows = lab.normals[0].normal.capacity() < mesh.nVertices();
-    recompute();
-    if (grows) recompute();
+    recomputeNormals(mesh);
+    if (grows) recomputeNormals(mesh);
+    lab.renderer.setMesh(mesh, origin);
+  } catch (...) {
+    if (lab.mesh) recomputeNormals(*lab.mesh);  // into arrays that held them: no memory to find
+    throw;
   }
+  // From here on nothing allocates: the new mesh replaces the old whole.
+  lab.meanEdge = edgeSum / std::max<Index>(mesh.nHalfedges(), 1);
+  lab.origin = origin;
+  lab.bvh = std::move(bvh);
+  lab.bvhMs = bvhMs;
   lab.exact = std::move(exact);
   if (!lab.exact && lab.heatB == kExact) lab.heatB = int(ddg::Scheme::AngleWeighted);
-  lab.renderer.setMesh(mesh, lab.origin);
-  const double bvhStart = emscripten_get_now();
-  lab.bvh.emplace(mesh);
-  lab.bvhMs = emscripten_get_now() - bvhStart;
   if (!keepView) lab.camera.reset(std::max(float(0.5 * glm::length(hi - lo)), 1e-6f));
   lab.area = ddg::totalArea(mesh);
   lab.volume = ddg::enclosedVolume(mesh);
@@ -1179,6 +1210,9 @@ EMSCRIPTEN_KEEPALIVE const char* nl_bench(int repeat) {
   }
   return nullptr;
 }
+
+//! Makes the n-th C++ allocation from now on (0: the next) throw std::bad_alloc, once; -1: none.
+EMSCRIPTEN_KEEPALIVE void nl_fail_allocation(int n) { allocationsBeforeFailure = n; }
 
 //! Sets the glyphs' length, in mean edge lengths (clamped to the slider's range).
 EMSCRIPTEN_KEEPALIVE void nl_set_glyph_length(double edges) { lab.glyphLength = clampedOr(edges, kGlyphLength.lo, kGlyphLength.hi, lab.glyphLength); }

@@ -285,6 +285,37 @@ try {
     await page.evaluate(() => { window.normalsLab.maxFileBytes = 256 * 1024 * 1024; });
   });
 
+  await check('out of memory at any allocation of a load, the mesh shown stays, whole, and is drawn', async () => {
+    assert.equal(await page.evaluate(() => window.normalsLab.loadShape('torus:16')), true);
+    await frames(1);
+    const before = await state();
+    const schemes = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'gauss-curvature'];
+    const normalsOf = () => page.evaluate((ids) => [0, 5, 77, 200].map((i) => ids.map((id) => window.normalsLab.vertexNormal(i, id))), schemes);
+    const beforeNormals = await normalsOf();
+    // A 12 x 12 grid of quads, a pyramid's worth of height: another mesh, of polygons.
+    let obj = '';
+    for (let j = 0; j <= 12; ++j) for (let i = 0; i <= 12; ++i) obj += `v ${i} ${j} ${Math.min(i, j, 12 - i, 12 - j) * 0.3}\n`;
+    for (let j = 0; j < 12; ++j) for (let i = 0; i < 12; ++i) { const a = 13 * j + i + 1; obj += `f ${a} ${a + 1} ${a + 14} ${a + 13}\n`; }
+    let failures = 0;
+    for (let n = 0; ; ++n) {
+      const error = await page.evaluate(([text, k]) => {
+        window.normalsLab.failAllocation(k);
+        try { return window.normalsLab.loadObj(text, 'grid.obj'); } finally { window.normalsLab.failAllocation(-1); }
+      }, [obj, n]);
+      if (error === null) break;
+      ++failures;
+      assert.equal(error, 'grid.obj: not enough memory to load this mesh', `allocation ${n}`);
+      const s = await state();
+      assert.deepEqual([s.mesh, s.vertices, s.faces], [before.mesh, before.vertices, before.faces], `allocation ${n}`);
+      assert.deepEqual(await normalsOf(), beforeNormals, `allocation ${n}: the shown mesh's normals changed`);
+      if (n % 16 === 0) await frames(1);  // and the app still draws it
+    }
+    assert.ok(failures > 30, `only ${failures} allocations in a load`);
+    const s = await state();
+    assert.equal(s.mesh, 'obj:grid.obj');
+    assert.equal(s.vertices, 169);
+  });
+
   await check('the teaching set loads from the page, and a link to it reopens it', async () => {
     assert.equal(await page.evaluate(() => window.normalsLab.loadShipped('cube-small.obj')), null);
     const s = await state();
