@@ -607,11 +607,25 @@ void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCoun
 }
 
 // The tessellation lab: flip edges (at random, seeded; or the one clicked) without moving a vertex.
+// Runs `work` (an edit of the mesh shown, a rebuild of what draws it); out of memory, says so in the
+// panel and returns false: an edit leaves the mesh as it was (setMesh replaces it whole or not at
+// all) or, short of memory only for its report, the new mesh without one.
+template <class F>
+bool unlessOutOfMemory(const char* what, F&& work) {
+  try {
+    work();
+    return true;
+  } catch (const std::bad_alloc&) {
+    lab.error = std::string("not enough memory ") + what;
+    return false;
+  }
+}
+
 void retriangulate(ddg::PolygonSoup soup, const std::string& what) {
   const auto before = lab.normals;
   auto exact = lab.exact;
   setMesh(ddg::SurfaceMesh{std::move(soup)}, lab.meshId.find("+flips") == std::string::npos ? lab.meshId + "+flips" : lab.meshId, std::move(exact), true);
-  reportRetriangulation(before, what);
+  if (!unlessOutOfMemory("to report how far the normals moved", [&] { reportRetriangulation(before, what); })) lab.flipReport.clear();
 }
 
 int flipEdges(std::uint64_t seed, std::size_t count) {
@@ -619,9 +633,12 @@ int flipEdges(std::uint64_t seed, std::size_t count) {
     lab.error = "edge flips need a triangle mesh";
     return 0;
   }
-  ddg::PolygonSoup soup = lab.mesh->soup();
-  const std::size_t flipped = ddg::flipRandomEdges(soup, seed, count);
-  retriangulate(std::move(soup), std::to_string(flipped) + " edges flipped");
+  std::size_t flipped = 0;
+  unlessOutOfMemory("to flip the edges", [&] {
+    ddg::PolygonSoup soup = lab.mesh->soup();
+    flipped = ddg::flipRandomEdges(soup, seed, count);
+    retriangulate(std::move(soup), std::to_string(flipped) + " edges flipped");
+  });
   return int(flipped);
 }
 
@@ -769,8 +786,8 @@ void handleInput() {
   if (lab.draggingQ && !ImGui::IsMouseDown(0)) lab.draggingQ = false;
   if (io.WantCaptureMouse && !lab.dragging && !lab.draggingQ) return;
   const ImVec2 d = io.MouseDelta;
-  if (lab.edgeTool && ImGui::IsMouseClicked(0)) flipEdgeAt(io.MousePos.x, io.MousePos.y);
-  if (lab.regionTool && ImGui::IsMouseClicked(0)) retriangulateRegionAt(io.MousePos.x, io.MousePos.y);
+  if (lab.edgeTool && ImGui::IsMouseClicked(0)) unlessOutOfMemory("to flip the edge", [&] { flipEdgeAt(io.MousePos.x, io.MousePos.y); });
+  if (lab.regionTool && ImGui::IsMouseClicked(0)) unlessOutOfMemory("to retriangulate", [&] { retriangulateRegionAt(io.MousePos.x, io.MousePos.y); });
   // Exercise 2.1: a press near q grabs it (24 CSS pixels); then q follows the mouse in the plane z = 0.
   if (polygonScene() && !lab.dragTool && ImGui::IsMouseClicked(0))
     if (const auto at = project(sceneQPoint()))
@@ -1112,8 +1129,8 @@ void frame() {
   handleInput();
   panel();
   hoverTooltip();
-  if (lab.attributesDirty) updateAttributes();
-  if (lab.glyphsDirty && lab.glyphs) updateGlyphs();  // built when shown
+  if (lab.attributesDirty) unlessOutOfMemory("to colour the mesh", updateAttributes);
+  if (lab.glyphsDirty && lab.glyphs && !unlessOutOfMemory("for the glyphs", updateGlyphs)) lab.glyphs = false;  // built when shown
   updateDragDemo();
   cotanLabels();
 
@@ -1270,8 +1287,10 @@ EMSCRIPTEN_KEEPALIVE const double* nl_retriangulate_region(int face, int rings, 
   static double out[2];
   out[0] = out[1] = -1;
   if (!lab.mesh || face < 0 || Index(face) >= lab.mesh->nFaces()) return out;
-  const auto r = retriangulateRegionAround(Index(face), std::clamp(rings, 0, 64), mode == 0 ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random);
-  out[0] = double(r.polygonsSplit), out[1] = double(r.flips);
+  unlessOutOfMemory("to retriangulate", [&] {
+    const auto r = retriangulateRegionAround(Index(face), std::clamp(rings, 0, 64), mode == 0 ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random);
+    out[0] = double(r.polygonsSplit), out[1] = double(r.flips);
+  });
   return out;
 }
 

@@ -316,6 +316,39 @@ try {
     assert.equal(s.vertices, 169);
   });
 
+  await check('out of memory at any allocation of an edge flip, the mesh shown stays whole (or is flipped, short of its report)', async () => {
+    const torus = 'torus:16:regular:1';
+    const schemes = ['equally-weighted', 'angle-weighted', 'gauss-curvature'];
+    const normalsOf = () => page.evaluate((ids) => [0, 5, 77, 200].map((i) => ids.map((id) => window.normalsLab.vertexNormal(i, id))), schemes);
+    assert.equal(await page.evaluate((id) => window.normalsLab.loadShape(id), torus), true);
+    const before = await state();
+    assert.equal(before.mesh, torus);
+    const beforeNormals = await normalsOf();
+    let failures = 0, reportsLost = 0;
+    for (let n = 0; ; ++n) {
+      if ((await state()).mesh !== torus) await page.evaluate((id) => window.normalsLab.loadShape(id), torus);
+      const s = await page.evaluate((k) => {
+        Module.ccall('nl_report_error', null, ['string'], ['']);
+        window.normalsLab.failAllocation(k);
+        try { window.normalsLab.flipEdges(3, 20); } finally { window.normalsLab.failAllocation(-1); }
+        return window.normalsLab.state();
+      }, n);
+      if (s.mesh === torus) {
+        ++failures;
+        assert.equal(s.error, 'not enough memory to flip the edges', `allocation ${n}`);
+        assert.equal(s.faces, before.faces);
+        assert.deepEqual(await normalsOf(), beforeNormals, `allocation ${n}: the shown mesh's normals changed`);
+        if (n % 16 === 0) await frames(1);
+        continue;
+      }
+      assert.equal(s.mesh, torus + '+flips', `allocation ${n}`);
+      if (s.error === '') break;
+      ++reportsLost;
+      assert.equal(s.error, 'not enough memory to report how far the normals moved', `allocation ${n}`);
+    }
+    assert.ok(failures > 30 && reportsLost > 0, `${failures} failed flips, ${reportsLost} lost reports`);
+  });
+
   await check('the teaching set loads from the page, and a link to it reopens it', async () => {
     assert.equal(await page.evaluate(() => window.normalsLab.loadShipped('cube-small.obj')), null);
     const s = await state();
