@@ -55,7 +55,7 @@ if(NOT EMSCRIPTEN)
   add_test(NAME obj_fuzz COMMAND sh -c "mkdir -p ${NL_FUZZ_BUILD_DIR}/work && exec ${NL_FUZZ_BUILD_DIR}/bin/obj_fuzzer -seed=1 -max_total_time=60 -max_len=4096 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=${NL_FUZZ_BUILD_DIR}/work/ ${NL_FUZZ_BUILD_DIR}/work ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 
   add_executable(out_of_memory_tests out_of_memory_test.cpp)
-  target_link_libraries(out_of_memory_tests PRIVATE ddg_core GTest::gtest_main)
+  target_link_libraries(out_of_memory_tests PRIVATE ddg_core nl_allocation_failure GTest::gtest_main)
   add_test(NAME out_of_memory_tests COMMAND out_of_memory_tests)
 
   add_executable(cli_tests cli_test.cpp)

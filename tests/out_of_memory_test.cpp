@@ -1,34 +1,16 @@
 // What the core leaves behind when memory runs out: every allocation of this program goes through
-// the operator new below, which can be told to fail from the n-th one on (a program of its own, so
-// that no other test shares it, and the sanitizers' own allocator checks stay on elsewhere).
-#include <atomic>
-#include <cstdlib>
+// allocation_failure.h's operator new, told to fail from the n-th one on, every one after (a
+// program of its own, so that no other test shares it, and the sanitizers' new/delete checks stay
+// on elsewhere).
 #include <new>
 #include <system_error>
 
 #include <gtest/gtest.h>
 
+#include "allocation_failure.h"
 #include "bench.h"
 #include "shapes.h"
 #include "test_util.h"
-
-namespace {
-std::atomic<long> allocationsLeft = -1;  // -1: no limit
-}
-
-void* operator new(std::size_t size) {
-  for (long left = allocationsLeft; left >= 0;) {
-    if (left == 0) throw std::bad_alloc();
-    if (allocationsLeft.compare_exchange_weak(left, left - 1)) break;
-  }
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace ddg {
 namespace {
@@ -45,14 +27,14 @@ TEST(OutOfMemory, TheBenchLeavesTheMeshAndItsNormalsAsTheyWere) {
   for (long n = 0;; ++n) {
     NormalsWorkspace ws;
     auto normals = reference;
-    allocationsLeft = n;
+    failAllocations(n, -1);
     bool threw = false;
     try {
       benchJson(m, 1, 1, ws, normals);
     } catch (const std::bad_alloc&) {
       threw = true;
     }
-    allocationsLeft = -1;
+    failAllocations(-1);
     ASSERT_TRUE(m.positions() == positions) << "a vertex left moved, out of memory at allocation " << n;
     for (std::size_t k = 0; k < kSchemeCount; ++k)
       ASSERT_TRUE(normals[k].normal == reference[k].normal && normals[k].defined == reference[k].defined)
@@ -76,7 +58,7 @@ TEST(OutOfMemory, APassCutShortOnThreeThreadsLeavesTheNextOneRight) {
   for (long n = 0;; ++n) {
     NormalsWorkspace ws;
     std::array<VertexNormals, kSchemeCount> out;
-    allocationsLeft = n;
+    failAllocations(n, -1);
     bool threw = false;
     try {
       vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 3);
@@ -85,7 +67,7 @@ TEST(OutOfMemory, APassCutShortOnThreeThreadsLeavesTheNextOneRight) {
     } catch (const std::system_error&) {  // a thread that could not start
       threw = true;
     }
-    allocationsLeft = -1;
+    failAllocations(-1);
     vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 3);
     ASSERT_EQ(ws.threads, 3u);
     for (std::size_t k = 0; k < 5; ++k)

@@ -35,3 +35,9 @@ else()
   find_package(Threads REQUIRED)
   target_link_libraries(ddg_core PUBLIC Threads::Threads)
 endif()
+
+# Out of memory on demand (allocation_failure.h), linked only by the programs that test it: the app
+# (normalsLab.failAllocation, for the browser test) and out_of_memory_tests.
+add_library(nl_allocation_failure OBJECT allocation_failure.cpp)
+target_include_directories(nl_allocation_failure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(nl_allocation_failure PRIVATE ${NL_WARNINGS})

@@ -22,7 +22,7 @@ set(NL_SITE ${CMAKE_BINARY_DIR}/site)
 add_executable(normals_lab_app main.cpp renderer.cpp ${NL_SHADER_HEADER})
 set_target_properties(normals_lab_app PROPERTIES OUTPUT_NAME app RUNTIME_OUTPUT_DIRECTORY ${NL_SITE})
 target_include_directories(normals_lab_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(normals_lab_app PRIVATE ddg_core imgui)
+target_link_libraries(normals_lab_app PRIVATE ddg_core nl_allocation_failure imgui)
 target_compile_options(normals_lab_app PRIVATE ${NL_WARNINGS} -Wno-dollar-in-identifier-extension)  # EM_ASM uses $0
 target_link_options(normals_lab_app PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sENVIRONMENT=web

@@ -10,7 +10,6 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <iterator>
 #include <optional>
@@ -21,6 +20,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "allocation_failure.h"
 #include "analysis.h"
 #include "bench.h"
 #include "camera.h"
@@ -35,22 +35,6 @@
 #include "shapes.h"
 #include "surfaces.h"
 #include "tessellation.h"
-
-// For the browser tests (normalsLab.failAllocation): the n-th allocation of C++ from then on throws
-// std::bad_alloc, once, as when the heap cannot grow; -1 (the default) none.
-namespace {
-long allocationsBeforeFailure = -1;
-}
-void* operator new(std::size_t size) {
-  if (allocationsBeforeFailure >= 0 && allocationsBeforeFailure-- == 0) throw std::bad_alloc();
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -606,7 +590,6 @@ void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCoun
   }
 }
 
-// The tessellation lab: flip edges (at random, seeded; or the one clicked) without moving a vertex.
 // Runs `work` (an edit of the mesh shown, a rebuild of what draws it); out of memory, says so in the
 // panel and returns false: an edit leaves the mesh as it was (setMesh replaces it whole or not at
 // all) or, short of memory only for its report, the new mesh without one.
@@ -621,6 +604,7 @@ bool unlessOutOfMemory(const char* what, F&& work) {
   }
 }
 
+// The tessellation lab: flip edges (at random, seeded; or the one clicked) without moving a vertex.
 void retriangulate(ddg::PolygonSoup soup, const std::string& what) {
   const auto before = lab.normals;
   auto exact = lab.exact;
@@ -1229,7 +1213,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_bench(int repeat) {
 }
 
 //! Makes the n-th C++ allocation from now on (0: the next) throw std::bad_alloc, once; -1: none.
-EMSCRIPTEN_KEEPALIVE void nl_fail_allocation(int n) { allocationsBeforeFailure = n; }
+EMSCRIPTEN_KEEPALIVE void nl_fail_allocation(int n) { ddg::failAllocations(n, 1); }
 
 //! Sets the glyphs' length, in mean edge lengths (clamped to the slider's range).
 EMSCRIPTEN_KEEPALIVE void nl_set_glyph_length(double edges) { lab.glyphLength = clampedOr(edges, kGlyphLength.lo, kGlyphLength.hi, lab.glyphLength); }
@@ -1287,6 +1271,7 @@ EMSCRIPTEN_KEEPALIVE const double* nl_retriangulate_region(int face, int rings, 
   static double out[2];
   out[0] = out[1] = -1;
   if (!lab.mesh || face < 0 || Index(face) >= lab.mesh->nFaces()) return out;
+  out[0] = out[1] = 0;  // and so out of memory (said in the panel)
   unlessOutOfMemory("to retriangulate", [&] {
     const auto r = retriangulateRegionAround(Index(face), std::clamp(rings, 0, 64), mode == 0 ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random);
     out[0] = double(r.polygonsSplit), out[1] = double(r.flips);
