@@ -285,68 +285,70 @@ try {
     await page.evaluate(() => { window.normalsLab.maxFileBytes = 256 * 1024 * 1024; });
   });
 
+  // Out of memory at the n-th allocation of an action, for every n in turn until it succeeds: what
+  // `state()` and the normals of four vertices read after each failure (the loop runs in the page:
+  // hundreds of rounds).
+  const failEachAllocation = (action, ids) => page.evaluate(([action, ids]) => {
+    const L = window.normalsLab;
+    const normals = () => JSON.stringify([0, 5, 77, 200].map((i) => ids.map((id) => L.vertexNormal(i, id))));
+    const shown = L.state().mesh, before = normals(), rounds = [];
+    for (let n = 0; n < 100000; ++n) {
+      if (L.state().mesh !== shown) L.loadShape(shown);
+      Module.ccall('nl_report_error', null, ['string'], ['']);
+      L.failAllocation(n);
+      try { new Function('L', action)(L); } finally { L.failAllocation(-1); }
+      const s = L.state();
+      rounds.push({ n, error: s.error, mesh: s.mesh, vertices: s.vertices, faces: s.faces, normalsKept: normals() === before });
+      if (s.error === '') break;
+    }
+    return rounds;
+  }, [action, ids]);
+
   await check('out of memory at any allocation of a load, the mesh shown stays, whole, and is drawn', async () => {
     assert.equal(await page.evaluate(() => window.normalsLab.loadShape('torus:16')), true);
-    await frames(1);
     const before = await state();
-    const schemes = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'gauss-curvature'];
-    const normalsOf = () => page.evaluate((ids) => [0, 5, 77, 200].map((i) => ids.map((id) => window.normalsLab.vertexNormal(i, id))), schemes);
-    const beforeNormals = await normalsOf();
     // A 12 x 12 grid of quads, a pyramid's worth of height: another mesh, of polygons.
     let obj = '';
     for (let j = 0; j <= 12; ++j) for (let i = 0; i <= 12; ++i) obj += `v ${i} ${j} ${Math.min(i, j, 12 - i, 12 - j) * 0.3}\n`;
     for (let j = 0; j < 12; ++j) for (let i = 0; i < 12; ++i) { const a = 13 * j + i + 1; obj += `f ${a} ${a + 1} ${a + 14} ${a + 13}\n`; }
-    let failures = 0;
-    for (let n = 0; ; ++n) {
-      const error = await page.evaluate(([text, k]) => {
-        window.normalsLab.failAllocation(k);
-        try { return window.normalsLab.loadObj(text, 'grid.obj'); } finally { window.normalsLab.failAllocation(-1); }
-      }, [obj, n]);
-      if (error === null) break;
-      ++failures;
-      assert.equal(error, 'grid.obj: not enough memory to load this mesh', `allocation ${n}`);
-      const s = await state();
-      assert.deepEqual([s.mesh, s.vertices, s.faces], [before.mesh, before.vertices, before.faces], `allocation ${n}`);
-      assert.deepEqual(await normalsOf(), beforeNormals, `allocation ${n}: the shown mesh's normals changed`);
-      if (n % 16 === 0) await frames(1);  // and the app still draws it
+    // One failure first, and frames after it: the app still draws the mesh shown.
+    assert.equal(await page.evaluate((text) => { window.normalsLab.failAllocation(40); try { return window.normalsLab.loadObj(text, 'grid.obj'); } finally { window.normalsLab.failAllocation(-1); } }, obj),
+                 'grid.obj: not enough memory to load this mesh');
+    await frames(2);
+    assert.equal((await state()).mesh, before.mesh);
+    const schemes = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'gauss-curvature'];
+    const rounds = await failEachAllocation(`L.loadObj(${JSON.stringify(obj)}, 'grid.obj');`, schemes);
+    const last = rounds.pop();
+    assert.deepEqual([last.mesh, last.vertices, last.error], ['obj:grid.obj', 169, '']);
+    assert.ok(rounds.length > 30, `only ${rounds.length} allocations in a load`);
+    for (const r of rounds) {
+      assert.equal(r.error, 'grid.obj: not enough memory to load this mesh', `allocation ${r.n}`);
+      assert.deepEqual([r.mesh, r.vertices, r.faces], [before.mesh, before.vertices, before.faces], `allocation ${r.n}`);
+      assert.ok(r.normalsKept, `allocation ${r.n}: the shown mesh's normals changed`);
     }
-    assert.ok(failures > 30, `only ${failures} allocations in a load`);
-    const s = await state();
-    assert.equal(s.mesh, 'obj:grid.obj');
-    assert.equal(s.vertices, 169);
   });
 
   await check('out of memory at any allocation of an edge flip, the mesh shown stays whole (or is flipped, short of its report)', async () => {
     const torus = 'torus:16:regular:1';
-    const schemes = ['equally-weighted', 'angle-weighted', 'gauss-curvature'];
-    const normalsOf = () => page.evaluate((ids) => [0, 5, 77, 200].map((i) => ids.map((id) => window.normalsLab.vertexNormal(i, id))), schemes);
     assert.equal(await page.evaluate((id) => window.normalsLab.loadShape(id), torus), true);
     const before = await state();
     assert.equal(before.mesh, torus);
-    const beforeNormals = await normalsOf();
-    let failures = 0, reportsLost = 0;
-    for (let n = 0; ; ++n) {
-      if ((await state()).mesh !== torus) await page.evaluate((id) => window.normalsLab.loadShape(id), torus);
-      const s = await page.evaluate((k) => {
-        Module.ccall('nl_report_error', null, ['string'], ['']);
-        window.normalsLab.failAllocation(k);
-        try { window.normalsLab.flipEdges(3, 20); } finally { window.normalsLab.failAllocation(-1); }
-        return window.normalsLab.state();
-      }, n);
-      if (s.mesh === torus) {
-        ++failures;
-        assert.equal(s.error, 'not enough memory to flip the edges', `allocation ${n}`);
-        assert.equal(s.faces, before.faces);
-        assert.deepEqual(await normalsOf(), beforeNormals, `allocation ${n}: the shown mesh's normals changed`);
-        if (n % 16 === 0) await frames(1);
-        continue;
+    const rounds = await failEachAllocation('L.flipEdges(3, 20);', ['equally-weighted', 'angle-weighted', 'gauss-curvature']);
+    const last = rounds.pop();
+    assert.deepEqual([last.mesh, last.error], [torus + '+flips', '']);
+    let reportsLost = 0;
+    for (const r of rounds) {
+      if (r.mesh === torus) {
+        assert.equal(r.error, 'not enough memory to flip the edges', `allocation ${r.n}`);
+        assert.equal(r.faces, before.faces);
+        assert.ok(r.normalsKept, `allocation ${r.n}: the shown mesh's normals changed`);
+      } else {
+        ++reportsLost;
+        assert.deepEqual([r.mesh, r.error], [torus + '+flips', 'not enough memory to report how far the normals moved'], `allocation ${r.n}`);
       }
-      assert.equal(s.mesh, torus + '+flips', `allocation ${n}`);
-      if (s.error === '') break;
-      ++reportsLost;
-      assert.equal(s.error, 'not enough memory to report how far the normals moved', `allocation ${n}`);
     }
-    assert.ok(failures > 30 && reportsLost > 0, `${failures} failed flips, ${reportsLost} lost reports`);
+    assert.ok(rounds.length - reportsLost > 30 && reportsLost > 0, `${rounds.length - reportsLost} failed flips, ${reportsLost} lost reports`);
+    await frames(1);
   });
 
   await check('the teaching set loads from the page, and a link to it reopens it', async () => {
