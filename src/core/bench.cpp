@@ -39,7 +39,8 @@ std::string benchJson(SurfaceMesh& mesh, unsigned threads, int repeat, NormalsWo
   using S = Scheme;
   constexpr std::array<S, 5> five = {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed};
   // Every scheme's normals exist before the local update, which recomputes them all.
-  vertexNormalsInto(mesh, {five[0], five[1], five[2], five[3], five[4], S::GaussCurvature}, workspace, normals, threads);
+  const auto six = {five[0], five[1], five[2], five[3], five[4], S::GaussCurvature};
+  vertexNormalsInto(mesh, six, workspace, normals, threads);
   volatile double sink = 0.0;  // keeps the results alive
   std::vector<std::function<void()>> cases;
   std::vector<Vec3> raw(mesh.nVertices());
@@ -76,7 +77,7 @@ std::string benchJson(SurfaceMesh& mesh, unsigned threads, int repeat, NormalsWo
       // every normal with it, by a pass on one thread into the memory the passes above sized (on a
       // triangle mesh it allocates nothing), so that the caller keeps its mesh and normals as they were.
       mesh.setPosition(v, was);
-      vertexNormalsInto(mesh, {five[0], five[1], five[2], five[3], five[4], S::GaussCurvature}, workspace, normals, 1);
+      vertexNormalsInto(mesh, six, workspace, normals, 1);
       throw;
     }
   }

@@ -81,7 +81,7 @@ struct NormalsWorkspace {
   std::vector<std::uint8_t> owner;   //!< with more than one thread: which one adds the corners of each run of vertices
   std::vector<std::vector<std::pair<Index, Index>>> faceSpans;  //!< and the runs of faces [first, last) each thread looks at
   std::vector<std::vector<std::pair<Index, Index>>> vertexSpans;  //!< and the runs of vertices [first, last) it owns
-  std::uint64_t ownersOf = 0;        //!< the connectivityId owner and faceSpans were found for (0: none)
+  std::uint64_t ownersOf = 0;        //!< the connectivityId owner and the spans were found for (0: none)
   unsigned ownersThreads = 0;        //!< and for how many threads
   unsigned threads = 0;              //!< how many threads the last triangle pass ran on
   std::vector<Vec3> faceNormals;     //!< every face's unit normal (zero where degenerate), for the Gauss-curvature term
@@ -89,8 +89,8 @@ struct NormalsWorkspace {
 //! The same pass into `out`, reusing `out`'s and the workspace's memory, on up to `threads` threads
 //! (triangle meshes of at least 32,768 faces per thread, each adding the corners of the runs of
 //! vertices first seen in its share of the faces, then normalising those vertices). On any number
-//! of threads the result is bit for bit that
-//! of the per-vertex functions. The other schemes' arrays in `out` are left as they were.
+//! of threads the result is bit for bit that of the per-vertex functions. The other schemes'
+//! arrays in `out` are left as they were.
 void vertexNormalsInto(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes, NormalsWorkspace& workspace,
                        std::array<VertexNormals, kSchemeCount>& out, unsigned threads = 1);
 
