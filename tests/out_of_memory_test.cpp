@@ -9,40 +9,78 @@
 
 #include "allocation_failure.h"
 #include "bench.h"
+#include "ray_cast.h"
 #include "shapes.h"
 #include "test_util.h"
 
 namespace ddg {
 namespace {
 
-TEST(OutOfMemory, TheBenchLeavesTheMeshAndItsNormalsAsTheyWere) {
-  // The app times the mesh on show; out of memory at any allocation of the timing (the local
-  // update moves vertices), it must keep that mesh and its normals bit for bit.
-  PolygonSoup s = icosphere(2);
+// A jittered icosphere (triangles) or cube of quads: the two ways the core computes normals.
+SurfaceMesh jittered(bool quads) {
+  PolygonSoup s = quads ? cube(4, /*quads=*/true) : icosphere(2);
   test::jitter(s, 0.01, 11);
-  SurfaceMesh m{s};
-  const auto positions = m.positions();
-  const auto reference = allVertexNormals(m);
-  int failed = 0;
-  for (long n = 0;; ++n) {
-    NormalsWorkspace ws;
-    auto normals = reference;
-    failAllocations(n, -1);
+  return SurfaceMesh{s};
+}
+
+TEST(OutOfMemory, AVertexMovesAllocatingNothingOnceItsNeighboursAreListed) {
+  // The drag demo lists the vertices sharing a face with the one it moves, then moves it: its
+  // normals' recompute and the picking boxes' refit must not run short after that.
+  for (bool quads : {false, true}) {
+    SurfaceMesh m = jittered(quads);
+    TriangleBvh bvh(m);
+    auto normals = allVertexNormals(m);
+    const Index v = 17;
+    const auto around = verticesSharingAFace(m, v);
+    ASSERT_GT(around.size(), 4u);
+    m.setPosition(v, m.position(v) * 1.05);
     bool threw = false;
+    failAllocations(0, -1);  // every allocation from here on fails
     try {
-      benchJson(m, 1, 1, ws, normals);
+      recomputeNormalsAt(m, around, normals);
+      bvh.refitAround(m, v);
     } catch (const std::bad_alloc&) {
       threw = true;
     }
     failAllocations(-1);
-    ASSERT_TRUE(m.positions() == positions) << "a vertex left moved, out of memory at allocation " << n;
+    EXPECT_FALSE(threw) << (quads ? "quads" : "triangles");
+    const RayHit hit = bvh.cast(m, 3.0 * m.position(v), -m.position(v));  // from outside, straight at v
+    EXPECT_NE(hit.face, kNone);
+    EXPECT_NEAR(hit.t, 2.0, 1e-9) << "a stale box";
+    const auto full = allVertexNormals(m);
     for (std::size_t k = 0; k < kSchemeCount; ++k)
-      ASSERT_TRUE(normals[k].normal == reference[k].normal && normals[k].defined == reference[k].defined)
-          << schemeId(kSchemes[k]) << " normals changed, out of memory at allocation " << n;
-    if (!threw) break;
-    ++failed;
+      EXPECT_TRUE(normals[k].normal == full[k].normal && normals[k].defined == full[k].defined) << schemeId(kSchemes[k]) << (quads ? " quads" : " triangles");
   }
-  EXPECT_GT(failed, 200) << "the local update's 100 moves allocate: most of the failures are there";
+}
+
+TEST(OutOfMemory, TheBenchLeavesTheMeshAndItsNormalsAsTheyWere) {
+  // The app times the mesh on show; out of memory at any allocation of the timing (the local
+  // update moves vertices), it must keep that mesh and its normals bit for bit.
+  for (bool quads : {false, true}) {
+    SurfaceMesh m = jittered(quads);
+    const auto positions = m.positions();
+    const auto reference = allVertexNormals(m);
+    int failed = 0;
+    for (long n = 0;; ++n) {
+      NormalsWorkspace ws;
+      auto normals = reference;
+      failAllocations(n, -1);
+      bool threw = false;
+      try {
+        benchJson(m, 1, 1, ws, normals);
+      } catch (const std::bad_alloc&) {
+        threw = true;
+      }
+      failAllocations(-1);
+      ASSERT_TRUE(m.positions() == positions) << "a vertex left moved, out of memory at allocation " << n << (quads ? " (quads)" : "");
+      for (std::size_t k = 0; k < kSchemeCount; ++k)
+        ASSERT_TRUE(normals[k].normal == reference[k].normal && normals[k].defined == reference[k].defined)
+            << schemeId(kSchemes[k]) << " normals changed, out of memory at allocation " << n << (quads ? " (quads)" : "");
+      if (!threw) break;
+      ++failed;
+    }
+    EXPECT_GT(failed, 200) << "the local update's 100 moves allocate: most of the failures are there";
+  }
 }
 
 TEST(OutOfMemory, APassCutShortOnThreeThreadsLeavesTheNextOneRight) {

@@ -61,25 +61,19 @@ std::string benchJson(SurfaceMesh& mesh, unsigned threads, int repeat, NormalsWo
   // One vertex moved (seeded), its normals updated: the median over many moves, each put back after.
   Random rng(1);
   std::vector<double> local;
-  local.reserve(std::size_t(100 * repeat));  // no allocation while a vertex is moved, but the update's
+  local.reserve(std::size_t(100 * repeat));  // nothing allocates while a vertex is moved
   for (int r = 0; r < 100 * repeat; ++r) {
     const Index v = Index(rng.next() % mesh.nVertices());
     const Vec3 was = mesh.position(v);
     const auto t0 = std::chrono::steady_clock::now();
+    // Listed before the move, the only allocation: out of memory, nothing has changed.
+    const std::vector<Index> around = verticesSharingAFace(mesh, v);
     mesh.setPosition(v, was * (1.0 + 1e-3 * rng.uniform(-1.0, 1.0)));
-    try {
-      sink = sink + double(updateNormalsAround(mesh, v, normals).size());
-      local.push_back(msSince(t0));
-      mesh.setPosition(v, was);
-      updateNormalsAround(mesh, v, normals);
-    } catch (...) {
-      // Out of memory with v moved (the update lists the vertices it changes): v goes back, and
-      // every normal with it, by a pass on one thread into the memory the passes above sized (on a
-      // triangle mesh it allocates nothing), so that the caller keeps its mesh and normals as they were.
-      mesh.setPosition(v, was);
-      vertexNormalsInto(mesh, six, workspace, normals, 1);
-      throw;
-    }
+    recomputeNormalsAt(mesh, around, normals);
+    local.push_back(msSince(t0));
+    sink = sink + double(around.size());
+    mesh.setPosition(v, was);
+    recomputeNormalsAt(mesh, around, normals);
   }
   std::string json = "{\"vertices\":" + std::to_string(mesh.nVertices()) + ",\"faces\":" + std::to_string(mesh.nFaces()) +
                      ",\"threads\":" + std::to_string(threads) + ",\"ms\":{";

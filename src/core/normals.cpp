@@ -61,25 +61,20 @@ void gaussTerm(const SurfaceMesh& mesh, Index h, CornerTerms& t) {
   t.term[5] = -0.5 * dihedral * ehat, t.magnitude[5] = 0.5 * std::abs(dihedral);
 }
 
-// The terms of every corner of polygon f, corner by corner (triangle meshes take the kernel below).
-void polygonCornerTerms(const SurfaceMesh& mesh, Index f, const FaceFrame& frame, unsigned mask, std::vector<CornerTerms>& out) {
-  const Index b = mesh.faceStart()[f], e = mesh.faceStart()[f + 1], degree = e - b;
-  // Only the schemes in `mask` are written (and read by the callers): no clearing of the others.
-  out.resize(degree);
-  if (frame.degenerate) {
-    for (auto& t : out) t = CornerTerms{};
-    return;
-  }
+// The terms of the corner at the tail of halfedge h of a polygon (frame: its face's), for the schemes
+// in `mask` (the others zero); triangle meshes take the kernel below.
+CornerTerms polygonCornerTermsAt(const SurfaceMesh& mesh, Index h, const FaceFrame& frame, unsigned mask) {
+  CornerTerms out;
+  if (frame.degenerate) return out;
+  const Index f = mesh.face(h), b = mesh.faceStart()[f], e = mesh.faceStart()[f + 1];
   const auto& P = mesh.positions();
-  for (Index k = 0; k < degree; ++k) {
-    const Index h = b + k;
-    const Vec3& p = P[mesh.tailVertex(h)];
-    const Vec3& next = P[mesh.tailVertex(k + 1 == degree ? b : h + 1)];
-    const Vec3& prev = P[mesh.tailVertex(k == 0 ? e - 1 : h - 1)];
-    const auto t = terms(frame, p, next, prev, mask & ~bit(5));
-    for (std::size_t s = 0; s < kSchemeCount; ++s) out[k].term[s] = t[s], out[k].magnitude[s] = glm::length(t[s]);
-    if (mask & bit(5)) gaussTerm(mesh, h, out[k]);
-  }
+  const Vec3& p = P[mesh.tailVertex(h)];
+  const Vec3& next = P[mesh.tailVertex(h + 1 == e ? b : h + 1)];
+  const Vec3& prev = P[mesh.tailVertex(h == b ? e - 1 : h - 1)];
+  const auto t = terms(frame, p, next, prev, mask & ~bit(5));
+  for (std::size_t s = 0; s < kSchemeCount; ++s) out.term[s] = t[s], out.magnitude[s] = glm::length(t[s]);
+  if (mask & bit(5)) gaussTerm(mesh, h, out);
+  return out;
 }
 
 // ---- The triangle kernel --------------------------------------------------------------------------
@@ -519,25 +514,16 @@ CornerTerms triangleCornerTermsOf(const SurfaceMesh& mesh, Index h) {
   return t;
 }
 
-CornerTerms termsOfCorner(const SurfaceMesh& mesh, Index h, std::vector<CornerTerms>& buffer) {
-  if (mesh.isTriangleMesh()) return triangleCornerTermsOf(mesh, h);
-  const Index f = mesh.face(h);
-  polygonCornerTerms(mesh, f, faceFrame(mesh, f), kAll, buffer);
-  return buffer[h - mesh.faceStart()[f]];
+// The terms of the corner at the tail of halfedge h, allocating nothing.
+CornerTerms termsOfCorner(const SurfaceMesh& mesh, Index h) {
+  return mesh.isTriangleMesh() ? triangleCornerTermsOf(mesh, h) : polygonCornerTermsAt(mesh, h, faceFrame(mesh, mesh.face(h)), kAll);
 }
 
-// The sums of vertex v's corner terms on a mesh with polygons.
-Accumulator accumulatePolygonVertex(const SurfaceMesh& mesh, Index v) {
-  Accumulator acc;
-  std::vector<CornerTerms> buffer;
-  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) acc.add(termsOfCorner(mesh, *c, buffer));
-  return acc;
-}
-
-// Every scheme's normal at vertex v, into `out`.
+// Every scheme's normal at vertex v, into `out`, allocating nothing.
 void normalsAtVertex(const SurfaceMesh& mesh, Index v, const NormalsView& out) {
   if (mesh.isTriangleMesh()) return triangleVertexNormals(mesh, v, out);
-  const Accumulator acc = accumulatePolygonVertex(mesh, v);
+  Accumulator acc;
+  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) acc.add(termsOfCorner(mesh, *c));
   for (std::size_t s = 0; s < kSchemeCount; ++s) out.set(s, v, unitOrUndefined(acc.sum[s], acc.magnitude[s]));
 }
 
@@ -557,10 +543,7 @@ std::optional<Scheme> schemeFromId(std::string_view id) {
   return std::nullopt;
 }
 
-std::array<Vec3, kSchemeCount> cornerTerms(const SurfaceMesh& mesh, Index h) {
-  std::vector<CornerTerms> buffer;
-  return termsOfCorner(mesh, h, buffer).term;
-}
+std::array<Vec3, kSchemeCount> cornerTerms(const SurfaceMesh& mesh, Index h) { return termsOfCorner(mesh, h).term; }
 
 std::optional<Vec3> normalEquallyWeighted(const SurfaceMesh& mesh, Index v) { return normalOf(mesh, v, Scheme::EquallyWeighted); }
 std::optional<Vec3> normalAreaWeighted(const SurfaceMesh& mesh, Index v) { return normalOf(mesh, v, Scheme::AreaWeighted); }
@@ -582,16 +565,13 @@ void polygonNormalsInto(const SurfaceMesh& mesh, unsigned mask, NormalsWorkspace
   for (std::size_t s = 0; s < kSchemeCount; ++s)
     if (mask & bit(s)) sum[s].assign(nV, Vec3(0.0)), magnitude[s].assign(nV, 0.0);
   const Index* fv = mesh.faceVertices().data();
-  std::vector<CornerTerms> corner;
   for (Index f = 0; f < mesh.nFaces(); ++f) {
     const FaceFrame frame = faceFrame(mesh, f);
     if (frame.degenerate) continue;
-    polygonCornerTerms(mesh, f, frame, mask, corner);
-    const Index b = mesh.faceStart()[f];
-    for (Index k = 0; k < corner.size(); ++k) {
-      const Index v = fv[b + k];
+    for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) {
+      const CornerTerms corner = polygonCornerTermsAt(mesh, h, frame, mask);
       for (std::size_t s = 0; s < kSchemeCount; ++s)
-        if (mask & bit(s)) sum[s][v] += corner[k].term[s], magnitude[s][v] += corner[k].magnitude[s];
+        if (mask & bit(s)) sum[s][fv[h]] += corner.term[s], magnitude[s][fv[h]] += corner.magnitude[s];
     }
   }
   const NormalsView view(out, 0);
@@ -767,16 +747,25 @@ void vertexNormalsInto(const SurfaceMesh& mesh, std::initializer_list<Scheme> sc
   normalsOfSchemesInto(mesh, maskOf(schemes), threads, workspace, out);
 }
 
-std::vector<Index> updateNormalsAround(const SurfaceMesh& mesh, Index v, std::array<VertexNormals, kSchemeCount>& normals) {
-  std::vector<Index> affected;
+std::vector<Index> verticesSharingAFace(const SurfaceMesh& mesh, Index v) {
+  std::vector<Index> vertices;
   for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) {
     const Index f = mesh.face(*c);
-    for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) affected.push_back(mesh.tailVertex(h));
+    for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) vertices.push_back(mesh.tailVertex(h));
   }
-  std::sort(affected.begin(), affected.end());
-  affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  return vertices;
+}
+
+void recomputeNormalsAt(const SurfaceMesh& mesh, const std::vector<Index>& vertices, std::array<VertexNormals, kSchemeCount>& normals) {
   const NormalsView view(normals, 0);
-  for (Index u : affected) normalsAtVertex(mesh, u, view);
+  for (Index u : vertices) normalsAtVertex(mesh, u, view);
+}
+
+std::vector<Index> updateNormalsAround(const SurfaceMesh& mesh, Index v, std::array<VertexNormals, kSchemeCount>& normals) {
+  std::vector<Index> affected = verticesSharingAFace(mesh, v);
+  recomputeNormalsAt(mesh, affected, normals);
   return affected;
 }
 

@@ -94,9 +94,14 @@ struct NormalsWorkspace {
 void vertexNormalsInto(const SurfaceMesh& mesh, std::initializer_list<Scheme> schemes, NormalsWorkspace& workspace,
                        std::array<VertexNormals, kSchemeCount>& out, unsigned threads = 1);
 
-//! After vertex v has moved: recomputes in place the normals of every vertex that shares a face with
-//! v — exactly those that can change (their faces' normals, areas and angles, and the dihedral angles
-//! of those faces' edges, depend on v) — and returns them. Equal to a full recompute (tested).
+//! The vertices that share a face with v, sorted: exactly those whose normals can change when v moves
+//! (their faces' normals, areas and angles, and the dihedral angles of those faces' edges, depend on v).
+std::vector<Index> verticesSharingAFace(const SurfaceMesh& mesh, Index v);
+//! Recomputes in place every scheme's normals of `vertices`, allocating nothing (so a caller that
+//! listed them first cannot run out of memory half way).
+void recomputeNormalsAt(const SurfaceMesh& mesh, const std::vector<Index>& vertices, std::array<VertexNormals, kSchemeCount>& normals);
+//! After vertex v has moved: recomputes in place the normals of verticesSharingAFace(mesh, v) and
+//! returns them. Equal to a full recompute (tested).
 std::vector<Index> updateNormalsAround(const SurfaceMesh& mesh, Index v, std::array<VertexNormals, kSchemeCount>& normals);
 
 }  // namespace ddg
