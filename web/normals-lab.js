@@ -146,6 +146,8 @@
       Module._free(s);
       return a[p + 3] ? [a[p], a[p + 1], a[p + 2]] : null;
     },
+    // Moves vertex i to p = [x, y, z] as a step of a drag does (undoable): true when it moved.
+    moveVertex: (i, p) => Module._nl_move_vertex(i, p[0], p[1], p[2]) === 1,
     flipEdges: (seed, count) => Module._nl_flip_edges(seed, count),
     // Retriangulates the faces within `rings` rings of face `face` (0-based), 'delaunay' or 'random',
     // no vertex moving: {polygonsSplit, flips}, or null for a face that does not exist.

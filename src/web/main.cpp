@@ -28,6 +28,7 @@
 #include "imgui.h"
 #include "imgui_impl_glfw.h"
 #include "imgui_impl_opengl3.h"
+#include "imgui_internal.h"  // ErrorCheckEndFrameRecover: a frame cut short by std::bad_alloc
 #include "normals.h"
 #include "obj_io.h"
 #include "ray_cast.h"
@@ -161,6 +162,20 @@ void recomputeNormals(const ddg::SurfaceMesh& mesh) {
   ddg::vertexNormalsInto(mesh, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed, S::GaussCurvature},
                          lab.workspace, lab.normals);
   lab.recomputeMs = emscripten_get_now() - t0;
+}
+
+// Runs `work` (an edit of the mesh shown, a rebuild of what draws it); out of memory, says so in the
+// panel and returns false: an edit leaves the mesh as it was (setMesh replaces it whole or not at
+// all) or, short of memory only for its report, the new mesh without one.
+template <class F>
+bool unlessOutOfMemory(const char* what, F&& work) {
+  try {
+    work();
+    return true;
+  } catch (const std::bad_alloc&) {
+    lab.error = std::string("not enough memory ") + what;
+    return false;
+  }
 }
 
 // Shows `mesh`. Out of memory (std::bad_alloc, thrown on), the mesh shown stays, whole: what can run
@@ -334,12 +349,7 @@ void updateAttributes() {
 // rewrites only the moved vertices' slots; an undefined normal's glyph has direction zero (a segment
 // of length zero). Each scheme's slots are one run, drawn in its colour; the length is the
 // renderer's uniform, so its slider rewrites no glyph.
-std::vector<std::size_t> glyphSchemes() {
-  std::vector<std::size_t> shown;
-  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s)
-    if (lab.allGlyphs || int(s) == lab.scheme) shown.push_back(s);
-  return shown;
-}
+bool glyphShown(std::size_t s) { return lab.allGlyphs || int(s) == lab.scheme; }
 std::size_t glyphSlotsPerScheme() { return (lab.mesh->nVertices() + Index(lab.glyphStride) - 1) / Index(lab.glyphStride); }
 void glyphOf(std::size_t s, Index v, float (&out)[kGlyphFloats]) {
   const auto& n = lab.normals[s];
@@ -355,7 +365,8 @@ void updateGlyphs() {
   data.clear();
   float glyph[kGlyphFloats];
   std::vector<glm::vec3> colors;
-  for (std::size_t s : glyphSchemes()) {
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+    if (!glyphShown(s)) continue;
     colors.push_back(kSchemeColors[s]);
     for (Index v = 0; v < lab.mesh->nVertices(); v += Index(lab.glyphStride)) {
       glyphOf(s, v, glyph);
@@ -368,18 +379,16 @@ void updateGlyphs() {
   lab.glyphMs = emscripten_get_now() - t0;
 }
 
-// The glyphs of vertices whose normals changed, rewritten in their slots.
+// The glyphs of vertices whose normals changed, rewritten in their slots (allocating nothing: a
+// drag calls it after its vertex has moved).
 void updateGlyphsOf(const std::vector<Index>& vertices) {
   if (!lab.glyphs || lab.glyphsDirty) return;  // rebuilt in full before the next draw anyway
-  const auto shown = glyphSchemes();
   const std::size_t perScheme = glyphSlotsPerScheme();
   float glyph[kGlyphFloats];
   for (Index v : vertices) {
     if (v % Index(lab.glyphStride)) continue;
-    for (std::size_t k = 0; k < shown.size(); ++k) {
-      glyphOf(shown[k], v, glyph);
-      lab.renderer.updateGlyph(k * perScheme + v / Index(lab.glyphStride), glyph);
-    }
+    for (std::size_t s = 0, run = 0; s < ddg::kSchemeCount; ++s)
+      if (glyphShown(s)) glyphOf(s, v, glyph), lab.renderer.updateGlyph(run++ * perScheme + v / Index(lab.glyphStride), glyph);
   }
 }
 
@@ -438,8 +447,9 @@ std::optional<glm::vec2> screenPosition(Index v) {
 }
 
 // Moves vertex v to p: the totals by their local change, the normals of the vertices it touches,
-// and their drawing, all in place (nothing else on the mesh changes).
-void moveVertex(Index v, const Vec3& p) {
+// and their drawing, all in place (nothing else on the mesh changes). What allocates runs before the
+// vertex moves: out of memory, it stays where it was, and nothing changes.
+bool moveVertex(Index v, const Vec3& p) {
   const double moveStart = emscripten_get_now();
   auto& m = *lab.mesh;
   const Vec3 old = m.position(v);
@@ -448,21 +458,26 @@ void moveVertex(Index v, const Vec3& p) {
     for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c) sum += ddg::faceVectorArea(m, m.face(*c));
     return sum;
   };
+  std::vector<Index> affected;
   try {
     const double area = ddg::areaAround(m, v, p) - ddg::areaAround(m, v, old), volume = ddg::volumeAround(m, v, p) - ddg::volumeAround(m, v, old);
+    affected = ddg::verticesSharingAFace(m, v);
     const Vec3 before = vectorAreaAround();
     m.setPosition(v, p);
     lab.area += area, lab.volume += volume;
     lab.vectorArea += vectorAreaAround() - before;
   } catch (const ddg::MeshError& e) {
     lab.error = e.what();
-    return;
+    return false;
+  } catch (const std::bad_alloc&) {
+    lab.error = "not enough memory to move the vertex";
+    return false;
   }
   lab.renderer.updateVertex(v, glm::vec3(p - lab.origin));
   lab.bvh->refitAround(m, v);
   const auto& selected = lab.normals[std::size_t(lab.scheme)];
   const double t0 = emscripten_get_now();
-  const auto affected = ddg::updateNormalsAround(m, v, lab.normals);
+  ddg::recomputeNormalsAt(m, affected, lab.normals);
   lab.localUpdateMs = emscripten_get_now() - t0;
   for (Index u : affected) {
     const auto a = heatNormals(lab.heatA).at(u), b = heatNormals(lab.heatB).at(u);
@@ -471,17 +486,18 @@ void moveVertex(Index v, const Vec3& p) {
   }
   updateGlyphsOf(affected);
   // The statistics cover the whole mesh: every move on meshes up to kLiveStatistics vertices (a few
-  // milliseconds), once the drag ends on larger ones.
+  // milliseconds), once the drag ends on larger ones (and on a later frame when memory runs short).
   constexpr Index kLiveStatistics = 200000;
-  if (m.nVertices() <= kLiveStatistics) updateStatistics();
+  if (m.nVertices() <= kLiveStatistics && !unlessOutOfMemory("for the statistics", [] { updateStatistics(); })) lab.attributesDirty = true;
   lab.moveMs = emscripten_get_now() - moveStart;
+  return true;
 }
 
 void undoLastMove() {
   if (lab.undo.empty()) return;
   const auto [v, p] = lab.undo.back();
+  if (!moveVertex(v, p)) return;  // kept for another try
   lab.undo.pop_back();
-  moveVertex(v, p);
   lab.attributesDirty = true;  // the statistics, over the whole mesh
 }
 
@@ -587,20 +603,6 @@ void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCoun
     lab.movedMax[s] = st.max;
     std::snprintf(line, sizeof line, "%-17s mean %8.4f°  max %8.4f°\n", std::string(ddg::schemeName(ddg::kSchemes[s])).c_str(), st.mean, st.max);
     lab.flipReport += line;
-  }
-}
-
-// Runs `work` (an edit of the mesh shown, a rebuild of what draws it); out of memory, says so in the
-// panel and returns false: an edit leaves the mesh as it was (setMesh replaces it whole or not at
-// all) or, short of memory only for its report, the new mesh without one.
-template <class F>
-bool unlessOutOfMemory(const char* what, F&& work) {
-  try {
-    work();
-    return true;
-  } catch (const std::bad_alloc&) {
-    lab.error = std::string("not enough memory ") + what;
-    return false;
   }
 }
 
@@ -782,10 +784,8 @@ void handleInput() {
   }
   if (lab.dragTool && ImGui::IsMouseClicked(0)) {
     const int v = pick(io.MousePos.x, io.MousePos.y);
-    if (v >= 0) {
+    if (v >= 0 && unlessOutOfMemory("to drag the vertex", [&] { lab.undo.emplace_back(Index(v), lab.mesh->position(Index(v))); }))
       lab.dragVertex = v, lab.dragging = true;
-      lab.undo.emplace_back(Index(v), lab.mesh->position(Index(v)));
-    }
   }
   if (lab.dragging) {
     if (d.x != 0.0f || d.y != 0.0f) {
@@ -1110,13 +1110,21 @@ void frame() {
   ImGui::GetIO().DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
   applyUiScale(uiPixels());
   ImGui::NewFrame();
-  handleInput();
-  panel();
-  hoverTooltip();
-  if (lab.attributesDirty) unlessOutOfMemory("to colour the mesh", updateAttributes);
-  if (lab.glyphsDirty && lab.glyphs && !unlessOutOfMemory("for the glyphs", updateGlyphs)) lab.glyphs = false;  // built when shown
-  updateDragDemo();
-  cotanLabels();
+  // Out of memory in a frame, what it edits is whole (edits allocate before they change anything, or
+  // recover); what it draws is cut short: the panel's open windows closed, the arrows and the link
+  // as on the last frame.
+  try {
+    handleInput();
+    panel();
+    hoverTooltip();
+    if (lab.attributesDirty) unlessOutOfMemory("to colour the mesh", updateAttributes);
+    if (lab.glyphsDirty && lab.glyphs && !unlessOutOfMemory("for the glyphs", updateGlyphs)) lab.glyphs = false;  // built when shown
+    updateDragDemo();
+    cotanLabels();
+  } catch (const std::bad_alloc&) {
+    ImGui::ErrorCheckEndFrameRecover(nullptr);
+    lab.error = "not enough memory to draw everything";
+  }
 
   ImGui::Render();
   glViewport(0, 0, lab.width, lab.height);
@@ -1133,11 +1141,12 @@ void frame() {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   ++lab.frame;
 
-  const std::string hash = hashState();
-  if (hash != lab.lastHash) {
-    lab.lastHash = hash;
+  unlessOutOfMemory("to update the link", [] {
+    std::string hash = hashState();
+    if (hash == lab.lastHash) return;
     EM_ASM({ history.replaceState(null, "", UTF8ToString($0)); }, hash.c_str());
-  }
+    lab.lastHash = std::move(hash);
+  });
   if (!lab.readyReported) {
     lab.readyReported = true;
     EM_ASM(window.normalsLab && window.normalsLab._resolveReady(););
@@ -1260,6 +1269,20 @@ EMSCRIPTEN_KEEPALIVE const double* nl_vertex_normal(int i, const char* scheme) {
   if (lab.mesh && s && i >= 0 && Index(i) < lab.mesh->nVertices())
     if (const auto n = lab.normals[std::size_t(*s)].at(Index(i))) out[0] = n->x, out[1] = n->y, out[2] = n->z, out[3] = 1.0;
   return out;
+}
+
+//! Moves vertex i to (x, y, z) as a step of a drag does, undoable (Ctrl+Z); 1 when it moved, 0 when
+//! not (no such vertex, a coordinate not finite, out of memory: said in the panel).
+EMSCRIPTEN_KEEPALIVE int nl_move_vertex(int i, double x, double y, double z) {
+  if (!lab.mesh || i < 0 || Index(i) >= lab.mesh->nVertices()) return 0;
+  const Index v = Index(i);
+  if (!unlessOutOfMemory("to move the vertex", [&] { lab.undo.emplace_back(v, lab.mesh->position(v)); })) return 0;
+  if (!moveVertex(v, Vec3(x, y, z))) {
+    lab.undo.pop_back();
+    return 0;
+  }
+  lab.attributesDirty = true;  // the statistics, over the whole mesh, as when a drag ends
+  return 1;
 }
 
 //! Flips up to `count` random edges (seeded), no vertex moving; returns how many were flipped.

@@ -351,6 +351,106 @@ try {
     await frames(1);
   });
 
+  await check('out of memory at any allocation of a vertex move, the vertex stays with its normals, or moves with them', async () => {
+    // A 12 x 12 grid of quads (a pyramid) and a torus of triangles: the two ways normals are computed.
+    let grid = '';
+    for (let j = 0; j <= 12; ++j) for (let i = 0; i <= 12; ++i) grid += `v ${i} ${j} ${Math.min(i, j, 12 - i, 12 - j) * 0.3}\n`;
+    for (let j = 0; j < 12; ++j) for (let i = 0; i < 12; ++i) { const a = 13 * j + i + 1; grid += `f ${a} ${a + 1} ${a + 14} ${a + 13}\n`; }
+    for (const [what, load] of [['quads', `L.loadObj(${JSON.stringify(grid)}, 'grid.obj')`], ['triangles', "L.loadShape('torus:16:regular:1')"]]) {
+      const r = await page.evaluate(async ([load]) => {
+        const L = window.normalsLab;
+        await new Function('L', `return ${load};`)(L);
+        const ids = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'gauss-curvature'];
+        const n = L.state().vertices, v = 40;
+        const normals = () => JSON.stringify(Array.from({ length: n }, (_, i) => ids.map((id) => L.vertexNormal(i, id))));
+        const p0 = L.vertexPosition(v), target = [p0[0] + 0.3, p0[1] - 0.2, p0[2] + 0.4];
+        const before = normals(), area0 = L.state().area;
+        if (!L.moveVertex(v, target)) return { error: L.state().error };
+        const moved = normals(), area1 = L.state().area;
+        L.moveVertex(v, p0);
+        const rounds = [];
+        for (let k = 0; k < 1000; ++k) {
+          Module.ccall('nl_report_error', null, ['string'], ['']);
+          L.failAllocation(k);
+          const ok = L.moveVertex(v, target);
+          L.failAllocation(-1);
+          const s = L.state(), at = L.vertexPosition(v);
+          rounds.push({ k, ok, error: s.error, at: JSON.stringify(at) === JSON.stringify(ok ? target : p0), normals: normals() === (ok ? moved : before),
+                        area: Math.abs(s.area - (ok ? area1 : area0)) < 1e-9 * area0 });
+          if (ok && s.error === '') break;
+          if (ok) L.moveVertex(v, p0);
+        }
+        return { rounds, moveChanged: moved !== before };
+      }, [load]);
+      assert.ok(r.rounds, `${what}: the move failed without running out of memory: ${r.error}`);
+      assert.ok(r.moveChanged, `${what}: the move changed no normal`);
+      const last = r.rounds.pop();
+      assert.ok(last.ok && last.at && last.normals && last.area, `${what}: ${JSON.stringify(last)}`);
+      assert.ok(r.rounds.filter((x) => !x.ok).length >= 3, `${what}: only ${r.rounds.length} allocations in a move`);
+      for (const x of r.rounds) {
+        assert.equal(x.error, x.ok ? 'not enough memory for the statistics' : 'not enough memory to move the vertex', `${what}, allocation ${x.k}`);
+        assert.ok(x.at && x.normals && x.area, `${what}, allocation ${x.k}: ${JSON.stringify(x)}`);
+      }
+    }
+    await frames(1);
+  });
+
+  await check('out of memory at any allocation of a frame of a drag, the app goes on drawing, and the normals follow the vertex', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
+    await page.mouse.move(900, 400);
+    if ((await state()).tool !== 'drag') await page.keyboard.press('d');
+    await page.waitForFunction(() => window.normalsLab.state().tool === 'drag');
+    const i = await page.evaluate(() => {
+      let best = -1, bestD = Infinity;
+      for (let v = 0; v < window.normalsLab.state().vertices; ++v) {
+        const p = window.normalsLab.vertexScreenPosition(v);
+        if (p && Math.hypot(p.x - 750, p.y - 375) < bestD) bestD = Math.hypot(p.x - 750, p.y - 375), best = v;
+      }
+      return best;
+    });
+    const at = await page.evaluate((v) => window.normalsLab.vertexScreenPosition(v), i);
+    const p0 = await page.evaluate((v) => window.normalsLab.vertexPosition(v), i);
+    await page.mouse.move(at.x, at.y);
+    await frames(1);
+    await page.mouse.down();
+    await frames(2);
+    assert.equal((await state()).dragVertex, i);
+    // Each of the first 48 allocations (the frame's input comes first: the move, 20-odd), then every
+    // 9th (the panel's text, some 200 a frame; each in turn made this test 100 s long).
+    const errors = new Map();
+    let k = 0;
+    for (; k < 2000; k += k < 48 ? 1 : 9) {
+      await page.evaluate((n) => { Module.ccall('nl_report_error', null, ['string'], ['']); window.normalsLab.failAllocation(n); }, k);
+      await page.mouse.move(at.x + 1 + (k % 7), at.y - (k % 5));
+      // A frame that ran short and one after it (three animation frames hold two of the app's); not
+      // through state(), which allocates too.
+      const s = await page.evaluate(async () => {
+        for (let f = 0; f < 3; ++f) await new Promise((r) => requestAnimationFrame(r));
+        window.normalsLab.failAllocation(-1);
+        return window.normalsLab.state();
+      });
+      if (s.error === '') break;
+      errors.set(s.error, (errors.get(s.error) || 0) + 1);
+    }
+    await page.mouse.up();
+    await frames(2);
+    assert.ok(k < 2000 && errors.size > 0, `${k} rounds, ${JSON.stringify([...errors])}`);
+    for (const e of errors.keys()) assert.match(e, /^not enough memory /);
+    assert.ok(errors.get('not enough memory to draw everything') > 0, `no frame was cut short: ${JSON.stringify([...errors])}`);
+    const p1 = await page.evaluate((v) => window.normalsLab.vertexPosition(v), i);
+    assert.ok(Math.hypot(...p1.map((x, j) => x - p0[j])) > 1e-4, 'the vertex did not move');
+    // The normals agree with where the vertices are: moving the vertex to where it is changes none.
+    const same = await page.evaluate((v) => {
+      const L = window.normalsLab, n = L.state().vertices;
+      const normals = () => JSON.stringify(Array.from({ length: n }, (_, j) => ['equally-weighted', 'angle-weighted', 'mean-curvature'].map((id) => L.vertexNormal(j, id))));
+      const before = normals();
+      L.moveVertex(v, L.vertexPosition(v));
+      return before === normals();
+    }, i);
+    assert.ok(same, 'the normals around the dragged vertex were stale');
+    await page.keyboard.press('d');
+  });
+
   await check('the teaching set loads from the page, and a link to it reopens it', async () => {
     assert.equal(await page.evaluate(() => window.normalsLab.loadShipped('cube-small.obj')), null);
     const s = await state();
