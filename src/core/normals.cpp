@@ -160,7 +160,14 @@ template <unsigned Mask>
   if constexpr ((Mask & (bit(1) | bit(4))) != 0) put(T.area, vectorArea, area);
   if constexpr ((Mask & bit(2)) != 0) {
     // At a the edges are ab and −ca, so the cosine side is −ab·ca; |u × w| = 2 area at every corner.
-    scale(T.angle, angleOf(2.0 * area, -glm::dot(ab, ca)), angleOf(2.0 * area, -glm::dot(bc, ab)), angleOf(2.0 * area, -glm::dot(ca, bc)));
+    // The largest angle, opposite the longest edge, is π less the other two: one angleOf in three
+    // saved, and its error an absolute one near ulp(π), within 2 ulp of an angle of at least π/3.
+    constexpr double kPiLow = 1.2246467991473532e-16;  // π − double(π)
+    const double y = 2.0 * area, xa = -glm::dot(ab, ca), xb = -glm::dot(bc, ab), xc = -glm::dot(ca, bc);
+    const bool atA = lbc >= lca && lbc >= lab, atB = !atA && lca >= lab;  // where the largest angle is
+    const double first = angleOf(y, atA ? xb : xa), second = angleOf(y, atA || atB ? xc : xb);
+    const double largest = (std::numbers::pi - (first + second)) + kPiLow;
+    scale(T.angle, atA ? largest : first, atA ? first : atB ? largest : second, atA || atB ? second : largest);
   }
   if constexpr ((Mask & bit(3)) != 0) {
     // ½ (p_next − p_prev) × N: the opposite edges are b − c, c − a, a − b.
