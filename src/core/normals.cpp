@@ -326,7 +326,8 @@ constexpr bool kFaceByFace = Mask == bit(1) || Mask == bit(4);
 
 // Scatters the corner terms of the faces of `share` into `sums`, in face order.
 template <unsigned Mask>
-[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, const CornerShare& share, double* sums, const Vec3* faceNormals) {
+[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, const CornerShare& given, double* sums, const Vec3* faceNormals) {
+  const CornerShare share = given;  // a copy in registers: through the reference, every corner reloads it (the sums' stores might change it)
   TriangleBlock B{};  // zeros: a last, partial first block computes its unused lanes on degenerate triangles
   TermBlock T;
   const Index* fv = mesh.faceVertices().data();
