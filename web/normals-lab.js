@@ -88,6 +88,9 @@
     if (e.dataTransfer.files.length) loadFile(e.dataTransfer.files[0]);
   });
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());  // right-drag pans
+  // A link pasted over the current one (only its hash differs): the page does not reload, so the app
+  // applies it (its own replaceState calls fire no such event).
+  window.addEventListener('hashchange', () => { if (runtimeReady) Module.ccall('nl_apply_hash', null, ['string'], [location.hash]); });
 
   // The teaching set ships beside the page, in meshes/ (listed in meshes/index.json).
   async function loadShipped(name) {

@@ -607,10 +607,13 @@ void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCoun
 }
 
 // The tessellation lab: flip edges (at random, seeded; or the one clicked) without moving a vertex.
-void retriangulate(ddg::PolygonSoup soup, const std::string& what) {
+// Each edit is appended to the mesh's id, which the link holds, so that a link replays it (edits):
+// +flips:SEED:COUNT, +flip:A-B (the edge of vertices A and B, numbered from 1),
+// +region:FACE:RINGS:delaunay|random:SEED (FACE numbered from 1).
+void retriangulate(ddg::PolygonSoup soup, const std::string& what, const std::string& edit) {
   const auto before = lab.normals;
   auto exact = lab.exact;
-  setMesh(ddg::SurfaceMesh{std::move(soup)}, lab.meshId.find("+flips") == std::string::npos ? lab.meshId + "+flips" : lab.meshId, std::move(exact), true);
+  setMesh(ddg::SurfaceMesh{std::move(soup)}, lab.meshId + "+" + edit, std::move(exact), true);
   if (!unlessOutOfMemory("to report how far the normals moved", [&] { reportRetriangulation(before, what); })) lab.flipReport.clear();
 }
 
@@ -623,9 +626,22 @@ int flipEdges(std::uint64_t seed, std::size_t count) {
   unlessOutOfMemory("to flip the edges", [&] {
     ddg::PolygonSoup soup = lab.mesh->soup();
     flipped = ddg::flipRandomEdges(soup, seed, count);
-    retriangulate(std::move(soup), std::to_string(flipped) + " edges flipped");
+    retriangulate(std::move(soup), std::to_string(flipped) + " edges flipped", "flips:" + std::to_string(seed) + ":" + std::to_string(count));
   });
   return int(flipped);
+}
+
+// Flips the edge of vertices a and b (0-based); false, said in the panel, where it cannot flip.
+bool flipEdgeBetween(Index a, Index b) {
+  ddg::PolygonSoup soup = lab.mesh->soup();
+  const std::string edge = std::to_string(a + 1) + "-" + std::to_string(b + 1);
+  if (a >= lab.mesh->nVertices() || b >= lab.mesh->nVertices() || !ddg::flipEdge(soup, a, b)) {
+    lab.error = "edge " + edge + " cannot flip: it is on the boundary or beside a polygon, or the other diagonal is an edge already";
+    return false;
+  }
+  lab.error.clear();
+  retriangulate(std::move(soup), "edge " + edge + " flipped", "flip:" + edge);
+  return true;
 }
 
 // The edge tool: flips the polygon edge nearest to where the mouse ray meets the surface.
@@ -643,33 +659,63 @@ void flipEdgeAt(double mx, double my) {
     const double t = std::clamp(glm::dot(at - p, q - p) / std::max(glm::dot(q - p, q - p), 1e-300), 0.0, 1.0);
     if (const double d = glm::length(at - (p + t * (q - p))); d < best) best = d, a = m.tailVertex(h), b = m.tipVertex(h);
   }
-  ddg::PolygonSoup soup = m.soup();
-  if (!ddg::flipEdge(soup, a, b)) {
-    lab.error = "edge " + std::to_string(a + 1) + "-" + std::to_string(b + 1) +
-                " cannot flip: it is on the boundary or beside a polygon, or the other diagonal is an edge already";
-    return;
-  }
-  lab.error.clear();
-  retriangulate(std::move(soup), "edge " + std::to_string(a + 1) + "-" + std::to_string(b + 1) + " flipped");
+  flipEdgeBetween(a, b);
 }
 
-// The region tool: retriangulates the faces within lab.regionRings rings of `face`, no vertex moving.
-ddg::RegionReport retriangulateRegionAround(Index face, int rings, ddg::RegionTriangulation how) {
+// The region tool: retriangulates the faces within `rings` rings of `face`, no vertex moving (random
+// flips drawn from `seed`).
+ddg::RegionReport retriangulateRegionAround(Index face, int rings, ddg::RegionTriangulation how, std::uint64_t seed) {
   const auto& m = *lab.mesh;
   const std::vector<Index> region = ddg::faceRegion(m, face, rings);
   ddg::PolygonSoup soup = m.soup();
-  const ddg::RegionReport r = ddg::retriangulateRegion(soup, region, how, std::uint64_t(lab.flipSeed++));
+  const ddg::RegionReport r = ddg::retriangulateRegion(soup, region, how, seed);
   lab.error.clear();
-  retriangulate(std::move(soup), std::to_string(region.size()) + " faces around face " + std::to_string(face + 1) + " retriangulated (" +
-                                     (how == ddg::RegionTriangulation::Delaunay ? "Delaunay" : "random") + "): " + std::to_string(r.polygonsSplit) +
-                                     " polygons split, " + std::to_string(r.flips) + " edges flipped");
+  const bool delaunay = how == ddg::RegionTriangulation::Delaunay;
+  retriangulate(std::move(soup),
+                std::to_string(region.size()) + " faces around face " + std::to_string(face + 1) + " retriangulated (" + (delaunay ? "Delaunay" : "random") +
+                    "): " + std::to_string(r.polygonsSplit) + " polygons split, " + std::to_string(r.flips) + " edges flipped",
+                "region:" + std::to_string(face + 1) + ":" + std::to_string(rings) + ":" + (delaunay ? "delaunay" : "random") + ":" + std::to_string(seed));
   return r;
 }
 
 void retriangulateRegionAt(double mx, double my) {
   const Hit hit = castRay(rayThrough(mx, my));
   if (hit.face < 0) return;
-  retriangulateRegionAround(Index(hit.face), lab.regionRings, lab.regionMode == 0 ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random);
+  retriangulateRegionAround(Index(hit.face), lab.regionRings, lab.regionMode == 0 ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random,
+                            std::uint64_t(lab.flipSeed++));
+}
+
+// Replays a link's edits (the parts of a mesh id after its first '+', see retriangulate) on the mesh
+// shown; stops at the first that does not apply, saying so in the panel. False then.
+bool replayEdits(const std::vector<std::string>& edits) {
+  for (const std::string& edit : edits) {
+    const auto p = split(edit, ':');
+    auto number = [&](const std::string& text) { return std::strtoull(text.c_str(), nullptr, 10); };
+    const std::string before = lab.meshId;
+    if (p.size() == 3 && p[0] == "flips") {
+      flipEdges(number(p[1]), std::size_t(number(p[2])));
+    } else if (p.size() == 2 && p[0] == "flip" && lab.mesh->isTriangleMesh()) {
+      const auto ab = split(p[1], '-');
+      if (ab.size() == 2 && number(ab[0]) >= 1 && number(ab[1]) >= 1)
+        unlessOutOfMemory("to flip the edge", [&] { flipEdgeBetween(Index(number(ab[0]) - 1), Index(number(ab[1]) - 1)); });
+    } else if (p.size() == 5 && p[0] == "region" && (p[3] == "delaunay" || p[3] == "random") && number(p[1]) >= 1 && number(p[1]) <= lab.mesh->nFaces()) {
+      const auto how = p[3] == "delaunay" ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random;
+      unlessOutOfMemory("to retriangulate", [&] { retriangulateRegionAround(Index(number(p[1]) - 1), int(std::min(number(p[2]), 64ull)), how, number(p[4])); });
+    }
+    if (lab.meshId.rfind(before + "+", 0) != 0) {  // an applied edit appends itself to the id
+      if (lab.error.empty()) lab.error = "the link's edit '" + edit + "' does not apply to this mesh";
+      return false;
+    }
+  }
+  return true;
+}
+
+// A mesh id as a link holds it: a procedural id, then the edits to replay on it.
+bool loadMeshId(const std::string& id) {
+  const auto parts = split(id, '+');
+  if (parts.empty() || !loadProcedural(parts[0])) return false;
+  replayEdits(std::vector<std::string>(parts.begin() + 1, parts.end()));
+  return true;
 }
 
 // Exercise 2.1's q: where the view ray through a pixel meets the polygon's plane z = 0.
@@ -706,17 +752,24 @@ std::string hashState() {
 float clampedOr(double v, float lo, float hi, float otherwise) { return std::isnan(v) ? otherwise : std::clamp(float(v), lo, hi); }
 
 void applyHash(const std::string& hash) {
-  bool meshLoaded = false;
   std::string cam;
   for (const auto& kv : split(hash.empty() || hash[0] != '#' ? hash : hash.substr(1), '&')) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos) continue;
     const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-    if (k == "mesh" && v.rfind("file:", 0) == 0) {
-      // A shipped mesh: the page fetches it; the default shows until it arrives.
-      EM_ASM({ window.normalsLab && window.normalsLab.loadShipped(UTF8ToString($0)); }, v.substr(5).c_str());
+    if (k == "mesh" && lab.mesh && v == lab.meshId) {
+      // shown already (a link changed in its other parts)
+    } else if (k == "mesh" && v.rfind("file:", 0) == 0) {
+      // A shipped mesh: the page fetches it, then replays the edits; the default shows until it arrives.
+      const std::size_t plus = std::min(v.find('+'), v.size());
+      EM_ASM({
+        const edits = UTF8ToString($1);
+        window.normalsLab && window.normalsLab.loadShipped(UTF8ToString($0)).then((error) => {
+          if (error === null && edits) Module.ccall('nl_replay_edits', 'number', ['string'], [edits]);
+        });
+      }, v.substr(5, plus - 5).c_str(), v.substr(plus).c_str());
     } else if (k == "mesh") {
-      meshLoaded = loadProcedural(v);
+      loadMeshId(v);
     }
     else if (k == "scheme") {
       if (auto s = ddg::schemeFromId(v)) lab.scheme = int(*s);
@@ -730,7 +783,7 @@ void applyHash(const std::string& hash) {
     else if (k == "ui") lab.uiScale = clampedOr(std::atof(v.c_str()), 0.75f, 3.0f, 1.0f);
     else if (k == "glen") lab.glyphLength = clampedOr(std::atof(v.c_str()), kGlyphLength.lo, kGlyphLength.hi, kGlyphLength.standard);
   }
-  if (!lab.mesh || !meshLoaded) loadProcedural("icosphere:3:regular:1");
+  if (!lab.mesh) loadProcedural("icosphere:3:regular:1");  // a link's mesh that failed keeps the one shown, with its error
   if (lab.heatB == kExact && !lab.exact) lab.heatB = int(ddg::Scheme::AngleWeighted);
   const auto c = split(cam, ',');
   if (c.size() == 6) {
@@ -1242,7 +1295,18 @@ EMSCRIPTEN_KEEPALIVE void nl_report_error(const char* message) { lab.error = mes
 EMSCRIPTEN_KEEPALIVE void nl_set_shipped(const char* names) { lab.shipped = split(names, '\n'); }
 
 //! Loads a procedural shape by id (e.g. "cube:2:random-flips:1"); returns 0 for an unknown id.
-EMSCRIPTEN_KEEPALIVE int nl_load_shape(const char* id) { return loadProcedural(id) ? 1 : 0; }
+EMSCRIPTEN_KEEPALIVE int nl_load_shape(const char* id) { return loadMeshId(id) ? 1 : 0; }
+
+//! Applies a link's state (location.hash, "#mesh=…&scheme=…"): the page calls it when the hash
+//! changes (the app's own updates of it do not fire the event).
+EMSCRIPTEN_KEEPALIVE void nl_apply_hash(const char* hash) { unlessOutOfMemory("to open the link", [&] { applyHash(hash); }); }
+
+//! Replays the edits of a link ("+flips:3:20+flip:5-9…") on the mesh shown: 1 when all applied.
+EMSCRIPTEN_KEEPALIVE int nl_replay_edits(const char* edits) {
+  auto parts = split(edits, '+');
+  if (!lab.mesh || parts.empty()) return 0;
+  return replayEdits(std::vector<std::string>(parts.begin() + 1, parts.end())) ? 1 : 0;
+}
 
 //! Canvas position (device pixels) of vertex i and whether it is visible: [x, y, visible].
 EMSCRIPTEN_KEEPALIVE const double* nl_vertex_screen(int i) {
@@ -1296,7 +1360,8 @@ EMSCRIPTEN_KEEPALIVE const double* nl_retriangulate_region(int face, int rings, 
   if (!lab.mesh || face < 0 || Index(face) >= lab.mesh->nFaces()) return out;
   out[0] = out[1] = 0;  // and so out of memory (said in the panel)
   unlessOutOfMemory("to retriangulate", [&] {
-    const auto r = retriangulateRegionAround(Index(face), std::clamp(rings, 0, 64), mode == 0 ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random);
+    const auto r = retriangulateRegionAround(Index(face), std::clamp(rings, 0, 64), mode == 0 ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random,
+                                             std::uint64_t(lab.flipSeed++));
     out[0] = double(r.polygonsSplit), out[1] = double(r.flips);
   });
   return out;

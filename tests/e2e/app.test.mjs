@@ -335,7 +335,7 @@ try {
     assert.equal(before.mesh, torus);
     const rounds = await failEachAllocation('L.flipEdges(3, 20);', ['equally-weighted', 'angle-weighted', 'gauss-curvature']);
     const last = rounds.pop();
-    assert.deepEqual([last.mesh, last.error], [torus + '+flips', '']);
+    assert.deepEqual([last.mesh, last.error], [torus + '+flips:3:20', '']);
     let reportsLost = 0;
     for (const r of rounds) {
       if (r.mesh === torus) {
@@ -344,7 +344,7 @@ try {
         assert.ok(r.normalsKept, `allocation ${r.n}: the shown mesh's normals changed`);
       } else {
         ++reportsLost;
-        assert.deepEqual([r.mesh, r.error], [torus + '+flips', 'not enough memory to report how far the normals moved'], `allocation ${r.n}`);
+        assert.deepEqual([r.mesh, r.error], [torus + '+flips:3:20', 'not enough memory to report how far the normals moved'], `allocation ${r.n}`);
       }
     }
     assert.ok(rounds.length - reportsLost > 30 && reportsLost > 0, `${rounds.length - reportsLost} failed flips, ${reportsLost} lost reports`);
@@ -614,8 +614,40 @@ try {
     await page.mouse.down();
     await frames(1);
     await page.mouse.up();
-    await page.waitForFunction(() => window.normalsLab.state().mesh.endsWith('+flips'), null, { timeout: 30000 });
+    await page.waitForFunction((t) => new RegExp(`\\+${t === 'edge' ? 'flip' : 'region'}:[^+]*$`).test(window.normalsLab.state().mesh), tool, { timeout: 30000 });
   };
+
+  await check('a link replays the edits of the mesh it shows: random flips, a clicked edge, a region', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
+    assert.ok(await page.evaluate(() => window.normalsLab.flipEdges(5, 30)) > 0, 'no edge flipped');
+    await retriangulateWith('e', 'edge');
+    await page.keyboard.press('e');
+    assert.ok((await page.evaluate(() => window.normalsLab.retriangulateRegion(40, 2, 'random'))).flips > 0, 'no flip in the region');
+    await frames(1);
+    const s = await state();
+    assert.match(s.mesh, /^icosphere:2:regular:1\+flips:5:30\+flip:\d+-\d+\+region:41:2:random:\d+$/);
+    const normalsOf = (p) => p.evaluate(() => {
+      const L = window.normalsLab;
+      return JSON.stringify(Array.from({ length: L.state().vertices }, (_, i) => ['equally-weighted', 'mean-curvature'].map((id) => L.vertexNormal(i, id))));
+    });
+    const normals = await normalsOf(page);
+    const link = await page.evaluate(() => location.href);
+    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    try {
+      await other.goto(link);
+      await other.waitForFunction((id) => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().mesh === id, s.mesh, { timeout: 60000 });
+      assert.equal(await normalsOf(other), normals, 'the link gave other triangles');
+      // A shipped mesh's edits are replayed once it has arrived; an edit that does not apply says so.
+      await other.goto(link.replace(/mesh=[^&]*/, 'mesh=file:cube-small.obj+flips:2:5'));
+      await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().mesh === 'file:cube-small.obj+flips:2:5', null, { timeout: 60000 });
+      assert.equal(await other.evaluate(() => window.normalsLab.loadShape('icosphere:1:regular:1+flips:1:3+flip:1-1')), true, 'the mesh did not load');
+      const bad = await other.evaluate(() => window.normalsLab.state());
+      assert.equal(bad.mesh, 'icosphere:1:regular:1+flips:1:3');
+      assert.match(bad.error, /edge 1-1 cannot flip/);
+    } finally {
+      await other.close();
+    }
+  });
 
   await check('switching tessellation reports how far each scheme moved; the edge tool flips the clicked edge', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cylinder:8:regular:1')));
