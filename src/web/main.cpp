@@ -317,12 +317,28 @@ bool loadProcedural(const std::string& id) {
     setMesh(std::move(m), p[0] + ":" + std::to_string(resolution) + ":" + std::string(ddg::tessellationId(t)) + ":" + std::to_string(options.seed) +
                               (options.quads ? ":quads" : ""),
             std::move(shape.exact), sameVertices);
+    // The panel's shape controls show this shape (a link or the console may have chosen it), so that
+    // Generate starts from it.
+    const auto kinds = std::find(std::begin(ddg::kShapeIds), std::end(ddg::kShapeIds), p[0]);
+    const auto tessellations = ddg::tessellationsOf(p[0]);
+    lab.shapeKind = int(kinds == std::end(ddg::kShapeIds) ? 0 : kinds - std::begin(ddg::kShapeIds));
+    lab.tessellation = int(std::find(tessellations.begin(), tessellations.end(), t) - tessellations.begin());
+    lab.resolution = resolution, lab.seed = int(std::min<std::uint64_t>(options.seed, 1u << 30)), lab.quads = options.quads;
     if (sameVertices) reportRetriangulation(before, "tessellation now " + std::string(ddg::tessellationId(t)));
     return true;
   } catch (const std::exception& e) {
     lab.error = e.what();
     return false;
   }
+}
+
+// The procedural id the panel's shape controls make (what Generate loads).
+std::string panelShapeId() {
+  const std::string_view kind = ddg::kShapeIds[std::size_t(lab.shapeKind)];
+  const auto tessellations = ddg::tessellationsOf(kind);
+  const ddg::Tessellation t = tessellations[std::size_t(std::clamp(lab.tessellation, 0, int(tessellations.size()) - 1))];
+  return std::string(kind) + ":" + std::to_string(lab.resolution) + ":" + std::string(ddg::tessellationId(t)) + ":" + std::to_string(std::max(0, lab.seed)) +
+         (lab.quads ? ":quads" : "");
 }
 
 const ddg::VertexNormals& heatNormals(int which) { return which == kExact ? *lab.exact : lab.normals[std::size_t(which)]; }
@@ -939,7 +955,7 @@ void panel() {
   // region tool's): nothing is cut off at any UI scale.
   ImGui::PushTextWrapPos(0.0f);
   ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
-  ImGui::Text("%s: %u vertices, %u faces", lab.meshId.c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
+  ImGui::TextWrapped("%s: %u vertices, %u faces", lab.meshId.c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());  // wrapped: edits lengthen the id
   ImGui::TextDisabled("six schemes: %.1f ms per recompute; a vertex move %.3f ms (normals %.3f); glyphs %.1f ms", lab.recomputeMs, lab.moveMs,
                       lab.localUpdateMs, lab.glyphMs);
   if (!lab.error.empty()) {
@@ -970,11 +986,7 @@ void panel() {
                      ImGuiSliderFlags_Logarithmic);
     ImGui::InputInt("seed", &lab.seed);
     ImGui::Checkbox("quads (regular, jitter)", &lab.quads);
-    if (ImGui::Button("Generate")) {
-      const ddg::Tessellation t = tessellations[std::size_t(lab.tessellation)];
-      loadProcedural(std::string(kind) + ":" + std::to_string(lab.resolution) + ":" + std::string(ddg::tessellationId(t)) + ":" +
-                     std::to_string(std::max(0, lab.seed)) + (lab.quads ? ":quads" : ""));
-    }
+    if (ImGui::Button("Generate")) loadProcedural(panelShapeId());
     ImGui::TextDisabled("same shape, other tessellation: same vertices, other triangles");
     if (!lab.shipped.empty()) {
       std::vector<const char*> names;
@@ -1390,7 +1402,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
     polygonJson = ",\"sceneQ\":[" + number(lab.sceneQ.x) + "," + number(lab.sceneQ.y) + "],\"signedAreaSum\":" + number(areas.sum) +
                   ",\"polygonArea\":" + number(areas.area);
   }
-  json = "{\"mesh\":\"" + jsonEscape(lab.meshId) + "\",\"vertices\":" + std::to_string(lab.mesh ? lab.mesh->nVertices() : 0) +
+  json = "{\"mesh\":\"" + jsonEscape(lab.meshId) + "\",\"generate\":\"" + panelShapeId() + "\",\"vertices\":" + std::to_string(lab.mesh ? lab.mesh->nVertices() : 0) +
          ",\"faces\":" + std::to_string(lab.mesh ? lab.mesh->nFaces() : 0) + ",\"scheme\":\"" + std::string(ddg::schemeId(ddg::Scheme(lab.scheme))) +
          "\",\"wireframe\":" + (lab.wireframe ? "true" : "false") + ",\"flat\":" + (lab.flat ? "true" : "false") + ",\"glyphs\":" + (lab.glyphs ? "true" : "false") +
          ",\"heatmap\":" + (lab.heatmap ? "true" : "false") + ",\"hoverVertex\":" + (lab.hoverVertex < 0 ? std::string("null") : std::to_string(lab.hoverVertex)) +

@@ -637,6 +637,8 @@ try {
       await other.goto(link);
       await other.waitForFunction((id) => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().mesh === id, s.mesh, { timeout: 60000 });
       assert.equal(await normalsOf(other), normals, 'the link gave other triangles');
+      // The panel's shape controls show the link's shape: Generate starts from it.
+      assert.equal((await other.evaluate(() => window.normalsLab.state())).generate, 'icosphere:2:regular:1');
       // A shipped mesh's edits are replayed once it has arrived; an edit that does not apply says so.
       await other.goto(link.replace(/mesh=[^&]*/, 'mesh=file:cube-small.obj+flips:2:5'));
       await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().mesh === 'file:cube-small.obj+flips:2:5', null, { timeout: 60000 });
@@ -653,6 +655,7 @@ try {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cylinder:8:regular:1')));
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cylinder:8:random-flips:1')));
     const s = await state();
+    assert.equal(s.generate, 'cylinder:8:random-flips:1');
     assert.ok(s.moved['equally-weighted'] > 1, JSON.stringify(s.moved));
     assert.ok(s.moved['angle-weighted'] < 1e-9, JSON.stringify(s.moved));  // planar quads: angle weighting does not care
     // The edge tool: click the surface near the middle of the free view.
