@@ -955,7 +955,7 @@ void panel() {
   // region tool's): nothing is cut off at any UI scale.
   ImGui::PushTextWrapPos(0.0f);
   ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
-  ImGui::TextWrapped("%s: %u vertices, %u faces", lab.meshId.c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());  // wrapped: edits lengthen the id
+  ImGui::Text("%s: %u vertices, %u faces", lab.meshId.c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
   ImGui::TextDisabled("six schemes: %.1f ms per recompute; a vertex move %.3f ms (normals %.3f); glyphs %.1f ms", lab.recomputeMs, lab.moveMs,
                       lab.localUpdateMs, lab.glyphMs);
   if (!lab.error.empty()) {
