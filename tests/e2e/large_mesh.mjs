@@ -5,7 +5,7 @@
 // Prints one JSON object: the OBJ's read (fetch + parse + set-up) in the page, the app's own timings
 // (parse, set-up, picking hierarchy, six-scheme recompute), normalsLab.bench(9) (the CLI's bench in
 // the page), and per vertex move while dragging with the mouse, without and with glyphs (the slowest
-// step of ten; the app times moveVertex itself).
+// step of ten, and all ten; the app times moveVertex itself).
 import { chromium } from 'playwright-core';
 import http from 'node:http';
 import fs from 'node:fs';
@@ -53,16 +53,17 @@ try {
     const v = (await state()).hoverVertex;
     await page.mouse.down();
     await frames(1);
-    let slowest = 0, normals = 0;
+    const moves = [], normals = [];
     for (let k = 1; k <= 10; ++k) {
       await page.mouse.move(x + 2 * k, 375 - k);
       await frames(1);
       const s = await state();
-      slowest = Math.max(slowest, s.moveMs), normals = Math.max(normals, s.localUpdateMs);
+      moves.push(s.moveMs), normals.push(s.localUpdateMs);
     }
     await page.mouse.up();
     await frames(1);
-    return { vertex: v, dragged: (await state()).dragVertex, slowestMoveMs: slowest, slowestNormalsUpdateMs: normals };
+    return { vertex: v, dragged: (await state()).dragVertex, slowestMoveMs: Math.max(...moves), slowestNormalsUpdateMs: Math.max(...normals),
+             moveMs: moves, normalsUpdateMs: normals };
   };
   // The kernels in the page, as `normals-lab bench FILE --repeat 9` times them (one thread).
   const bench = await page.evaluate(() => window.normalsLab.bench(9));
