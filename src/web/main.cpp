@@ -509,12 +509,51 @@ bool moveVertex(Index v, const Vec3& p) {
   return true;
 }
 
-void undoLastMove() {
+// A move as the mesh id (and so the link) records it: move:V:X:Y:Z, V numbered from 1, the
+// coordinates to 17 digits, so that replaying it gives the same bits (exponents without their '+',
+// which separates edits).
+std::string moveEdit(Index v, const Vec3& p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "move:%u:%.17g:%.17g:%.17g", unsigned(v + 1), p.x, p.y, p.z);
+  std::string edit = text;
+  edit.erase(std::remove(edit.begin(), edit.end(), '+'), edit.end());
+  return edit;
+}
+
+// The last entry of the undo list has moved to where its vertex is now: the mesh id records it (a
+// drag's end, a scripted move), or the entry goes where the vertex did not move.
+void recordLastMove() {
   if (lab.undo.empty()) return;
+  const auto [v, was] = lab.undo.back();
+  if (lab.mesh->position(v) == was) return lab.undo.pop_back();
+  unlessOutOfMemory("to put the move in the link", [&, v = v] { lab.meshId += "+" + moveEdit(v, lab.mesh->position(v)); });
+}
+
+// Moves the last entry of the undo list back; false (the entry kept) when it could not. The mesh id
+// forgets the move.
+bool undoLastMove() {
+  if (lab.undo.empty()) return false;
   const auto [v, p] = lab.undo.back();
-  if (!moveVertex(v, p)) return;  // kept for another try
+  if (!moveVertex(v, p)) return false;
   lab.undo.pop_back();
+  const std::string recorded = "+move:" + std::to_string(v + 1) + ":";
+  if (const std::size_t last = lab.meshId.rfind('+'); last != std::string::npos && lab.meshId.compare(last, recorded.size(), recorded) == 0)
+    lab.meshId.erase(last);
   lab.attributesDirty = true;  // the statistics, over the whole mesh
+  return true;
+}
+
+// Moves vertex v to p as one step of a drag, undoable and recorded in the mesh id: false (said in
+// the panel) when it could not.
+bool moveVertexRecorded(Index v, const Vec3& p) {
+  if (!unlessOutOfMemory("to move the vertex", [&] { lab.undo.emplace_back(v, lab.mesh->position(v)); })) return false;
+  if (!moveVertex(v, p)) {
+    lab.undo.pop_back();
+    return false;
+  }
+  recordLastMove();
+  lab.attributesDirty = true;  // the statistics, over the whole mesh, as when a drag ends
+  return true;
 }
 
 void sceneOverlay(std::vector<glm::vec3>& points, std::vector<glm::vec3>& colors);
@@ -625,7 +664,7 @@ void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCoun
 // The tessellation lab: flip edges (at random, seeded; or the one clicked) without moving a vertex.
 // Each edit is appended to the mesh's id, which the link holds, so that a link replays it (edits):
 // +flips:SEED:COUNT, +flip:A-B (the edge of vertices A and B, numbered from 1),
-// +region:FACE:RINGS:delaunay|random:SEED (FACE numbered from 1).
+// +region:FACE:RINGS:delaunay|random:SEED (FACE numbered from 1); and the drag's +move:V:X:Y:Z.
 void retriangulate(ddg::PolygonSoup soup, const std::string& what, const std::string& edit) {
   const auto before = lab.normals;
   auto exact = lab.exact;
@@ -714,6 +753,8 @@ bool replayEdits(const std::vector<std::string>& edits) {
       const auto ab = split(p[1], '-');
       if (ab.size() == 2 && number(ab[0]) >= 1 && number(ab[1]) >= 1)
         unlessOutOfMemory("to flip the edge", [&] { flipEdgeBetween(Index(number(ab[0]) - 1), Index(number(ab[1]) - 1)); });
+    } else if (p.size() == 5 && p[0] == "move" && number(p[1]) >= 1 && number(p[1]) <= lab.mesh->nVertices()) {
+      moveVertexRecorded(Index(number(p[1]) - 1), Vec3(std::strtod(p[2].c_str(), nullptr), std::strtod(p[3].c_str(), nullptr), std::strtod(p[4].c_str(), nullptr)));
     } else if (p.size() == 5 && p[0] == "region" && (p[3] == "delaunay" || p[3] == "random") && number(p[1]) >= 1 && number(p[1]) <= lab.mesh->nFaces()) {
       const auto how = p[3] == "delaunay" ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random;
       unlessOutOfMemory("to retriangulate", [&] { retriangulateRegionAround(Index(number(p[1]) - 1), int(std::min(number(p[2]), 64ull)), how, number(p[4])); });
@@ -837,6 +878,7 @@ void handleInput() {
   if (lab.dragging && !ImGui::IsMouseDown(0)) {
     lab.dragging = false;
     lab.attributesDirty = true;  // the statistics, over the whole mesh, once the drag ends
+    recordLastMove();
   }
   if (lab.draggingQ && !ImGui::IsMouseDown(0)) lab.draggingQ = false;
   if (io.WantCaptureMouse && !lab.dragging && !lab.draggingQ) return;
@@ -1076,7 +1118,8 @@ void panel() {
     if (ImGui::Button("undo (Ctrl+Z)")) undoLastMove();
     ImGui::SameLine();
     if (ImGui::Button("reset")) {
-      while (!lab.undo.empty()) undoLastMove();
+      while (undoLastMove()) {
+      }
     }
     ImGui::TextWrapped(
         "Grab a vertex with the left button and move it in the view plane (Shift: along its normal); the right button "
@@ -1351,14 +1394,7 @@ EMSCRIPTEN_KEEPALIVE const double* nl_vertex_normal(int i, const char* scheme) {
 //! not (no such vertex, a coordinate not finite, out of memory: said in the panel).
 EMSCRIPTEN_KEEPALIVE int nl_move_vertex(int i, double x, double y, double z) {
   if (!lab.mesh || i < 0 || Index(i) >= lab.mesh->nVertices()) return 0;
-  const Index v = Index(i);
-  if (!unlessOutOfMemory("to move the vertex", [&] { lab.undo.emplace_back(v, lab.mesh->position(v)); })) return 0;
-  if (!moveVertex(v, Vec3(x, y, z))) {
-    lab.undo.pop_back();
-    return 0;
-  }
-  lab.attributesDirty = true;  // the statistics, over the whole mesh, as when a drag ends
-  return 1;
+  return moveVertexRecorded(Index(i), Vec3(x, y, z)) ? 1 : 0;
 }
 
 //! Flips up to `count` random edges (seeded), no vertex moving; returns how many were flipped.

@@ -388,7 +388,9 @@ try {
       assert.ok(last.ok && last.at && last.normals && last.area, `${what}: ${JSON.stringify(last)}`);
       assert.ok(r.rounds.filter((x) => !x.ok).length >= 3, `${what}: only ${r.rounds.length} allocations in a move`);
       for (const x of r.rounds) {
-        assert.equal(x.error, x.ok ? 'not enough memory for the statistics' : 'not enough memory to move the vertex', `${what}, allocation ${x.k}`);
+        // A move made, short of memory only for its statistics (a later frame's) or its record in the link.
+        if (x.ok) assert.match(x.error, /^not enough memory (for the statistics|to put the move in the link)$/, `${what}, allocation ${x.k}`);
+        else assert.equal(x.error, 'not enough memory to move the vertex', `${what}, allocation ${x.k}`);
         assert.ok(x.at && x.normals && x.area, `${what}, allocation ${x.k}: ${JSON.stringify(x)}`);
       }
     }
@@ -623,9 +625,12 @@ try {
     await retriangulateWith('e', 'edge');
     await page.keyboard.press('e');
     assert.ok((await page.evaluate(() => window.normalsLab.retriangulateRegion(40, 2, 'random'))).flips > 0, 'no flip in the region');
+    // And a vertex moved (as a drag's step), to coordinates a link must carry to the bit.
+    const moved = await page.evaluate(() => { const p = window.normalsLab.vertexPosition(7); return [p[0] * 1.1 + 1e-17, p[1] - 2.5e-7, -p[2] / 3]; });
+    assert.ok(await page.evaluate((p) => window.normalsLab.moveVertex(7, p), moved));
     await frames(1);
     const s = await state();
-    assert.match(s.mesh, /^icosphere:2:regular:1\+flips:5:30\+flip:\d+-\d+\+region:41:2:random:\d+$/);
+    assert.match(s.mesh, /^icosphere:2:regular:1\+flips:5:30\+flip:\d+-\d+\+region:41:2:random:\d+\+move:8:[^+:]+:[^+:]+:[^+:]+$/);
     const normalsOf = (p) => p.evaluate(() => {
       const L = window.normalsLab;
       return JSON.stringify(Array.from({ length: L.state().vertices }, (_, i) => ['equally-weighted', 'mean-curvature'].map((id) => L.vertexNormal(i, id))));
@@ -636,7 +641,12 @@ try {
     try {
       await other.goto(link);
       await other.waitForFunction((id) => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().mesh === id, s.mesh, { timeout: 60000 });
-      assert.equal(await normalsOf(other), normals, 'the link gave other triangles');
+      assert.equal(await normalsOf(other), normals, 'the link gave other triangles, or another move');
+      assert.deepEqual(await other.evaluate(() => window.normalsLab.vertexPosition(7)), moved);
+      // Undoing the move there takes it out of the link.
+      await other.mouse.move(900, 400);
+      await other.keyboard.press('Control+z');
+      await other.waitForFunction((id) => window.normalsLab.state().mesh === id, s.mesh.replace(/\+move:[^+]*$/, ''));
       // The panel's shape controls show the link's shape: Generate starts from it.
       assert.equal((await other.evaluate(() => window.normalsLab.state())).generate, 'icosphere:2:regular:1');
       // A shipped mesh's edits are replayed once it has arrived; an edit that does not apply says so.
