@@ -29,7 +29,7 @@ public:
   //! The first hit of the ray origin + t · direction, t > 0: the brute force's answer, faster.
   RayHit cast(const SurfaceMesh& mesh, const Vec3& origin, const Vec3& direction) const;
   //! After vertex v moved: refits the boxes of the triangles around it and of their ancestors,
-//! allocating nothing.
+  //! allocating nothing.
   void refitAround(const SurfaceMesh& mesh, Index v);
   std::size_t nodeCount() const { return nodes_.size(); }
 
