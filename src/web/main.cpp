@@ -287,6 +287,11 @@ SignedAreas exerciseSignedAreas() {
 
 void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCount>& before, const std::string& what);
 
+// The id of a procedural mesh (the form loadProcedural reads), for the mesh shown and for Generate.
+std::string proceduralId(std::string_view shape, int resolution, ddg::Tessellation t, std::uint64_t seed, bool quads) {
+  return std::string(shape) + ":" + std::to_string(resolution) + ":" + std::string(ddg::tessellationId(t)) + ":" + std::to_string(seed) + (quads ? ":quads" : "");
+}
+
 // Procedural ids: SHAPE:RESOLUTION:TESSELLATION:SEED[:quads], e.g. cube:2:random-flips:1 (the CLI's
 // generate options). The exact normals come along, for the heatmap.
 bool loadProcedural(const std::string& id) {
@@ -314,9 +319,7 @@ bool loadProcedural(const std::string& id) {
     const auto before = sameVertices ? lab.normals : std::array<ddg::VertexNormals, ddg::kSchemeCount>{};
     const ddg::Tessellation t = options.tessellation.value_or(ddg::tessellationsOf(p[0]).front());
     const int resolution = options.resolution > 0 ? options.resolution : ddg::defaultResolution(p[0]);
-    setMesh(std::move(m), p[0] + ":" + std::to_string(resolution) + ":" + std::string(ddg::tessellationId(t)) + ":" + std::to_string(options.seed) +
-                              (options.quads ? ":quads" : ""),
-            std::move(shape.exact), sameVertices);
+    setMesh(std::move(m), proceduralId(p[0], resolution, t, options.seed, options.quads), std::move(shape.exact), sameVertices);
     // The panel's shape controls show this shape (a link or the console may have chosen it), so that
     // Generate starts from it.
     const auto kinds = std::find(std::begin(ddg::kShapeIds), std::end(ddg::kShapeIds), p[0]);
@@ -337,8 +340,7 @@ std::string panelShapeId() {
   const std::string_view kind = ddg::kShapeIds[std::size_t(lab.shapeKind)];
   const auto tessellations = ddg::tessellationsOf(kind);
   const ddg::Tessellation t = tessellations[std::size_t(std::clamp(lab.tessellation, 0, int(tessellations.size()) - 1))];
-  return std::string(kind) + ":" + std::to_string(lab.resolution) + ":" + std::string(ddg::tessellationId(t)) + ":" + std::to_string(std::max(0, lab.seed)) +
-         (lab.quads ? ":quads" : "");
+  return proceduralId(kind, lab.resolution, t, std::uint64_t(std::max(0, lab.seed)), lab.quads);
 }
 
 const ddg::VertexNormals& heatNormals(int which) { return which == kExact ? *lab.exact : lab.normals[std::size_t(which)]; }
