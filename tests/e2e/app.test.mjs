@@ -288,6 +288,11 @@ try {
   // Out of memory at the n-th allocation of an action, for every n in turn until it succeeds: what
   // `state()` and the normals of four vertices read after each failure (the loop runs in the page:
   // hundreds of rounds).
+  // A 12 x 12 grid of quads with a pyramid's worth of height, as OBJ text (169 vertices).
+  let quadPyramidObj = '';
+  for (let j = 0; j <= 12; ++j) for (let i = 0; i <= 12; ++i) quadPyramidObj += `v ${i} ${j} ${Math.min(i, j, 12 - i, 12 - j) * 0.3}\n`;
+  for (let j = 0; j < 12; ++j) for (let i = 0; i < 12; ++i) { const a = 13 * j + i + 1; quadPyramidObj += `f ${a} ${a + 1} ${a + 14} ${a + 13}\n`; }
+
   const failEachAllocation = (action, ids) => page.evaluate(([action, ids]) => {
     const L = window.normalsLab;
     const normals = () => JSON.stringify([0, 5, 77, 200].map((i) => ids.map((id) => L.vertexNormal(i, id))));
@@ -307,10 +312,7 @@ try {
   await check('out of memory at any allocation of a load, the mesh shown stays, whole, and is drawn', async () => {
     assert.equal(await page.evaluate(() => window.normalsLab.loadShape('torus:16')), true);
     const before = await state();
-    // A 12 x 12 grid of quads, a pyramid's worth of height: another mesh, of polygons.
-    let obj = '';
-    for (let j = 0; j <= 12; ++j) for (let i = 0; i <= 12; ++i) obj += `v ${i} ${j} ${Math.min(i, j, 12 - i, 12 - j) * 0.3}\n`;
-    for (let j = 0; j < 12; ++j) for (let i = 0; i < 12; ++i) { const a = 13 * j + i + 1; obj += `f ${a} ${a + 1} ${a + 14} ${a + 13}\n`; }
+    const obj = quadPyramidObj;  // another mesh, of polygons
     // One failure first, and frames after it: the app still draws the mesh shown.
     assert.equal(await page.evaluate((text) => { window.normalsLab.failAllocation(40); try { return window.normalsLab.loadObj(text, 'grid.obj'); } finally { window.normalsLab.failAllocation(-1); } }, obj),
                  'grid.obj: not enough memory to load this mesh');
@@ -352,11 +354,8 @@ try {
   });
 
   await check('out of memory at any allocation of a vertex move, the vertex stays with its normals, or moves with them', async () => {
-    // A 12 x 12 grid of quads (a pyramid) and a torus of triangles: the two ways normals are computed.
-    let grid = '';
-    for (let j = 0; j <= 12; ++j) for (let i = 0; i <= 12; ++i) grid += `v ${i} ${j} ${Math.min(i, j, 12 - i, 12 - j) * 0.3}\n`;
-    for (let j = 0; j < 12; ++j) for (let i = 0; i < 12; ++i) { const a = 13 * j + i + 1; grid += `f ${a} ${a + 1} ${a + 14} ${a + 13}\n`; }
-    for (const [what, load] of [['quads', `L.loadObj(${JSON.stringify(grid)}, 'grid.obj')`], ['triangles', "L.loadShape('torus:16:regular:1')"]]) {
+    // Quads and a torus of triangles: the two ways normals are computed.
+    for (const [what, load] of [['quads', `L.loadObj(${JSON.stringify(quadPyramidObj)}, 'grid.obj')`], ['triangles', "L.loadShape('torus:16:regular:1')"]]) {
       const r = await page.evaluate(async ([load]) => {
         const L = window.normalsLab;
         await new Function('L', `return ${load};`)(L);
