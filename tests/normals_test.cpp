@@ -284,7 +284,7 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
 TEST(Normals, TwoThreadsOnATorusLookOnlyAtTheFacesOfTheirVertices) {
   // A torus's last band of faces closes onto its first, so the first thread's vertices have faces
   // at both ends: it looks at those two runs and skips the middle, and the normals stay the pass's.
-  PolygonSoup s = makeShape("torus", {192, Tessellation::Regular, 1}).soup;  // 73,728 faces: two threads
+  PolygonSoup s = makeShape("torus", {192, Tessellation::Regular, 1}).soup;  // 147,456 faces: two threads
   test::jitter(s, 0.001, 59);
   const SurfaceMesh m{s};
   const auto reference = allVertexNormals(m);
@@ -299,10 +299,13 @@ TEST(Normals, TwoThreadsOnATorusLookOnlyAtTheFacesOfTheirVertices) {
   const auto& first = ws.faceSpans[0];
   ASSERT_GE(first.size(), 2u);
   EXPECT_EQ(first.front().first, 0u);
-  EXPECT_EQ(first.back().second, m.nFaces());
-  Index looked = 0;
-  for (const auto& [b, e] : first) looked += e - b;
+  EXPECT_EQ(first.back().last, m.nFaces());
+  Index looked = 0, shared = 0;
+  for (const auto& span : first) looked += span.last - span.first, shared += span.allMine ? 0 : span.last - span.first;
   EXPECT_LT(looked, 2 * m.nFaces() / 3) << "the first thread looks at the middle faces too";
+  // Only the bands where the threads' vertices meet ask whose each corner is.
+  EXPECT_GT(shared, 0u);
+  EXPECT_LT(shared, looked / 20);
 }
 
 TEST(Normals, AWorkspaceKeepsWhoOwnsWhichVerticesPerMeshNotPerSize) {

@@ -700,15 +700,21 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
         }
       Index b = nF, e = 0;
       for (unsigned p = 0; p < threads; ++p) b = std::min(b, window[std::size_t(p) * threads + t].first), e = std::max(e, window[std::size_t(p) * threads + t].second);
+      // Runs where every corner is the thread's own are added as one thread adds them, asking no
+      // owner: most faces (on the 1M-face torus 99% of those each thread looks at, on the 1.3M-face
+      // icosphere 90-93%). In-process A/B, two threads: singles 0.89-0.95x, the five 0.95-0.99x.
       const CornerShare share{0, 0, ws.owner.data(), std::uint8_t(t), 0};
       auto& spans = ws.faceSpans[t];
       for (Index f = b; f < e; f += kBlock) {
         const Index end = std::min(e, f + kBlock);
-        bool mine = false;
-        for (Index g = f; g < end && !mine; ++g) mine = share.touches(mesh.faceVertices().data() + 3 * std::size_t(g));
-        if (!mine) continue;
-        if (!spans.empty() && spans.back().second == f) spans.back().second = end;
-        else spans.push_back({f, end});
+        bool any = false, all = true;
+        for (Index g = f; g < end; ++g) {
+          const Index* v = mesh.faceVertices().data() + 3 * std::size_t(g);
+          any = any || share.touches(v), all = all && share.mine(v[0]) && share.mine(v[1]) && share.mine(v[2]);
+        }
+        if (!any) continue;
+        if (!spans.empty() && spans.back().last == f && spans.back().allMine == all) spans.back().last = end;
+        else spans.push_back({f, end, all});
       }
     });
     ws.ownersOf = mesh.connectivityId(), ws.ownersThreads = threads;
@@ -723,7 +729,8 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
       scatterTriangles(mesh, mask, CornerShare{0, nF}, ws.triangleSums.data(), faceUnitNormals);
       return normalizeSums(mask, ws.triangleSums.data(), 0, nV, view, fourLanes);
     }
-    for (const auto& [b, e] : ws.faceSpans[t]) scatterTriangles(mesh, mask, CornerShare{b, e, ws.owner.data(), std::uint8_t(t), nV + t}, ws.triangleSums.data(), faceUnitNormals);
+    for (const auto& span : ws.faceSpans[t])
+      scatterTriangles(mesh, mask, CornerShare{span.first, span.last, span.allMine ? nullptr : ws.owner.data(), std::uint8_t(t), nV + t}, ws.triangleSums.data(), faceUnitNormals);
     for (const auto& [b, e] : ws.vertexSpans[t]) normalizeSums(mask, ws.triangleSums.data(), b, e, view, fourLanes);
     std::fill_n(ws.triangleSums.begin() + std::ptrdiff_t(stride * (nV + t)), stride, 0.0);  // the sink
   });

@@ -79,7 +79,12 @@ struct NormalsWorkspace {
   std::vector<double> triangleSums;  //!< the triangle pass's per-vertex sums (one slot more per thread)
   bool sumsZero = true;              //!< triangleSums is all zero, as each pass leaves it (false while one runs)
   std::vector<std::uint8_t> owner;   //!< with more than one thread: which one adds the corners of each run of vertices
-  std::vector<std::vector<std::pair<Index, Index>>> faceSpans;  //!< and the runs of faces [first, last) each thread looks at
+  //! A run of faces [first, last) one thread looks at; `allMine`: every corner there is of its own vertices.
+  struct FaceSpan {
+    Index first = 0, last = 0;
+    bool allMine = false;
+  };
+  std::vector<std::vector<FaceSpan>> faceSpans;  //!< and the runs of faces each thread looks at
   std::vector<std::vector<std::pair<Index, Index>>> vertexSpans;  //!< and the runs of vertices [first, last) it owns
   std::uint64_t ownersOf = 0;        //!< the connectivityId owner and the spans were found for (0: none)
   unsigned ownersThreads = 0;        //!< and for how many threads
