@@ -6,6 +6,7 @@ set(NL_CORE_TESTS
   angle_test.cpp
   corpus_test.cpp
   decimal_test.cpp
+  fingerprint_test.cpp
   geometry_test.cpp
   homework_test.cpp
   mesh_test.cpp

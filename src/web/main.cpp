@@ -24,6 +24,7 @@
 #include "analysis.h"
 #include "bench.h"
 #include "camera.h"
+#include "fingerprint.h"
 #include "geometry.h"
 #include "imgui.h"
 #include "imgui_impl_glfw.h"
@@ -78,6 +79,13 @@ struct Lab {
   bool attributesDirty = true, glyphsDirty = true, fitHeatRange = true;
 
   std::string error, warning;
+  // A link's mesh that is a file opened from disk: its id (the link's, kept in the address bar),
+  // fingerprint (empty in links from before they had one), name and edits, until the user opens it.
+  struct AwaitedFile {
+    std::string id, fingerprint, name;
+    std::vector<std::string> edits;
+  };
+  std::optional<AwaitedFile> awaited;
   float uiScale = 1.0f;
   int hoverVertex = -1;
   double lastMouseX = -1, lastMouseY = -1;
@@ -154,6 +162,58 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return parts;
 }
 
+// Files opened from disk in links: a link can name such a file but not carry it. Its id is
+// obj:FINGERPRINT:NAME, the name percent-encoded so that a '+', '&' or '#' in it does not end the id
+// or the link's field; the link then waits for the user to open that file, and replays its edits on it.
+std::string percentEncoded(const std::string& text) {
+  std::string out;
+  for (const unsigned char c : text) {
+    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_') {
+      out += char(c);
+    } else {
+      char escaped[4];
+      std::snprintf(escaped, sizeof escaped, "%%%02X", c);
+      out += escaped;
+    }
+  }
+  return out;
+}
+
+std::string percentDecoded(const std::string& text) {
+  auto digit = [](char c) { return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1; };
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '%' && i + 2 < text.size() && digit(text[i + 1]) >= 0 && digit(text[i + 2]) >= 0) {
+      out += char(16 * digit(text[i + 1]) + digit(text[i + 2]));
+      i += 2;
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+std::string fileOpenedId(std::string_view bytes, const std::string& name) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(ddg::fingerprint(bytes)));
+  return "obj:" + std::string(hex) + ":" + percentEncoded(name);
+}
+
+// The fingerprint and the name of a file opened from disk, from its id without the edits (obj:NAME
+// in links from before they had a fingerprint: none).
+std::pair<std::string, std::string> fileOpenedOf(const std::string& base) {
+  const auto fields = split(base, ':');
+  const bool fingerprinted = fields.size() == 3 && fields[1].size() == 16 && fields[1].find_first_not_of("0123456789abcdef") == std::string::npos;
+  return fingerprinted ? std::pair(fields[1], percentDecoded(fields[2])) : std::pair(std::string(), base.substr(std::min<std::size_t>(4, base.size())));
+}
+
+// The mesh's id as the panel shows it: a file opened from disk by its name, not its fingerprint.
+std::string meshLabel() {
+  if (lab.meshId.rfind("obj:", 0) != 0) return lab.meshId;
+  const std::size_t plus = std::min(lab.meshId.find('+'), lab.meshId.size());
+  return fileOpenedOf(lab.meshId.substr(0, plus)).second + lab.meshId.substr(plus);
+}
+
 // Recomputes every scheme's normals of `mesh` into the app's arrays, timing the call (the panel's
 // "per recompute").
 void recomputeNormals(const ddg::SurfaceMesh& mesh) {
@@ -223,6 +283,7 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   lab.scene = -1;
   lab.mesh = std::move(mesh);
   lab.meshId = std::move(id);
+  lab.awaited.reset();  // another mesh shown: a link's file opened from disk is no longer waited for
   lab.hoverVertex = lab.dragVertex = -1;
   lab.dragging = false;
   lab.undo.clear();
@@ -791,7 +852,7 @@ std::string hashState() {
   char cam[160];
   std::snprintf(cam, sizeof cam, "%.3f,%.3f,%.4g,%.4g,%.4g,%.4g", lab.camera.yaw, lab.camera.pitch, lab.camera.distance, lab.camera.target.x,
                 lab.camera.target.y, lab.camera.target.z);
-  std::string h = "#mesh=" + lab.meshId + "&scheme=" + std::string(ddg::schemeId(ddg::Scheme(lab.scheme))) + "&wire=" + (lab.wireframe ? "1" : "0") +
+  std::string h = "#mesh=" + (lab.awaited ? lab.awaited->id : lab.meshId) + "&scheme=" + std::string(ddg::schemeId(ddg::Scheme(lab.scheme))) + "&wire=" + (lab.wireframe ? "1" : "0") +
                   "&flat=" + (lab.flat ? "1" : "0") + "&glyphs=" + (lab.glyphs ? (lab.allGlyphs ? "all" : "1") : "0") + "&heat=" + (lab.heatmap ? "1" : "0") +
                   "&ha=" + std::to_string(lab.heatA) + "&hb=" + std::to_string(lab.heatB) + "&cam=" + cam;
   if (lab.uiScale != 1.0f) {  // the presentation scale travels with a lecturer's link
@@ -817,8 +878,14 @@ void applyHash(const std::string& hash) {
     if (eq == std::string::npos) continue;
     const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
     if (k == "mesh" && lab.mesh && v == lab.meshId) {
-      // shown already (a link changed in its other parts)
+      lab.awaited.reset();  // shown already (a link changed in its other parts)
+    } else if (k == "mesh" && v.rfind("obj:", 0) == 0) {
+      // A file opened from disk: the mesh shown stays until the user opens that file.
+      const auto parts = split(v, '+');
+      auto [fingerprint, name] = fileOpenedOf(parts.empty() ? v : parts[0]);
+      lab.awaited = Lab::AwaitedFile{v, std::move(fingerprint), std::move(name), std::vector<std::string>(parts.begin() + std::min<std::ptrdiff_t>(1, std::ssize(parts)), parts.end())};
     } else if (k == "mesh" && v.rfind("file:", 0) == 0) {
+      lab.awaited.reset();
       // A shipped mesh: the page fetches it, then replays the edits; the default shows until it arrives.
       const std::size_t plus = std::min(v.find('+'), v.size());
       EM_ASM({
@@ -828,6 +895,7 @@ void applyHash(const std::string& hash) {
         });
       }, v.substr(5, plus - 5).c_str(), v.substr(plus).c_str());
     } else if (k == "mesh") {
+      lab.awaited.reset();
       loadMeshId(v);
     }
     else if (k == "scheme") {
@@ -842,7 +910,11 @@ void applyHash(const std::string& hash) {
     else if (k == "ui") lab.uiScale = clampedOr(std::atof(v.c_str()), 0.75f, 3.0f, 1.0f);
     else if (k == "glen") lab.glyphLength = clampedOr(std::atof(v.c_str()), kGlyphLength.lo, kGlyphLength.hi, kGlyphLength.standard);
   }
-  if (!lab.mesh) loadProcedural("icosphere:3:regular:1");  // a link's mesh that failed keeps the one shown, with its error
+  if (!lab.mesh) {  // a link's mesh that failed keeps the one shown, with its error; one that waits for a file shows this meanwhile
+    auto awaited = std::move(lab.awaited);
+    loadProcedural("icosphere:3:regular:1");
+    lab.awaited = std::move(awaited);
+  }
   if (lab.heatB == kExact && !lab.exact) lab.heatB = int(ddg::Scheme::AngleWeighted);
   const auto c = split(cam, ',');
   if (c.size() == 6) {
@@ -999,7 +1071,7 @@ void panel() {
   // region tool's): nothing is cut off at any UI scale.
   ImGui::PushTextWrapPos(0.0f);
   ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
-  ImGui::Text("%s: %u vertices, %u faces", lab.meshId.c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
+  ImGui::Text("%s: %u vertices, %u faces", meshLabel().c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
   ImGui::TextDisabled("six schemes: %.1f ms per recompute; a vertex move %.3f ms (normals %.3f); glyphs %.1f ms", lab.recomputeMs, lab.moveMs,
                       lab.localUpdateMs, lab.glyphMs);
   if (!lab.error.empty()) {
@@ -1009,6 +1081,14 @@ void panel() {
     if (ImGui::SmallButton("dismiss")) lab.error.clear();
   }
   if (!lab.warning.empty()) ImGui::TextWrapped("%s", lab.warning.c_str());
+  if (lab.awaited) {
+    const std::size_t n = lab.awaited->edits.size();
+    ImGui::TextWrapped("This link is of %s, a file opened from disk: a link names it but cannot carry it. Open it here%s.", lab.awaited->name.c_str(),
+                       n == 0 ? "" : n == 1 ? " and the link's edit is replayed on it" : (" and the link's " + std::to_string(n) + " edits are replayed on it").c_str());
+    if (ImGui::SmallButton("Open it...")) EM_ASM(window.normalsLab && window.normalsLab.openFilePicker(););
+    ImGui::SameLine();
+    if (ImGui::SmallButton("dismiss##awaited")) lab.awaited.reset();
+  }
 
   if (ImGui::CollapsingHeader("Mesh", ImGuiTreeNodeFlags_DefaultOpen)) {
     const char* kinds[std::size(ddg::kShapeIds)];
@@ -1299,11 +1379,21 @@ EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, cons
     const double t0 = emscripten_get_now();
     ddg::SurfaceMesh m = ddg::readObjFromBuffer(std::string_view(bytes, std::size_t(length)), name, &report);
     lab.parseMs = emscripten_get_now() - t0;
-    // A shipped mesh can be named in a link (file:NAME); an uploaded one only for the record (obj:NAME).
-    setMesh(std::move(m), std::string(shipped ? "file:" : "obj:") + name, std::nullopt);
+    // A shipped mesh is named in a link by its name (file:NAME), a file opened from disk by its
+    // fingerprint and name too: a link can only wait for it.
+    const std::string_view file(bytes, std::size_t(length));
+    const std::optional<Lab::AwaitedFile> awaited = lab.awaited;
+    setMesh(std::move(m), shipped ? "file:" + std::string(name) : fileOpenedId(file, name), std::nullopt);
     lab.error.clear();
     lab.warning.clear();
     for (const auto& w : report.warnings) lab.warning += "warning: " + w + "\n";
+    if (awaited && !shipped) {  // the file a link waits for, or another
+      const bool same = awaited->fingerprint.empty() ? awaited->name == name : lab.meshId.compare(4, 16, awaited->fingerprint) == 0;
+      if (same) replayEdits(awaited->edits);
+      else if (!awaited->edits.empty())
+        lab.warning += std::string(name) + " is not the file the link was made with (" + awaited->name + (awaited->name == name ? ", other contents" : "") +
+                       "): its " + std::to_string(awaited->edits.size()) + " edits were not replayed\n";
+    }
     return nullptr;
   } catch (const ddg::InputError& e) {
     message = e.what();
@@ -1446,7 +1536,8 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          ",\"heatmap\":" + (lab.heatmap ? "true" : "false") + ",\"hoverVertex\":" + (lab.hoverVertex < 0 ? std::string("null") : std::to_string(lab.hoverVertex)) +
          ",\"stats\":" + stats + ",\"undefined\":" +
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
-         ",\"error\":\"" + jsonEscape(lab.error) + "\",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"area\":" + number(lab.area) +
+         ",\"error\":\"" + jsonEscape(lab.error) + "\",\"warning\":\"" + jsonEscape(lab.warning) + "\",\"awaiting\":" +
+         (lab.awaited ? "{\"name\":\"" + jsonEscape(lab.awaited->name) + "\",\"edits\":" + std::to_string(lab.awaited->edits.size()) + "}" : std::string("null")) + ",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
          ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
          ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + number(lab.moveMs) + ",\"localUpdateMs\":" + number(lab.localUpdateMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +

@@ -62,6 +62,11 @@ try {
     return { total: (d.length / 4) * (1 - 400 / c.width), background, magenta, colours: colours.size };
   }, png.toString('base64'));
   const differ = (a, b) => Buffer.compare(a, b) !== 0;
+  // Two schemes' normals of every vertex of the mesh a page shows, as text to compare to the bit.
+  const normalsOf = (p) => p.evaluate(() => {
+    const L = window.normalsLab;
+    return JSON.stringify(Array.from({ length: L.state().vertices }, (_, i) => ['equally-weighted', 'mean-curvature'].map((id) => L.vertexNormal(i, id))));
+  });
 
   await check('opens on a default mesh and draws it', async () => {
     const s = await state();
@@ -187,7 +192,7 @@ try {
     for (let j = 0; j + 1 < n; ++j) for (let i = 0; i + 1 < n; ++i) rows.push(`f ${j * n + i + 1} ${j * n + i + 2} ${(j + 1) * n + i + 2} ${(j + 1) * n + i + 1}`);
     fs.writeFileSync(file, rows.join('\n') + '\n');
     await page.setInputFiles('#file', file);
-    await page.waitForFunction(() => window.normalsLab.state().mesh === 'obj:large.obj', null, { timeout: 60000 });
+    await page.waitForFunction(() => /^obj:[0-9a-f]{16}:large\.obj$/.test(window.normalsLab.state().mesh), null, { timeout: 60000 });
     const seen = await page.evaluate(() => window.__statusSeen);
     assert.ok(seen.some((t) => /^Reading large\.obj: \d+%$/.test(t)), `no progress shown: ${JSON.stringify(seen)}`);
     assert.equal((await state()).faces, (n - 1) * (n - 1));
@@ -223,7 +228,7 @@ try {
       data.items.add(new File(['v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n'], 'dropped.obj'));
       window.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
     });
-    await page.waitForFunction(() => window.normalsLab.state().mesh === 'obj:dropped.obj', null, { timeout: 30000 });
+    await page.waitForFunction(() => /^obj:[0-9a-f]{16}:dropped\.obj$/.test(window.normalsLab.state().mesh), null, { timeout: 30000 });
     assert.equal((await state()).faces, 4);
   });
 
@@ -233,7 +238,7 @@ try {
     const s = await state();
     assert.equal(s.vertices, 5);
     assert.equal(s.faces, 4);
-    assert.equal(s.mesh, 'obj:pyramid.obj');
+    assert.match(s.mesh, /^obj:[0-9a-f]{16}:pyramid\.obj$/);  // a file opened from disk: its fingerprint and name
   });
 
   await check('normalsLab.bench times the mesh shown and leaves it as it was', async () => {
@@ -262,7 +267,7 @@ try {
     const file = path.join(dir, 'two-quads.obj');
     fs.writeFileSync(file, 'v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\nf 1 2 5 4\nf 2 3 6 5\n');
     await page.setInputFiles('#file', file);
-    await page.waitForFunction(() => window.normalsLab.state().mesh === 'obj:two-quads.obj', null, { timeout: 30000 });
+    await page.waitForFunction(() => /^obj:[0-9a-f]{16}:two-quads\.obj$/.test(window.normalsLab.state().mesh), null, { timeout: 30000 });
     const s = await state();
     assert.equal(s.vertices, 6);
     assert.equal(s.faces, 2);
@@ -321,7 +326,7 @@ try {
     const schemes = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'gauss-curvature'];
     const rounds = await failEachAllocation(`L.loadObj(${JSON.stringify(obj)}, 'grid.obj');`, schemes);
     const last = rounds.pop();
-    assert.deepEqual([last.mesh, last.vertices, last.error], ['obj:grid.obj', 169, '']);
+    assert.deepEqual([last.mesh.replace(/^obj:[0-9a-f]{16}:/, 'obj:'), last.vertices, last.error], ['obj:grid.obj', 169, '']);
     assert.ok(rounds.length > 30, `only ${rounds.length} allocations in a load`);
     for (const r of rounds) {
       assert.equal(r.error, 'grid.obj: not enough memory to load this mesh', `allocation ${r.n}`);
@@ -630,10 +635,6 @@ try {
     await frames(1);
     const s = await state();
     assert.match(s.mesh, /^icosphere:2:regular:1\+flips:5:30\+flip:\d+-\d+\+region:41:2:random:\d+\+move:8:[^+:]+:[^+:]+:[^+:]+$/);
-    const normalsOf = (p) => p.evaluate(() => {
-      const L = window.normalsLab;
-      return JSON.stringify(Array.from({ length: L.state().vertices }, (_, i) => ['equally-weighted', 'mean-curvature'].map((id) => L.vertexNormal(i, id))));
-    });
     const normals = await normalsOf(page);
     const link = await page.evaluate(() => location.href);
     const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
@@ -655,6 +656,72 @@ try {
       const bad = await other.evaluate(() => window.normalsLab.state());
       assert.equal(bad.mesh, 'icosphere:1:regular:1+flips:1:3');
       assert.match(bad.error, /edge 1-1 cannot flip/);
+    } finally {
+      await other.close();
+    }
+  });
+
+  await check('a link to a file opened from disk waits for that file, then replays its edits on it', async () => {
+    // A bumpy grid of triangles, its name with characters a link's id and hash must escape.
+    const grid = (bump) => {
+      const n = 7, lines = [];
+      for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) lines.push(`v ${i} ${j} ${(bump * Math.sin(i * 1.3) * Math.cos(j * 0.7)).toFixed(6)}`);
+      for (let j = 0; j + 1 < n; j++) for (let i = 0; i + 1 < n; i++) {
+        const a = j * n + i + 1;
+        lines.push(`f ${a} ${a + 1} ${a + n + 1}`, `f ${a} ${a + n + 1} ${a + n}`);
+      }
+      return lines.join('\n') + '\n';
+    };
+    const name = 'my scan+1 #2&.obj';
+    assert.equal(await page.evaluate(([t, n]) => window.normalsLab.loadObj(t, n), [grid(0.3), name]), null);
+    assert.ok(await page.evaluate(() => window.normalsLab.flipEdges(3, 12)) > 0, 'no edge flipped');
+    const moved = await page.evaluate(() => { const p = window.normalsLab.vertexPosition(24); return [p[0] + 0.25, p[1] - 0.125, p[2] + 0.5]; });
+    assert.ok(await page.evaluate((p) => window.normalsLab.moveVertex(24, p), moved));
+    await frames(1);
+    const s = await state();
+    assert.match(s.mesh, /^obj:[0-9a-f]{16}:my%20scan%2B1%20%232%26\.obj\+flips:3:12\+move:25:[^+]+$/);
+    const normals = await normalsOf(page);
+    const link = await page.evaluate(() => location.href);
+    assert.ok(link.includes('#mesh=' + s.mesh + '&'), `the link does not name the file: ${link}`);
+    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    try {
+      await other.goto(link);
+      await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().frame > 1, null, { timeout: 60000 });
+      const waiting = await other.evaluate(() => window.normalsLab.state());
+      assert.deepEqual(waiting.awaiting, { name, edits: 2 });
+      assert.doesNotMatch(waiting.mesh, /^obj:/, 'a mesh shown that the link cannot carry');
+      // Meanwhile the address bar keeps the link, and the panel asks for the file.
+      assert.equal(await other.evaluate(() => location.href), link);
+      const panel = await other.screenshot({ clip: { x: 0, y: 0, width: 400, height: 200 } });
+      // The same file opened there: the flips and the move replay, to the bit.
+      assert.equal(await other.evaluate(([t, n]) => window.normalsLab.loadObj(t, n), [grid(0.3), name]), null);
+      const opened = await other.evaluate(() => window.normalsLab.state());
+      assert.equal(opened.mesh, s.mesh);
+      assert.equal(opened.awaiting, null);
+      assert.equal(await normalsOf(other), normals, 'other triangles, or another move');
+      assert.deepEqual(await other.evaluate(() => window.normalsLab.vertexPosition(24)), moved);
+      await other.waitForFunction((l) => location.href === l, link);
+      const after = await other.screenshot({ clip: { x: 0, y: 0, width: 400, height: 200 } });
+      assert.ok(differ(panel, after), 'the panel looked the same waiting for the file and with it');
+      // A file of that name with other contents: shown as it is, the edits not replayed, and said.
+      await other.goto(link.replace('#', '?again#'));
+      await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().awaiting, null, { timeout: 60000 });
+      assert.equal(await other.evaluate(([t, n]) => window.normalsLab.loadObj(t, n), [grid(0.2), name]), null);
+      const wrong = await other.evaluate(() => window.normalsLab.state());
+      assert.match(wrong.mesh, /^obj:[0-9a-f]{16}:my%20scan%2B1%20%232%26\.obj$/);
+      assert.notEqual(wrong.mesh, s.mesh.split('+')[0], 'other contents, the same fingerprint');
+      assert.match(wrong.warning, /is not the file the link was made with \(my scan\+1 #2&\.obj, other contents\): its 2 edits were not replayed/);
+      // A link from before links had fingerprints (obj:NAME): the file of that name takes its edits.
+      await other.goto(link.replace('#', '?old#').replace(/mesh=[^&]*/, 'mesh=obj:old.obj+flips:3:12'));
+      await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().awaiting, null, { timeout: 60000 });
+      assert.deepEqual((await other.evaluate(() => window.normalsLab.state())).awaiting, { name: 'old.obj', edits: 1 });
+      assert.equal(await other.evaluate((t) => window.normalsLab.loadObj(t, 'old.obj'), grid(0.3)), null);
+      assert.match((await other.evaluate(() => window.normalsLab.state())).mesh, /^obj:[0-9a-f]{16}:old\.obj\+flips:3:12$/);
+      // And a link to another mesh ends the wait.
+      await other.goto(link.replace('#', '?third#'));
+      await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().awaiting, null, { timeout: 60000 });
+      await other.evaluate(() => { location.hash = '#mesh=icosphere:1:regular:1'; });
+      await other.waitForFunction(() => window.normalsLab.state().mesh === 'icosphere:1:regular:1' && window.normalsLab.state().awaiting === null);
     } finally {
       await other.close();
     }
