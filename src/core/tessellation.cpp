@@ -30,16 +30,19 @@ std::optional<std::array<Index, 2>> flipInPlace(const SurfaceMesh& mesh, Index h
   return std::array<Index, 2>{f, g};
 }
 
+// Whether c and d are the ends of an edge of `mesh` (one of c's faces has it).
+bool isEdgeOf(const SurfaceMesh& mesh, Index c, Index d) {
+  for (const Index* k = mesh.cornersBegin(c); k != mesh.cornersEnd(c); ++k)
+    if (mesh.tipVertex(*k) == d || mesh.tailVertex(mesh.prev(*k)) == d) return true;
+  return false;
+}
+
 }  // namespace
 
 bool flipEdge(PolygonSoup& soup, Index a, Index b) {
   const SurfaceMesh mesh{soup};
   if (a >= mesh.nVertices() || b >= mesh.nVertices()) return false;
-  auto isEdge = [&](Index c, Index d) {
-    for (const Index* k = mesh.cornersBegin(c); k != mesh.cornersEnd(c); ++k)
-      if (mesh.tipVertex(*k) == d || mesh.tailVertex(mesh.prev(*k)) == d) return true;
-    return false;
-  };
+  auto isEdge = [&](Index c, Index d) { return isEdgeOf(mesh, c, d); };
   for (const Index* k = mesh.cornersBegin(a); k != mesh.cornersEnd(a); ++k)
     if (mesh.tipVertex(*k) == b) return flipInPlace(mesh, *k, soup, isEdge).has_value();
   return false;
@@ -55,9 +58,11 @@ std::size_t flipInRounds(PolygonSoup& soup, std::size_t maxFlips, int maxRounds,
   std::size_t flipped = 0;
   for (int round = 0; round < maxRounds && flipped < maxFlips; ++round) {
     const SurfaceMesh mesh{soup};
-    std::unordered_set<std::uint64_t> edges;
+    // The edges this round's flips made and unmade; the mesh has the others. (A set of every edge
+    // took most of a 10-edge flip's time on a million faces.)
+    std::unordered_set<std::uint64_t> made, unmade;
     auto key = [](Index a, Index b) { return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b); };
-    for (Index h = 0; h < mesh.nHalfedges(); ++h) edges.insert(key(mesh.tailVertex(h), mesh.tipVertex(h)));
+    auto isEdge = [&](Index c, Index d) { return made.count(key(c, d)) != 0 || (unmade.count(key(c, d)) == 0 && isEdgeOf(mesh, c, d)); };
     std::vector<Index> candidates;
     for (Index h = 0; h < mesh.nHalfedges(); ++h)
       if (!mesh.isBoundary(h) && h < mesh.twin(h)) candidates.push_back(h);
@@ -69,9 +74,9 @@ std::size_t flipInRounds(PolygonSoup& soup, std::size_t maxFlips, int maxRounds,
       const Index f = mesh.face(h), g = mesh.face(mesh.twin(h));
       if (touched[f] || touched[g] || !wants(mesh, h)) continue;
       const Index a = mesh.tailVertex(h), b = mesh.tipVertex(h);
-      if (!flipInPlace(mesh, h, soup, [&](Index c, Index d) { return edges.count(key(c, d)) != 0; })) continue;
-      edges.erase(key(a, b));
-      edges.insert(key(mesh.tailVertex(mesh.prev(h)), mesh.tailVertex(mesh.prev(mesh.twin(h)))));
+      if (!flipInPlace(mesh, h, soup, isEdge)) continue;
+      unmade.insert(key(a, b));
+      made.insert(key(mesh.tailVertex(mesh.prev(h)), mesh.tailVertex(mesh.prev(mesh.twin(h)))));
       touched[f] = touched[g] = 1;
       ++flipped;
     }
