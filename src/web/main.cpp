@@ -71,6 +71,7 @@ struct Lab {
   bool wireframe = true, flat = false, glyphs = false, allGlyphs = false, heatmap = false;
   float glyphLength = kGlyphLength.standard;  // × mean edge length
   int glyphBuilds = 0;       // full glyph uploads (state(): the length slider causes none)
+  int meshesShown = 0;       // setMesh calls (state(): a link's run of edits shows the mesh once)
   int glyphStride = 1;
   int heatA = int(ddg::Scheme::EquallyWeighted), heatB = int(ddg::Scheme::AngleWeighted);
   float heatMax = 5.0f;
@@ -284,6 +285,7 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   lab.mesh = std::move(mesh);
   lab.meshId = std::move(id);
   lab.awaited.reset();  // another mesh shown: a link's file opened from disk is no longer waited for
+  ++lab.meshesShown;
   lab.hoverVertex = lab.dragVertex = -1;
   lab.dragging = false;
   lab.undo.clear();
@@ -728,38 +730,75 @@ void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCoun
 // Each edit is appended to the mesh's id, which the link holds, so that a link replays it (edits):
 // +flips:SEED:COUNT, +flip:A-B (the edge of vertices A and B, numbered from 1),
 // +region:FACE:RINGS:delaunay|random:SEED (FACE numbered from 1); and the drag's +move:V:X:Y:Z.
-void retriangulate(ddg::PolygonSoup soup, const std::string& what, const std::string& edit) {
+// An edit of the triangles: the new soup, the panel's words for it, the edit as the id records it.
+struct TriangleEdit {
+  ddg::PolygonSoup soup;
+  std::string what, edit;
+};
+
+// Shows `mesh`, whose triangles the edits have changed (id `id`), keeping the view, and reports how
+// far each scheme's normals moved.
+void showRetriangulated(ddg::SurfaceMesh mesh, std::string id, const std::string& what) {
   const auto before = lab.normals;
   auto exact = lab.exact;
-  setMesh(ddg::SurfaceMesh{std::move(soup)}, lab.meshId + "+" + edit, std::move(exact), true);
+  setMesh(std::move(mesh), std::move(id), std::move(exact), true);
   if (!unlessOutOfMemory("to report how far the normals moved", [&] { reportRetriangulation(before, what); })) lab.flipReport.clear();
 }
 
-int flipEdges(std::uint64_t seed, std::size_t count) {
-  if (!lab.mesh || !lab.mesh->isTriangleMesh()) {
+void retriangulate(TriangleEdit e) { showRetriangulated(ddg::SurfaceMesh{std::move(e.soup)}, lab.meshId + "+" + e.edit, e.what); }
+
+// `count` random edges of `mesh` flipped (seeded), `flipped` of them flippable; none on a mesh not of
+// triangles (said in the panel).
+std::optional<TriangleEdit> randomFlipsOf(const ddg::SurfaceMesh& mesh, std::uint64_t seed, std::size_t count, std::size_t& flipped) {
+  if (!mesh.isTriangleMesh()) {
     lab.error = "edge flips need a triangle mesh";
-    return 0;
+    return std::nullopt;
   }
+  ddg::PolygonSoup soup = mesh.soup();
+  flipped = ddg::flipRandomEdges(soup, seed, count);
+  return TriangleEdit{std::move(soup), std::to_string(flipped) + " edges flipped", "flips:" + std::to_string(seed) + ":" + std::to_string(count)};
+}
+
+// The edge of vertices a and b (0-based) of `mesh` flipped; none where it cannot flip (said in the panel).
+std::optional<TriangleEdit> edgeFlipOf(const ddg::SurfaceMesh& mesh, Index a, Index b) {
+  ddg::PolygonSoup soup = mesh.soup();
+  const std::string edge = std::to_string(a + 1) + "-" + std::to_string(b + 1);
+  if (a >= mesh.nVertices() || b >= mesh.nVertices() || !ddg::flipEdge(soup, a, b)) {
+    lab.error = "edge " + edge + " cannot flip: it is on the boundary or beside a polygon, or the other diagonal is an edge already";
+    return std::nullopt;
+  }
+  lab.error.clear();
+  return TriangleEdit{std::move(soup), "edge " + edge + " flipped", "flip:" + edge};
+}
+
+// The faces of `mesh` within `rings` rings of `face` retriangulated, no vertex moving (random flips
+// drawn from `seed`); what was done into `report`.
+TriangleEdit regionRetriangulationOf(const ddg::SurfaceMesh& mesh, Index face, int rings, ddg::RegionTriangulation how, std::uint64_t seed, ddg::RegionReport& report) {
+  const std::vector<Index> region = ddg::faceRegion(mesh, face, rings);
+  ddg::PolygonSoup soup = mesh.soup();
+  report = ddg::retriangulateRegion(soup, region, how, seed);
+  lab.error.clear();
+  const bool delaunay = how == ddg::RegionTriangulation::Delaunay;
+  return TriangleEdit{std::move(soup),
+                      std::to_string(region.size()) + " faces around face " + std::to_string(face + 1) + " retriangulated (" + (delaunay ? "Delaunay" : "random") +
+                          "): " + std::to_string(report.polygonsSplit) + " polygons split, " + std::to_string(report.flips) + " edges flipped",
+                      "region:" + std::to_string(face + 1) + ":" + std::to_string(rings) + ":" + (delaunay ? "delaunay" : "random") + ":" + std::to_string(seed)};
+}
+
+int flipEdges(std::uint64_t seed, std::size_t count) {
   std::size_t flipped = 0;
-  unlessOutOfMemory("to flip the edges", [&] {
-    ddg::PolygonSoup soup = lab.mesh->soup();
-    flipped = ddg::flipRandomEdges(soup, seed, count);
-    retriangulate(std::move(soup), std::to_string(flipped) + " edges flipped", "flips:" + std::to_string(seed) + ":" + std::to_string(count));
-  });
+  if (lab.mesh)
+    unlessOutOfMemory("to flip the edges", [&] {
+      if (auto e = randomFlipsOf(*lab.mesh, seed, count, flipped)) retriangulate(std::move(*e));
+    });
   return int(flipped);
 }
 
 // Flips the edge of vertices a and b (0-based); false, said in the panel, where it cannot flip.
 bool flipEdgeBetween(Index a, Index b) {
-  ddg::PolygonSoup soup = lab.mesh->soup();
-  const std::string edge = std::to_string(a + 1) + "-" + std::to_string(b + 1);
-  if (a >= lab.mesh->nVertices() || b >= lab.mesh->nVertices() || !ddg::flipEdge(soup, a, b)) {
-    lab.error = "edge " + edge + " cannot flip: it is on the boundary or beside a polygon, or the other diagonal is an edge already";
-    return false;
-  }
-  lab.error.clear();
-  retriangulate(std::move(soup), "edge " + edge + " flipped", "flip:" + edge);
-  return true;
+  auto e = edgeFlipOf(*lab.mesh, a, b);
+  if (e) retriangulate(std::move(*e));
+  return e.has_value();
 }
 
 // The edge tool: flips the polygon edge nearest to where the mouse ray meets the surface.
@@ -783,17 +822,9 @@ void flipEdgeAt(double mx, double my) {
 // The region tool: retriangulates the faces within `rings` rings of `face`, no vertex moving (random
 // flips drawn from `seed`).
 ddg::RegionReport retriangulateRegionAround(Index face, int rings, ddg::RegionTriangulation how, std::uint64_t seed) {
-  const auto& m = *lab.mesh;
-  const std::vector<Index> region = ddg::faceRegion(m, face, rings);
-  ddg::PolygonSoup soup = m.soup();
-  const ddg::RegionReport r = ddg::retriangulateRegion(soup, region, how, seed);
-  lab.error.clear();
-  const bool delaunay = how == ddg::RegionTriangulation::Delaunay;
-  retriangulate(std::move(soup),
-                std::to_string(region.size()) + " faces around face " + std::to_string(face + 1) + " retriangulated (" + (delaunay ? "Delaunay" : "random") +
-                    "): " + std::to_string(r.polygonsSplit) + " polygons split, " + std::to_string(r.flips) + " edges flipped",
-                "region:" + std::to_string(face + 1) + ":" + std::to_string(rings) + ":" + (delaunay ? "delaunay" : "random") + ":" + std::to_string(seed));
-  return r;
+  ddg::RegionReport report;
+  retriangulate(regionRetriangulationOf(*lab.mesh, face, rings, how, seed, report));
+  return report;
 }
 
 void retriangulateRegionAt(double mx, double my) {
@@ -804,30 +835,58 @@ void retriangulateRegionAt(double mx, double my) {
 }
 
 // Replays a link's edits (the parts of a mesh id after its first '+', see retriangulate) on the mesh
-// shown; stops at the first that does not apply, saying so in the panel. False then.
+// shown; stops at the first that does not apply, saying so in the panel. False then. A run of
+// edits of the triangles is made on a mesh of its own and shown once, at its end: showing a mesh
+// (its picking hierarchy, normals, GPU buffers) was most of an edit's time on large meshes (1.5 s
+// of each flip edit on the 1M-face torus in Chromium).
 bool replayEdits(const std::vector<std::string>& edits) {
+  std::optional<ddg::SurfaceMesh> edited;  // the run's triangles so far, not shown yet
+  std::string editedId, what;
+  int run = 0;
+  auto show = [&] {  // false out of memory: the mesh shown stays as it was before the run
+    const bool shown = !edited || unlessOutOfMemory("to show the link's edits", [&] {
+      showRetriangulated(std::move(*edited), editedId, run == 1 ? what : std::to_string(run) + " edits of the link replayed");
+    });
+    edited.reset(), run = 0;
+    return shown;
+  };
   for (const std::string& edit : edits) {
     const auto p = split(edit, ':');
     auto number = [&](const std::string& text) { return std::strtoull(text.c_str(), nullptr, 10); };
-    const std::string before = lab.meshId;
-    if (p.size() == 3 && p[0] == "flips") {
-      flipEdges(number(p[1]), std::size_t(number(p[2])));
-    } else if (p.size() == 2 && p[0] == "flip" && lab.mesh->isTriangleMesh()) {
-      const auto ab = split(p[1], '-');
-      if (ab.size() == 2 && number(ab[0]) >= 1 && number(ab[1]) >= 1)
-        unlessOutOfMemory("to flip the edge", [&] { flipEdgeBetween(Index(number(ab[0]) - 1), Index(number(ab[1]) - 1)); });
-    } else if (p.size() == 5 && p[0] == "move" && number(p[1]) >= 1 && number(p[1]) <= lab.mesh->nVertices()) {
+    const ddg::SurfaceMesh& mesh = edited ? *edited : *lab.mesh;
+    bool applied = false;
+    if (p.size() == 5 && p[0] == "move" && number(p[1]) >= 1 && number(p[1]) <= mesh.nVertices()) {
+      if (!show()) return false;
+      const std::string before = lab.meshId;
       moveVertexRecorded(Index(number(p[1]) - 1), Vec3(std::strtod(p[2].c_str(), nullptr), std::strtod(p[3].c_str(), nullptr), std::strtod(p[4].c_str(), nullptr)));
-    } else if (p.size() == 5 && p[0] == "region" && (p[3] == "delaunay" || p[3] == "random") && number(p[1]) >= 1 && number(p[1]) <= lab.mesh->nFaces()) {
-      const auto how = p[3] == "delaunay" ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random;
-      unlessOutOfMemory("to retriangulate", [&] { retriangulateRegionAround(Index(number(p[1]) - 1), int(std::min(number(p[2]), 64ull)), how, number(p[4])); });
+      applied = lab.meshId.rfind(before + "+", 0) == 0;  // a move appends itself to the id
+    } else {
+      unlessOutOfMemory("to replay the link's edits", [&] {
+        std::optional<TriangleEdit> e;
+        if (p.size() == 3 && p[0] == "flips") {
+          std::size_t flipped = 0;
+          e = randomFlipsOf(mesh, number(p[1]), std::size_t(number(p[2])), flipped);
+        } else if (p.size() == 2 && p[0] == "flip" && mesh.isTriangleMesh()) {
+          const auto ab = split(p[1], '-');
+          if (ab.size() == 2 && number(ab[0]) >= 1 && number(ab[1]) >= 1) e = edgeFlipOf(mesh, Index(number(ab[0]) - 1), Index(number(ab[1]) - 1));
+        } else if (p.size() == 5 && p[0] == "region" && (p[3] == "delaunay" || p[3] == "random") && number(p[1]) >= 1 && number(p[1]) <= mesh.nFaces()) {
+          ddg::RegionReport report;
+          e = regionRetriangulationOf(mesh, Index(number(p[1]) - 1), int(std::min(number(p[2]), 64ull)), p[3] == "delaunay" ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random,
+                                      number(p[4]), report);
+        }
+        if (!e) return;
+        ddg::SurfaceMesh next{std::move(e->soup)};
+        editedId = (edited ? editedId : lab.meshId) + "+" + e->edit, what = std::move(e->what);
+        edited = std::move(next), ++run, applied = true;
+      });
     }
-    if (lab.meshId.rfind(before + "+", 0) != 0) {  // an applied edit appends itself to the id
+    if (!applied) {
+      show();
       if (lab.error.empty()) lab.error = "the link's edit '" + edit + "' does not apply to this mesh";
       return false;
     }
   }
-  return true;
+  return show();
 }
 
 // A mesh id as a link holds it: a procedural id, then the edits to replay on it.
@@ -1539,7 +1598,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"warning\":\"" + jsonEscape(lab.warning) + "\",\"awaiting\":" +
          (lab.awaited ? "{\"name\":\"" + jsonEscape(lab.awaited->name) + "\",\"edits\":" + std::to_string(lab.awaited->edits.size()) + "}" : std::string("null")) + ",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
-         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"meshesShown\":" + std::to_string(lab.meshesShown) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
          ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + number(lab.moveMs) + ",\"localUpdateMs\":" + number(lab.localUpdateMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + polygonJson + "}";
   return json.c_str();

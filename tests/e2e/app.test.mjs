@@ -642,6 +642,8 @@ try {
       await other.goto(link);
       await other.waitForFunction((id) => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().mesh === id, s.mesh, { timeout: 60000 });
       assert.equal(await normalsOf(other), normals, 'the link gave other triangles, or another move');
+      // The flips, the edge and the region were made on a mesh of their own and shown once.
+      assert.equal((await other.evaluate(() => window.normalsLab.state())).meshesShown, 2, 'the shape, then the three edits shown one by one');
       assert.deepEqual(await other.evaluate(() => window.normalsLab.vertexPosition(7)), moved);
       // Undoing the move there takes it out of the link.
       await other.mouse.move(900, 400);
