@@ -53,11 +53,13 @@ namespace {
 // them), and flips every one that `wants(mesh, h)` and whose two faces no flip of this round has
 // touched (the connectivity no longer describes those). Stops after `maxFlips` flips, after a round
 // that flips nothing, or after `maxRounds` rounds. Face ids survive flips, so callers can track faces.
+// `first`, where given, is the soup's connectivity already built (the first round's).
 template <class Wants, class Order>
-std::size_t flipInRounds(PolygonSoup& soup, std::size_t maxFlips, int maxRounds, const Wants& wants, const Order& order) {
+std::size_t flipInRounds(PolygonSoup& soup, std::size_t maxFlips, int maxRounds, const Wants& wants, const Order& order, const SurfaceMesh* first = nullptr) {
   std::size_t flipped = 0;
   for (int round = 0; round < maxRounds && flipped < maxFlips; ++round) {
-    const SurfaceMesh mesh{soup};
+    std::optional<SurfaceMesh> built;
+    const SurfaceMesh& mesh = round == 0 && first ? *first : built.emplace(soup);
     // The edges this round's flips made and unmade; the mesh has the others. (A set of every edge
     // took most of a 10-edge flip's time on a million faces.)
     std::unordered_set<std::uint64_t> made, unmade;
@@ -116,23 +118,31 @@ RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& fa
   std::vector<std::uint8_t> inRegion(soup.nFaces(), 0);
   for (Index f : faces)
     if (f < soup.nFaces()) inRegion[f] = 1;
-  PolygonSoup out;
-  out.positions = std::move(soup.positions);
   std::vector<std::uint8_t> tracked;
-  for (Index f = 0; f < soup.nFaces(); ++f) {
-    const Index b = soup.faceStart[f], e = soup.faceStart[f + 1];
-    if (!inRegion[f] || e - b == 3) {
-      out.addFace(std::vector<Index>(soup.faceVertices.begin() + b, soup.faceVertices.begin() + e));
-      tracked.push_back(inRegion[f]);
-      continue;
+  const bool polygons = std::any_of(faces.begin(), faces.end(), [&](Index f) { return f < soup.nFaces() && soup.faceStart[f + 1] - soup.faceStart[f] != 3; });
+  if (!polygons) {
+    tracked = std::move(inRegion);  // the region's triangles as they are: no copy of the soup (a million faces took most of a region's time)
+  } else {
+    PolygonSoup out;
+    out.positions = std::move(soup.positions);
+    out.faceVertices.reserve(soup.faceVertices.size() + 2 * faces.size());
+    for (Index f = 0; f < soup.nFaces(); ++f) {
+      const Index b = soup.faceStart[f], e = soup.faceStart[f + 1];
+      const Index* v = soup.faceVertices.data() + b;
+      if (!inRegion[f] || e - b == 3) {
+        out.faceVertices.insert(out.faceVertices.end(), v, v + (e - b));
+        out.faceStart.push_back(Index(out.faceVertices.size()));
+        tracked.push_back(inRegion[f]);
+        continue;
+      }
+      ++report.polygonsSplit;
+      for (Index k = 1; k + 1 < e - b; ++k) {
+        out.addFace({v[0], v[k], v[k + 1]});
+        tracked.push_back(1);
+      }
     }
-    ++report.polygonsSplit;
-    for (Index k = b + 1; k + 1 < e; ++k) {
-      out.addFace({soup.faceVertices[b], soup.faceVertices[k], soup.faceVertices[k + 1]});
-      tracked.push_back(1);
-    }
+    soup = std::move(out);
   }
-  soup = std::move(out);
   auto inside = [&](const SurfaceMesh& mesh, Index h) { return tracked[mesh.face(h)] && tracked[mesh.face(mesh.twin(h))]; };
   if (how == RegionTriangulation::Delaunay) {
     // Lawson's flips: an edge whose opposite angles sum to more than π is not locally Delaunay.
@@ -149,7 +159,7 @@ RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& fa
     std::size_t interior = 0;
     for (Index h = 0; h < mesh.nHalfedges(); ++h) interior += !mesh.isBoundary(h) && h < mesh.twin(h) && inside(mesh, h);
     Random rng(seed);
-    report.flips = flipInRounds(soup, (interior + 1) / 2, 64, inside, [&](std::vector<Index>& c) { rng.shuffle(c); });
+    report.flips = flipInRounds(soup, (interior + 1) / 2, 64, inside, [&](std::vector<Index>& c) { rng.shuffle(c); }, &mesh);
   }
   return report;
 }
