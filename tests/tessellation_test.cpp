@@ -5,9 +5,11 @@
 
 #include <numbers>
 
+#include "fingerprint.h"
 #include "geometry.h"
 #include "random.h"
 #include "shapes.h"
+#include "surfaces.h"
 
 namespace ddg {
 namespace {
@@ -58,6 +60,26 @@ TEST(Tessellation, RandomFlipsKeepAValidMeshAndEveryVertex) {
   PolygonSoup same = icosphere(2);
   flipRandomEdges(same, 5, 40);
   EXPECT_EQ(same.faceVertices, s.faceVertices);  // the seed names the result
+}
+
+// The faces of a soup, as one fingerprint (their vertex lists and where each begins).
+std::uint64_t facesFingerprint(const PolygonSoup& s) {
+  auto bytes = [](const std::vector<Index>& v) { return std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(Index)); };
+  return fingerprint(bytes(s.faceVertices)) ^ fingerprint(bytes(s.faceStart));
+}
+
+TEST(Tessellation, ASeedFlipsTheEdgesItFlippedWhenLinksFirstRecordedIt) {
+  // A link records its flips by seed (+flips:SEED:COUNT, +region:…:random:SEED): links made by
+  // earlier builds, in any browser, must replay the same triangles. These are the faces the code of
+  // 6cce329 gave, before its edge bookkeeping and region copy were rewritten.
+  const PolygonSoup torus = makeShape("torus", {64, Tessellation::RandomFlips, 1}).soup;
+  PolygonSoup flipped = torus;
+  EXPECT_EQ(flipRandomEdges(flipped, 7, 200), 200u);
+  EXPECT_EQ(facesFingerprint(flipped), 0xc415e7408f5801b1ull);
+  PolygonSoup region = torus;
+  const RegionReport report = retriangulateRegion(region, faceRegion(SurfaceMesh{torus}, 5, 3), RegionTriangulation::Random, 3);
+  EXPECT_EQ(report.flips, 60u);
+  EXPECT_EQ(facesFingerprint(region), 0x9bbafe851e60dab0ull);
 }
 
 }  // namespace
