@@ -13,7 +13,6 @@
 #include <functional>
 #include <iterator>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <utility>
 
@@ -156,10 +155,15 @@ glm::vec3 viridis(float t) {  // the shader's polynomial, for the colour bar
   return c0 + t * (c1 + t * (c2 + t * (c3 + t * (c4 + t * (c5 + t * c6)))));
 }
 
+// The parts of s between the separators (none after a last one). Not through a stringstream: out of
+// memory, getline sets the stream's badbit instead of throwing, and a link would come apart silently.
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> parts;
-  std::stringstream in(s);
-  for (std::string part; std::getline(in, part, sep);) parts.push_back(part);
+  for (std::size_t begin = 0; begin < s.size();) {
+    const std::size_t end = std::min(s.find(sep, begin), s.size());
+    parts.push_back(s.substr(begin, end - begin));
+    begin = end + 1;
+  }
   return parts;
 }
 
@@ -390,8 +394,12 @@ bool loadProcedural(const std::string& id) {
     lab.shapeKind = int(kinds == std::end(ddg::kShapeIds) ? 0 : kinds - std::begin(ddg::kShapeIds));
     lab.tessellation = int(std::find(tessellations.begin(), tessellations.end(), t) - tessellations.begin());
     lab.resolution = resolution, lab.seed = int(std::min<std::uint64_t>(options.seed, 1u << 30)), lab.quads = options.quads;
-    if (sameVertices) reportRetriangulation(before, "tessellation now " + std::string(ddg::tessellationId(t)));
+    if (sameVertices && !unlessOutOfMemory("to report how far the normals moved", [&] { reportRetriangulation(before, "tessellation now " + std::string(ddg::tessellationId(t))); }))
+      lab.flipReport.clear();
     return true;
+  } catch (const std::bad_alloc&) {
+    lab.error = "not enough memory to make " + id;
+    return false;
   } catch (const std::exception& e) {
     lab.error = e.what();
     return false;
@@ -1448,7 +1456,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, cons
     for (const auto& w : report.warnings) lab.warning += "warning: " + w + "\n";
     if (awaited && !shipped) {  // the file a link waits for, or another
       const bool same = awaited->fingerprint.empty() ? awaited->name == name : lab.meshId.compare(4, 16, awaited->fingerprint) == 0;
-      if (same) replayEdits(awaited->edits);
+      if (same) unlessOutOfMemory("to replay the link's edits", [&] { replayEdits(awaited->edits); });
       else if (!awaited->edits.empty())
         lab.warning += std::string(name) + " is not the file the link was made with (" + awaited->name + (awaited->name == name ? ", other contents" : "") +
                        "): its " + std::to_string(awaited->edits.size()) + " edits were not replayed\n";
@@ -1501,7 +1509,11 @@ EMSCRIPTEN_KEEPALIVE void nl_report_error(const char* message) { lab.error = mes
 EMSCRIPTEN_KEEPALIVE void nl_set_shipped(const char* names) { lab.shipped = split(names, '\n'); }
 
 //! Loads a procedural shape by id (e.g. "cube:2:random-flips:1"); returns 0 for an unknown id.
-EMSCRIPTEN_KEEPALIVE int nl_load_shape(const char* id) { return loadMeshId(id) ? 1 : 0; }
+EMSCRIPTEN_KEEPALIVE int nl_load_shape(const char* id) {
+  bool loaded = false;
+  unlessOutOfMemory("to open the shape", [&] { loaded = loadMeshId(id); });
+  return loaded ? 1 : 0;
+}
 
 //! Applies a link's state (location.hash, "#mesh=…&scheme=…"): the page calls it when the hash
 //! changes (the app's own updates of it do not fire the event).
@@ -1509,9 +1521,12 @@ EMSCRIPTEN_KEEPALIVE void nl_apply_hash(const char* hash) { unlessOutOfMemory("t
 
 //! Replays the edits of a link ("+flips:3:20+flip:5-9…") on the mesh shown: 1 when all applied.
 EMSCRIPTEN_KEEPALIVE int nl_replay_edits(const char* edits) {
-  auto parts = split(edits, '+');
-  if (!lab.mesh || parts.empty()) return 0;
-  return replayEdits(std::vector<std::string>(parts.begin() + 1, parts.end())) ? 1 : 0;
+  bool replayed = false;
+  unlessOutOfMemory("to replay the link's edits", [&] {
+    auto parts = split(edits, '+');
+    replayed = lab.mesh && !parts.empty() && replayEdits(std::vector<std::string>(parts.begin() + 1, parts.end()));
+  });
+  return replayed ? 1 : 0;
 }
 
 //! Canvas position (device pixels) of vertex i and whether it is visible: [x, y, visible].

@@ -358,6 +358,33 @@ try {
     await frames(1);
   });
 
+  await check('out of memory at any allocation of a link\'s replay, the mesh shown is whole: as it was, or the shape with the edits before the one that ran short', async () => {
+    const start = 'icosphere:1:regular:1', shape = 'torus:16:regular:1', flipped = shape + '+flips:3:20', id = flipped + '+region:5:2:random:4';
+    assert.equal(await page.evaluate((id) => window.normalsLab.loadShape(id), start), true);
+    const sizes = {};
+    for (const m of [shape, flipped, id]) {
+      assert.equal(await page.evaluate((m) => window.normalsLab.loadShape(m), m), true);
+      const s = await state();
+      assert.deepEqual([s.mesh, s.error], [m, '']);
+      sizes[m] = [s.vertices, s.faces];
+    }
+    assert.equal(await page.evaluate((id) => window.normalsLab.loadShape(id), start), true);
+    sizes[start] = [(await state()).vertices, (await state()).faces];
+    const rounds = await failEachAllocation(`L.loadShape(${JSON.stringify(id)});`, ['equally-weighted', 'angle-weighted']);
+    const last = rounds.pop();
+    assert.deepEqual([last.mesh, last.error], [id, '']);
+    const seen = new Set();
+    for (const r of rounds) {
+      assert.ok(r.mesh in sizes, `allocation ${r.n}: ${r.mesh}`);
+      seen.add(r.mesh);
+      assert.deepEqual([r.vertices, r.faces], sizes[r.mesh], `allocation ${r.n}: not the whole of ${r.mesh}`);
+      assert.match(r.error, /^not enough memory /, `allocation ${r.n}`);
+      if (r.mesh === start) assert.ok(r.normalsKept, `allocation ${r.n}: the shown mesh's normals changed`);
+    }
+    assert.deepEqual([...seen].sort(), [start, shape, flipped, id].sort(), 'some outcome never happened');
+    await frames(1);
+  });
+
   await check('out of memory at any allocation of a vertex move, the vertex stays with its normals, or moves with them', async () => {
     // Quads and a torus of triangles: the two ways normals are computed.
     for (const [what, load] of [['quads', `L.loadObj(${JSON.stringify(quadPyramidObj)}, 'grid.obj')`], ['triangles', "L.loadShape('torus:16:regular:1')"]]) {
