@@ -5,6 +5,7 @@
 
 #include "random.h"
 #include "shapes.h"
+#include "tessellation.h"
 #include "test_util.h"
 
 namespace ddg {
@@ -62,6 +63,23 @@ TEST(RayCast, RefittingAfterMovesKeepsTheHitsExact) {
     bvh.refitAround(m, v);
   }
   expectSameHits(m, bvh, 6, 2000);
+}
+
+TEST(RayCast, RefittingToFlippedTrianglesKeepsTheHitsExact) {
+  // Edge flips keep the faces (as many, each a triangle) but give them other vertices: the
+  // hierarchy refitted to the flipped mesh gives its brute force's hits; built on other face sizes,
+  // it refuses, unchanged.
+  PolygonSoup s = icosphere(3);
+  test::jitter(s, 0.02, 11);
+  const SurfaceMesh before{s};
+  TriangleBvh bvh(before);
+  ASSERT_EQ(flipRandomEdges(s, 4, 300), 300u);
+  const SurfaceMesh flipped{s};
+  ASSERT_TRUE(bvh.refit(flipped));
+  expectSameHits(flipped, bvh, 12, 2000);
+  const SurfaceMesh quads{cube(4, /*quads=*/true)};
+  EXPECT_FALSE(bvh.refit(quads));
+  expectSameHits(flipped, bvh, 13, 500);
 }
 
 TEST(RayCast, AMissIsReportedAsNoFace) {

@@ -124,15 +124,34 @@ TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
     work.push_back(left + 1);
   }
   keyed = {};
+  fitBoxes(mesh);
+}
+
+void TriangleBvh::fitBoxes(const SurfaceMesh& mesh) {
   // Leaf boxes, triangle by triangle: the vertices are read in face order, near one another in memory,
   // where a leaf's own vertices are scattered over it.
-  for (std::uint32_t t = 0; t < n; ++t) growBox(mesh, nodes_[leafOf_[t]], t);
+  for (Node& node : nodes_)
+    if (node.count) node.lo = Vec3(INFINITY), node.hi = Vec3(-INFINITY);
+  for (std::uint32_t t = 0; t < std::uint32_t(face_.size()); ++t) growBox(mesh, nodes_[leafOf_[t]], t);
   // Inner boxes, children before parents: children always come after their parent in nodes_.
   for (std::size_t i = nodes_.size(); i-- > 0;)
     if (nodes_[i].count == 0) {
       const Node &a = nodes_[nodes_[i].left], &b = nodes_[nodes_[i].left + 1];
       nodes_[i].lo = glm::min(a.lo, b.lo), nodes_[i].hi = glm::max(a.hi, b.hi);
     }
+}
+
+bool TriangleBvh::refit(const SurfaceMesh& mesh) {
+  // The same fan triangles face by face (face_ lists each triangle's face), or nothing changes.
+  std::size_t t = 0;
+  for (Index face = 0; face < mesh.nFaces(); ++face)
+    for (Index k = 1; k + 1 < mesh.faceDegree(face); ++k, ++t)
+      if (t >= face_.size() || face_[t] != face) return false;
+  if (t != face_.size()) return false;
+  t = 0;
+  forEachFanTriangle(mesh, [&](Index, Index a, Index b, Index c) { corners_[3 * t] = a, corners_[3 * t + 1] = b, corners_[3 * t + 2] = c, ++t; });
+  fitBoxes(mesh);
+  return true;
 }
 
 void TriangleBvh::growBox(const SurfaceMesh& mesh, Node& n, std::uint32_t triangle) const {

@@ -31,6 +31,11 @@ public:
   //! After vertex v moved: refits the boxes of the triangles around it and of their ancestors,
   //! allocating nothing.
   void refitAround(const SurfaceMesh& mesh, Index v);
+  //! For a mesh whose faces are as many and as large but hold other vertices (after edge flips):
+  //! takes its triangles and refits every box, keeping the hierarchy, allocating nothing. Casts stay
+  //! exact; where the triangles moved far from where they were ordered, slower. False (nothing
+  //! changed) for faces of other numbers or sizes.
+  bool refit(const SurfaceMesh& mesh);
   std::size_t nodeCount() const { return nodes_.size(); }
 
 private:
@@ -41,6 +46,7 @@ private:
   };
   void growBox(const SurfaceMesh& mesh, Node& n, std::uint32_t triangle) const;  // to hold the triangle
   void fitLeaf(const SurfaceMesh& mesh, Node& n) const;
+  void fitBoxes(const SurfaceMesh& mesh);  // every leaf's box from its triangles, then every inner node's
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> order_;   // triangle ids, grouped by leaf
   std::vector<Index> corners_;         // three vertices per triangle

@@ -258,7 +258,12 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   for (Index h = 0; h < mesh.nHalfedges(); ++h) edgeSum += glm::length(mesh.position(mesh.tipVertex(h)) - mesh.position(mesh.tailVertex(h)));
   const Vec3 origin = 0.5 * (lo + hi);
   const double bvhStart = emscripten_get_now();
-  std::optional<ddg::TriangleBvh> bvh(std::in_place, mesh);
+  // Other triangles on the same vertices (edge flips, another tessellation): the hierarchy shown,
+  // copied and refitted, where its faces are as many and as large (0.45 s to build on a million faces
+  // in Chromium, most of a flip's set-up); anything else is built anew.
+  std::optional<ddg::TriangleBvh> bvh;
+  if (lab.bvh && lab.mesh && lab.mesh->positions() == mesh.positions()) bvh = *lab.bvh;
+  if (!bvh || !bvh->refit(mesh)) bvh.emplace(mesh);
   const double bvhMs = emscripten_get_now() - bvhStart;
   try {
     // The performance line: what one full recompute of all six schemes costs on this mesh, here,
