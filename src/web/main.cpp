@@ -1508,10 +1508,16 @@ EMSCRIPTEN_KEEPALIVE int nl_set_scheme(const char* id) {
 }
 
 //! Shows an error the page found (a file too large, a failed fetch) where the core's errors show.
-EMSCRIPTEN_KEEPALIVE void nl_report_error(const char* message) { lab.error = message; }
+EMSCRIPTEN_KEEPALIVE void nl_report_error(const char* message) {
+  try {
+    lab.error = message;
+  } catch (const std::bad_alloc&) {
+    lab.error.clear();  // no memory for the words: at least no stale message, and nothing thrown into the page
+  }
+}
 
 //! The names of the shipped meshes, one per line.
-EMSCRIPTEN_KEEPALIVE void nl_set_shipped(const char* names) { lab.shipped = split(names, '\n'); }
+EMSCRIPTEN_KEEPALIVE void nl_set_shipped(const char* names) { unlessOutOfMemory("to list the teaching set", [&] { lab.shipped = split(names, '\n'); }); }
 
 //! Loads a procedural shape by id (e.g. "cube:2:random-flips:1"); returns 0 for an unknown id.
 EMSCRIPTEN_KEEPALIVE int nl_load_shape(const char* id) {

@@ -287,6 +287,16 @@ try {
     assert.equal(s.error, 'big.obj: 248 bytes is more than the 100 bytes this page can load');
     assert.equal(s.mesh, before.mesh);
     assert.equal(s.vertices, before.vertices);
+    // No memory for the message itself (longer than any before it, so it needs some): nothing is
+    // thrown into the page, and no stale message stays.
+    const name = 'long'.repeat(5000) + '.obj';
+    const said = await page.evaluate((name) => {
+      const L = window.normalsLab;
+      L.failAllocation(0);
+      try { return L.loadObj('v 0 0 0\n'.repeat(20), name); } finally { L.failAllocation(-1); }
+    }, name);
+    assert.equal(said, `${name}: 160 bytes is more than the 100 bytes this page can load`);
+    assert.deepEqual([(await state()).error, (await state()).mesh], ['', before.mesh]);
     await page.evaluate(() => { window.normalsLab.maxFileBytes = 256 * 1024 * 1024; });
   });
 
