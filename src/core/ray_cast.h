@@ -1,6 +1,7 @@
 #pragma once
 //! Ray casts against a mesh's faces (for picking: WebGL cannot read depth back), through a bounding
-//! volume hierarchy over the triangles of each face's fan, refitted in place when a vertex moves.
+//! volume hierarchy over the triangles of each face's fan, refitted in place when a vertex moves or
+//! edges flip.
 
 #include <cmath>
 #include <cstdint>

@@ -259,8 +259,9 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   const Vec3 origin = 0.5 * (lo + hi);
   const double bvhStart = emscripten_get_now();
   // Other triangles on the same vertices (edge flips, another tessellation): the hierarchy shown,
-  // copied and refitted, where its faces are as many and as large (0.45 s to build on a million faces
-  // in Chromium, most of a flip's set-up); anything else is built anew.
+  // copied and refitted, where its faces are as many and as large (a million faces in Chromium:
+  // 0.43 s to build, 0.08-0.32 s to copy and refit; a flip's whole set-up 1.7 s); anything else is
+  // built anew.
   std::optional<ddg::TriangleBvh> bvh;
   if (lab.bvh && lab.mesh && lab.mesh->positions() == mesh.positions()) bvh = *lab.bvh;
   if (!bvh || !bvh->refit(mesh)) bvh.emplace(mesh);
