@@ -954,9 +954,9 @@ void applyHash(const std::string& hash) {
       lab.awaited.reset();  // shown already (a link changed in its other parts)
     } else if (k == "mesh" && v.rfind("obj:", 0) == 0) {
       // A file opened from disk: the mesh shown stays until the user opens that file.
-      const auto parts = split(v, '+');
-      auto [fingerprint, name] = fileOpenedOf(parts.empty() ? v : parts[0]);
-      lab.awaited = Lab::AwaitedFile{v, std::move(fingerprint), std::move(name), std::vector<std::string>(parts.begin() + std::min<std::ptrdiff_t>(1, std::ssize(parts)), parts.end())};
+      const auto parts = split(v, '+');  // not empty: v begins with "obj:"
+      auto [fingerprint, name] = fileOpenedOf(parts[0]);
+      lab.awaited = Lab::AwaitedFile{v, std::move(fingerprint), std::move(name), std::vector<std::string>(parts.begin() + 1, parts.end())};
     } else if (k == "mesh" && v.rfind("file:", 0) == 0) {
       lab.awaited.reset();
       // A shipped mesh: the page fetches it, then replays the edits; the default shows until it arrives.
@@ -1461,7 +1461,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, cons
     lab.warning.clear();
     for (const auto& w : report.warnings) lab.warning += "warning: " + w + "\n";
     if (awaited && !shipped) {  // the file a link waits for, or another
-      const bool same = awaited->fingerprint.empty() ? awaited->name == name : lab.meshId.compare(4, 16, awaited->fingerprint) == 0;
+      const bool same = awaited->fingerprint.empty() ? awaited->name == name : fileOpenedOf(lab.meshId).first == awaited->fingerprint;
       if (same) unlessOutOfMemory("to replay the link's edits", [&] { replayEdits(awaited->edits); });
       else if (!awaited->edits.empty())
         lab.warning += std::string(name) + " is not the file the link was made with (" + awaited->name + (awaited->name == name ? ", other contents" : "") +
