@@ -395,6 +395,56 @@ TEST(Normals, DegenerateFacesContributeNothingAndIsolatedVerticesAreUndefined) {
   }
 }
 
+// Area weighting alone keeps a bound of its terms' lengths, not the lengths (natively: no square
+// root a face); which sums cancel, and which faces are degenerate, must still come out as the
+// per-vertex functions decide them.
+TEST(Normals, AreaWeightingAloneTellsCancellationAndDegenerateFacesAsThePerVertexFunctions) {
+  // Two faces at p folded onto each other: vector areas 0.5 N and −0.5 N + (ε/2) e, so |Σ| = ε/2
+  // against Σ A = 1. Tilted so that N = (1, 1, 1)/√3, whose 1-norm is √3 times its length.
+  const Vec3 e3 = glm::normalize(Vec3(1, 1, 1)), e1 = glm::normalize(Vec3(1, -1, 0)), e2 = glm::cross(e3, e1);
+  auto R = [&](double x, double y, double z) { return x * e1 + y * e2 + z * e3; };
+  PolygonSoup s;
+  for (double ratio : {1.3e-9, 0.8e-9}) {  // |Σ| / Σ A: above kCancellation (by less than √3), and below
+    const Index p = Index(s.positions.size());
+    for (const Vec3& q : {R(0, 0, 0), R(1, 0, 0), R(0, 1, 0), R(1, 0, 2 * ratio)}) s.positions.push_back(q + Vec3(3.0 * p, 0, 0));
+    s.addFace({p, p + 1, p + 2});
+    s.addFace({p, p + 2, p + 3});
+  }
+  // Slivers (x, 0, 5), (x + 1, 0, 5), (x + ½, h, 5) with h within 1e-13 of where area =
+  // kDegenerateFaceRatio · Σ ℓ²: the squares alone cannot tell them. Their first vertex has a large
+  // face too, whose sum shows to the bit whether the sliver was added; the third has only the sliver.
+  const double h0 = 3e-10 * (1.0 + 2.0 * 9e-20 / 1.5);  // ½ h = 1e-10 (1.5 + 2h²)
+  std::vector<Index> sliverFace;
+  for (int k = -40; k <= 40; ++k) {
+    const Index a = Index(s.positions.size());
+    const double h = h0 * (1.0 + k * 2.5e-15), x = 2.0 * k;  // integer x and y = 0: the edges exact
+    for (const Vec3& q : {Vec3(x, 0, 5), Vec3(x + 1, 0, 5), Vec3(x + 0.5, h, 5), Vec3(x, -1, 6), Vec3(x - 1, -1, 5)}) s.positions.push_back(q);
+    sliverFace.push_back(s.nFaces());
+    s.addFace({a, a + 1, a + 2});
+    s.addFace({a, a + 3, a + 4});
+  }
+  const SurfaceMesh m{s};
+  NormalsWorkspace ws;
+  std::array<VertexNormals, kSchemeCount> alone;
+  vertexNormalsInto(m, {Scheme::AreaWeighted}, ws, alone);
+  const auto& area = alone[std::size_t(Scheme::AreaWeighted)];
+  EXPECT_TRUE(area.defined[0]);   // 1.3e-9 of Σ A left: defined
+  EXPECT_FALSE(area.defined[4]);  // 0.8e-9: cancels
+  EXPECT_NEAR(glm::dot(area.normal[0], e1), 1.0, 1e-6);
+  const auto all = allVertexNormals(m);
+  for (Index v = 0; v < m.nVertices(); ++v) {
+    ASSERT_EQ(area.at(v), normalAreaWeighted(m, v)) << "vertex " << v;
+    ASSERT_EQ(area.at(v), all[1].at(v)) << "vertex " << v;
+  }
+  int degenerate = 0;
+  for (Index f : sliverFace) {
+    EXPECT_EQ(bool(area.defined[m.faceVertices()[3 * f + 2]]), !isDegenerateFace(m, f)) << "sliver " << f;
+    degenerate += isDegenerateFace(m, f);
+  }
+  EXPECT_GT(degenerate, 0);  // both kinds among the slivers
+  EXPECT_LT(degenerate, 81);
+}
+
 // The Gauss-curvature normal is the gradient of the total mean curvature Σ ½ ℓ_e φ_e (Schläfli: the
 // dihedral angles' own derivatives cancel), which points outward where K > 0.
 TEST(Normals, GaussCurvatureNormalIsTheGradientOfTotalMeanCurvature) {

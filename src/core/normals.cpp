@@ -317,12 +317,40 @@ struct CornerShare {
 // everything natively, where the square roots and divisions of 4 or 8 faces at once pay: in blocks,
 // equally weighted took 15-25% less time on the 1M-face torus and the 1.3M-face icosphere, area
 // weighted and sphere inscribed 13-18% less on the torus and 0-2% more on the icosphere.
-template <unsigned Mask>
+//
+// Natively, area weighting alone takes the plain loop's way instead (kLengthBound): face by face, no
+// blocks and no square root a face (a face's term is its vector area). The fourth lane of its sums
+// is then not Σ A_f but a bound of it, Σ |A N|₁ (a 1-norm is at least the length, at most √3 times
+// it): a vertex whose sum is longer than kCancellation times the bound does not cancel; the few
+// others are computed again by the per-vertex code, whose lengths are exact (the same sums, so the
+// same bits). In-process A/B against the blocks, 21 rounds: 0.95x on the 1M-face torus, 0.92x on the
+// 1.3M-face icosphere, one thread and two. In WebAssembly under node it was slower (17.6-18.1 ms
+// against 16.2-16.5 face by face, the torus).
 #if defined(__x86_64__) && !defined(__clang__)
+template <unsigned Mask>
 constexpr bool kFaceByFace = false;
+template <unsigned Mask>
+constexpr bool kLengthBound = Mask == bit(1);
 #else
+template <unsigned Mask>
 constexpr bool kFaceByFace = Mask == bit(1) || Mask == bit(4);
+template <unsigned Mask>
+constexpr bool kLengthBound = false;
 #endif
+// The bound's rounding (a few ulps a term, and under 1e-9 of a sum of a million terms) is well within
+// this margin.
+constexpr double kBoundedCancellation = kCancellation * 1.000001;
+
+// Whether a triangle is degenerate as triangleFaceTerms decides it, !(√area2 > kDegenerateFaceRatio ·
+// edges2) (area2 its vector area's squared length, edges2 the sum of its edges' squared lengths),
+// without the square root where the squares are apart by more than their rounding (the square root
+// is correctly rounded and monotone; 1e-290 keeps the squares clear of underflow).
+constexpr double kDegenerateRatio2 = kDegenerateFaceRatio * kDegenerateFaceRatio * (1.0 + 1e-12);
+[[gnu::always_inline, maybe_unused]] inline bool degenerateBySquares(double area2, double edges2) {
+  if (area2 > std::max(kDegenerateRatio2 * (edges2 * edges2), 1e-290)) [[likely]]
+    return false;
+  return !(std::sqrt(area2) > kDegenerateFaceRatio * edges2);
+}
 
 // Scatters the corner terms of the faces of `share` into `sums`, in face order.
 template <unsigned Mask>
@@ -333,6 +361,26 @@ template <unsigned Mask>
   const Index* fv = mesh.faceVertices().data();
   const Vec3* P = mesh.positions().data();
   auto at = [&](Index v) { return sums + std::size_t(kStride<Mask>) * share.slot(v); };
+  if constexpr (kLengthBound<Mask>) {
+    for (Index f = share.fBegin; f < share.fEnd; ++f) {
+      const Index* v = fv + 3 * std::size_t(f);
+      if (!share.touches(v)) continue;
+      const Vec3 &a = P[v[0]], &b = P[v[1]], &c = P[v[2]];
+      const Vec3 ab = b - a, bc = c - b, ca = a - c;
+      const Vec3 vectorArea = 0.5 * glm::cross(ab, c - a);  // as triangleFaceTerms computes it, and its degenerate test
+      const bool degenerate = degenerateBySquares(glm::dot(vectorArea, vectorArea), (glm::dot(ab, ab) + glm::dot(bc, bc)) + glm::dot(ca, ca));
+      const double bound = (std::abs(vectorArea.x) + std::abs(vectorArea.y)) + std::abs(vectorArea.z);
+      Quad term = {vectorArea.x, vectorArea.y, vectorArea.z, bound};
+      if (degenerate) term = Quad{};  // zeros added, as the blocks add them (a sum of −0 becomes +0)
+      for (int corner = 0; corner < 3; ++corner) {
+        Quad acc;
+        load(acc, at(v[corner]));
+        acc += term;
+        std::memcpy(at(v[corner]), &acc, sizeof acc);
+      }
+    }
+    return;
+  }
   if constexpr (kFaceByFace<Mask>) {
     // Face by face: the block's face code on lane 0.
     for (Index f = share.fBegin; f < share.fEnd; ++f) {
@@ -365,6 +413,15 @@ template <unsigned Mask>
   }
 }
 
+template <unsigned Mask>
+[[gnu::always_inline]] inline void triangleVertexNormals(const SurfaceMesh& mesh, Index v, const NormalsView& out);
+// Where a vertex's sums hold only a bound of their lengths (kLengthBound) and it does not settle
+// whether they cancel: the normals by the per-vertex code (out of line: seldom called).
+template <unsigned Mask>
+[[gnu::noinline]] void exactNormalsAt(const SurfaceMesh& mesh, Index v, const NormalsView& out) {
+  triangleVertexNormals<Mask>(mesh, v, out);
+}
+
 // Scheme s's normals of the four vertices v … v + 3 from their sums t (x, y, z and length; each
 // vertex's `stride` doubles after the last's), computed as normalizeVertex computes them, four at a
 // time: the sums transposed into x, y, z and length vectors, the normals back into x, y, z order.
@@ -373,7 +430,9 @@ template <unsigned Mask>
 // slower still. Only with GCC on x86-64: in WebAssembly, four lanes and two were both slower than
 // one at a time.
 #if defined(__x86_64__) && !defined(__clang__)
-[[gnu::always_inline]] inline void unitVectorsOfFour(const double* t, std::size_t stride, Index v, std::size_t s, const NormalsView& out) {
+// `bounded`: the mesh where the lengths are bounds (kLengthBound), else none.
+template <unsigned Mask>
+[[gnu::always_inline]] inline void unitVectorsOfFour(const double* t, std::size_t stride, Index v, std::size_t s, const NormalsView& out, const SurfaceMesh* bounded) {
   typedef std::int64_t Bits __attribute__((vector_size(32), aligned(8)));
   Quad q0, q1, q2, q3;
   load(q0, t), load(q1, t + stride), load(q2, t + 2 * stride), load(q3, t + 3 * stride);
@@ -385,7 +444,7 @@ template <unsigned Mask>
   Quad len;
   for (int i = 0; i < 4; ++i) len[i] = std::sqrt(len2[i]);
   const Quad inverse = 1.0 / len;
-  const Bits unit = len > kCancellation * m;  // all ones or zero, lane by lane
+  const Bits unit = len > (bounded ? kBoundedCancellation : kCancellation) * m;  // all ones or zero, lane by lane
   const Quad nx = Quad(Bits(x * inverse) & unit), ny = Quad(Bits(y * inverse) & unit), nz = Quad(Bits(z * inverse) & unit);
   const Quad xy01 = __builtin_shufflevector(nx, ny, 0, 4, 1, 5), yz12 = __builtin_shufflevector(ny, nz, 1, 5, 2, 6), xy33 = __builtin_shufflevector(nx, ny, 3, 7, 3, 7);
   const Quad o[3] = {__builtin_shufflevector(xy01, nz, 0, 1, 4, 2), __builtin_shufflevector(yz12, nx, 0, 1, 6, 2), __builtin_shufflevector(nz, xy33, 2, 4, 5, 3)};
@@ -393,26 +452,32 @@ template <unsigned Mask>
   std::memcpy(&out.normal[s][v - out.first].x, o, sizeof o);
   for (Index i = 0; i < 4; ++i) out.defined[s][v + i - out.first] = std::uint8_t(unit[i] & 1);
   const Bits inRange = (len2 > 1e-280) & (len2 < 1e280);  // inOneSquareRootRange
+  const Bits settled = bounded ? inRange & unit : inRange;
   for (Index i = 0; i < 4; ++i)
-    if (!inRange[i]) [[unlikely]]
-      out.set(s, v + i, unitOrUndefined(Vec3(t[i * stride], t[i * stride + 1], t[i * stride + 2]), t[i * stride + 3]));
+    if (!settled[i]) [[unlikely]] {
+      if (bounded) exactNormalsAt<Mask>(*bounded, v + i, out);
+      else out.set(s, v + i, unitOrUndefined(Vec3(t[i * stride], t[i * stride + 1], t[i * stride + 2]), t[i * stride + 3]));
+    }
 }
 #endif
 
 // Vertex v's normals from its sums `total`, for the schemes in `asked` (a mask without code of its
 // own computes more): unitOrUndefined's arithmetic without its branches, except for the rare sums
-// whose squared length is out of its one-square-root range (zero ones: undefined normals).
+// whose squared length is out of its one-square-root range (zero ones: undefined normals), and,
+// where the lengths are bounds (`bounded`, the mesh), those the bound does not settle.
 template <unsigned Mask>
-[[gnu::always_inline]] inline void normalizeVertex(const double* total, Index v, unsigned asked, const NormalsView& out) {
+[[gnu::always_inline]] inline void normalizeVertex(const double* total, Index v, unsigned asked, const NormalsView& out, const SurfaceMesh* bounded) {
   auto squaredLength = [](const double* t) { return (t[0] * t[0] + t[1] * t[1]) + t[2] * t[2]; };  // glm::dot's order
   for (std::size_t s = 0; s < kSchemeCount; ++s)
     if ((Mask & bit(s)) && (asked & bit(s))) {
       const double* t = total + slot<Mask>(s);
       const double len2 = squaredLength(t), len = std::sqrt(len2), inverse = 1.0 / len;
-      const bool unit = len > kCancellation * t[3];
+      const bool unit = len > (bounded ? kBoundedCancellation : kCancellation) * t[3];
       out.normal[s][v - out.first] = Vec3(unit ? t[0] * inverse : 0.0, unit ? t[1] * inverse : 0.0, unit ? t[2] * inverse : 0.0);
       out.defined[s][v - out.first] = unit ? 1 : 0;
-      if (!inOneSquareRootRange(len2)) [[unlikely]]
+      if (bounded && !(unit && inOneSquareRootRange(len2))) [[unlikely]]
+        exactNormalsAt<Mask>(*bounded, v, out);
+      else if (!inOneSquareRootRange(len2)) [[unlikely]]
         out.set(s, v, unitOrUndefined(Vec3(t[0], t[1], t[2]), t[3]));
     }
 }
@@ -423,20 +488,22 @@ template <unsigned Mask>
 // over them (the lines are in cache here; such a pass was 5-10% of the five's time on a million
 // faces).
 template <unsigned Mask>
-[[gnu::always_inline]] inline void normalizeSums(double* sums, Index first, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out, [[maybe_unused]] bool fourLanes) {
+[[gnu::always_inline]] inline void normalizeSums(const SurfaceMesh& mesh, double* sums, Index first, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out,
+                                                 [[maybe_unused]] bool fourLanes) {
+  const SurfaceMesh* bounded = kLengthBound<Mask> ? &mesh : nullptr;
   Index v = vBegin;
 #if defined(__x86_64__) && !defined(__clang__)
   for (; fourLanes && v + 4 <= vEnd; v += 4) {
     double* total = sums + std::size_t(kStride<Mask>) * (v - first);
 #pragma GCC unroll 6
     for (std::size_t s = 0; s < kSchemeCount; ++s)
-      if ((Mask & bit(s)) && (asked & bit(s))) unitVectorsOfFour(total + slot<Mask>(s), std::size_t(kStride<Mask>), v, s, out);
+      if ((Mask & bit(s)) && (asked & bit(s))) unitVectorsOfFour<Mask>(total + slot<Mask>(s), std::size_t(kStride<Mask>), v, s, out, bounded);
     std::fill_n(total, 4 * kStride<Mask>, 0.0);
   }
 #endif
   for (; v < vEnd; ++v) {
     double* total = sums + std::size_t(kStride<Mask>) * (v - first);
-    normalizeVertex<Mask>(total, v, asked, out);
+    normalizeVertex<Mask>(total, v, asked, out, bounded);
     std::fill_n(total, kStride<Mask>, 0.0);
   }
 }
@@ -444,7 +511,7 @@ template <unsigned Mask>
 // Every scheme's normal at vertex v of a triangle mesh: its corners' terms, by the face code of the
 // pass, added in face order as the pass adds them.
 template <unsigned Mask>
-[[gnu::always_inline]] inline void triangleVertexNormals(const SurfaceMesh& mesh, Index v, const NormalsView& out) {
+[[gnu::always_inline]] inline void triangleVertexNormals(const SurfaceMesh& mesh, Index v, const NormalsView& out) {  // the lengths exact
   TriangleBlock B;
   TermBlock T;
   double sums[kStride<Mask>] = {};
@@ -455,7 +522,7 @@ template <unsigned Mask>
     faceTermsOf<Mask>(T, 0, terms);
     addCorner<Mask>(terms, int(*c % 3), sums);
   }
-  normalizeVertex<Mask>(sums, v, Mask, out);
+  normalizeVertex<Mask>(sums, v, Mask, out, nullptr);
 }
 
 // The masks the app, the CLI and the benchmarks ask for get code of their own (only those terms
@@ -500,8 +567,8 @@ int strideOf(unsigned mask) { return 4 * std::popcount(dispatched(mask)); }
 NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, const CornerShare& share, double* sums, const Vec3* faceNormals) {
   NL_DISPATCH(mask, scatterTriangles, mesh, share, sums, faceNormals)
 }
-NL_TARGET_CLONES void normalizeSums(unsigned mask, double* sums, Index vBegin, Index vEnd, const NormalsView& out, bool fourLanes) {
-  NL_DISPATCH(mask, normalizeSums, sums, 0, vBegin, vEnd, mask, out, fourLanes)
+NL_TARGET_CLONES void normalizeSums(const SurfaceMesh& mesh, unsigned mask, double* sums, Index vBegin, Index vEnd, const NormalsView& out, bool fourLanes) {
+  NL_DISPATCH(mask, normalizeSums, mesh, sums, 0, vBegin, vEnd, mask, out, fourLanes)
 }
 NL_TARGET_CLONES void triangleVertexNormals(const SurfaceMesh& mesh, Index v, const NormalsView& out) { triangleVertexNormals<kAll>(mesh, v, out); }
 
@@ -727,11 +794,11 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   onThreads(threads, [&](unsigned t) {
     if (threads == 1) {
       scatterTriangles(mesh, mask, CornerShare{0, nF}, ws.triangleSums.data(), faceUnitNormals);
-      return normalizeSums(mask, ws.triangleSums.data(), 0, nV, view, fourLanes);
+      return normalizeSums(mesh, mask, ws.triangleSums.data(), 0, nV, view, fourLanes);
     }
     for (const auto& span : ws.faceSpans[t])
       scatterTriangles(mesh, mask, CornerShare{span.first, span.last, span.allMine ? nullptr : ws.owner.data(), std::uint8_t(t), nV + t}, ws.triangleSums.data(), faceUnitNormals);
-    for (const auto& [b, e] : ws.vertexSpans[t]) normalizeSums(mask, ws.triangleSums.data(), b, e, view, fourLanes);
+    for (const auto& [b, e] : ws.vertexSpans[t]) normalizeSums(mesh, mask, ws.triangleSums.data(), b, e, view, fourLanes);
     std::fill_n(ws.triangleSums.begin() + std::ptrdiff_t(stride * (nV + t)), stride, 0.0);  // the sink
   });
   ws.sumsZero = true;
