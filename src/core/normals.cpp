@@ -370,14 +370,10 @@ template <unsigned Mask>
       const Vec3 vectorArea = 0.5 * glm::cross(ab, c - a);  // as triangleFaceTerms computes it, and its degenerate test
       const bool degenerate = degenerateBySquares(glm::dot(vectorArea, vectorArea), (glm::dot(ab, ab) + glm::dot(bc, bc)) + glm::dot(ca, ca));
       const double bound = (std::abs(vectorArea.x) + std::abs(vectorArea.y)) + std::abs(vectorArea.z);
-      Quad term = {vectorArea.x, vectorArea.y, vectorArea.z, bound};
-      if (degenerate) term = Quad{};  // zeros added, as the blocks add them (a sum of −0 becomes +0)
-      for (int corner = 0; corner < 3; ++corner) {
-        Quad acc;
-        load(acc, at(v[corner]));
-        acc += term;
-        std::memcpy(at(v[corner]), &acc, sizeof acc);
-      }
+      const Quad term = {vectorArea.x, vectorArea.y, vectorArea.z, bound};
+      FaceTerms terms;
+      terms.area = degenerate ? Quad{} : term;  // zeros added, as the blocks add them (a sum of −0 becomes +0)
+      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(terms, corner, at(v[corner]));
     }
     return;
   }
