@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -16,6 +17,15 @@ namespace {
 std::string slurp(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Adds a convex double pyramid over a regular n-gon (n + 2 vertices), every normal of it plainly
+// defined.
+void addBipyramid(PolygonSoup& soup, Index n) {
+  const Index b = Index(soup.positions.size());
+  for (Index k = 0; k < n; ++k) soup.positions.push_back(Vec3(std::cos(2 * std::numbers::pi * k / n), std::sin(2 * std::numbers::pi * k / n), 0.0));
+  soup.positions.push_back(Vec3(0, 0, 1)), soup.positions.push_back(Vec3(0, 0, -1));
+  for (Index k = 0; k < n; ++k) soup.addFace({b + k, b + (k + 1) % n, b + n}), soup.addFace({b + (k + 1) % n, b + k, b + n + 1});
 }
 
 // What reading `bytes` gives, as text; and no normal anywhere is NaN or of other than unit length.
@@ -38,6 +48,33 @@ std::string outcome(const std::string& bytes, const std::string& name) {
       if (const std::size_t u = all[s].countUndefined()) out << "undefined " << schemeId(kSchemes[s]) << " " << u << "\n";
     }
     for (const auto& w : report.warnings) out << "warning: " << w << "\n";
+    // The pass normalises four vertices at a time, each in its own lane (the lanes that need it again
+    // by the one-vertex code), and the last few one by one: every vertex in every lane, beside
+    // vertices that need nothing more, takes the same route, rare ones too, in every mask.
+    for (Index r = 1; r < 4; ++r) {
+      PolygonSoup shifted;
+      addBipyramid(shifted, r + 2);  // r + 4 vertices before
+      const Index first = Index(shifted.positions.size());
+      const PolygonSoup own = mesh.soup();
+      shifted.positions.insert(shifted.positions.end(), own.positions.begin(), own.positions.end());
+      for (std::size_t f = 0; f + 1 < own.faceStart.size(); ++f) {
+        std::vector<Index> face(own.faceVertices.begin() + own.faceStart[f], own.faceVertices.begin() + own.faceStart[f + 1]);
+        for (Index& v : face) v += first;
+        shifted.addFace(face);
+      }
+      if (const Index after = (4 - shifted.positions.size() % 4) % 4) addBipyramid(shifted, after + 2);  // a multiple of four in all
+      const SurfaceMesh m{shifted};
+      const auto five = vertexNormalsOf(m, {kSchemes[0], kSchemes[1], kSchemes[2], kSchemes[3], kSchemes[4]});
+      const auto six = allVertexNormals(m);
+      for (std::size_t s = 0; s < kSchemeCount; ++s) {
+        const auto one = vertexNormals(m, kSchemes[s]);
+        for (Index v = 0; v < mesh.nVertices(); ++v) {
+          EXPECT_EQ(one.at(v + first), all[s].at(v)) << name << " alone, vertex " << v << " in lane " << (v + first) % 4 << ", " << schemeId(kSchemes[s]);
+          EXPECT_EQ(six[s].at(v + first), all[s].at(v)) << name << " vertex " << v << " in lane " << (v + first) % 4 << ", " << schemeId(kSchemes[s]);
+          if (s < 5) EXPECT_EQ(five[s].at(v + first), all[s].at(v)) << name << " the five, vertex " << v << " in lane " << (v + first) % 4 << ", " << schemeId(kSchemes[s]);
+        }
+      }
+    }
   } catch (const InputError& e) {
     out << "error: " << e.what() << "\n";
   }

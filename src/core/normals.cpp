@@ -424,11 +424,18 @@ template <unsigned Mask>
 // One at a time, each square root and division waits on the divider (3.9 ns a vertex and scheme
 // here); left to itself, the compiler vectorises the loop but moves the lanes one by one, which is
 // slower still. Only with GCC on x86-64: in WebAssembly, four lanes and two were both slower than
-// one at a time.
+// one at a time. The sums are cleared once read.
 #if defined(__x86_64__) && !defined(__clang__)
+// Clears the sums t of four vertices (each vertex's `stride` doubles after the last's) for one scheme:
+// four vector stores, where std::fill_n over the four vertices' sums became `rep stos`, whose start
+// took 4-6% of the normalisation's samples (perf).
+[[gnu::always_inline]] inline void clearFour(double* t, std::size_t stride) {
+  const Quad zero = {};
+  for (std::size_t i = 0; i < 4; ++i) std::memcpy(t + i * stride, &zero, sizeof zero);
+}
 // `bounded`: the mesh where the lengths are bounds (kLengthBound), else none.
 template <unsigned Mask>
-[[gnu::always_inline]] inline void unitVectorsOfFour(const double* t, std::size_t stride, Index v, std::size_t s, const NormalsView& out, const SurfaceMesh* bounded) {
+[[gnu::always_inline]] inline void unitVectorsOfFour(double* t, std::size_t stride, Index v, std::size_t s, const NormalsView& out, const SurfaceMesh* bounded) {
   typedef std::int64_t Bits __attribute__((vector_size(32), aligned(8)));
   Quad q0, q1, q2, q3;
   load(q0, t), load(q1, t + stride), load(q2, t + 2 * stride), load(q3, t + 3 * stride);
@@ -443,17 +450,26 @@ template <unsigned Mask>
   const Bits unit = len > (bounded ? kBoundedCancellation : kCancellation) * m;  // all ones or zero, lane by lane
   const Quad nx = Quad(Bits(x * inverse) & unit), ny = Quad(Bits(y * inverse) & unit), nz = Quad(Bits(z * inverse) & unit);
   const Quad xy01 = __builtin_shufflevector(nx, ny, 0, 4, 1, 5), yz12 = __builtin_shufflevector(ny, nz, 1, 5, 2, 6), xy33 = __builtin_shufflevector(nx, ny, 3, 7, 3, 7);
-  const Quad o[3] = {__builtin_shufflevector(xy01, nz, 0, 1, 4, 2), __builtin_shufflevector(yz12, nx, 0, 1, 6, 2), __builtin_shufflevector(nz, xy33, 2, 4, 5, 3)};
+  const Quad o0 = __builtin_shufflevector(xy01, nz, 0, 1, 4, 2), o1 = __builtin_shufflevector(yz12, nx, 0, 1, 6, 2), o2 = __builtin_shufflevector(nz, xy33, 2, 4, 5, 3);
   static_assert(sizeof(Vec3) == 3 * sizeof(double));  // four normals are twelve doubles in a row
-  std::memcpy(&out.normal[s][v - out.first].x, o, sizeof o);
-  for (Index i = 0; i < 4; ++i) out.defined[s][v + i - out.first] = std::uint8_t(unit[i] & 1);
+  // Stored as three vectors: put in an array first, they were read back from the stack as one wider
+  // load, which waits for the three stores to retire (store forwarding fails): a fifth of the
+  // normalisation's samples (perf).
+  double* n = &out.normal[s][v - out.first].x;
+  std::memcpy(n, &o0, sizeof o0), std::memcpy(n + 4, &o1, sizeof o1), std::memcpy(n + 8, &o2, sizeof o2);
+  typedef std::uint8_t Bytes __attribute__((vector_size(4)));
+  const Bytes defined = __builtin_convertvector(unit & 1, Bytes);  // the four flags in one store
+  std::memcpy(&out.defined[s][v - out.first], &defined, sizeof defined);
   const Bits inRange = (len2 > 1e-280) & (len2 < 1e280);  // inOneSquareRootRange
   const Bits settled = bounded ? inRange & unit : inRange;
-  for (Index i = 0; i < 4; ++i)
-    if (!settled[i]) [[unlikely]] {
-      if (bounded) exactNormalsAt<Mask>(*bounded, v + i, out);
-      else out.set(s, v + i, unitOrUndefined(Vec3(t[i * stride], t[i * stride + 1], t[i * stride + 2]), t[i * stride + 3]));
-    }
+  const Bits halves = settled & __builtin_shufflevector(settled, settled, 2, 3, 0, 1);
+  if (!(halves[0] & halves[1])) [[unlikely]]  // one test, not four
+    for (Index i = 0; i < 4; ++i)
+      if (!settled[i]) {
+        if (bounded) exactNormalsAt<Mask>(*bounded, v + i, out);
+        else out.set(s, v + i, unitOrUndefined(Vec3(t[i * stride], t[i * stride + 1], t[i * stride + 2]), t[i * stride + 3]));
+      }
+  clearFour(t, stride);
 }
 #endif
 
@@ -494,7 +510,7 @@ template <unsigned Mask>
 #pragma GCC unroll 6
     for (std::size_t s = 0; s < kSchemeCount; ++s)
       if ((Mask & bit(s)) && (asked & bit(s))) unitVectorsOfFour<Mask>(total + slot<Mask>(s), std::size_t(kStride<Mask>), v, s, out, bounded);
-    std::fill_n(total, 4 * kStride<Mask>, 0.0);
+      else if (Mask & bit(s)) clearFour(total + slot<Mask>(s), std::size_t(kStride<Mask>));
   }
 #endif
   for (; v < vEnd; ++v) {
