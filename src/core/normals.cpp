@@ -738,7 +738,10 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   // starting a thread).
   if (!ws.sumsZero) std::fill(ws.triangleSums.begin(), ws.triangleSums.end(), 0.0);
   ws.sumsZero = false;
-  ws.triangleSums.resize(stride * (std::size_t(nV) + threads));  // and a sink slot per thread
+  ws.triangleSums.resize(stride * (std::size_t(nV) + threads) + 7);  // and a sink slot per thread, and room to align
+  // On a cache line: a vertex's sums are 32-byte vectors, and where the array starts 16 bytes past a
+  // line (as large allocations do), every other one would straddle two lines.
+  double* const sums = ws.triangleSums.data() + (-(reinterpret_cast<std::uintptr_t>(ws.triangleSums.data()) / sizeof(double)) & 7);
   ws.threads = threads;
   // Who owns which vertices depends on the connectivity alone: found once per mesh and thread count
   // (1.4-2 ms a call on a million faces, 14-19% of equally weighted on two threads).
@@ -805,13 +808,13 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   const Vec3* faceUnitNormals = faceNormals ? ws.faceNormals.data() : nullptr;
   onThreads(threads, [&](unsigned t) {
     if (threads == 1) {
-      scatterTriangles(mesh, mask, CornerShare{0, nF}, ws.triangleSums.data(), faceUnitNormals);
-      return normalizeSums(mesh, mask, ws.triangleSums.data(), 0, nV, view, fourLanes);
+      scatterTriangles(mesh, mask, CornerShare{0, nF}, sums, faceUnitNormals);
+      return normalizeSums(mesh, mask, sums, 0, nV, view, fourLanes);
     }
     for (const auto& span : ws.faceSpans[t])
-      scatterTriangles(mesh, mask, CornerShare{span.first, span.last, span.allMine ? nullptr : ws.owner.data(), std::uint8_t(t), nV + t}, ws.triangleSums.data(), faceUnitNormals);
-    for (const auto& [b, e] : ws.vertexSpans[t]) normalizeSums(mesh, mask, ws.triangleSums.data(), b, e, view, fourLanes);
-    std::fill_n(ws.triangleSums.begin() + std::ptrdiff_t(stride * (nV + t)), stride, 0.0);  // the sink
+      scatterTriangles(mesh, mask, CornerShare{span.first, span.last, span.allMine ? nullptr : ws.owner.data(), std::uint8_t(t), nV + t}, sums, faceUnitNormals);
+    for (const auto& [b, e] : ws.vertexSpans[t]) normalizeSums(mesh, mask, sums, b, e, view, fourLanes);
+    std::fill_n(sums + stride * (nV + t), stride, 0.0);  // the sink
   });
   ws.sumsZero = true;
 }
