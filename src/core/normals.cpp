@@ -86,7 +86,9 @@ CornerTerms polygonCornerTermsAt(const SurfaceMesh& mesh, Index h, const FaceFra
 // which run the same face code on one face at a time and add in that order, agree with the pass to
 // the bit.
 
-constexpr int kBlock = 64;  // faces per block: the buffers stay in L1/L2
+// Faces per block: the block's buffers, 15 KB, stay in L1. In-process A/B of 32 against 64, 15
+// rounds: 0.91-1.00x on every case, one thread and two (16 was no better; 128 was 1.02-1.05x).
+constexpr int kBlock = 32;
 
 // A block's triangles and their corner terms, in two objects so that compilers see that writing the
 // terms cannot change the triangles (clang will not vectorise otherwise).
