@@ -39,6 +39,9 @@ endif()
 
 if(NOT EMSCRIPTEN)
   add_test(NAME core_tests COMMAND core_tests)
+  # Again with the choices of two-double vectors (the baseline code's) on this machine's clone.
+  add_test(NAME core_tests_two_lanes COMMAND core_tests)
+  set_tests_properties(core_tests_two_lanes PROPERTIES ENVIRONMENT NL_TWO_LANES=1)
 
   set(NL_WASM_BUILD_DIR "${CMAKE_SOURCE_DIR}/build/web" CACHE PATH "Where the web preset builds (for the WASM test run)")
   add_test(NAME core_tests_wasm COMMAND node --no-experimental-fetch ${NL_WASM_BUILD_DIR}/bin/core_tests.js)

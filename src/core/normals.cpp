@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <bit>
@@ -320,14 +321,18 @@ struct CornerShare {
 // equally weighted took 15-25% less time on the 1M-face torus and the 1.3M-face icosphere, area
 // weighted and sphere inscribed 13-18% less on the torus and 0-2% more on the icosphere.
 //
-// Natively, area weighting alone takes the plain loop's way instead (kLengthBound): face by face, no
+// Natively, where vectors hold four doubles (fourLanes below), area weighting alone takes the plain
+// loop's way instead (kLengthBound): face by face, no
 // blocks and no square root a face (a face's term is its vector area). The fourth lane of its sums
 // is then not Σ A_f but a bound of it, Σ |A N|₁ (a 1-norm is at least the length, at most √3 times
 // it): a vertex whose sum is longer than kCancellation times the bound does not cancel; the few
 // others are computed again by the per-vertex code, whose lengths are exact (the same sums, so the
 // same bits). In-process A/B against the blocks, 21 rounds: 0.95x on the 1M-face torus, 0.92x on the
 // 1.3M-face icosphere, one thread and two. In WebAssembly under node it was slower (17.6-18.1 ms
-// against 16.2-16.5 face by face, the torus).
+// against 16.2-16.5 face by face, the torus), and so in the baseline code, where a four-double vector
+// built from scalars goes through the stack (the torus 20.9-21.0 ms against 14.3-14.7 in blocks; the
+// icosphere 25.2-30.0 against 14.7-19.3; `normals-lab bench`, two runs each, built with
+// -DNL_KERNEL_CLONES=OFF).
 #if defined(__x86_64__) && !defined(__clang__)
 template <unsigned Mask>
 constexpr bool kFaceByFace = false;
@@ -356,14 +361,15 @@ constexpr double kDegenerateRatio2 = kDegenerateFaceRatio * kDegenerateFaceRatio
 
 // Scatters the corner terms of the faces of `share` into `sums`, in face order.
 template <unsigned Mask>
-[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, const CornerShare& given, double* sums, const Vec3* faceNormals) {
+[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, const CornerShare& given, double* sums, const Vec3* faceNormals,
+                                                    [[maybe_unused]] bool fourLanes) {
   const CornerShare share = given;  // a copy in registers: through the reference, every corner reloads it (the sums' stores might change it)
   TriangleBlock B{};  // zeros: a last, partial first block computes its unused lanes on degenerate triangles
   TermBlock T;
   const Index* fv = mesh.faceVertices().data();
   const Vec3* P = mesh.positions().data();
   auto at = [&](Index v) { return sums + std::size_t(kStride<Mask>) * share.slot(v); };
-  if constexpr (kLengthBound<Mask>) {
+  if (kLengthBound<Mask> && fourLanes) {
     for (Index f = share.fBegin; f < share.fEnd; ++f) {
       const Index* v = fv + 3 * std::size_t(f);
       if (!share.touches(v)) continue;
@@ -504,7 +510,7 @@ template <unsigned Mask>
 template <unsigned Mask>
 [[gnu::always_inline]] inline void normalizeSums(const SurfaceMesh& mesh, double* sums, Index first, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out,
                                                  [[maybe_unused]] bool fourLanes) {
-  const SurfaceMesh* bounded = kLengthBound<Mask> ? &mesh : nullptr;
+  const SurfaceMesh* bounded = kLengthBound<Mask> && fourLanes ? &mesh : nullptr;
   Index v = vBegin;
 #if defined(__x86_64__) && !defined(__clang__)
   for (; fourLanes && v + 4 <= vEnd; v += 4) {
@@ -544,16 +550,22 @@ template <unsigned Mask>
 // functions below are compiled three times, for AVX-512, AVX2 and the baseline, and picked when the
 // program loads: 8, 4 or 2 faces at once, with the same bits (the core is built without FMA
 // contraction). -DNL_KERNEL_CLONES=OFF keeps the baseline only.
+//
+// With NL_TWO_LANES set in the environment, the pass makes the choices of two-double vectors (those
+// of the baseline code) whatever the clone: the tests run so too (ctest's core_tests_two_lanes), so
+// that those paths are tested on any machine.
+bool twoLanesAsked() { return std::getenv("NL_TWO_LANES") != nullptr; }
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) && !defined(NL_NO_KERNEL_CLONES)
 #define NL_TARGET_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]
-// Whether the clone that runs has AVX2 or AVX-512: normalising four vertices at a time pays there,
-// not in the baseline's two-double vectors (1.2-1.4x slower).
-bool fourLanesPay() { return __builtin_cpu_supports("avx2"); }
+// Whether the clone that runs has AVX2 or AVX-512, four-double vectors: normalising four vertices at
+// a time pays there, and area weighting alone face by face, not in the baseline's two-double
+// vectors (four vertices at a time 1.2-1.4x slower; area weighting face by face 1.4-1.7x slower).
+bool fourLanesPay() { return __builtin_cpu_supports("avx2") && !twoLanesAsked(); }
 #else
 #define NL_TARGET_CLONES
 // Baseline code only: four lanes do not pay, but under the sanitizers, what is checked counts.
 #if defined(__SANITIZE_ADDRESS__)
-bool fourLanesPay() { return true; }
+bool fourLanesPay() { return !twoLanesAsked(); }
 #else
 bool fourLanesPay() { return false; }
 #endif
@@ -578,8 +590,8 @@ constexpr unsigned dispatched(unsigned mask) {
 
 int strideOf(unsigned mask) { return 4 * std::popcount(dispatched(mask)); }
 
-NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, const CornerShare& share, double* sums, const Vec3* faceNormals) {
-  NL_DISPATCH(mask, scatterTriangles, mesh, share, sums, faceNormals)
+NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, const CornerShare& share, double* sums, const Vec3* faceNormals, bool fourLanes) {
+  NL_DISPATCH(mask, scatterTriangles, mesh, share, sums, faceNormals, fourLanes)
 }
 NL_TARGET_CLONES void normalizeSums(const SurfaceMesh& mesh, unsigned mask, double* sums, Index vBegin, Index vEnd, const NormalsView& out, bool fourLanes) {
   NL_DISPATCH(mask, normalizeSums, mesh, sums, 0, vBegin, vEnd, mask, out, fourLanes)
@@ -810,11 +822,11 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   const Vec3* faceUnitNormals = faceNormals ? ws.faceNormals.data() : nullptr;
   onThreads(threads, [&](unsigned t) {
     if (threads == 1) {
-      scatterTriangles(mesh, mask, CornerShare{0, nF}, sums, faceUnitNormals);
+      scatterTriangles(mesh, mask, CornerShare{0, nF}, sums, faceUnitNormals, fourLanes);
       return normalizeSums(mesh, mask, sums, 0, nV, view, fourLanes);
     }
     for (const auto& span : ws.faceSpans[t])
-      scatterTriangles(mesh, mask, CornerShare{span.first, span.last, span.allMine ? nullptr : ws.owner.data(), std::uint8_t(t), nV + t}, sums, faceUnitNormals);
+      scatterTriangles(mesh, mask, CornerShare{span.first, span.last, span.allMine ? nullptr : ws.owner.data(), std::uint8_t(t), nV + t}, sums, faceUnitNormals, fourLanes);
     for (const auto& [b, e] : ws.vertexSpans[t]) normalizeSums(mesh, mask, sums, b, e, view, fourLanes);
     std::fill_n(sums + stride * (nV + t), stride, 0.0);  // the sink
   });
