@@ -554,7 +554,7 @@ template <unsigned Mask>
 // With NL_TWO_LANES set in the environment, the pass makes the choices of two-double vectors (those
 // of the baseline code) whatever the clone: the tests run so too (ctest's core_tests_two_lanes), so
 // that those paths are tested on any machine.
-bool twoLanesAsked() { return std::getenv("NL_TWO_LANES") != nullptr; }
+[[maybe_unused]] bool twoLanesAsked() { return std::getenv("NL_TWO_LANES") != nullptr; }
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) && !defined(NL_NO_KERNEL_CLONES)
 #define NL_TARGET_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]
 // Whether the clone that runs has AVX2 or AVX-512, four-double vectors: normalising four vertices at
