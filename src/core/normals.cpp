@@ -322,17 +322,16 @@ struct CornerShare {
 // weighted and sphere inscribed 13-18% less on the torus and 0-2% more on the icosphere.
 //
 // Natively, where vectors hold four doubles (fourLanes below), area weighting alone takes the plain
-// loop's way instead (kLengthBound): face by face, no
-// blocks and no square root a face (a face's term is its vector area). The fourth lane of its sums
-// is then not Σ A_f but a bound of it, Σ |A N|₁ (a 1-norm is at least the length, at most √3 times
-// it): a vertex whose sum is longer than kCancellation times the bound does not cancel; the few
-// others are computed again by the per-vertex code, whose lengths are exact (the same sums, so the
-// same bits). In-process A/B against the blocks, 21 rounds: 0.95x on the 1M-face torus, 0.92x on the
-// 1.3M-face icosphere, one thread and two. In WebAssembly under node it was slower (17.6-18.1 ms
-// against 16.2-16.5 face by face, the torus), and so in the baseline code, where a four-double vector
-// built from scalars goes through the stack (the torus 20.9-21.0 ms against 14.3-14.7 in blocks; the
-// icosphere 25.2-30.0 against 14.7-19.3; `normals-lab bench`, two runs each, built with
-// -DNL_KERNEL_CLONES=OFF).
+// loop's way instead (kLengthBound): face by face, no blocks and no square root a face (a face's
+// term is its vector area). The fourth lane of its sums is then not Σ A_f but a bound of it,
+// Σ |A N|₁ (a 1-norm is at least the length, at most √3 times it): a vertex whose sum is longer than
+// kCancellation times the bound does not cancel; the few others are computed again by the
+// per-vertex code, whose lengths are exact (the same sums, so the same bits). In-process A/B
+// against the blocks, 21 rounds: 0.95x on the 1M-face torus, 0.92x on the 1.3M-face icosphere, one
+// thread and two. In WebAssembly under node it was slower (17.6-18.1 ms against 16.2-16.5 face by
+// face, the torus), and so in the baseline code, where a four-double vector built from scalars goes
+// through the stack (the torus 20.9-21.0 ms against 14.3-14.7 in blocks; the icosphere 25.2-30.0
+// against 14.7-19.3; `normals-lab bench`, two runs each, built with -DNL_KERNEL_CLONES=OFF).
 #if defined(__x86_64__) && !defined(__clang__)
 template <unsigned Mask>
 constexpr bool kFaceByFace = false;
