@@ -220,13 +220,28 @@ std::string meshLabel() {
 }
 
 // Recomputes every scheme's normals of `mesh` into the app's arrays, timing the call (the panel's
-// "per recompute").
+// "per recompute"). The page's clock ticks in tenths of a millisecond (no cross-origin isolation),
+// longer than a small mesh's recompute: that one is made again, with the same result, until a
+// millisecond has passed, and the mean is shown.
 void recomputeNormals(const ddg::SurfaceMesh& mesh) {
   using S = ddg::Scheme;
   const double t0 = emscripten_get_now();
-  ddg::vertexNormalsInto(mesh, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed, S::GaussCurvature},
-                         lab.workspace, lab.normals);
-  lab.recomputeMs = emscripten_get_now() - t0;
+  int calls = 0;
+  double elapsed = 0.0;
+  do {
+    ddg::vertexNormalsInto(mesh, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed, S::GaussCurvature},
+                           lab.workspace, lab.normals);
+    elapsed = emscripten_get_now() - t0, ++calls;
+  } while (elapsed < 1.0 && calls < 1000);
+  lab.recomputeMs = elapsed / calls;
+}
+
+// A duration read once on the page's clock, as the panel shows it: below one tick, "< 0.1 ms".
+std::string onceText(double ms) {
+  char text[32];
+  if (ms < 0.1) return "< 0.1 ms";
+  std::snprintf(text, sizeof text, "%.1f ms", ms);
+  return text;
 }
 
 // Runs `work` (an edit of the mesh shown, a rebuild of what draws it); out of memory, says so in the
@@ -1145,8 +1160,8 @@ void panel() {
   ImGui::PushTextWrapPos(0.0f);
   ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
   ImGui::Text("%s: %u vertices, %u faces", meshLabel().c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
-  ImGui::TextDisabled("six schemes: %.1f ms per recompute; a vertex move %.3f ms (normals %.3f); glyphs %.1f ms", lab.recomputeMs, lab.moveMs,
-                      lab.localUpdateMs, lab.glyphMs);
+  ImGui::TextDisabled("six schemes: %.*f ms per recompute; a vertex move %s (normals %s); glyphs %s", lab.recomputeMs < 1.0 ? 3 : 1, lab.recomputeMs,
+                      onceText(lab.moveMs).c_str(), onceText(lab.localUpdateMs).c_str(), onceText(lab.glyphMs).c_str());
   if (!lab.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1));
     ImGui::TextWrapped("%s", lab.error.c_str());

@@ -72,6 +72,8 @@ try {
     const s = await state();
     assert.ok(s.vertices > 0 && s.faces > 0, JSON.stringify(s));
     assert.equal(s.mesh, 'icosphere:3:regular:1');
+    // The panel's cost of a recompute: a small mesh's, below the clock's tick, is a mean over calls.
+    assert.ok(s.recomputeMs > 0 && s.recomputeMs < 20, `recomputeMs ${s.recomputeMs}`);
     const p = await pixels(await shot('default'));
     assert.ok(p.background < 0.97 * p.total, `canvas is blank: ${JSON.stringify(p)}`);
     assert.ok(p.colours > 200, `too few colours for a shaded mesh: ${p.colours}`);
