@@ -271,26 +271,43 @@ template <unsigned Mask>
   }
 }
 
+// q · w, a corner's term from its face's: one multiply where vectors hold four doubles; in halves
+// where they hold two (the baseline code, WebAssembly). In the baseline code GCC built {w, w, w, w}
+// through the stack otherwise (since 7950512), and angle weighting and sphere inscribed took 1.4x
+// and 2x the time (`normals-lab bench`, the 1M-face torus, built with -DNL_KERNEL_CLONES=OFF); in
+// halves, AVX-512 took 3-4% longer, WebAssembly the same. The same bits either way.
+typedef double Pair __attribute__((vector_size(16)));
+template <bool FourLanes>
+[[gnu::always_inline]] inline void scaled(const Quad& q, double w, Quad& t) {
+  if constexpr (FourLanes) {
+    t = q * w;
+  } else {
+    const Pair ww = {w, w};
+    const Pair lo = __builtin_shufflevector(q, q, 0, 1) * ww, hi = __builtin_shufflevector(q, q, 2, 3) * ww;
+    t = __builtin_shufflevector(lo, hi, 0, 1, 2, 3);
+  }
+}
 // Scheme s's term of corner `corner` of a face: (x, y, z, length). (Out through a reference:
 // returning a 32-byte vector from baseline code would change the ABI.)
+template <bool FourLanes = true>
 [[gnu::always_inline]] inline void cornerTerm(const FaceTerms& f, std::size_t s, int corner, Quad& t) {
   switch (s) {
     case 0: t = f.unit; return;
     case 1: t = f.area; return;
-    case 2: t = f.unit * f.angle[corner]; return;
+    case 2: return scaled<FourLanes>(f.unit, f.angle[corner], t);
     case 3: t = f.corner[0][corner]; return;
-    case 4: t = f.area * f.sphere[corner]; return;
+    case 4: return scaled<FourLanes>(f.area, f.sphere[corner], t);
     default: t = f.corner[1][corner]; return;
   }
 }
 
 // Adds corner `corner` of a face to one vertex's sums.
-template <unsigned Mask>
+template <unsigned Mask, bool FourLanes = true>
 [[gnu::always_inline]] inline void addCorner(const FaceTerms& f, int corner, double* sums) {
   for (std::size_t s = 0; s < kSchemeCount; ++s)
     if (Mask & bit(s)) {
       Quad acc, term;
-      load(acc, sums + slot<Mask>(s)), cornerTerm(f, s, corner, term);
+      load(acc, sums + slot<Mask>(s)), cornerTerm<FourLanes>(f, s, corner, term);
       acc += term;
       std::memcpy(sums + slot<Mask>(s), &acc, sizeof acc);
     }
@@ -359,16 +376,15 @@ constexpr double kDegenerateRatio2 = kDegenerateFaceRatio * kDegenerateFaceRatio
 }
 
 // Scatters the corner terms of the faces of `share` into `sums`, in face order.
-template <unsigned Mask>
-[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, const CornerShare& given, double* sums, const Vec3* faceNormals,
-                                                    [[maybe_unused]] bool fourLanes) {
+template <unsigned Mask, bool FourLanes>
+[[gnu::always_inline]] inline void scatterTrianglesIn(const SurfaceMesh& mesh, const CornerShare& given, double* sums, const Vec3* faceNormals) {
   const CornerShare share = given;  // a copy in registers: through the reference, every corner reloads it (the sums' stores might change it)
   TriangleBlock B{};  // zeros: a last, partial first block computes its unused lanes on degenerate triangles
   TermBlock T;
   const Index* fv = mesh.faceVertices().data();
   const Vec3* P = mesh.positions().data();
   auto at = [&](Index v) { return sums + std::size_t(kStride<Mask>) * share.slot(v); };
-  if (kLengthBound<Mask> && fourLanes) {
+  if constexpr (kLengthBound<Mask> && FourLanes) {
     for (Index f = share.fBegin; f < share.fEnd; ++f) {
       const Index* v = fv + 3 * std::size_t(f);
       if (!share.touches(v)) continue;
@@ -380,7 +396,7 @@ template <unsigned Mask>
       const Quad term = {vectorArea.x, vectorArea.y, vectorArea.z, bound};
       FaceTerms terms;
       terms.area = degenerate ? Quad{} : term;  // zeros added, as the blocks add them (a sum of −0 becomes +0)
-      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(terms, corner, at(v[corner]));
+      for (int corner = 0; corner < 3; ++corner) addCorner<Mask, FourLanes>(terms, corner, at(v[corner]));
     }
     return;
   }
@@ -393,7 +409,7 @@ template <unsigned Mask>
       triangleFaceTerms<Mask>(B, T, 0);
       FaceTerms terms;
       faceTermsOf<Mask>(T, 0, terms);
-      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(terms, corner, at(v[corner]));
+      for (int corner = 0; corner < 3; ++corner) addCorner<Mask, FourLanes>(terms, corner, at(v[corner]));
     }
     return;
   }
@@ -411,9 +427,16 @@ template <unsigned Mask>
     for (int k = 0; k < n; ++k) {
       FaceTerms terms;
       faceTermsOf<Mask>(T, k, terms);
-      for (int corner = 0; corner < 3; ++corner) addCorner<Mask>(terms, corner, at(fv[3 * std::size_t(face[k]) + corner]));
+      for (int corner = 0; corner < 3; ++corner) addCorner<Mask, FourLanes>(terms, corner, at(fv[3 * std::size_t(face[k]) + corner]));
     }
   }
+}
+
+// The same, with the code for four-double vectors or for two (`fourLanes`, fourLanesPay below).
+template <unsigned Mask>
+[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, const CornerShare& share, double* sums, const Vec3* faceNormals, bool fourLanes) {
+  if (fourLanes) scatterTrianglesIn<Mask, true>(mesh, share, sums, faceNormals);
+  else scatterTrianglesIn<Mask, false>(mesh, share, sums, faceNormals);
 }
 
 template <unsigned Mask>
