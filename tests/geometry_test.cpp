@@ -119,5 +119,34 @@ TEST(Geometry, DegenerateFacesHaveNoNormal) {
   EXPECT_EQ(triangleAreaGradient(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0)), Vec3(0.0));
 }
 
+TEST(Geometry, AFaceDegenerateOnlyBecauseItIsSmallIsToldFromAThinOne) {
+  // A right triangle with legs `size` and a needle as thin as 1e-12 of its length, at every scale
+  // from 1 down to 1e-200: the square of the triangle's area underflows below edges of about 1e-80.
+  for (int exponent = 0; exponent >= -200; exponent -= 5) {
+    const double size = std::pow(10.0, exponent);
+    PolygonSoup s;
+    s.positions = {Vec3(0, 0, 0), Vec3(size, 0, 0), Vec3(0, size, 0), Vec3(size, 1e-12 * size, 0)};
+    s.addFace({0, 1, 2});
+    s.addFace({0, 3, 1});  // the needle
+    const SurfaceMesh m{s};
+    SCOPED_TRACE(exponent);
+    EXPECT_TRUE(isDegenerateFace(m, 1));
+    EXPECT_FALSE(degenerateOnlyAtItsSize(m, 1).has_value());  // thin at any size
+    if (exponent >= -75) EXPECT_FALSE(isDegenerateFace(m, 0));
+    if (exponent <= -85) EXPECT_TRUE(isDegenerateFace(m, 0));  // between, the square is subnormal
+    // Degenerate only where it is small, and then said so, with its longest edge, the hypotenuse.
+    ASSERT_EQ(degenerateOnlyAtItsSize(m, 0).has_value(), isDegenerateFace(m, 0));
+    if (isDegenerateFace(m, 0)) EXPECT_NEAR(*degenerateOnlyAtItsSize(m, 0) / size, std::sqrt(2.0), 1e-12);
+  }
+  // A zero face, and a face of zero area at a tiny size, are degenerate at any size.
+  PolygonSoup s;
+  s.positions = {Vec3(0.0), Vec3(0.0), Vec3(0.0), Vec3(1e-100, 0, 0), Vec3(2e-100, 0, 0)};
+  s.addFace({0, 1, 2});
+  s.addFace({0, 3, 4});
+  const SurfaceMesh m{s};
+  EXPECT_FALSE(degenerateOnlyAtItsSize(m, 0).has_value());
+  EXPECT_FALSE(degenerateOnlyAtItsSize(m, 1).has_value());
+}
+
 }  // namespace
 }  // namespace ddg

@@ -108,6 +108,32 @@ TEST(ObjIo, MaterialLibraryIsAWarningNotAnError) {
   EXPECT_EQ(report.warnings[0], "t.obj:1: material library 'absent.mtl' is not loaded (materials are not used)");
 }
 
+TEST(ObjIo, FacesDegenerateOnlyBecauseTheyAreSmallAreSaidToBe) {
+  // A cube of triangles at 1e-100: every face's area squared underflows, none is thin.
+  std::ostringstream tiny;
+  const PolygonSoup cube = ddg::cube(1, false, Diagonals::Regular);
+  for (const Vec3& p : cube.positions) tiny << "v " << p.x * 1e-100 << ' ' << p.y * 1e-100 << ' ' << p.z * 1e-100 << '\n';
+  for (std::size_t f = 0; f < cube.nFaces(); ++f) {
+    tiny << 'f';
+    for (std::uint32_t k = cube.faceStart[f]; k < cube.faceStart[f + 1]; ++k) tiny << ' ' << cube.faceVertices[k] + 1;
+    tiny << '\n';
+  }
+  ObjReadReport report;
+  const SurfaceMesh m = readObjFromBuffer(tiny.str(), "tiny.obj", &report);
+  ASSERT_EQ(report.warnings.size(), 4u);
+  const std::size_t firstFaceLine = cube.positions.size() + 1;
+  EXPECT_EQ(report.warnings[0].rfind("tiny.obj:" + std::to_string(firstFaceLine) + ": face 1 is degenerate only because it is small: the square of its area underflows (edges ", 0), 0u)
+      << report.warnings[0];
+  EXPECT_NE(report.warnings[0].find("e-100 long at most; scaled up, it has a normal): it contributes to no normal"), std::string::npos) << report.warnings[0];
+  EXPECT_EQ(report.warnings[3], "tiny.obj: " + std::to_string(m.nFaces()) + " degenerate faces in all, " + std::to_string(m.nFaces()) +
+                                    " of them only because they are small (scale the mesh up)");
+  // A thin face at the same size is degenerate at any size: said as before.
+  ObjReadReport thinReport;
+  readObjFromBuffer("v 0 0 0\nv 1e-100 0 0\nv 0 1e-100 0\nv 1e-100 1e-112 0\nf 1 2 3\nf 1 4 2\n", "thin.obj", &thinReport);
+  ASSERT_EQ(thinReport.warnings.size(), 2u);
+  EXPECT_EQ(thinReport.warnings[1], "thin.obj:6: face 2 is degenerate (zero area, or too thin for a reliable normal): it contributes to no normal");
+}
+
 TEST(ObjIo, WriteThenReadGivesTheSameMeshAndNormalsToTheLastBit) {
   PolygonSoup s = cube(2, /*quads=*/false, Diagonals::Random, 5);
   test::jitter(s, 0.1, 6);

@@ -1,5 +1,6 @@
 #include "geometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -18,23 +19,37 @@ Vec3 vectorArea(std::span<const Vec3> polygon) {
 }
 
 namespace {
-// Same sum as vectorArea, read straight from the mesh (no copy of the polygon).
-Vec3 vectorAreaOf(const SurfaceMesh& m, Index f, double* squaredPerimeter) {
+// Same sum as vectorArea, read straight from the mesh (no copy of the polygon); with Scaled, of the
+// polygon's edges and spokes times `scale`.
+template <bool Scaled = false>
+Vec3 vectorAreaOf(const SurfaceMesh& m, Index f, double* squaredPerimeter, [[maybe_unused]] double scale = 1.0) {
   const auto& P = m.positions();
   const Index* fv = m.faceVertices().data();
   const Index b = m.faceStart()[f], e = m.faceStart()[f + 1];
   const Vec3& p0 = P[fv[b]];
+  auto scaled = [&](const Vec3& d) { return Scaled ? d * scale : d; };
   Vec3 sum(0.0);
   double perimeter2 = 0.0;
   for (Index h = b; h < e; ++h) {
     const Vec3& p = P[fv[h]];
     const Vec3& q = P[fv[h + 1 == e ? b : h + 1]];
-    const Vec3 edge = q - p;
+    const Vec3 edge = scaled(q - p);
     perimeter2 += glm::dot(edge, edge);
-    if (h > b && h + 1 < e) sum += glm::cross(p - p0, q - p0);
+    if (h > b && h + 1 < e) sum += glm::cross(scaled(p - p0), scaled(q - p0));
   }
   if (squaredPerimeter) *squaredPerimeter = perimeter2;
   return 0.5 * sum;
+}
+
+template <bool Scaled = false>
+FaceFrame frameOf(const SurfaceMesh& mesh, Index f, double scale = 1.0) {
+  FaceFrame frame;
+  double perimeter2 = 0.0;
+  frame.vectorArea = vectorAreaOf<Scaled>(mesh, f, &perimeter2, scale);
+  frame.area = glm::length(frame.vectorArea);
+  frame.degenerate = !(frame.area > kDegenerateFaceRatio * perimeter2);
+  if (!frame.degenerate) frame.normal = frame.vectorArea / frame.area;
+  return frame;
 }
 }  // namespace
 
@@ -42,20 +57,26 @@ Vec3 faceVectorArea(const SurfaceMesh& mesh, Index f) { return vectorAreaOf(mesh
 
 double faceArea(const SurfaceMesh& mesh, Index f) { return glm::length(faceVectorArea(mesh, f)); }
 
-FaceFrame faceFrame(const SurfaceMesh& mesh, Index f) {
-  FaceFrame frame;
-  double perimeter2 = 0.0;
-  frame.vectorArea = vectorAreaOf(mesh, f, &perimeter2);
-  frame.area = glm::length(frame.vectorArea);
-  frame.degenerate = !(frame.area > kDegenerateFaceRatio * perimeter2);
-  if (!frame.degenerate) frame.normal = frame.vectorArea / frame.area;
-  return frame;
-}
+FaceFrame faceFrame(const SurfaceMesh& mesh, Index f) { return frameOf(mesh, f); }
 
 std::optional<Vec3> faceNormal(const SurfaceMesh& mesh, Index f) {
   const FaceFrame frame = faceFrame(mesh, f);
   if (frame.degenerate) return std::nullopt;
   return frame.normal;
+}
+
+std::optional<double> degenerateOnlyAtItsSize(const SurfaceMesh& mesh, Index f) {
+  const auto& P = mesh.positions();
+  auto edge = [&](Index h) { return P[mesh.tipVertex(h)] - P[mesh.tailVertex(h)]; };
+  double extent = 0.0;  // the largest component of an edge
+  for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) extent = std::max({extent, std::abs(edge(h).x), std::abs(edge(h).y), std::abs(edge(h).z)});
+  if (!(extent > 0.0) || !std::isfinite(extent) || !faceFrame(mesh, f).degenerate) return std::nullopt;
+  // By a power of two, so exactly: the edges about 1 long, nothing underflows.
+  const double scale = std::ldexp(1.0, -std::ilogb(extent));
+  if (frameOf<true>(mesh, f, scale).degenerate) return std::nullopt;
+  double longest = 0.0;
+  for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) longest = std::max(longest, glm::length(edge(h) * scale));
+  return longest / scale;
 }
 
 bool isDegenerateFace(const SurfaceMesh& mesh, Index f) { return faceFrame(mesh, f).degenerate; }

@@ -25,6 +25,10 @@ double faceArea(const SurfaceMesh& mesh, Index f);
 std::optional<Vec3> faceNormal(const SurfaceMesh& mesh, Index f);
 //! Whether face f is degenerate (see kDegenerateFaceRatio).
 bool isDegenerateFace(const SurfaceMesh& mesh, Index f);
+//! For a face degenerate only because it is small — scaled up (by a power of two, exactly) until its
+//! edges are about 1 long, it has a normal: the square of its area underflowed (edges shorter than
+//! about 1e-80) — its longest edge's length; nothing for any other face.
+std::optional<double> degenerateOnlyAtItsSize(const SurfaceMesh& mesh, Index f);
 
 //! Geometry of one face, computed once and shared by its corners.
 struct FaceFrame {

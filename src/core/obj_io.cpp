@@ -164,16 +164,29 @@ LineIndex indexLines(std::string_view text, const std::string& name) {
 
 // Degenerate faces are kept (they are part of the connectivity) but contribute to no normal: say so,
 // for the first few by line, then how many there are in all.
+// A face degenerate only because it is small (its area's square underflows) is said to be so: the
+// cure is to scale the mesh up, not to mend the face.
 void reportDegenerateFaces(const SurfaceMesh& mesh, const LineIndex& index, const std::string& name, ObjReadReport& report) {
   constexpr std::size_t kListed = 3;
-  std::size_t count = 0;
+  std::size_t count = 0, small = 0;
   for (Index f = 0; f < mesh.nFaces(); ++f) {
     if (!isDegenerateFace(mesh, f)) continue;
-    if (++count <= kListed)
-      report.warnings.push_back(name + ":" + std::to_string(index.faceLine[f]) + ": face " + std::to_string(f + 1) +
-                                " is degenerate (zero area, or too thin for a reliable normal): it contributes to no normal");
+    const std::optional<double> longest = degenerateOnlyAtItsSize(mesh, f);
+    small += longest ? 1 : 0;
+    if (++count > kListed) continue;
+    const std::string at = name + ":" + std::to_string(index.faceLine[f]) + ": face " + std::to_string(f + 1);
+    if (longest) {
+      char length[32];
+      std::snprintf(length, sizeof length, "%.1e", *longest);
+      report.warnings.push_back(at + " is degenerate only because it is small: the square of its area underflows (edges " + length +
+                                " long at most; scaled up, it has a normal): it contributes to no normal");
+    } else {
+      report.warnings.push_back(at + " is degenerate (zero area, or too thin for a reliable normal): it contributes to no normal");
+    }
   }
-  if (count > kListed) report.warnings.push_back(name + ": " + std::to_string(count) + " degenerate faces in all");
+  if (count > kListed)
+    report.warnings.push_back(name + ": " + std::to_string(count) + " degenerate faces in all" +
+                              (small ? ", " + std::to_string(small) + " of them only because they are small (scale the mesh up)" : std::string()));
 }
 
 std::string directoryOf(const std::string& path) {
