@@ -153,7 +153,7 @@ template <unsigned Mask>
   const bool degenerate = !(area > kDegenerateFaceRatio * ((lab + lbc) + lca));
   const Vec3 normal = vectorArea * (1.0 / area);
   auto put = [&](TermBlock::Quads& d, const Vec3& v, double length, bool none = false) {  // selects, not branches
-    const bool zero = degenerate || none;
+    const bool zero = degenerate | none;  // not ||: a branch, and the loop would not vectorise
     d[0][k] = zero ? 0.0 : v.x, d[1][k] = zero ? 0.0 : v.y, d[2][k] = zero ? 0.0 : v.z, d[3][k] = zero ? 0.0 : length;
   };
   auto scale = [&](double (&d)[3][kBlock], double atA, double atB, double atC) {  // zero too: 2w is infinite on a zero edge
@@ -184,7 +184,9 @@ template <unsigned Mask>
   }
   if constexpr ((Mask & bit(5)) != 0) {
     // Each corner carries its outgoing edge (ab at a, bc at b, ca at c): −½ φ ê, φ the signed dihedral.
-    auto gauss = [&](int j, const Vec3& edge, double length2) {  // called three times, not looped: the loop above stays flat
+    // Called three times, not looped, and inlined (a call would keep the loop above from vectorising:
+    // the six schemes took twice the time).
+    auto gauss = [&](int j, const Vec3& edge, double length2) __attribute__((always_inline)) {
       const Vec3 other(B.nx[j][k], B.ny[j][k], B.nz[j][k]);
       const Vec3 ehat = edge * (1.0 / std::sqrt(length2));
       const double sine = glm::dot(ehat, glm::cross(normal, other));
@@ -432,11 +434,15 @@ template <unsigned Mask, bool FourLanes>
   }
 }
 
-// The same, with the code for four-double vectors or for two (`fourLanes`, fourLanesPay below).
+// The same, with the code for four-double vectors or for two (`fourLanes`, fourLanesPay below; only
+// GCC on x86-64 has code of its own for four, as for kLengthBound).
 template <unsigned Mask>
-[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, const CornerShare& share, double* sums, const Vec3* faceNormals, bool fourLanes) {
-  if (fourLanes) scatterTrianglesIn<Mask, true>(mesh, share, sums, faceNormals);
-  else scatterTrianglesIn<Mask, false>(mesh, share, sums, faceNormals);
+[[gnu::always_inline]] inline void scatterTriangles(const SurfaceMesh& mesh, const CornerShare& share, double* sums, const Vec3* faceNormals,
+                                                    [[maybe_unused]] bool fourLanes) {
+#if defined(__x86_64__) && !defined(__clang__)
+  if (fourLanes) return scatterTrianglesIn<Mask, true>(mesh, share, sums, faceNormals);
+#endif
+  scatterTrianglesIn<Mask, false>(mesh, share, sums, faceNormals);
 }
 
 template <unsigned Mask>
