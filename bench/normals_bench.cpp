@@ -1,10 +1,11 @@
-// Google Benchmark suite: the plain-loop floor, each scheme, the five in one call (one and two
-// threads), a local update, on a 1,310,720-face icosphere and a 1,048,576-face torus; and, where
-// Debian's libopenmesh-dev is installed, OpenMesh 9 on the same meshes. Each case reports `x_floor`,
-// its median time over the plain loop's, the two called in turn (the machines are noisy: ratios
-// travel better than milliseconds), and the five in one call `x_openmesh`, over OpenMesh's
-// cheapest. Also the OBJ reader on the icosphere, and the app's picking hierarchy (its build, and
-// one cast). Run build/native/bin/normals_bench.
+// Google Benchmark suite: the plain-loop floor, each scheme, the five in one call and the six (the
+// five and Gauss curvature, as the app recomputes them), one and two threads, a local update, on a
+// 1,310,720-face icosphere and a 1,048,576-face torus; and, where Debian's libopenmesh-dev is
+// installed, OpenMesh 9 on the same meshes. Each case reports `x_floor`, its median time over the
+// plain loop's, the two called in turn (the machines are noisy: ratios travel better than
+// milliseconds), and the five in one call `x_openmesh`, over OpenMesh's cheapest. Also the OBJ reader
+// on the icosphere, and the app's picking hierarchy (its build, and one cast). Run
+// build/native/bin/normals_bench.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -152,6 +153,19 @@ void FiveInOneCall(benchmark::State& state) {
       references);
 }
 
+// The five and Gauss curvature in one call: the app's recompute.
+void SixInOneCall(benchmark::State& state) {
+  const auto& m = mesh(int(state.range(0)));
+  using S = ddg::Scheme;
+  ddg::NormalsWorkspace workspace;
+  std::array<ddg::VertexNormals, ddg::kSchemeCount> out;
+  measure(state, int(state.range(0)), [&] {
+    ddg::vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed, S::GaussCurvature}, workspace,
+                           out, unsigned(state.range(1)));
+    benchmark::DoNotOptimize(out[5].normal.data());
+  });
+}
+
 void LocalUpdate(benchmark::State& state) {
   ddg::SurfaceMesh m = mesh(int(state.range(0)));
   auto normals = ddg::allVertexNormals(m);
@@ -227,6 +241,7 @@ BENCHMARK(OpenMeshAreaWeighted)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(PlainLoop)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(OneScheme)->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(FiveInOneCall)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(SixInOneCall)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(LocalUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ReadObj)->Arg(17)->Arg(6)->Unit(benchmark::kMillisecond);
 BENCHMARK(BuildBvh)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

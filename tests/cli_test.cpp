@@ -152,7 +152,7 @@ TEST(Cli, BenchPrintsOneJsonObjectWithEveryMeasurement) {
   const CliRun r = run("bench " + writeMesh("bench.obj", SurfaceMesh{icosphere(2)}) + " --repeat 3");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.rfind("{\"vertices\":162,\"faces\":320,\"threads\":1,\"ms\":{", 0), 0u) << r.out;
-  for (const char* key : {"plain-loop", "equally-weighted", "area-weighted", "angle-weighted", "mean-curvature", "sphere-inscribed", "all", "local-update"}) {
+  for (const char* key : {"plain-loop", "equally-weighted", "area-weighted", "angle-weighted", "mean-curvature", "sphere-inscribed", "all", "six", "local-update"}) {
     const auto at = r.out.find(std::string("\"") + key + "\":");
     ASSERT_NE(at, std::string::npos) << key;
     EXPECT_GT(std::atof(r.out.c_str() + at + std::strlen(key) + 3), 0.0) << key;

@@ -125,7 +125,8 @@
     setScheme: (id) => Module.ccall('nl_set_scheme', 'number', ['string'], [id]) === 1,
     setGlyphLength: (edges) => Module._nl_set_glyph_length(edges),
     // Times the mesh shown as `normals-lab bench` does, `repeat` rounds: {vertices, faces, threads,
-    // ms: {plain-loop, each scheme, all, local-update}} (medians), or null with no mesh (or no memory).
+    // ms: {plain-loop, each scheme, all (the five), six (and Gauss curvature), local-update}} (medians),
+    // or null with no mesh (or no memory).
     bench: (repeat = 5) => {
       const p = Module._nl_bench(repeat);
       return p ? JSON.parse(Module.UTF8ToString(p)) : null;

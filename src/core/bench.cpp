@@ -57,6 +57,10 @@ std::string benchJson(SurfaceMesh& mesh, unsigned threads, int repeat, NormalsWo
     vertexNormalsInto(mesh, {five[0], five[1], five[2], five[3], five[4]}, workspace, normals, threads);
     sink = sink + normals[0].normal[0].x;
   });
+  cases.push_back([&] {  // the app's recompute
+    vertexNormalsInto(mesh, six, workspace, normals, threads);
+    sink = sink + normals[5].normal[0].x;
+  });
   const std::vector<double> ms = interleavedMedianMs(repeat, cases);
   // One vertex moved (seeded), its normals updated: the median over many moves, each put back after.
   Random rng(1);
@@ -84,7 +88,7 @@ std::string benchJson(SurfaceMesh& mesh, unsigned threads, int repeat, NormalsWo
     std::snprintf(field, sizeof field, ",\"%s\":%.3f", std::string(schemeId(five[k])).c_str(), ms[1 + k]);
     json += field;
   }
-  std::snprintf(field, sizeof field, ",\"all\":%.3f,\"local-update\":%.4f}}", ms.back(), medianOf(local));
+  std::snprintf(field, sizeof field, ",\"all\":%.3f,\"six\":%.3f,\"local-update\":%.4f}}", ms[ms.size() - 2], ms.back(), medianOf(local));
   return json + field;
 }
 

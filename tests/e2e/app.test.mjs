@@ -249,7 +249,7 @@ try {
     const before = await look();
     const b = await page.evaluate(() => window.normalsLab.bench(2));
     assert.deepEqual([b.vertices, b.faces, b.threads], [5, 4, 1]);
-    for (const k of ['plain-loop', 'equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'all', 'local-update'])
+    for (const k of ['plain-loop', 'equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'all', 'six', 'local-update'])
       assert.ok(Number.isFinite(b.ms[k]) && b.ms[k] >= 0, `${k}: ${b.ms[k]}`);
     assert.deepEqual(await look(), before);  // every vertex the local update moved was put back
   });
