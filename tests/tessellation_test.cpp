@@ -62,6 +62,39 @@ TEST(Tessellation, RandomFlipsKeepAValidMeshAndEveryVertex) {
   EXPECT_EQ(same.faceVertices, s.faceVertices);  // the seed names the result
 }
 
+TEST(Tessellation, FlipsGivenTheMeshAlreadyBuiltAreTheFlipsOfTheSoupAlone) {
+  // The app hands over the mesh it shows instead of having the soup's connectivity built again.
+  PolygonSoup torus = makeShape("torus", {24, Tessellation::RandomFlips, 2}).soup;
+  Random rng(3);
+  for (Vec3& p : torus.positions) p += Vec3(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01));  // not Delaunay everywhere
+  const SurfaceMesh mesh{torus};
+  PolygonSoup alone = torus, given = torus;
+  EXPECT_EQ(flipRandomEdges(alone, 11, 150), flipRandomEdges(given, 11, 150, &mesh));
+  EXPECT_EQ(alone.faceVertices, given.faceVertices);
+  alone = torus, given = torus;
+  const Index a = mesh.tailVertex(40), b = mesh.tipVertex(40);
+  ASSERT_TRUE(flipEdge(alone, a, b));
+  ASSERT_TRUE(flipEdge(given, a, b, &mesh));
+  EXPECT_EQ(alone.faceVertices, given.faceVertices);
+  EXPECT_NE(alone.faceVertices, torus.faceVertices);
+  for (const RegionTriangulation how : {RegionTriangulation::Delaunay, RegionTriangulation::Random}) {
+    alone = torus, given = torus;
+    const std::vector<Index> region = faceRegion(mesh, 100, 3);
+    const RegionReport r = retriangulateRegion(alone, region, how, 5), q = retriangulateRegion(given, region, how, 5, &mesh);
+    EXPECT_EQ(r.flips, q.flips);
+    EXPECT_GT(r.flips, 0u);
+    EXPECT_EQ(alone.faceVertices, given.faceVertices);
+  }
+  // Quads split first: the soup's faces change, and the mesh given no longer describes them.
+  const PolygonSoup quads = gridPlane(6, 6, true);
+  const SurfaceMesh quadMesh{quads};
+  PolygonSoup qa = quads, qg = quads;
+  const std::vector<Index> region = faceRegion(quadMesh, 14, 1);
+  EXPECT_EQ(retriangulateRegion(qa, region, RegionTriangulation::Random, 7).flips, retriangulateRegion(qg, region, RegionTriangulation::Random, 7, &quadMesh).flips);
+  EXPECT_EQ(qa.faceVertices, qg.faceVertices);
+  EXPECT_EQ(qa.faceStart, qg.faceStart);
+}
+
 // The faces of a soup, as one fingerprint (their vertex lists and where each begins).
 std::uint64_t facesFingerprint(const PolygonSoup& s) {
   auto bytes = [](const std::vector<Index>& v) { return std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(Index)); };

@@ -39,8 +39,9 @@ bool isEdgeOf(const SurfaceMesh& mesh, Index c, Index d) {
 
 }  // namespace
 
-bool flipEdge(PolygonSoup& soup, Index a, Index b) {
-  const SurfaceMesh mesh{soup};
+bool flipEdge(PolygonSoup& soup, Index a, Index b, const SurfaceMesh* connectivity) {
+  std::optional<SurfaceMesh> built;
+  const SurfaceMesh& mesh = connectivity ? *connectivity : built.emplace(soup);
   if (a >= mesh.nVertices() || b >= mesh.nVertices()) return false;
   auto isEdge = [&](Index c, Index d) { return isEdgeOf(mesh, c, d); };
   for (const Index* k = mesh.cornersBegin(a); k != mesh.cornersEnd(a); ++k)
@@ -89,9 +90,9 @@ std::size_t flipInRounds(PolygonSoup& soup, std::size_t maxFlips, int maxRounds,
 
 }  // namespace
 
-std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count) {
+std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count, const SurfaceMesh* connectivity) {
   Random rng(seed);
-  return flipInRounds(soup, count, 64, [](const SurfaceMesh&, Index) { return true; }, [&](std::vector<Index>& c) { rng.shuffle(c); });
+  return flipInRounds(soup, count, 64, [](const SurfaceMesh&, Index) { return true; }, [&](std::vector<Index>& c) { rng.shuffle(c); }, connectivity);
 }
 
 std::vector<Index> faceRegion(const SurfaceMesh& mesh, Index face, int rings) {
@@ -112,7 +113,7 @@ std::vector<Index> faceRegion(const SurfaceMesh& mesh, Index face, int rings) {
   return region;
 }
 
-RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how, std::uint64_t seed) {
+RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how, std::uint64_t seed, const SurfaceMesh* connectivity) {
   RegionReport report;
   // Polygons of the region become fans from their first corner; every triangle of the region is tracked.
   std::vector<std::uint8_t> inRegion(soup.nFaces(), 0);
@@ -123,6 +124,7 @@ RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& fa
   if (!polygons) {
     tracked = std::move(inRegion);  // the region's triangles as they are: no copy of the soup (a million faces took most of a region's time)
   } else {
+    connectivity = nullptr;  // the soup's faces change
     PolygonSoup out;
     out.positions = std::move(soup.positions);
     out.faceVertices.reserve(soup.faceVertices.size() + 2 * faces.size());
@@ -152,10 +154,11 @@ RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& fa
       const Vec3 &c = mesh.position(mesh.tailVertex(mesh.prev(h))), &d = mesh.position(mesh.tailVertex(mesh.prev(mesh.twin(h))));
       return angleBetween(a - c, b - c) + angleBetween(a - d, b - d) > std::numbers::pi + 1e-12;
     };
-    report.flips = flipInRounds(soup, ~std::size_t(0), 1000, notDelaunay, [](std::vector<Index>&) {});
+    report.flips = flipInRounds(soup, ~std::size_t(0), 1000, notDelaunay, [](std::vector<Index>&) {}, connectivity);
   } else {
     // About half of the region's interior edges, in a seeded random order.
-    const SurfaceMesh mesh{soup};
+    std::optional<SurfaceMesh> built;
+    const SurfaceMesh& mesh = connectivity ? *connectivity : built.emplace(soup);
     std::size_t interior = 0;
     for (Index h = 0; h < mesh.nHalfedges(); ++h) interior += !mesh.isBoundary(h) && h < mesh.twin(h) && inside(mesh, h);
     Random rng(seed);

@@ -12,11 +12,15 @@ namespace ddg {
 //! (a, b, c) and (b, a, d) around edge ab become (a, d, c) and (b, c, d). An edge is skipped when cd is
 //! already an edge (the flip would make it non-manifold) or when either face is not a triangle.
 //! Vertex positions are untouched. Returns the number of edges flipped.
-std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count);
+//!
+//! Here and below, `connectivity`, where given, is the soup's mesh as the caller has it already (its
+//! faces are the soup's): it is not built again (on a million faces most of one flip's time). The
+//! same flips either way.
+std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count, const SurfaceMesh* connectivity = nullptr);
 
 //! Flips the edge between vertices a and b by the same rule; false (and the soup untouched) when
 //! there is no such interior edge between two triangles, or when the other diagonal is an edge already.
-bool flipEdge(PolygonSoup& soup, Index a, Index b);
+bool flipEdge(PolygonSoup& soup, Index a, Index b, const SurfaceMesh* connectivity = nullptr);
 
 //! The faces within `rings` rings of face `face`: the face, then every face sharing a vertex with the
 //! region so far, `rings` times. Sorted.
@@ -32,6 +36,7 @@ struct RegionReport {
 //! Retriangulates a region of faces without moving a vertex: its polygons become fans of triangles
 //! (from each polygon's first corner), then edges with a region triangle on both sides are flipped.
 //! Faces outside the region keep their vertices and order; the region's triangles follow the split.
-RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how, std::uint64_t seed = 1);
+RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how, std::uint64_t seed = 1,
+                                 const SurfaceMesh* connectivity = nullptr);
 
 }  // namespace ddg

@@ -784,7 +784,7 @@ std::optional<TriangleEdit> randomFlipsOf(const ddg::SurfaceMesh& mesh, std::uin
     return std::nullopt;
   }
   ddg::PolygonSoup soup = mesh.soup();
-  flipped = ddg::flipRandomEdges(soup, seed, count);
+  flipped = ddg::flipRandomEdges(soup, seed, count, &mesh);
   return TriangleEdit{std::move(soup), std::to_string(flipped) + " edges flipped", "flips:" + std::to_string(seed) + ":" + std::to_string(count)};
 }
 
@@ -792,7 +792,7 @@ std::optional<TriangleEdit> randomFlipsOf(const ddg::SurfaceMesh& mesh, std::uin
 std::optional<TriangleEdit> edgeFlipOf(const ddg::SurfaceMesh& mesh, Index a, Index b) {
   ddg::PolygonSoup soup = mesh.soup();
   const std::string edge = std::to_string(a + 1) + "-" + std::to_string(b + 1);
-  if (a >= mesh.nVertices() || b >= mesh.nVertices() || !ddg::flipEdge(soup, a, b)) {
+  if (a >= mesh.nVertices() || b >= mesh.nVertices() || !ddg::flipEdge(soup, a, b, &mesh)) {
     lab.error = "edge " + edge + " cannot flip: it is on the boundary or beside a polygon, or the other diagonal is an edge already";
     return std::nullopt;
   }
@@ -805,7 +805,7 @@ std::optional<TriangleEdit> edgeFlipOf(const ddg::SurfaceMesh& mesh, Index a, In
 TriangleEdit regionRetriangulationOf(const ddg::SurfaceMesh& mesh, Index face, int rings, ddg::RegionTriangulation how, std::uint64_t seed, ddg::RegionReport& report) {
   const std::vector<Index> region = ddg::faceRegion(mesh, face, rings);
   ddg::PolygonSoup soup = mesh.soup();
-  report = ddg::retriangulateRegion(soup, region, how, seed);
+  report = ddg::retriangulateRegion(soup, region, how, seed, &mesh);
   lab.error.clear();
   const bool delaunay = how == ddg::RegionTriangulation::Delaunay;
   return TriangleEdit{std::move(soup),

@@ -4,8 +4,9 @@
 //        node tests/e2e/large_mesh.mjs build/web/site /tmp/ico8.obj
 // Prints one JSON object: the OBJ's read (fetch + parse + set-up) in the page, the app's own timings
 // (parse, set-up, picking hierarchy, six-scheme recompute), normalsLab.bench(9) (the CLI's bench in
-// the page), and per vertex move while dragging with the mouse, without and with glyphs (the slowest
-// step of ten, and all ten; the app times moveVertex itself).
+// the page), edge flips (one random edge, then ten, three times each), and per vertex move while
+// dragging with the mouse, without and with glyphs (the slowest step of ten, and all ten; the app
+// times moveVertex itself).
 import { chromium } from 'playwright-core';
 import http from 'node:http';
 import fs from 'node:fs';
@@ -67,6 +68,15 @@ try {
   };
   // The kernels in the page, as `normals-lab bench FILE --repeat 9` times them (one thread).
   const bench = await page.evaluate(() => window.normalsLab.bench(9));
+  // Edge flips as the panel's buttons make them (one random edge, then ten), three of each: the time
+  // normalsLab.flipEdges takes in the page, and the app's set-up of the flipped mesh within it.
+  const flips = [];
+  for (const count of [1, 1, 1, 10, 10, 10]) {
+    const ms = await page.evaluate(([seed, c]) => { const t0 = performance.now(); const n = window.normalsLab.flipEdges(seed, c); return [performance.now() - t0, n]; },
+                                   [flips.length + 1, count]);
+    const s = await state();
+    flips.push({ count, flipped: ms[1], ms: ms[0], setupMs: s.setupMs, bvhMs: s.bvhMs });
+  }
   await page.keyboard.press('d');
   const plain = await drag();
   await page.keyboard.press('g');
@@ -74,7 +84,7 @@ try {
   const glyphMs = (await state()).glyphMs;
   const withGlyphs = await drag();
   console.log(JSON.stringify({ vertices: loaded.vertices, faces: loaded.faces, objReadInPageMs: readMs, parseMs: loaded.parseMs, setupMs: loaded.setupMs,
-    bvhMs: loaded.bvhMs, sixSchemesMs: loaded.recomputeMs, bench: bench.ms, drag: plain, glyphBuildMs: glyphMs, dragWithGlyphs: withGlyphs }));
+    bvhMs: loaded.bvhMs, sixSchemesMs: loaded.recomputeMs, bench: bench.ms, flips, drag: plain, glyphBuildMs: glyphMs, dragWithGlyphs: withGlyphs }));
 } finally {
   await browser.close();
   server.close();
