@@ -163,9 +163,9 @@ LineIndex indexLines(std::string_view text, const std::string& name) {
 }
 
 // Degenerate faces are kept (they are part of the connectivity) but contribute to no normal: say so,
-// for the first few by line, then how many there are in all.
-// A face degenerate only because it is small (its area's square underflows) is said to be so: the
-// cure is to scale the mesh up, not to mend the face.
+// for the first few by line, then how many there are in all. A face degenerate only because it is
+// small (its area's square underflows) is said to be so: the cure is to scale the mesh up, not to
+// mend the face.
 void reportDegenerateFaces(const SurfaceMesh& mesh, const LineIndex& index, const std::string& name, ObjReadReport& report) {
   constexpr std::size_t kListed = 3;
   std::size_t count = 0, small = 0;

@@ -275,7 +275,8 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   const double bvhStart = emscripten_get_now();
   // Other triangles on the same vertices (edge flips, another tessellation): the hierarchy shown,
   // copied and refitted, where its faces are as many and as large (a million faces in Chromium:
-  // 0.43 s to build, 0.08-0.32 s to copy and refit; a flip's whole set-up 1.7 s); anything else is
+  // 0.34 s to build, 0.05-0.07 s to copy and refit after the first flip's 0.23; a flip 0.47-0.50 s,
+  // its set-up 0.31-0.37 of it: tests/e2e/large_mesh.mjs, one run at 23d1aa5); anything else is
   // built anew.
   std::optional<ddg::TriangleBvh> bvh;
   if (lab.bvh && lab.mesh && lab.mesh->positions() == mesh.positions()) bvh = *lab.bvh;
