@@ -138,6 +138,17 @@ TEST(Geometry, AFaceDegenerateOnlyBecauseItIsSmallIsToldFromAThinOne) {
     ASSERT_EQ(degenerateOnlyAtItsSize(m, 0).has_value(), isDegenerateFace(m, 0));
     if (isDegenerateFace(m, 0)) EXPECT_NEAR(*degenerateOnlyAtItsSize(m, 0) / size, std::sqrt(2.0), 1e-12);
   }
+  // Down among the subnormal numbers too (their scale capped at 2^1000: 2^1024 overflows).
+  for (const double size : {1e-300, 1e-308, 1e-310, 1e-315}) {
+    PolygonSoup s;
+    s.positions = {Vec3(0, 0, 0), Vec3(size, 0, 0), Vec3(0, size, 0)};
+    s.addFace({0, 1, 2});
+    const SurfaceMesh m{s};
+    SCOPED_TRACE(size);
+    EXPECT_TRUE(isDegenerateFace(m, 0));
+    ASSERT_TRUE(degenerateOnlyAtItsSize(m, 0).has_value());
+    EXPECT_NEAR(*degenerateOnlyAtItsSize(m, 0) / (std::sqrt(2.0) * size), 1.0, 1e-3);  // 1e-315 holds 13 bits
+  }
   // A zero face, and a face of zero area at a tiny size, are degenerate at any size.
   PolygonSoup s;
   s.positions = {Vec3(0.0), Vec3(0.0), Vec3(0.0), Vec3(1e-100, 0, 0), Vec3(2e-100, 0, 0)};

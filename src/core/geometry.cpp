@@ -71,8 +71,9 @@ std::optional<double> degenerateOnlyAtItsSize(const SurfaceMesh& mesh, Index f) 
   double extent = 0.0;  // the largest component of an edge
   for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) extent = std::max({extent, std::abs(edge(h).x), std::abs(edge(h).y), std::abs(edge(h).z)});
   if (!(extent > 0.0) || !std::isfinite(extent) || !faceFrame(mesh, f).degenerate) return std::nullopt;
-  // By a power of two, so exactly: the edges about 1 long, nothing underflows.
-  const double scale = std::ldexp(1.0, -std::ilogb(extent));
+  // By a power of two, so exactly: the edges about 1 long, nothing underflows (at most 2^1000: 2^1024
+  // overflows, for subnormal edges, which then stay below 1).
+  const double scale = std::ldexp(1.0, std::min(-std::ilogb(extent), 1000));
   if (frameOf<true>(mesh, f, scale).degenerate) return std::nullopt;
   double longest = 0.0;
   for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) longest = std::max(longest, glm::length(edge(h) * scale));
