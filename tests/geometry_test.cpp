@@ -119,6 +119,28 @@ TEST(Geometry, DegenerateFacesHaveNoNormal) {
   EXPECT_EQ(triangleAreaGradient(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0)), Vec3(0.0));
 }
 
+TEST(Geometry, TheTriangleFrameIsThePolygonFrameToTheBit) {
+  // faceFrame takes triangleFrame for triangles: it must give what the polygon sums give, signed
+  // zeros too (coordinates from {−1, −0, 0, 1, 2} make many), on random and axis-aligned triangles.
+  Random rng(5);
+  const double grid[] = {-1.0, -0.0, 0.0, 1.0, 2.0};
+  auto bits = [](const Vec3& v) { return std::array<bool, 3>{std::signbit(v.x), std::signbit(v.y), std::signbit(v.z)}; };
+  for (int trial = 0; trial < 4000; ++trial) {
+    std::array<Vec3, 3> p;
+    for (Vec3& q : p)
+      for (int k = 0; k < 3; ++k) q[k] = trial % 2 ? grid[rng.next() % 5] : rng.uniform(-1.0, 1.0) * std::pow(10.0, double(int(rng.next() % 40)) - 20.0);
+    const FaceFrame t = triangleFrame(p[0], p[1], p[2]);
+    const Vec3 sum = vectorArea(p);
+    ASSERT_EQ(t.vectorArea, sum) << trial;
+    ASSERT_EQ(bits(t.vectorArea), bits(sum)) << trial;
+    const double perimeter2 = (glm::dot(p[1] - p[0], p[1] - p[0]) + glm::dot(p[2] - p[1], p[2] - p[1])) + glm::dot(p[0] - p[2], p[0] - p[2]);
+    ASSERT_EQ(t.area, glm::length(sum)) << trial;
+    ASSERT_EQ(t.degenerate, !(t.area > kDegenerateFaceRatio * perimeter2)) << trial;
+    if (!t.degenerate) ASSERT_EQ(t.normal, sum / t.area) << trial;
+    else ASSERT_EQ(t.normal, Vec3(0.0)) << trial;
+  }
+}
+
 TEST(Geometry, AFaceDegenerateOnlyBecauseItIsSmallIsToldFromAThinOne) {
   // A right triangle with legs `size` and a needle as thin as 1e-12 of its length, at every scale
   // from 1 down to 1e-200: the square of the triangle's area underflows below edges of about 1e-80.

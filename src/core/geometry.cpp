@@ -57,7 +57,11 @@ Vec3 faceVectorArea(const SurfaceMesh& mesh, Index f) { return vectorAreaOf(mesh
 
 double faceArea(const SurfaceMesh& mesh, Index f) { return glm::length(faceVectorArea(mesh, f)); }
 
-FaceFrame faceFrame(const SurfaceMesh& mesh, Index f) { return frameOf(mesh, f); }
+FaceFrame faceFrame(const SurfaceMesh& mesh, Index f) {
+  if (mesh.faceDegree(f) != 3) return frameOf(mesh, f);
+  const Index* v = mesh.faceVertices().data() + mesh.faceStart()[f];
+  return triangleFrame(mesh.position(v[0]), mesh.position(v[1]), mesh.position(v[2]));
+}
 
 std::optional<Vec3> faceNormal(const SurfaceMesh& mesh, Index f) {
   const FaceFrame frame = faceFrame(mesh, f);

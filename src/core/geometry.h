@@ -5,6 +5,8 @@
 #include <optional>
 #include <span>
 
+#include <glm/geometric.hpp>
+
 #include "mesh.h"
 
 namespace ddg {
@@ -38,6 +40,17 @@ struct FaceFrame {
   bool degenerate = true;
 };
 FaceFrame faceFrame(const SurfaceMesh& mesh, Index f);
+//! faceFrame of the triangle (a, b, c), inline for loops over a triangle mesh's faces: faceFrame's
+//! sums in faceFrame's order, so the same bits (faceFrame takes it for triangles).
+inline FaceFrame triangleFrame(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, bc = c - b, ca = a - c;
+  FaceFrame frame;
+  frame.vectorArea = 0.5 * (Vec3(0.0) + glm::cross(ab, c - a));  // from zero, as a polygon's sum is: a −0 becomes +0
+  frame.area = glm::length(frame.vectorArea);
+  frame.degenerate = !(frame.area > kDegenerateFaceRatio * ((glm::dot(ab, ab) + glm::dot(bc, bc)) + glm::dot(ca, ca)));
+  if (!frame.degenerate) frame.normal = frame.vectorArea / frame.area;
+  return frame;
+}
 
 //! Signed area of a polygon measured from a point q: Σ ½ ((p_i − q) × (p_{i+1} − q)) · n, the
 //! triangles (q, p_i, p_{i+1}) counted positive when they turn like the polygon around the unit

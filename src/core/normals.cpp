@@ -794,7 +794,10 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   if (!ownersKnown) ws.ownersOf = 0, ws.owner.resize(runs), window.assign(std::size_t(threads) * threads, {nF, 0});
   auto prepare = [&](unsigned t) {
     if (faceNormals)
-      for (Index f = shareStart(nF, t, threads); f < shareStart(nF, t + 1, threads); ++f) ws.faceNormals[f] = faceFrame(mesh, f).normal;
+      for (Index f = shareStart(nF, t, threads); f < shareStart(nF, t + 1, threads); ++f) {  // inline, not faceFrame's call: the six 0.84-0.90x
+        const Index* v = mesh.faceVertices().data() + 3 * std::size_t(f);
+        ws.faceNormals[f] = triangleFrame(mesh.position(v[0]), mesh.position(v[1]), mesh.position(v[2])).normal;
+      }
     if (ownersKnown) return;
     for (Index r = shareStart(runs, t, threads); r < shareStart(runs, t + 1, threads); ++r) {
       Index first = nF, last = 0;  // the run's first and last face (corners are listed in face order; a triangle's corners are 3f, 3f+1, 3f+2)
