@@ -43,13 +43,9 @@ Vec3 vectorAreaOf(const SurfaceMesh& m, Index f, double* squaredPerimeter, [[may
 
 template <bool Scaled = false>
 FaceFrame frameOf(const SurfaceMesh& mesh, Index f, double scale = 1.0) {
-  FaceFrame frame;
   double perimeter2 = 0.0;
-  frame.vectorArea = vectorAreaOf<Scaled>(mesh, f, &perimeter2, scale);
-  frame.area = glm::length(frame.vectorArea);
-  frame.degenerate = !(frame.area > kDegenerateFaceRatio * perimeter2);
-  if (!frame.degenerate) frame.normal = frame.vectorArea / frame.area;
-  return frame;
+  const Vec3 vectorArea = vectorAreaOf<Scaled>(mesh, f, &perimeter2, scale);
+  return frameOfVectorArea(vectorArea, perimeter2);
 }
 }  // namespace
 

@@ -40,16 +40,21 @@ struct FaceFrame {
   bool degenerate = true;
 };
 FaceFrame faceFrame(const SurfaceMesh& mesh, Index f);
+//! The frame of a face of vector area `vectorArea` and squared perimeter Σ ℓ² `squaredPerimeter`.
+inline FaceFrame frameOfVectorArea(const Vec3& vectorArea, double squaredPerimeter) {
+  FaceFrame frame;
+  frame.vectorArea = vectorArea;
+  frame.area = glm::length(vectorArea);
+  frame.degenerate = !(frame.area > kDegenerateFaceRatio * squaredPerimeter);
+  if (!frame.degenerate) frame.normal = vectorArea / frame.area;
+  return frame;
+}
 //! faceFrame of the triangle (a, b, c), inline for loops over a triangle mesh's faces: faceFrame's
 //! sums in faceFrame's order, so the same bits (faceFrame takes it for triangles).
 inline FaceFrame triangleFrame(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, bc = c - b, ca = a - c;
-  FaceFrame frame;
-  frame.vectorArea = 0.5 * (Vec3(0.0) + glm::cross(ab, c - a));  // from zero, as a polygon's sum is: a −0 becomes +0
-  frame.area = glm::length(frame.vectorArea);
-  frame.degenerate = !(frame.area > kDegenerateFaceRatio * ((glm::dot(ab, ab) + glm::dot(bc, bc)) + glm::dot(ca, ca)));
-  if (!frame.degenerate) frame.normal = frame.vectorArea / frame.area;
-  return frame;
+  // From zero, as a polygon's sum is: a −0 becomes +0.
+  return frameOfVectorArea(0.5 * (Vec3(0.0) + glm::cross(ab, c - a)), (glm::dot(ab, ab) + glm::dot(bc, bc)) + glm::dot(ca, ca));
 }
 
 //! Signed area of a polygon measured from a point q: Σ ½ ((p_i − q) × (p_{i+1} − q)) · n, the
