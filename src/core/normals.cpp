@@ -794,7 +794,7 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   if (!ownersKnown) ws.ownersOf = 0, ws.owner.resize(runs), window.assign(std::size_t(threads) * threads, {nF, 0});
   auto prepare = [&](unsigned t) {
     if (faceNormals)
-      for (Index f = shareStart(nF, t, threads); f < shareStart(nF, t + 1, threads); ++f) {  // inline, not faceFrame's call: the six 0.84-0.90x
+      for (Index f = shareStart(nF, t, threads); f < shareStart(nF, t + 1, threads); ++f) {  // inline: through faceFrame's call, the six took 1.08x
         const Index* v = mesh.faceVertices().data() + 3 * std::size_t(f);
         ws.faceNormals[f] = triangleFrame(mesh.position(v[0]), mesh.position(v[1]), mesh.position(v[2])).normal;
       }
