@@ -69,7 +69,10 @@ std::optional<double> degenerateOnlyAtItsSize(const SurfaceMesh& mesh, Index f) 
   const auto& P = mesh.positions();
   auto edge = [&](Index h) { return P[mesh.tipVertex(h)] - P[mesh.tailVertex(h)]; };
   double extent = 0.0;  // the largest component of an edge
-  for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) extent = std::max({extent, std::abs(edge(h).x), std::abs(edge(h).y), std::abs(edge(h).z)});
+  for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) {
+    const Vec3 e = edge(h);
+    extent = std::max({extent, std::abs(e.x), std::abs(e.y), std::abs(e.z)});
+  }
   if (!(extent > 0.0) || !std::isfinite(extent) || !faceFrame(mesh, f).degenerate) return std::nullopt;
   // By a power of two, so exactly: the edges about 1 long, nothing underflows (at most 2^1000: 2^1024
   // overflows, for subnormal edges, which then stay below 1).
