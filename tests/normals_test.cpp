@@ -1,6 +1,8 @@
 // The five vertex normals.
 #include "normals.h"
 
+#include <random>
+
 #include <gtest/gtest.h>
 
 #include "surfaces.h"
@@ -443,6 +445,57 @@ TEST(Normals, AreaWeightingAloneTellsCancellationAndDegenerateFacesAsThePerVerte
   }
   EXPECT_GT(degenerate, 0);  // both kinds among the slivers
   EXPECT_LT(degenerate, 81);
+}
+
+// Area weighting alone settles most faces' degenerate test from the vector area's 1-norm and the
+// largest coordinate of two edges, leaving the others to the squares: needles whose area ratio
+// sweeps across both the bound's edge and the test's own, in many orientations, and at sizes where
+// the bound's guard against underflow decides, must come out as the per-vertex functions
+// decide them.
+TEST(Normals, AreaWeightingAloneTellsNeedlesAtEverySizeAsThePerVertexFunctions) {
+  std::vector<std::array<Vec3, 2>> frames;  // the needle's direction and its height's
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> gauss;
+  for (int k = 0; k < 6; ++k) {
+    const Vec3 u = glm::normalize(Vec3(gauss(rng), gauss(rng), gauss(rng))), w = glm::normalize(glm::cross(u, Vec3(gauss(rng), gauss(rng), gauss(rng))));
+    frames.push_back({u, w});
+  }
+  frames.push_back({Vec3(1, 0, 0), Vec3(0, 1, 0)});  // on the axes: the 1-norms are the lengths
+  // The needle along (1, 1, 1), whose largest coordinate is 1/√3 of its length, its normal along
+  // (1, 1, −2), whose 1-norm is 1.63 times its length: the bound closest to its edge.
+  frames.push_back({glm::normalize(Vec3(1, 1, 1)), glm::normalize(Vec3(1, -1, 0))});
+  PolygonSoup s;
+  auto add = [&s](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const Index p = Index(s.positions.size());
+    s.positions.insert(s.positions.end(), {a, b, c});
+    s.addFace({p, p + 1, p + 2});
+  };
+  for (double size : {1e-160, 1e-75, 1e-71, 1e-70, 1e-69, 1e-20, 1.0, 1e20, 1e60, 1e74}) {  // coordinates within ±1e75
+    const Vec3 a = size * Vec3(0.5, 0.25, -0.75);
+    for (const auto& [along, up] : frames) {
+      // |A| = q size². Σ ℓ² is about 2 size² with a at the needle's end (degenerate below q = 2r),
+      // 6 size² with a in its middle (below 6r; there Σ ℓ² meets the bound's 18 m²). The bound
+      // settles the needles from q = 6.5r to 32r, by orientation.
+      for (double q = 0.5 * kDegenerateFaceRatio; q < 120.0 * kDegenerateFaceRatio; q *= 1.13) {
+        add(a, a + size * along, a + size * (0.3 * along + 2.0 * q * up));
+        add(a, a + size * along, a + size * (2.0 * q * up - along));
+      }
+    }
+  }
+  // Well-shaped triangles around the size where |A|² underflows (|A| near 1e-162), which then are
+  // degenerate only because they are small. (Whether one is added cannot show in the normals: every
+  // sum it could change is shorter than 1e-140, and the normalisation recomputes those exactly.)
+  for (double size = 1e-90; size < 1e-60; size *= 1.5) add(size * Vec3(1, 2, 3), size * Vec3(2, 2, 3), size * Vec3(1, 3, 4));
+  const SurfaceMesh m{s};
+  NormalsWorkspace ws;
+  std::array<VertexNormals, kSchemeCount> alone;
+  vertexNormalsInto(m, {Scheme::AreaWeighted}, ws, alone);
+  const auto& area = alone[std::size_t(Scheme::AreaWeighted)];
+  std::size_t degenerate = 0;
+  for (Index f = 0; f < m.nFaces(); ++f) degenerate += isDegenerateFace(m, f);
+  EXPECT_GT(degenerate, m.nFaces() / 10);  // both kinds
+  EXPECT_LT(degenerate, m.nFaces() / 2);
+  for (Index v = 0; v < m.nVertices(); ++v) ASSERT_EQ(area.at(v), normalAreaWeighted(m, v)) << "vertex " << v << " of face " << v / 3;
 }
 
 // The Gauss-curvature normal is the gradient of the total mean curvature Σ ½ ℓ_e φ_e (Schläfli: the
