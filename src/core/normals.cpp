@@ -366,23 +366,23 @@ constexpr bool kLengthBound = false;
 // this margin.
 constexpr double kBoundedCancellation = kCancellation * 1.000001;
 
-// Whether triangle abc, of vector area A = ½ ab × ac, is degenerate as triangleFaceTerms decides it:
-// !(|A| > r Σ ℓ²), r = kDegenerateFaceRatio. Most faces are settled without the edges' squares:
-// |A| ≥ |A|₁ / √3 and Σ ℓ² ≤ 3 (|ab|² + |ac|²) ≤ 18 m² (m the largest coordinate of ab and ac), so
-// |A|₁ > 32 r m² means "not degenerate" (18√3 < 31.2: the rest is a margin far above the roundings).
-// Above 1e-140, |A|² does not underflow (the decision is then the face code's even for the sums that
-// the normalisation recomputes anyway); with coordinates within ±1e75 (the mesh's bound) nothing
-// overflows. The other faces take the squares, and where those are within their rounding, the
-// square root (correctly rounded and monotone; 1e-290 keeps the squares clear of underflow).
-// In-process A/B of area weighting alone against the squares for every face: 0.89-0.90x on the
-// 1.3M-face icosphere and the 1M-face torus, one thread and two.
+// Whether triangle abc, of vector area A = ½ ab × ac, is degenerate as triangleFaceTerms decides it,
+// !(|A| > r Σ ℓ²) with r = kDegenerateFaceRatio, in two steps. Most faces are settled without the
+// edges' squares (clearlyNotDegenerate): |A| ≥ |A|₁ / √3 and Σ ℓ² ≤ 3 (|ab|² + |ac|²) ≤ 18 m² (m the
+// largest coordinate of ab and ac), so |A|₁ > 32 r m² means "not degenerate" (18√3 < 31.2: the rest
+// is a margin far above the roundings). Above 1e-140, |A|² does not underflow (the decision is then
+// the face code's even for the sums that the normalisation recomputes anyway); with coordinates
+// within ±1e75 (the mesh's bound) nothing overflows. The other faces take the squares, and where
+// those are within their rounding, the square root (degenerateTriangle: correctly rounded and
+// monotone; 1e-290 keeps the squares clear of underflow). In-process A/B of area weighting alone
+// against the squares for every face: 0.89-0.90x on the 1.3M-face icosphere and the 1M-face torus,
+// one thread and two.
 constexpr double kDegenerateRatio2 = kDegenerateFaceRatio * kDegenerateFaceRatio * (1.0 + 1e-12);
-[[gnu::always_inline, maybe_unused]] inline bool degenerateTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& ab, const Vec3& ac,
-                                                                    const Vec3& vectorArea, double vectorArea1Norm) {
-  const double m = std::max({std::abs(ab.x), std::abs(ab.y), std::abs(ab.z), std::abs(ac.x), std::abs(ac.y), std::abs(ac.z)});
-  if (vectorArea1Norm > std::max(32.0 * kDegenerateFaceRatio * (m * m), 1e-140)) [[likely]]
-    return false;
-  const Vec3 bc = c - b, ca = a - c;
+[[gnu::always_inline, maybe_unused]] inline bool clearlyNotDegenerate(double vectorArea1Norm, double m) {
+  return vectorArea1Norm > std::max(32.0 * kDegenerateFaceRatio * (m * m), 1e-140);
+}
+[[gnu::noinline, maybe_unused]] bool degenerateTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& vectorArea) {  // seldom called
+  const Vec3 ab = b - a, bc = c - b, ca = a - c;
   const double area2 = glm::dot(vectorArea, vectorArea), edges2 = (glm::dot(ab, ab) + glm::dot(bc, bc)) + glm::dot(ca, ca);
   if (area2 > std::max(kDegenerateRatio2 * (edges2 * edges2), 1e-290)) return false;
   return !(std::sqrt(area2) > kDegenerateFaceRatio * edges2);
@@ -402,11 +402,24 @@ template <unsigned Mask, bool FourLanes>
       const Index* v = fv + 3 * std::size_t(f);
       if (!share.touches(v)) continue;
       const Vec3 &a = P[v[0]], &b = P[v[1]], &c = P[v[2]];
-      const Vec3 ab = b - a, ac = c - a;
-      const Vec3 vectorArea = 0.5 * glm::cross(ab, ac);  // as triangleFaceTerms computes it
-      const double bound = (std::abs(vectorArea.x) + std::abs(vectorArea.y)) + std::abs(vectorArea.z);
-      const bool degenerate = degenerateTriangle(a, b, c, ab, ac, vectorArea, bound);
-      const Quad term = {vectorArea.x, vectorArea.y, vectorArea.z, bound};
+      // Face by face in four-double vectors: (x, y, z, 0). In-process A/B against the same in scalars:
+      // 0.96-0.97x on the 1.3M-face icosphere and the 1M-face torus.
+      const Quad qa = {a.x, a.y, a.z, 0.0}, qb = {b.x, b.y, b.z, 0.0}, qc = {c.x, c.y, c.z, 0.0};
+      const Quad ab = qb - qa, ac = qc - qa;
+      // ½ ab × ac as glm::cross computes it (so as triangleFaceTerms does), lane by lane: the same
+      // products and differences.
+      const Quad vectorArea = 0.5 * (__builtin_shufflevector(ab, ab, 1, 2, 0, 3) * __builtin_shufflevector(ac, ac, 2, 0, 1, 3) -
+                                     __builtin_shufflevector(ac, ac, 1, 2, 0, 3) * __builtin_shufflevector(ab, ab, 2, 0, 1, 3));
+      typedef std::int64_t Bits __attribute__((vector_size(32), aligned(8)));
+      const Bits noSign = {INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX};
+      const Quad absArea = Quad(Bits(vectorArea) & noSign), absAb = Quad(Bits(ab) & noSign), absAc = Quad(Bits(ac) & noSign);
+      const double bound = (absArea[0] + absArea[1]) + absArea[2];
+      const Quad extents = absAb > absAc ? absAb : absAc;
+      const double m = std::max({extents[0], extents[1], extents[2]});
+      bool degenerate = false;
+      if (!clearlyNotDegenerate(bound, m)) [[unlikely]]
+        degenerate = degenerateTriangle(a, b, c, Vec3(vectorArea[0], vectorArea[1], vectorArea[2]));
+      const Quad term = {vectorArea[0], vectorArea[1], vectorArea[2], bound};
       FaceTerms terms;
       terms.area = degenerate ? Quad{} : term;  // zeros added, as the blocks add them (a sum of −0 becomes +0)
       for (int corner = 0; corner < 3; ++corner) addCorner<Mask, FourLanes>(terms, corner, at(v[corner]));
