@@ -402,8 +402,9 @@ template <unsigned Mask, bool FourLanes>
       const Index* v = fv + 3 * std::size_t(f);
       if (!share.touches(v)) continue;
       const Vec3 &a = P[v[0]], &b = P[v[1]], &c = P[v[2]];
-      // Face by face in four-double vectors: (x, y, z, 0). In-process A/B against the same in scalars:
-      // 0.96-0.97x on the 1.3M-face icosphere and the 1M-face torus.
+      // Face by face in four-double vectors: (x, y, z, 0), the edges' squares out of line. In-process
+      // A/B against the same in scalars with the squares inline (faf8ada): 0.90x on the 1.3M-face
+      // icosphere and the 1M-face torus, one thread and two.
       const Quad qa = {a.x, a.y, a.z, 0.0}, qb = {b.x, b.y, b.z, 0.0}, qc = {c.x, c.y, c.z, 0.0};
       const Quad ab = qb - qa, ac = qc - qa;
       // ½ ab × ac as glm::cross computes it (so as triangleFaceTerms does), lane by lane: the same
