@@ -249,6 +249,7 @@ constexpr int slot(std::size_t s) {
 // x, y, z and length side by side: one 4-wide add per scheme (GCC/clang vector types, lowered to
 // two 2-wide adds where AVX is not available; element-wise, so the same sums).
 typedef double Quad __attribute__((vector_size(32), aligned(8)));
+typedef std::int64_t Bits __attribute__((vector_size(32), aligned(8)));  // a Quad's lanes as bits (masks, signs)
 [[gnu::always_inline]] inline void load(Quad& q, const double* d) { std::memcpy(&q, d, sizeof q); }
 
 // One face's terms, gathered from the block once for its three corners (only the fields of the
@@ -411,7 +412,6 @@ template <unsigned Mask, bool FourLanes>
       // products and differences.
       const Quad vectorArea = 0.5 * (__builtin_shufflevector(ab, ab, 1, 2, 0, 3) * __builtin_shufflevector(ac, ac, 2, 0, 1, 3) -
                                      __builtin_shufflevector(ac, ac, 1, 2, 0, 3) * __builtin_shufflevector(ab, ab, 2, 0, 1, 3));
-      typedef std::int64_t Bits __attribute__((vector_size(32), aligned(8)));
       const Bits noSign = {INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX};
       const Quad absArea = Quad(Bits(vectorArea) & noSign), absAb = Quad(Bits(ab) & noSign), absAc = Quad(Bits(ac) & noSign);
       const double bound = (absArea[0] + absArea[1]) + absArea[2];
@@ -497,7 +497,6 @@ template <unsigned Mask>
 // `bounded`: the mesh where the lengths are bounds (kLengthBound), else none.
 template <unsigned Mask>
 [[gnu::always_inline]] inline void unitVectorsOfFour(double* t, std::size_t stride, Index v, std::size_t s, const NormalsView& out, const SurfaceMesh* bounded) {
-  typedef std::int64_t Bits __attribute__((vector_size(32), aligned(8)));
   Quad q0, q1, q2, q3;
   load(q0, t), load(q1, t + stride), load(q2, t + 2 * stride), load(q3, t + 3 * stride);
   const Quad xz01 = __builtin_shufflevector(q0, q1, 0, 4, 2, 6), ym01 = __builtin_shufflevector(q0, q1, 1, 5, 3, 7);
