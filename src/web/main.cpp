@@ -212,11 +212,28 @@ std::pair<std::string, std::string> fileOpenedOf(const std::string& base) {
   return fingerprinted ? std::pair(fields[1], percentDecoded(fields[2])) : std::pair(std::string(), base.substr(std::min<std::size_t>(4, base.size())));
 }
 
-// The mesh's id as the panel shows it: a file opened from disk by its name, not its fingerprint.
+// The panel's name for the mesh: its id without the edits (a file by its name), then the edits
+// counted by kind. The id itself is the link's: every drag adds its coordinates to 17 digits, and
+// after a few drags the panel's first lines would be digits.
 std::string meshLabel() {
-  if (lab.meshId.rfind("obj:", 0) != 0) return lab.meshId;
-  const std::size_t plus = std::min(lab.meshId.find('+'), lab.meshId.size());
-  return fileOpenedOf(lab.meshId.substr(0, plus)).second + lab.meshId.substr(plus);
+  const auto parts = split(lab.meshId, '+');
+  if (parts.empty()) return lab.meshId;
+  std::string label = parts[0].rfind("obj:", 0) == 0 ? fileOpenedOf(parts[0]).second : parts[0];
+  struct Kind {
+    const char *id, *one, *many;
+    std::size_t count = 0;
+  };
+  Kind kinds[] = {{"flips", "run of random flips", "runs of random flips"},
+                  {"flip", "edge flip", "edge flips"},
+                  {"region", "region retriangulated", "regions retriangulated"},
+                  {"move", "vertex move", "vertex moves"}};
+  for (std::size_t i = 1; i < parts.size(); ++i)
+    for (Kind& kind : kinds)
+      if (parts[i].rfind(std::string(kind.id) + ":", 0) == 0) ++kind.count;
+  const char* separator = ", edited: ";
+  for (const Kind& kind : kinds)
+    if (kind.count > 0) label += separator + std::to_string(kind.count) + " " + (kind.count == 1 ? kind.one : kind.many), separator = ", ";
+  return label;
 }
 
 // Recomputes every scheme's normals of `mesh` into the app's arrays, timing the call (the panel's
@@ -1160,7 +1177,7 @@ void panel() {
   // region tool's): nothing is cut off at any UI scale.
   ImGui::PushTextWrapPos(0.0f);
   ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
-  ImGui::Text("%s: %u vertices, %u faces", meshLabel().c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
+  ImGui::Text("%s (%u vertices, %u faces)", meshLabel().c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
   ImGui::TextDisabled("six schemes: %.*f ms per recompute; a vertex move %s (normals %s); glyphs %s", lab.recomputeMs < 1.0 ? 3 : 1, lab.recomputeMs,
                       onceText(lab.moveMs).c_str(), onceText(lab.localUpdateMs).c_str(), onceText(lab.glyphMs).c_str());
   if (!lab.error.empty()) {
@@ -1632,7 +1649,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
     polygonJson = ",\"sceneQ\":[" + number(lab.sceneQ.x) + "," + number(lab.sceneQ.y) + "],\"signedAreaSum\":" + number(areas.sum) +
                   ",\"polygonArea\":" + number(areas.area);
   }
-  json = "{\"mesh\":\"" + jsonEscape(lab.meshId) + "\",\"generate\":\"" + panelShapeId() + "\",\"vertices\":" + std::to_string(lab.mesh ? lab.mesh->nVertices() : 0) +
+  json = "{\"mesh\":\"" + jsonEscape(lab.meshId) + "\",\"label\":\"" + jsonEscape(lab.mesh ? meshLabel() : std::string()) + "\",\"generate\":\"" + panelShapeId() + "\",\"vertices\":" + std::to_string(lab.mesh ? lab.mesh->nVertices() : 0) +
          ",\"faces\":" + std::to_string(lab.mesh ? lab.mesh->nFaces() : 0) + ",\"scheme\":\"" + std::string(ddg::schemeId(ddg::Scheme(lab.scheme))) +
          "\",\"wireframe\":" + (lab.wireframe ? "true" : "false") + ",\"flat\":" + (lab.flat ? "true" : "false") + ",\"glyphs\":" + (lab.glyphs ? "true" : "false") +
          ",\"heatmap\":" + (lab.heatmap ? "true" : "false") + ",\"hoverVertex\":" + (lab.hoverVertex < 0 ? std::string("null") : std::to_string(lab.hoverVertex)) +

@@ -674,6 +674,8 @@ try {
     await frames(1);
     const s = await state();
     assert.match(s.mesh, /^icosphere:2:regular:1\+flips:5:30\+flip:\d+-\d+\+region:41:2:random:\d+\+move:8:[^+:]+:[^+:]+:[^+:]+$/);
+    // The panel names the mesh without the link's digits: the edits counted by kind.
+    assert.equal(s.label, 'icosphere:2:regular:1, edited: 1 run of random flips, 1 edge flip, 1 region retriangulated, 1 vertex move');
     const normals = await normalsOf(page);
     const link = await page.evaluate(() => location.href);
     const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
@@ -721,6 +723,7 @@ try {
     await frames(1);
     const s = await state();
     assert.match(s.mesh, /^obj:[0-9a-f]{16}:my%20scan%2B1%20%232%26\.obj\+flips:3:12\+move:25:[^+]+$/);
+    assert.equal(s.label, 'my scan+1 #2&.obj, edited: 1 run of random flips, 1 vertex move');
     const normals = await normalsOf(page);
     const link = await page.evaluate(() => location.href);
     assert.ok(link.includes('#mesh=' + s.mesh + '&'), `the link does not name the file: ${link}`);
