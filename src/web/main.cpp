@@ -1128,7 +1128,8 @@ void hoverTooltip() {
       ImGui::TextColored(ImVec4(c.x, c.y, c.z, 1), "%zu %s", a + 1, std::string(ddg::schemeName(ddg::kSchemes[a])).c_str());
       ImGui::TableNextColumn();
       const auto na = lab.normals[a].at(v);
-      if (na) ImGui::Text("% .4f % .4f % .4f", na->x, na->y, na->z);
+      auto shown = [](double x) { return std::abs(x) < 5e-5 ? 0.0 : x; };  // not "-0.0000" for a component that rounds to zero
+      if (na) ImGui::Text("% .4f % .4f % .4f", shown(na->x), shown(na->y), shown(na->z));
       else ImGui::TextDisabled("undefined");
       for (std::size_t b = 0; b < ddg::kSchemeCount; ++b) {
         ImGui::TableNextColumn();
