@@ -283,6 +283,29 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   ASSERT_EQ(out[2].normal, reference[2].normal);
 }
 
+TEST(Normals, NormalsWrittenPastTheCachesAreThePassesToTheBit) {
+  // Large meshes' normals of several schemes go to memory with non-temporal stores (x86-64 with
+  // AVX2): forced here on a small mesh, they must be the same normals, on one thread and two.
+  PolygonSoup s = icosphere(6);
+  test::jitter(s, 0.002, 61);
+  const SurfaceMesh m{s};
+  const auto reference = allVertexNormals(m);
+  using S = Scheme;
+  for (unsigned threads : {1u, 2u}) {
+    NormalsWorkspace ws;
+    ws.streamNormalsAbove = 0;
+    std::array<VertexNormals, kSchemeCount> out;
+    vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, threads);
+    ASSERT_EQ(ws.threads, threadsStarted(threads));
+    for (std::size_t k = 0; k < 5; ++k) {
+      ASSERT_EQ(out[k].defined, reference[k].defined) << threads << " threads, " << schemeId(kSchemes[k]);
+      ASSERT_EQ(out[k].normal, reference[k].normal) << threads << " threads, " << schemeId(kSchemes[k]);
+    }
+    vertexNormalsInto(m, {S::EquallyWeighted}, ws, out, threads);
+    ASSERT_EQ(out[0].normal, reference[0].normal) << threads << " threads, alone";
+  }
+}
+
 TEST(Normals, TwoThreadsOnATorusLookOnlyAtTheFacesOfTheirVertices) {
   // A torus's last band of faces closes onto its first, so the first thread's vertices have faces
   // at both ends: it looks at those two runs and skips the middle, and the normals stay the pass's.

@@ -10,6 +10,9 @@
 #include <thread>
 
 #include <glm/geometric.hpp>
+#if defined(__x86_64__)
+#include <emmintrin.h>  // _mm_stream_pd, _mm_sfence (SSE2: every x86-64)
+#endif
 
 #include "angle.h"
 #include "geometry.h"
@@ -494,9 +497,11 @@ template <unsigned Mask>
   const Quad zero = {};
   for (std::size_t i = 0; i < 4; ++i) std::memcpy(t + i * stride, &zero, sizeof zero);
 }
-// `bounded`: the mesh where the lengths are bounds (kLengthBound), else none.
+// `bounded`: the mesh where the lengths are bounds (kLengthBound), else none. `stream`: the normals
+// go to memory past the caches (NormalsWorkspace::streamNormalsAbove).
 template <unsigned Mask>
-[[gnu::always_inline]] inline void unitVectorsOfFour(double* t, std::size_t stride, Index v, std::size_t s, const NormalsView& out, const SurfaceMesh* bounded) {
+[[gnu::always_inline]] inline void unitVectorsOfFour(double* t, std::size_t stride, Index v, std::size_t s, const NormalsView& out, const SurfaceMesh* bounded,
+                                                     bool stream) {
   Quad q0, q1, q2, q3;
   load(q0, t), load(q1, t + stride), load(q2, t + 2 * stride), load(q3, t + 3 * stride);
   const Quad xz01 = __builtin_shufflevector(q0, q1, 0, 4, 2, 6), ym01 = __builtin_shufflevector(q0, q1, 1, 5, 3, 7);
@@ -516,7 +521,14 @@ template <unsigned Mask>
   // load, which waits for the three stores to retire (store forwarding fails): a fifth of the
   // normalisation's samples (perf).
   double* n = &out.normal[s][v - out.first].x;
-  std::memcpy(n, &o0, sizeof o0), std::memcpy(n + 4, &o1, sizeof o1), std::memcpy(n + 8, &o2, sizeof o2);
+  if (stream && (reinterpret_cast<std::uintptr_t>(n) & 15) == 0) {
+    auto put = [](double* at, const Quad& q) {
+      _mm_stream_pd(at, __m128d(__builtin_shufflevector(q, q, 0, 1))), _mm_stream_pd(at + 2, __m128d(__builtin_shufflevector(q, q, 2, 3)));
+    };
+    put(n, o0), put(n + 4, o1), put(n + 8, o2);
+  } else {
+    std::memcpy(n, &o0, sizeof o0), std::memcpy(n + 4, &o1, sizeof o1), std::memcpy(n + 8, &o2, sizeof o2);
+  }
   typedef std::uint8_t Bytes __attribute__((vector_size(4)));
   const Bytes defined = __builtin_convertvector(unit & 1, Bytes);  // the four flags in one store
   std::memcpy(&out.defined[s][v - out.first], &defined, sizeof defined);
@@ -561,7 +573,7 @@ template <unsigned Mask>
 // faces).
 template <unsigned Mask>
 [[gnu::always_inline]] inline void normalizeSums(const SurfaceMesh& mesh, double* sums, Index first, Index vBegin, Index vEnd, unsigned asked, const NormalsView& out,
-                                                 [[maybe_unused]] bool fourLanes) {
+                                                 [[maybe_unused]] bool fourLanes, [[maybe_unused]] bool stream) {
   const SurfaceMesh* bounded = kLengthBound<Mask> && fourLanes ? &mesh : nullptr;
   Index v = vBegin;
 #if defined(__x86_64__) && !defined(__clang__)
@@ -569,9 +581,10 @@ template <unsigned Mask>
     double* total = sums + std::size_t(kStride<Mask>) * (v - first);
 #pragma GCC unroll 6
     for (std::size_t s = 0; s < kSchemeCount; ++s)
-      if ((Mask & bit(s)) && (asked & bit(s))) unitVectorsOfFour<Mask>(total + slot<Mask>(s), std::size_t(kStride<Mask>), v, s, out, bounded);
+      if ((Mask & bit(s)) && (asked & bit(s))) unitVectorsOfFour<Mask>(total + slot<Mask>(s), std::size_t(kStride<Mask>), v, s, out, bounded, stream);
       else if (Mask & bit(s)) clearFour(total + slot<Mask>(s), std::size_t(kStride<Mask>));
   }
+  if (stream) _mm_sfence();  // the streamed stores ordered before what follows (another thread reading the normals)
 #endif
   for (; v < vEnd; ++v) {
     double* total = sums + std::size_t(kStride<Mask>) * (v - first);
@@ -645,8 +658,9 @@ int strideOf(unsigned mask) { return 4 * std::popcount(dispatched(mask)); }
 NL_TARGET_CLONES void scatterTriangles(const SurfaceMesh& mesh, unsigned mask, const CornerShare& share, double* sums, const Vec3* faceNormals, bool fourLanes) {
   NL_DISPATCH(mask, scatterTriangles, mesh, share, sums, faceNormals, fourLanes)
 }
-NL_TARGET_CLONES void normalizeSums(const SurfaceMesh& mesh, unsigned mask, double* sums, Index vBegin, Index vEnd, const NormalsView& out, bool fourLanes) {
-  NL_DISPATCH(mask, normalizeSums, mesh, sums, 0, vBegin, vEnd, mask, out, fourLanes)
+NL_TARGET_CLONES void normalizeSums(const SurfaceMesh& mesh, unsigned mask, double* sums, Index vBegin, Index vEnd, const NormalsView& out, bool fourLanes,
+                                    bool stream) {
+  NL_DISPATCH(mask, normalizeSums, mesh, sums, 0, vBegin, vEnd, mask, out, fourLanes, stream)
 }
 NL_TARGET_CLONES void triangleVertexNormals(const SurfaceMesh& mesh, Index v, const NormalsView& out) { triangleVertexNormals<kAll>(mesh, v, out); }
 
@@ -875,14 +889,15 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   const NormalsView view(out, 0);
   static const bool fourLanes = fourLanesPay();
   const Vec3* faceUnitNormals = faceNormals ? ws.faceNormals.data() : nullptr;
+  const bool stream = std::size_t(nV) * sizeof(Vec3) * std::popcount(mask) > ws.streamNormalsAbove;
   onThreads(threads, [&](unsigned t) {
     if (threads == 1) {
       scatterTriangles(mesh, mask, CornerShare{0, nF}, sums, faceUnitNormals, fourLanes);
-      return normalizeSums(mesh, mask, sums, 0, nV, view, fourLanes);
+      return normalizeSums(mesh, mask, sums, 0, nV, view, fourLanes, stream);
     }
     for (const auto& span : ws.faceSpans[t])
       scatterTriangles(mesh, mask, CornerShare{span.first, span.last, span.allMine ? nullptr : ws.owner.data(), std::uint8_t(t), nV + t}, sums, faceUnitNormals, fourLanes);
-    for (const auto& [b, e] : ws.vertexSpans[t]) normalizeSums(mesh, mask, sums, b, e, view, fourLanes);
+    for (const auto& [b, e] : ws.vertexSpans[t]) normalizeSums(mesh, mask, sums, b, e, view, fourLanes, stream);
     std::fill_n(sums + stride * (nV + t), stride, 0.0);  // the sink
   });
   ws.sumsZero = true;
