@@ -129,7 +129,7 @@ inline void loadNeighbours(TriangleBlock& B, int k, const SurfaceMesh& mesh, Ind
     const Index h = 3 * f + j;
     Vec3 across(0.0);
     if (!mesh.isBoundary(h)) {
-      const Index g = mesh.face(mesh.twin(h));
+      const Index g = mesh.twin(h) / 3;  // a triangle mesh's face of halfedge h is h / 3 (not through face(): one load less a corner)
       across = faceNormals ? faceNormals[g] : faceFrame(mesh, g).normal;
     }
     B.nx[j][k] = across.x, B.ny[j][k] = across.y, B.nz[j][k] = across.z, B.across[j][k] = across == Vec3(0.0) ? 0.0 : 1.0;
@@ -448,10 +448,11 @@ template <unsigned Mask, bool FourLanes>
     int n = 0;
     for (; f < share.fEnd && n < kBlock; ++f) {
       const Index* v = fv + 3 * std::size_t(f);
-      if (share.touches(v)) face[n] = f, loadTriangle(B, n++, P[v[0]], P[v[1]], P[v[2]]);
+      if (!share.touches(v)) continue;
+      face[n] = f, loadTriangle(B, n, P[v[0]], P[v[1]], P[v[2]]);
+      if constexpr ((Mask & bit(5)) != 0) loadNeighbours(B, n, mesh, f, faceNormals);
+      ++n;
     }
-    if constexpr ((Mask & bit(5)) != 0)
-      for (int k = 0; k < n; ++k) loadNeighbours(B, k, mesh, face[k], faceNormals);
     // All kBlock lanes, a constant trip count: both compilers vectorise it without an epilogue.
     for (int k = 0; k < kBlock; ++k) triangleFaceTerms<Mask>(B, T, k);
     for (int k = 0; k < n; ++k) {
