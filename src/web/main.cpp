@@ -212,6 +212,11 @@ std::pair<std::string, std::string> fileOpenedOf(const std::string& base) {
   return fingerprinted ? std::pair(fields[1], percentDecoded(fields[2])) : std::pair(std::string(), base.substr(std::min<std::size_t>(4, base.size())));
 }
 
+// "1 face", "2 faces".
+std::string counted(std::size_t n, const char* one, const char* many = nullptr) {
+  return std::to_string(n) + " " + (n == 1 ? one : many ? many : std::string(one) + "s");
+}
+
 // The panel's name for the mesh: its id without the edits (a file by its name), then the edits
 // counted by kind. The id itself is the link's: every drag adds its coordinates to 17 digits, and
 // after a few drags the panel's first lines would be digits.
@@ -232,7 +237,7 @@ std::string meshLabel() {
       if (parts[i].rfind(std::string(kind.id) + ":", 0) == 0) ++kind.count;
   const char* separator = ", edited: ";
   for (const Kind& kind : kinds)
-    if (kind.count > 0) label += separator + std::to_string(kind.count) + " " + (kind.count == 1 ? kind.one : kind.many), separator = ", ";
+    if (kind.count > 0) label += separator + counted(kind.count, kind.one, kind.many), separator = ", ";
   return label;
 }
 
@@ -803,7 +808,7 @@ std::optional<TriangleEdit> randomFlipsOf(const ddg::SurfaceMesh& mesh, std::uin
   }
   ddg::PolygonSoup soup = mesh.soup();
   flipped = ddg::flipRandomEdges(soup, seed, count, &mesh);
-  return TriangleEdit{std::move(soup), std::to_string(flipped) + " edges flipped", "flips:" + std::to_string(seed) + ":" + std::to_string(count)};
+  return TriangleEdit{std::move(soup), counted(flipped, "edge") + " flipped", "flips:" + std::to_string(seed) + ":" + std::to_string(count)};
 }
 
 // The edge of vertices a and b (0-based) of `mesh` flipped; none where it cannot flip (said in the panel).
@@ -828,7 +833,7 @@ TriangleEdit regionRetriangulationOf(const ddg::SurfaceMesh& mesh, Index face, i
   const bool delaunay = how == ddg::RegionTriangulation::Delaunay;
   return TriangleEdit{std::move(soup),
                       std::to_string(region.size()) + " faces around face " + std::to_string(face + 1) + " retriangulated (" + (delaunay ? "Delaunay" : "random") +
-                          "): " + std::to_string(report.polygonsSplit) + " polygons split, " + std::to_string(report.flips) + " edges flipped",
+                          "): " + counted(report.polygonsSplit, "polygon") + " split, " + counted(report.flips, "edge") + " flipped",
                       "region:" + std::to_string(face + 1) + ":" + std::to_string(rings) + ":" + (delaunay ? "delaunay" : "random") + ":" + std::to_string(seed)};
 }
 
@@ -1115,7 +1120,7 @@ void hoverTooltip() {
   if (lab.hoverVertex < 0 || ImGui::GetIO().WantCaptureMouse) return;
   const Index v = Index(lab.hoverVertex);
   ImGui::BeginTooltip();
-  ImGui::Text("vertex %u  (%u faces%s)", v, unsigned(lab.mesh->vertexDegree(v)), lab.mesh->isBoundaryVertex(v) ? ", boundary" : "");
+  ImGui::Text("vertex %u  (%s%s)", v, counted(lab.mesh->vertexDegree(v), "face").c_str(), lab.mesh->isBoundaryVertex(v) ? ", boundary" : "");
   if (ImGui::BeginTable("hover", 2 + int(ddg::kSchemeCount), ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
     ImGui::TableSetupColumn("scheme");
     ImGui::TableSetupColumn("normal");
@@ -1178,7 +1183,7 @@ void panel() {
   // region tool's): nothing is cut off at any UI scale.
   ImGui::PushTextWrapPos(0.0f);
   ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
-  ImGui::Text("%s (%u vertices, %u faces)", meshLabel().c_str(), lab.mesh->nVertices(), lab.mesh->nFaces());
+  ImGui::Text("%s (%s, %s)", meshLabel().c_str(), counted(lab.mesh->nVertices(), "vertex", "vertices").c_str(), counted(lab.mesh->nFaces(), "face").c_str());
   ImGui::TextDisabled("six schemes: %.*f ms per recompute; a vertex move %s (normals %s); glyphs %s", lab.recomputeMs < 1.0 ? 3 : 1, lab.recomputeMs,
                       onceText(lab.moveMs).c_str(), onceText(lab.localUpdateMs).c_str(), onceText(lab.glyphMs).c_str());
   if (!lab.error.empty()) {
