@@ -237,27 +237,34 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   using S = Scheme;
   NormalsWorkspace ws;
   std::array<VertexNormals, kSchemeCount> out;
-  for (unsigned threads : {1u, 2u}) {
+  // And with the normals written past the caches (non-temporal stores, x86-64 with AVX2: large
+  // meshes' normals of several schemes), forced here: the same normals.
+  const std::size_t streamAbove = ws.streamNormalsAbove;
+  for (unsigned run = 0; run < 4; ++run) {
+    const unsigned threads = 1 + run % 2;
+    ws.streamNormalsAbove = run < 2 ? streamAbove : 0;
+    const std::string how = std::to_string(threads) + (run < 2 ? " threads, " : " threads, streamed, ");
     // The five of the homework, then a subset without code of its own (computed with all schemes).
     vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, threads);
     ASSERT_EQ(ws.threads, threadsStarted(threads));  // the threads did start
     for (std::size_t k = 0; k < 5; ++k) {
-      ASSERT_EQ(out[k].defined, reference[k].defined);
-      ASSERT_EQ(out[k].normal, reference[k].normal) << threads << " threads, " << schemeId(kSchemes[k]);
+      ASSERT_EQ(out[k].defined, reference[k].defined) << how << schemeId(kSchemes[k]);
+      ASSERT_EQ(out[k].normal, reference[k].normal) << how << schemeId(kSchemes[k]);
     }
     std::array<VertexNormals, kSchemeCount> pair;
     vertexNormalsInto(m, {S::AngleWeighted, S::GaussCurvature}, ws, pair, threads);
     EXPECT_TRUE(pair[0].normal.empty());  // not asked, not written
     for (std::size_t k : {std::size_t(2), std::size_t(5)}) {
       ASSERT_EQ(pair[k].defined, reference[k].defined);
-      ASSERT_EQ(pair[k].normal, reference[k].normal) << threads << " threads, " << schemeId(kSchemes[k]);
+      ASSERT_EQ(pair[k].normal, reference[k].normal) << how << schemeId(kSchemes[k]);
     }
     for (std::size_t k : {std::size_t(0), std::size_t(1), std::size_t(4)}) {  // one cheap scheme alone (area and sphere face by face in WebAssembly)
       std::array<VertexNormals, kSchemeCount> one;
       vertexNormalsInto(m, {kSchemes[k]}, ws, one, threads);
-      ASSERT_EQ(one[k].normal, reference[k].normal) << threads << " threads, " << schemeId(kSchemes[k]);
+      ASSERT_EQ(one[k].normal, reference[k].normal) << how << schemeId(kSchemes[k]);
     }
   }
+  ws.streamNormalsAbove = streamAbove;
   // Vertices numbered at random, and two isolated ones: most faces now have corners of both threads'
   // vertices, and are computed by both.
   std::vector<Index> to;
@@ -281,29 +288,6 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   ws.sumsZero = false;
   vertexNormalsInto(m, {S::AngleWeighted}, ws, out, 1);
   ASSERT_EQ(out[2].normal, reference[2].normal);
-}
-
-TEST(Normals, NormalsWrittenPastTheCachesAreThePassesToTheBit) {
-  // Large meshes' normals of several schemes go to memory with non-temporal stores (x86-64 with
-  // AVX2): forced here on a small mesh, they must be the same normals, on one thread and two.
-  PolygonSoup s = icosphere(6);
-  test::jitter(s, 0.002, 61);
-  const SurfaceMesh m{s};
-  const auto reference = allVertexNormals(m);
-  using S = Scheme;
-  for (unsigned threads : {1u, 2u}) {
-    NormalsWorkspace ws;
-    ws.streamNormalsAbove = 0;
-    std::array<VertexNormals, kSchemeCount> out;
-    vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, threads);
-    ASSERT_EQ(ws.threads, threadsStarted(threads));
-    for (std::size_t k = 0; k < 5; ++k) {
-      ASSERT_EQ(out[k].defined, reference[k].defined) << threads << " threads, " << schemeId(kSchemes[k]);
-      ASSERT_EQ(out[k].normal, reference[k].normal) << threads << " threads, " << schemeId(kSchemes[k]);
-    }
-    vertexNormalsInto(m, {S::EquallyWeighted}, ws, out, threads);
-    ASSERT_EQ(out[0].normal, reference[0].normal) << threads << " threads, alone";
-  }
 }
 
 TEST(Normals, TwoThreadsOnATorusLookOnlyAtTheFacesOfTheirVertices) {
