@@ -132,6 +132,13 @@
       return p ? JSON.parse(Module.UTF8ToString(p)) : null;
     },
     loadShape: (id) => Module.ccall('nl_load_shape', 'number', ['string'], [id]) === 1,
+    // Runs the convergence study of the panel's shape and tessellation (the panel's button):
+    // {shape, tessellation, levels: [{resolution, vertices, faces, h, rms: {scheme: degrees|null}}],
+    // order: {scheme: order|null}}, or null out of memory.
+    study: () => {
+      const p = Module._nl_study();
+      return p ? JSON.parse(Module.UTF8ToString(p)) : null;
+    },
     loadObj: (text, name = 'pasted.obj') => loadBytes(new TextEncoder().encode(text), name),
     loadFile,
     loadShipped,

@@ -34,6 +34,7 @@
 #include "ray_cast.h"
 #include "renderer.h"
 #include "shapes.h"
+#include "study.h"
 #include "surfaces.h"
 #include "tessellation.h"
 
@@ -65,6 +66,8 @@ struct Lab {
   std::array<ddg::VertexNormals, ddg::kSchemeCount> normals;
   ddg::NormalsWorkspace workspace;
   std::optional<ddg::VertexNormals> exact;  // procedural shapes whose true normal is known
+  std::optional<ddg::Study> study;          // the last convergence study the panel ran
+  bool studyJustRun = false;                // the panel then opens its section and scrolls to it
 
   int scheme = int(ddg::Scheme::AngleWeighted);
   bool wireframe = true, flat = false, glyphs = false, allGlyphs = false, heatmap = false;
@@ -451,11 +454,24 @@ bool loadProcedural(const std::string& id) {
 }
 
 // The procedural id the panel's shape controls make (what Generate loads).
-std::string panelShapeId() {
+// The panel's shape and its tessellation.
+std::pair<std::string_view, ddg::Tessellation> panelShape() {
   const std::string_view kind = ddg::kShapeIds[std::size_t(lab.shapeKind)];
   const auto tessellations = ddg::tessellationsOf(kind);
-  const ddg::Tessellation t = tessellations[std::size_t(std::clamp(lab.tessellation, 0, int(tessellations.size()) - 1))];
+  return {kind, tessellations[std::size_t(std::clamp(lab.tessellation, 0, int(tessellations.size()) - 1))]};
+}
+std::string panelShapeId() {
+  const auto [kind, t] = panelShape();
   return proceduralId(kind, lab.resolution, t, std::uint64_t(std::max(0, lab.seed)), lab.quads);
+}
+
+// The convergence study of the panel's shape and tessellation (as `normals-lab study` runs it:
+// triangles, five levels, the resolution doubling from half the shape's default), kept for the panel.
+bool runStudy() {
+  const auto [kind, t] = panelShape();
+  return lab.studyJustRun = unlessOutOfMemory("for the convergence study", [&, kind = kind, t = t] {
+    lab.study = ddg::convergenceStudy(kind, t, 5, std::uint64_t(std::max(0, lab.seed)));
+  });
 }
 
 const ddg::VertexNormals& heatNormals(int which) { return which == kExact ? *lab.exact : lab.normals[std::size_t(which)]; }
@@ -1170,6 +1186,74 @@ void colorBar() {
   ImGui::TextUnformatted(end);
 }
 
+// A scheme's error at one level of a study as the panel writes it: "n/a" where no vertex was
+// compared, "exact" below rounding (ddg::kExactDegrees).
+std::string studyError(const ddg::AngleStatistics& e) {
+  if (e.count == 0) return "n/a";
+  if (!(e.rms > ddg::kExactDegrees)) return "exact";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g°", e.rms);
+  return text;
+}
+
+// The study's table (each scheme's error at the coarsest and the finest level, and its order) and
+// a log-log plot of every scheme's error against h, in the schemes' colours.
+void studyTable(const ddg::Study& study) {
+  const auto& coarse = study.levels.front();
+  const auto& fine = study.levels.back();
+  ImGui::Text("%s, %s: %u to %u vertices", study.shape.c_str(), std::string(ddg::tessellationId(study.tessellation)).c_str(), coarse.vertices, fine.vertices);
+  ImGui::PushTextWrapPos(-1.0f);  // the panel wraps text at its edge; in the table's columns that would wrap every name
+  if (ImGui::BeginTable("study", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+    ImGui::TableSetupColumn("scheme");
+    ImGui::TableSetupColumn("coarsest");
+    ImGui::TableSetupColumn("finest");
+    ImGui::TableSetupColumn("order");
+    ImGui::TableHeadersRow();
+    for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      const glm::vec3 c = kSchemeColors[s];
+      ImGui::TextColored(ImVec4(c.x, c.y, c.z, 1), "%s", std::string(ddg::schemeName(ddg::kSchemes[s])).c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(studyError(coarse.error[s]).c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(studyError(fine.error[s]).c_str());
+      ImGui::TableNextColumn();
+      if (std::isfinite(study.order[s])) ImGui::Text("%.2f", study.order[s]);
+      else ImGui::TextDisabled("-");  // fewer than three levels above rounding
+    }
+    ImGui::EndTable();
+  }
+  ImGui::PopTextWrapPos();
+  // log RMS against log h over the levels above rounding; the axes' ends labelled.
+  double hLo = INFINITY, hHi = -INFINITY, eLo = INFINITY, eHi = -INFINITY;
+  for (const auto& level : study.levels)
+    for (const auto& e : level.error)
+      if (e.count > 0 && e.rms > ddg::kExactDegrees)
+        hLo = std::min(hLo, level.meanEdge), hHi = std::max(hHi, level.meanEdge), eLo = std::min(eLo, e.rms), eHi = std::max(eHi, e.rms);
+  if (!(hHi > hLo) || !(eHi > eLo)) return;
+  const float k = uiPixels();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x, h = 140.0f * k, margin = 4.0f * k;
+  dl->AddRect(p, ImVec2(p.x + w, p.y + h), ImGui::GetColorU32(ImGuiCol_Border));
+  auto at = [&](double edge, double rms) {
+    const double x = std::log(edge / hLo) / std::log(hHi / hLo), y = std::log(rms / eLo) / std::log(eHi / eLo);
+    return ImVec2(p.x + margin + float(x) * (w - 2 * margin), p.y + h - margin - float(y) * (h - 2 * margin));
+  };
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+    const glm::vec3 c = kSchemeColors[s];
+    const ImU32 colour = ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, 1));
+    std::vector<ImVec2> line;
+    for (const auto& level : study.levels)
+      if (level.error[s].count > 0 && level.error[s].rms > ddg::kExactDegrees) line.push_back(at(level.meanEdge, level.error[s].rms));
+    if (line.size() >= 2) dl->AddPolyline(line.data(), int(line.size()), colour, 0, 2.0f * k);
+    for (const ImVec2& q : line) dl->AddCircleFilled(q, 2.5f * k, colour);
+  }
+  ImGui::Dummy(ImVec2(w, h));
+  ImGui::TextDisabled("h %.3g to %.3g (log), RMS %.3g° to %.3g° (log)", hLo, hHi, eLo, eHi);
+}
+
 void panel() {
   // Layout sizes follow the UI scale (projector setting × device pixel ratio), as the font does.
   const float k = uiPixels();
@@ -1352,6 +1436,17 @@ void panel() {
     if (!lab.flipReport.empty()) ImGui::TextUnformatted(lab.flipReport.c_str());
   }
 
+  if (lab.studyJustRun) ImGui::SetNextItemOpen(true);
+  if (ImGui::CollapsingHeader("Convergence under refinement")) {
+    ImGui::TextWrapped("The shape above with its tessellation, refined five times (the resolution doubling from half its "
+                       "default): each scheme's RMS angle to the exact normal at interior vertices, and the order fitted to "
+                       "log error against log h (order 2: the error falls fourfold as h halves). Mean and Gauss curvature are "
+                       "compared with sign(H) N and sign(K) N, where |H| and |K| are at least a tenth of their largest.");
+    if (ImGui::Button("run the study")) runStudy();
+    if (lab.study) studyTable(*lab.study);
+    if (lab.studyJustRun) ImGui::SetScrollHereY(1.0f), lab.studyJustRun = false;
+  }
+
   if (ImGui::CollapsingHeader("View")) {
     if (ImGui::SliderFloat("UI scale (projector)", &lab.uiScale, 0.75f, 3.0f, "%.2f")) {}
     ImGui::TextDisabled("left-drag orbit, right/shift-drag pan, wheel zoom");
@@ -1480,6 +1575,23 @@ std::string jsonEscape(const std::string& s) {
 }
 
 }  // namespace
+
+// The last study as JSON: {shape, tessellation, levels: [{resolution, vertices, faces, h, rms:
+// {scheme: degrees or null where no vertex was compared}}], order: {scheme: fitted order or null}}.
+std::string studyJson(const ddg::Study& study) {
+  auto schemes = [](auto value) {
+    std::string out = "{";
+    for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) out += (s ? ",\"" : "\"") + std::string(ddg::schemeId(ddg::kSchemes[s])) + "\":" + value(s);
+    return out + "}";
+  };
+  std::string levels;
+  for (const auto& level : study.levels)
+    levels += (levels.empty() ? "{" : ",{") + std::string("\"resolution\":") + std::to_string(level.resolution) + ",\"vertices\":" + std::to_string(level.vertices) +
+              ",\"faces\":" + std::to_string(level.faces) + ",\"h\":" + number(level.meanEdge) + ",\"rms\":" +
+              schemes([&](std::size_t s) { return level.error[s].count > 0 ? number(level.error[s].rms) : std::string("null"); }) + "}";
+  return "{\"shape\":\"" + jsonEscape(study.shape) + "\",\"tessellation\":\"" + std::string(ddg::tessellationId(study.tessellation)) + "\",\"levels\":[" + levels +
+         "],\"order\":" + schemes([&](std::size_t s) { return std::isfinite(study.order[s]) ? number(study.order[s]) : std::string("null"); }) + "}";
+}
 
 extern "C" {
 
@@ -1639,6 +1751,14 @@ EMSCRIPTEN_KEEPALIVE const double* nl_scene_q_screen() {
   if (lab.mesh && polygonScene())
     if (const auto p = project(sceneQPoint())) out[0] = p->x, out[1] = p->y, out[2] = 1.0;
   return out;
+}
+
+//! Runs the convergence study of the panel's shape and tessellation (as its button does): the
+//! study as JSON (studyJson), or null out of memory.
+EMSCRIPTEN_KEEPALIVE const char* nl_study() {
+  static std::string json;
+  if (!runStudy() || !unlessOutOfMemory("for the convergence study", [] { json = studyJson(*lab.study); })) return nullptr;
+  return json.c_str();
 }
 
 //! The state that matters, as JSON.

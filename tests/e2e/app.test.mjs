@@ -842,6 +842,27 @@ try {
     assert.equal(await page.evaluate(() => window.normalsLab.retriangulateRegion(1e6)), null);
   });
 
+  await check('the convergence study of the panel\'s shape: equal weighting first order on a random-flip cylinder, angle weighting exact; second order on a regular torus', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cylinder:8:random-flips:1')));
+    const flips = await page.evaluate(() => window.normalsLab.study());
+    assert.deepEqual([flips.shape, flips.tessellation, flips.levels.length], ['cylinder', 'random-flips', 5]);
+    for (let l = 1; l < flips.levels.length; l++) {
+      const [a, b] = [flips.levels[l - 1], flips.levels[l]];
+      assert.equal(b.resolution, 2 * a.resolution, 'the resolution doubles');
+      assert.ok(b.h < a.h && b.vertices > a.vertices, `level ${l} is not finer`);
+    }
+    const equally = flips.order['equally-weighted'];
+    assert.ok(equally > 0.5 && equally < 1.5, `equally weighted order ${equally}, not first`);
+    assert.ok(flips.levels.every((level) => level.rms['angle-weighted'] < 1e-9), 'angle weighting is not exact on the cylinder');
+    assert.equal(flips.order['angle-weighted'], null, 'no order where every level is exact');
+    await shot('convergence-study');
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('torus:8:regular:1')));
+    const regular = await page.evaluate(() => window.normalsLab.study());
+    assert.deepEqual([regular.shape, regular.tessellation], ['torus', 'regular']);
+    for (const s of ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature'])
+      assert.ok(regular.order[s] > 1.5, `${s}: order ${regular.order[s]} on the regular torus`);
+  });
+
   await check('high-DPI screens and window resizes get a canvas of device pixels', async () => {
     const hidpi = await browser.newPage({ viewport: { width: 800, height: 600 }, deviceScaleFactor: 2 });
     hidpi.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
