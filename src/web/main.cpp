@@ -1438,8 +1438,8 @@ void panel() {
 
   if (lab.studyJustRun) ImGui::SetNextItemOpen(true);
   if (ImGui::CollapsingHeader("Convergence under refinement")) {
-    ImGui::TextWrapped("The shape above with its tessellation, refined five times (the resolution doubling from half its "
-                       "default): each scheme's RMS angle to the exact normal at interior vertices, and the order fitted to "
+    ImGui::TextWrapped("The shape above with its tessellation, in triangles, refined five times (the resolution doubling from "
+                       "half its default): each scheme's RMS angle to the exact normal at interior vertices, and the order fitted to "
                        "log error against log h (order 2: the error falls fourfold as h halves). Mean and Gauss curvature are "
                        "compared with sign(H) N and sign(K) N, where |H| and |K| are at least a tenth of their largest.");
     if (ImGui::Button("run the study")) runStudy();
