@@ -49,7 +49,7 @@ Study convergenceStudy(std::string_view shape, Tessellation t, int levels, std::
     int count = 0;
     for (const StudyLevel& level : study.levels) {
       const AngleStatistics& e = level.error[s];
-      if (e.count == 0 || !(e.rms > kExactDegrees)) continue;
+      if (!aboveRounding(e)) continue;
       const double x = std::log(level.meanEdge), y = std::log(e.rms);
       sx += x, sy += y, sxx += x * x, sxy += x * y, ++count;
     }

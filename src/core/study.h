@@ -40,5 +40,7 @@ Study convergenceStudy(std::string_view shape, Tessellation t, int levels = 5, s
 
 //! RMS errors below this (degrees) count as exact: rounding, not discretization.
 inline constexpr double kExactDegrees = 1e-9;
+//! Whether a level's error says something of convergence: some vertex compared, the error above rounding.
+inline bool aboveRounding(const AngleStatistics& e) { return e.count > 0 && e.rms > kExactDegrees; }
 
 }  // namespace ddg

@@ -46,6 +46,8 @@ using ddg::Vec3;
 // Okabe–Ito colours, distinguishable with every common colour-vision deficiency; kSchemes order.
 const glm::vec3 kSchemeColors[ddg::kSchemeCount] = {{0.902f, 0.624f, 0.0f}, {0.337f, 0.706f, 0.914f}, {0.0f, 0.620f, 0.451f},
                                                     {0.835f, 0.369f, 0.0f}, {0.800f, 0.475f, 0.655f}, {0.0f, 0.447f, 0.698f}};
+// Scheme s's colour for the panel's widgets.
+ImVec4 schemeColor(std::size_t s) { return ImVec4(kSchemeColors[s].x, kSchemeColors[s].y, kSchemeColors[s].z, 1.0f); }
 constexpr int kExact = int(ddg::kSchemeCount);  // heatmap comparison against the exact normal
 
 // The glyph length, in mean edge lengths: the slider's range and the default (which links omit).
@@ -1145,8 +1147,7 @@ void hoverTooltip() {
     for (std::size_t a = 0; a < ddg::kSchemeCount; ++a) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      const glm::vec3 c = kSchemeColors[a];
-      ImGui::TextColored(ImVec4(c.x, c.y, c.z, 1), "%zu %s", a + 1, std::string(ddg::schemeName(ddg::kSchemes[a])).c_str());
+      ImGui::TextColored(schemeColor(a), "%zu %s", a + 1, std::string(ddg::schemeName(ddg::kSchemes[a])).c_str());
       ImGui::TableNextColumn();
       const auto na = lab.normals[a].at(v);
       auto shown = [](double x) { return std::abs(x) < 5e-5 ? 0.0 : x; };  // not "-0.0000" for a component that rounds to zero
@@ -1190,7 +1191,7 @@ void colorBar() {
 // compared, "exact" below rounding (ddg::kExactDegrees).
 std::string studyError(const ddg::AngleStatistics& e) {
   if (e.count == 0) return "n/a";
-  if (!(e.rms > ddg::kExactDegrees)) return "exact";
+  if (!ddg::aboveRounding(e)) return "exact";
   char text[32];
   std::snprintf(text, sizeof text, "%.3g°", e.rms);
   return text;
@@ -1212,8 +1213,7 @@ void studyTable(const ddg::Study& study) {
     for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      const glm::vec3 c = kSchemeColors[s];
-      ImGui::TextColored(ImVec4(c.x, c.y, c.z, 1), "%s", std::string(ddg::schemeName(ddg::kSchemes[s])).c_str());
+      ImGui::TextColored(schemeColor(s), "%s", std::string(ddg::schemeName(ddg::kSchemes[s])).c_str());
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(studyError(coarse.error[s]).c_str());
       ImGui::TableNextColumn();
@@ -1229,7 +1229,7 @@ void studyTable(const ddg::Study& study) {
   double hLo = INFINITY, hHi = -INFINITY, eLo = INFINITY, eHi = -INFINITY;
   for (const auto& level : study.levels)
     for (const auto& e : level.error)
-      if (e.count > 0 && e.rms > ddg::kExactDegrees)
+      if (ddg::aboveRounding(e))
         hLo = std::min(hLo, level.meanEdge), hHi = std::max(hHi, level.meanEdge), eLo = std::min(eLo, e.rms), eHi = std::max(eHi, e.rms);
   if (!(hHi > hLo) || !(eHi > eLo)) return;
   const float k = uiPixels();
@@ -1242,11 +1242,10 @@ void studyTable(const ddg::Study& study) {
     return ImVec2(p.x + margin + float(x) * (w - 2 * margin), p.y + h - margin - float(y) * (h - 2 * margin));
   };
   for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
-    const glm::vec3 c = kSchemeColors[s];
-    const ImU32 colour = ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, 1));
+    const ImU32 colour = ImGui::ColorConvertFloat4ToU32(schemeColor(s));
     std::vector<ImVec2> line;
     for (const auto& level : study.levels)
-      if (level.error[s].count > 0 && level.error[s].rms > ddg::kExactDegrees) line.push_back(at(level.meanEdge, level.error[s].rms));
+      if (ddg::aboveRounding(level.error[s])) line.push_back(at(level.meanEdge, level.error[s].rms));
     if (line.size() >= 2) dl->AddPolyline(line.data(), int(line.size()), colour, 0, 2.0f * k);
     for (const ImVec2& q : line) dl->AddCircleFilled(q, 2.5f * k, colour);
   }
@@ -1327,12 +1326,11 @@ void panel() {
 
   if (ImGui::CollapsingHeader("Normals", ImGuiTreeNodeFlags_DefaultOpen)) {
     for (int s = 0; s < int(ddg::kSchemeCount); ++s) {
-      const glm::vec3 c = kSchemeColors[s];
       // The swatch is the glyph legend: each scheme's glyphs are drawn in its colour.
-      ImGui::ColorButton(("##swatch" + std::to_string(s)).c_str(), ImVec4(c.x, c.y, c.z, 1), ImGuiColorEditFlags_NoTooltip,
+      ImGui::ColorButton(("##swatch" + std::to_string(s)).c_str(), schemeColor(std::size_t(s)), ImGuiColorEditFlags_NoTooltip,
                          ImVec2(ImGui::GetFrameHeight(), ImGui::GetFrameHeight()));
       ImGui::SameLine();
-      ImGui::PushStyleColor(ImGuiCol_CheckMark, ImVec4(c.x, c.y, c.z, 1));
+      ImGui::PushStyleColor(ImGuiCol_CheckMark, schemeColor(std::size_t(s)));
       char label[64];
       std::snprintf(label, sizeof label, "%d  %s", s + 1, std::string(ddg::schemeName(ddg::kSchemes[std::size_t(s)])).c_str());
       if (ImGui::RadioButton(label, lab.scheme == s)) selectScheme(s);
@@ -1557,11 +1555,17 @@ std::string number(double x) {
 }
 std::string vec(const Vec3& v) { return "[" + number(v.x) + "," + number(v.y) + "," + number(v.z) + "]"; }
 
+// {"scheme": value(s), ...} over every scheme, value(s) a JSON value.
+template <class F>
+std::string perScheme(F&& value) {
+  std::string out = "{";
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) out += (s ? ",\"" : "\"") + std::string(ddg::schemeId(ddg::kSchemes[s])) + "\":" + value(s);
+  return out + "}";
+}
+
 // The last retriangulation's largest normal movement per scheme, as {"scheme": degrees, ...}.
 std::string moved() {
-  std::string out = "{";
-  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) out += (s ? ",\"" : "\"") + std::string(ddg::schemeId(ddg::kSchemes[s])) + "\":" + number(lab.movedMax[s]);
-  return out + "}";
+  return perScheme([](std::size_t s) { return number(lab.movedMax[s]); });
 }
 
 std::string jsonEscape(const std::string& s) {
@@ -1579,18 +1583,13 @@ std::string jsonEscape(const std::string& s) {
 // The last study as JSON: {shape, tessellation, levels: [{resolution, vertices, faces, h, rms:
 // {scheme: degrees or null where no vertex was compared}}], order: {scheme: fitted order or null}}.
 std::string studyJson(const ddg::Study& study) {
-  auto schemes = [](auto value) {
-    std::string out = "{";
-    for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) out += (s ? ",\"" : "\"") + std::string(ddg::schemeId(ddg::kSchemes[s])) + "\":" + value(s);
-    return out + "}";
-  };
   std::string levels;
   for (const auto& level : study.levels)
     levels += (levels.empty() ? "{" : ",{") + std::string("\"resolution\":") + std::to_string(level.resolution) + ",\"vertices\":" + std::to_string(level.vertices) +
               ",\"faces\":" + std::to_string(level.faces) + ",\"h\":" + number(level.meanEdge) + ",\"rms\":" +
-              schemes([&](std::size_t s) { return level.error[s].count > 0 ? number(level.error[s].rms) : std::string("null"); }) + "}";
+              perScheme([&](std::size_t s) { return level.error[s].count > 0 ? number(level.error[s].rms) : std::string("null"); }) + "}";
   return "{\"shape\":\"" + jsonEscape(study.shape) + "\",\"tessellation\":\"" + std::string(ddg::tessellationId(study.tessellation)) + "\",\"levels\":[" + levels +
-         "],\"order\":" + schemes([&](std::size_t s) { return std::isfinite(study.order[s]) ? number(study.order[s]) : std::string("null"); }) + "}";
+         "],\"order\":" + perScheme([&](std::size_t s) { return std::isfinite(study.order[s]) ? number(study.order[s]) : std::string("null"); }) + "}";
 }
 
 extern "C" {
