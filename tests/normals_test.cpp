@@ -1,7 +1,6 @@
 // The five vertex normals.
 #include "normals.h"
 
-#include <random>
 
 #include <gtest/gtest.h>
 
@@ -97,9 +96,11 @@ TEST(Normals, MeanCurvatureIsUndefinedOnTheInteriorOfAFlatGrid) {
   for (bool quads : {false, true}) {
     PolygonSoup s = gridPlane(6, 6, quads, Diagonals::Random, 8);
     // Move vertices within the plane only: still flat, no longer regular.
-    std::mt19937_64 rng(3);
-    std::uniform_real_distribution<double> u(-0.03, 0.03);
-    for (Vec3& p : s.positions) p += Vec3(u(rng), u(rng), 0);
+    Random rng(3);  // the same grid on every platform (std's distributions differ between libstdc++ and libc++)
+    for (Vec3& p : s.positions) {
+      const double dx = rng.uniform(-0.03, 0.03), dy = rng.uniform(-0.03, 0.03);  // in this order (call arguments are unsequenced)
+      p += Vec3(dx, dy, 0);
+    }
     const SurfaceMesh m{s};
     const VertexNormals h = vertexNormals(m, Scheme::MeanCurvature);
     const VertexNormals a = vertexNormals(m, Scheme::AngleWeighted);
@@ -461,10 +462,13 @@ TEST(Normals, AreaWeightingAloneTellsCancellationAndDegenerateFacesAsThePerVerte
 // decide them.
 TEST(Normals, AreaWeightingAloneTellsNeedlesAtEverySizeAsThePerVertexFunctions) {
   std::vector<std::array<Vec3, 2>> frames;  // the needle's direction and its height's
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> gauss;
+  Random rng(11);  // the same needles on every platform (std's distributions differ between libstdc++ and libc++)
+  auto direction = [&rng] {
+    const double x = rng.uniform(-1.0, 1.0), y = rng.uniform(-1.0, 1.0), z = rng.uniform(-1.0, 1.0);  // in this order (call arguments are unsequenced)
+    return Vec3(x, y, z);
+  };
   for (int k = 0; k < 6; ++k) {
-    const Vec3 u = glm::normalize(Vec3(gauss(rng), gauss(rng), gauss(rng))), w = glm::normalize(glm::cross(u, Vec3(gauss(rng), gauss(rng), gauss(rng))));
+    const Vec3 u = glm::normalize(direction()), w = glm::normalize(glm::cross(u, direction()));
     frames.push_back({u, w});
   }
   frames.push_back({Vec3(1, 0, 0), Vec3(0, 1, 0)});  // on the axes: the 1-norms are the lengths
