@@ -66,10 +66,9 @@ TEST(Geometry, CotanOppositeAHalfedge) {
 }
 
 TEST(Geometry, TriangleAreaGradientIsHalfTheRotatedOppositeEdge) {
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-1, 1);
+  Random rng(7);  // the same triangles on every platform (std's distributions differ between libstdc++ and libc++)
   for (int trial = 0; trial < 50; ++trial) {
-    const Vec3 p(u(rng), u(rng), u(rng)), a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng));
+    const Vec3 p = test::uniformVector(rng, -1.0, 1.0), a = test::uniformVector(rng, -1.0, 1.0), b = test::uniformVector(rng, -1.0, 1.0);
     const Vec3 g = triangleAreaGradient(p, a, b);
     // Perpendicular to the opposite edge, in the plane, pointing toward p, of length |ab| / 2.
     const Vec3 n = glm::normalize(glm::cross(a - p, b - p));
@@ -95,7 +94,7 @@ TEST(Geometry, LocalAreaAndVolumeCarryAllOfTheChangeAndTheirFiniteDifferencesMat
   Random rng(37);
   for (int trial = 0; trial < 20; ++trial) {
     const Index v = Index(rng.next() % m.nVertices());
-    const Vec3 p = m.position(v), q = p + Vec3(rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05));
+    const Vec3 p = m.position(v), q = p + test::uniformVector(rng, -0.05, 0.05);
     const double area = totalArea(m), volume = enclosedVolume(m);
     const double dArea = areaAround(m, v, q) - areaAround(m, v, p), dVolume = volumeAround(m, v, q) - volumeAround(m, v, p);
     m.setPosition(v, q);

@@ -17,20 +17,19 @@ Vec3 totalVectorArea(const SurfaceMesh& m) {
 // Exercise 2.1: the signed areas of the triangles (q, p_i, p_{i+1}) sum to the polygon's area,
 // wherever q lies in the plane, for either orientation.
 TEST(Homework, Ex2_1_SignedTriangleAreasSumToPolygonArea) {
-  std::mt19937_64 rng(21);
-  std::uniform_real_distribution<double> u(-1, 1);
+  Random rng(21);  // the same polygons on every platform (std's distributions differ between libstdc++ and libc++)
   for (int trial = 0; trial < 100; ++trial) {
     // A random star-shaped polygon (simple, possibly non-convex) in the plane z = 0.
-    const int n = 3 + int(rng() % 10);
+    const int n = 3 + int(rng.next() % 10);
     std::vector<Vec3> polygon;
     for (int i = 0; i < n; ++i) {
-      const double t = 2 * std::numbers::pi * (i + 0.4 * u(rng)) / n, r = 1.0 + 0.5 * u(rng);
+      const double t = 2 * std::numbers::pi * (i + 0.4 * rng.uniform(-1.0, 1.0)) / n, r = 1.0 + 0.5 * rng.uniform(-1.0, 1.0);
       polygon.push_back(Vec3(r * std::cos(t), r * std::sin(t), 0));
     }
     double shoelace = 0.0;  // reference area by the 2-D shoelace formula
     for (int i = 0; i < n; ++i) shoelace += polygon[i].x * polygon[(i + 1) % n].y - polygon[(i + 1) % n].x * polygon[i].y;
     shoelace *= 0.5;
-    const Vec3 q(5 * u(rng), 5 * u(rng), 0);  // often outside the polygon
+    const Vec3 q = Vec3(5.0, 5.0, 0.0) * test::uniformVector(rng, -1.0, 1.0);  // often outside the polygon
     EXPECT_NEAR(signedArea(polygon, q, Vec3(0, 0, 1)), shoelace, 1e-12);
     std::vector<Vec3> reversed(polygon.rbegin(), polygon.rend());
     EXPECT_NEAR(signedArea(reversed, q, Vec3(0, 0, 1)), -shoelace, 1e-12);

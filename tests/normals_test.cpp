@@ -463,12 +463,8 @@ TEST(Normals, AreaWeightingAloneTellsCancellationAndDegenerateFacesAsThePerVerte
 TEST(Normals, AreaWeightingAloneTellsNeedlesAtEverySizeAsThePerVertexFunctions) {
   std::vector<std::array<Vec3, 2>> frames;  // the needle's direction and its height's
   Random rng(11);  // the same needles on every platform (std's distributions differ between libstdc++ and libc++)
-  auto direction = [&rng] {
-    const double x = rng.uniform(-1.0, 1.0), y = rng.uniform(-1.0, 1.0), z = rng.uniform(-1.0, 1.0);  // in this order (call arguments are unsequenced)
-    return Vec3(x, y, z);
-  };
   for (int k = 0; k < 6; ++k) {
-    const Vec3 u = glm::normalize(direction()), w = glm::normalize(glm::cross(u, direction()));
+    const Vec3 u = glm::normalize(test::uniformVector(rng, -1.0, 1.0)), w = glm::normalize(glm::cross(u, test::uniformVector(rng, -1.0, 1.0)));
     frames.push_back({u, w});
   }
   frames.push_back({Vec3(1, 0, 0), Vec3(0, 1, 0)});  // on the axes: the 1-norms are the lengths

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
-#include <random>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -19,11 +18,18 @@ namespace ddg::test {
 
 inline double degrees(const Vec3& a, const Vec3& b) { return angleBetween(a, b) * 180.0 / std::numbers::pi; }
 
+//! A vector of three uniform coordinates in [lo, hi), drawn x, y, z in that order (a constructor
+//! call's arguments are unsequenced, so Vec3(u(), u(), u()) may differ between compilers).
+inline Vec3 uniformVector(Random& rng, double lo, double hi) {
+  Vec3 v;
+  for (int k = 0; k < 3; ++k) v[k] = rng.uniform(lo, hi);
+  return v;
+}
+
 //! Moves every vertex by a random offset of up to `amount` in each coordinate.
 inline void jitter(PolygonSoup& soup, double amount, std::uint64_t seed) {
   Random rng(seed);
-  for (Vec3& p : soup.positions)
-    for (int k = 0; k < 3; ++k) p[k] += rng.uniform(-amount, amount);  // in order: a call's arguments have none
+  for (Vec3& p : soup.positions) p += uniformVector(rng, -amount, amount);
 }
 
 //! An irregular closed triangle mesh with every vertex on the sphere of radius r (centre c).
