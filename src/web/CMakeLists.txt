@@ -26,22 +26,27 @@ target_link_libraries(normals_lab_app PRIVATE ddg_core nl_allocation_failure img
 target_compile_options(normals_lab_app PRIVATE ${NL_WARNINGS} -Wno-dollar-in-identifier-extension)  # EM_ASM uses $0
 target_link_options(normals_lab_app PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sENVIRONMENT=web
-  -sEXPORTED_FUNCTIONS=[_main,_malloc,_free,_nl_load_obj,_nl_set_scheme,_nl_set_glyph_length,_nl_bench,_nl_load_shape,_nl_replay_edits,_nl_apply_hash,_nl_state,_nl_set_shipped,_nl_report_error,_nl_vertex_screen,_nl_vertex_position,_nl_vertex_normal,_nl_move_vertex,_nl_flip_edges,_nl_retriangulate_region,_nl_scene_q_screen,_nl_fail_allocation,_nl_study]
+  -sEXPORTED_FUNCTIONS=[_main,_malloc,_free,_nl_load_obj,_nl_set_scheme,_nl_set_glyph_length,_nl_bench,_nl_load_shape,_nl_replay_edits,_nl_apply_hash,_nl_state,_nl_set_shipped,_nl_report_error,_nl_vertex_screen,_nl_vertex_position,_nl_vertex_normal,_nl_move_vertex,_nl_flip_edges,_nl_retriangulate_region,_nl_scene_q_screen,_nl_fail_allocation,_nl_study,_nl_pinch]
   -sEXPORTED_RUNTIME_METHODS=[ccall,UTF8ToString,stringToUTF8,lengthBytesUTF8,HEAPU8,HEAPF64])
 
-# The page and its glue are copied beside app.js/app.wasm: the site is plain static files.
-foreach(file index.html normals-lab.js style.css)
-  add_custom_command(TARGET normals_lab_app POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_SOURCE_DIR}/web/${file} ${NL_SITE}/${file})
-endforeach()
-
-# The teaching set, served from site/meshes/ with a list for the page's picker.
+# The page and its glue are copied beside app.js/app.wasm (the site is plain static files), and the
+# teaching set into site/meshes/ with a list for the page's picker: each copy depends on its source,
+# so that editing only the page (no relink of the app) still reaches the site.
 file(GLOB NL_TEACHING_MESHES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/meshes/*.obj)
 set(NL_MESH_NAMES "")
-foreach(mesh IN LISTS NL_TEACHING_MESHES)
-  get_filename_component(name ${mesh} NAME)
-  list(APPEND NL_MESH_NAMES "\"${name}\"")
-  add_custom_command(TARGET normals_lab_app POST_BUILD COMMAND ${CMAKE_COMMAND} -E copy_if_different ${mesh} ${NL_SITE}/meshes/${name})
+set(NL_SITE_FILES "")
+foreach(source IN ITEMS ${CMAKE_SOURCE_DIR}/web/index.html ${CMAKE_SOURCE_DIR}/web/normals-lab.js ${CMAKE_SOURCE_DIR}/web/style.css LISTS NL_TEACHING_MESHES)
+  get_filename_component(name ${source} NAME)
+  if(name MATCHES "\\.obj$")
+    list(APPEND NL_MESH_NAMES "\"${name}\"")
+    set(copy ${NL_SITE}/meshes/${name})
+  else()
+    set(copy ${NL_SITE}/${name})
+  endif()
+  add_custom_command(OUTPUT ${copy} DEPENDS ${source} COMMAND ${CMAKE_COMMAND} -E copy ${source} ${copy})
+  list(APPEND NL_SITE_FILES ${copy})
 endforeach()
+add_custom_target(normals_lab_site ALL DEPENDS ${NL_SITE_FILES})
+add_dependencies(normals_lab_app normals_lab_site)
 list(JOIN NL_MESH_NAMES ", " NL_MESH_JSON)
 file(WRITE ${NL_SITE}/meshes/index.json "[${NL_MESH_JSON}]\n")
