@@ -88,6 +88,40 @@
     if (e.dataTransfer.files.length) loadFile(e.dataTransfer.files[0]);
   });
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());  // right-drag pans
+
+  // Touch, for tablets and phones. Emscripten's GLFW reads no position from a touch, so touches
+  // become the mouse events it does read: one finger is the left button (orbit, the active tool, the
+  // panel's widgets; a tap is a click), two fingers the right button at their midpoint (pan; orbit
+  // with a tool) and their spread a pinch (zoom). After a two-finger gesture the remaining finger
+  // does nothing until all are lifted, so the view does not jump. A tap leaves the pointer where it
+  // was (the tapped vertex's table shows); a gesture that moved takes it off the canvas.
+  let gesture = 'none', last = null, spread = 0, start = null, moved = false;
+  const away = { x: -1e4, y: -1e4 };
+  const mouse = (type, p, button) => canvas.dispatchEvent(new MouseEvent(type, { clientX: p.x, clientY: p.y, button, bubbles: true, cancelable: true }));
+  function onTouch(e) {
+    if (e.target !== canvas) return;
+    e.preventDefault();   // no emulated mouse events, page scrolling or page zoom
+    e.stopPropagation();  // nor GLFW's own touch handlers (registered on the canvas, below this one)
+    const t = e.touches, n = t.length;
+    const p = n >= 2 ? { x: (t[0].clientX + t[1].clientX) / 2, y: (t[0].clientY + t[1].clientY) / 2 } : n === 1 ? { x: t[0].clientX, y: t[0].clientY } : last;
+    const apart = n >= 2 ? Math.hypot(t[0].clientX - t[1].clientX, t[0].clientY - t[1].clientY) : 0;
+    if (gesture === 'one' && n !== 1) { mouse('mouseup', last, 0); gesture = 'none'; }
+    if (gesture === 'two' && n < 2) { mouse('mouseup', last, 2); gesture = n ? 'done' : 'none'; }
+    if (gesture === 'done' && n === 0) gesture = 'none';
+    if (gesture === 'none' && n === 0 && moved) mouse('mousemove', away);
+    if (gesture === 'none' && n >= 1) { start = p, moved = n >= 2; }
+    if (gesture === 'none' && n === 1) { mouse('mousemove', p); mouse('mousedown', p, 0); gesture = 'one'; }
+    else if (gesture === 'none' && n >= 2) { mouse('mousemove', p); mouse('mousedown', p, 2); gesture = 'two'; spread = apart; }
+    else if (gesture === 'one') mouse('mousemove', p);
+    else if (gesture === 'two') {
+      mouse('mousemove', p);
+      if (spread > 0 && apart > 0 && runtimeReady) Module._nl_pinch(apart / spread);
+      spread = apart;
+    }
+    if (p) last = p;
+    if (p && start && Math.hypot(p.x - start.x, p.y - start.y) > 10) moved = true;
+  }
+  for (const type of ['touchstart', 'touchmove', 'touchend', 'touchcancel']) window.addEventListener(type, onTouch, { capture: true, passive: false });
   // A link pasted over the current one (only its hash differs): the page does not reload, so the app
   // applies it (its own replaceState calls fire no such event).
   window.addEventListener('hashchange', () => { if (runtimeReady) Module.ccall('nl_apply_hash', null, ['string'], [location.hash]); });

@@ -37,5 +37,7 @@ struct OrbitCamera {
     const float perPixel = 2.0f * distance * std::tan(glm::radians(22.5f)) / viewportHeight;
     target += (-dx * right + dy * up) * perPixel;
   }
-  void zoom(float wheel) { distance = std::clamp(distance * std::exp(-0.12f * wheel), sceneRadius * 0.05f, sceneRadius * 50.0f); }
+  //! Closer by `factor` (a pinch's spread ratio), within 0.05 to 50 scene radii.
+  void dolly(float factor) { distance = std::clamp(distance / factor, sceneRadius * 0.05f, sceneRadius * 50.0f); }
+  void zoom(float wheel) { dolly(std::exp(0.12f * wheel)); }  // wheel in notches, up positive
 };

@@ -132,6 +132,8 @@ struct Lab {
   std::string lastHash;
   int width = 0, height = 0;
   float panelRight = 0.0f;  // where the panel ends, in canvas pixels: the 3-D view starts there
+  float panelScroll = 0.0f;  // for normalsLab.state(): how far the panel is scrolled, and whether it is open
+  bool panelOpen = true;
   float pixelRatio = 1.0f;
 };
 Lab lab;
@@ -1085,7 +1087,8 @@ void handleInput() {
   }
   if (lab.draggingQ && !ImGui::IsMouseDown(0)) lab.draggingQ = false;
   if (io.WantCaptureMouse && !lab.dragging && !lab.draggingQ) return;
-  const ImVec2 d = io.MouseDelta;
+  // A touch lands where the pointer was not: the frame of a press moves nothing (no orbit or drag by the jump).
+  const ImVec2 d = ImGui::IsMouseClicked(0) || ImGui::IsMouseClicked(1) ? ImVec2(0.0f, 0.0f) : io.MouseDelta;
   if (lab.edgeTool && ImGui::IsMouseClicked(0)) unlessOutOfMemory("to flip the edge", [&] { flipEdgeAt(io.MousePos.x, io.MousePos.y); });
   if (lab.regionTool && ImGui::IsMouseClicked(0)) unlessOutOfMemory("to retriangulate", [&] { retriangulateRegionAt(io.MousePos.x, io.MousePos.y); });
   // Exercise 2.1: a press near q grabs it (24 CSS pixels); then q follows the mouse in the plane z = 0.
@@ -1261,7 +1264,22 @@ void panel() {
   laidOutFor = k;
   ImGui::SetNextWindowPos(ImVec2(10 * k, 10 * k), relayout);
   ImGui::SetNextWindowSize(ImVec2(380 * k, 0), relayout);
-  ImGui::Begin("Normals Lab");
+  // Where the panel would cover more than half the screen (a phone), it starts collapsed: the mesh first.
+  static bool firstFrame = true;
+  if (firstFrame) ImGui::SetNextWindowCollapsed(390 * k > 0.5f * float(lab.width)), firstFrame = false;
+  const bool open = ImGui::Begin("Normals Lab");
+  // For a finger, which has no wheel and finds the title's arrow a small target: dragging the panel's
+  // background scrolls it (the title bar still moves it), and a tap anywhere on the title opens or
+  // closes it.
+  ImGuiWindow* window = ImGui::GetCurrentWindow();
+  const ImGuiIO& io = ImGui::GetIO();
+  if (open && ImGui::GetActiveID() == window->MoveId && !GImGui->MovingWindow && ImGui::IsMouseDragging(0, 0.0f))
+    ImGui::SetScrollY(ImGui::GetScrollY() - io.MouseDelta.y);
+  const ImRect title = window->TitleBarRect();
+  const float pastArrow = title.Min.x + 2.0f * ImGui::GetStyle().FramePadding.x + ImGui::GetFontSize();  // the arrow toggles by itself
+  if (ImGui::IsMouseReleased(0) && GImGui->HoveredWindow == window && title.Contains(io.MouseClickedPos[0]) && title.Contains(io.MousePos) &&
+      io.MouseClickedPos[0].x > pastArrow && io.MouseDragMaxDistanceSqr[0] < io.MouseDragThreshold * io.MouseDragThreshold)
+    ImGui::SetWindowCollapsed(open);
   // Text wraps at the panel's edge, and widgets leave room for their labels (the longest is the
   // region tool's): nothing is cut off at any UI scale.
   ImGui::PushTextWrapPos(0.0f);
@@ -1449,10 +1467,12 @@ void panel() {
     if (ImGui::SliderFloat("UI scale (projector)", &lab.uiScale, 0.75f, 3.0f, "%.2f")) {}
     ImGui::TextDisabled("left-drag orbit, right/shift-drag pan, wheel zoom");
     ImGui::TextDisabled("double-click: orbit about that point, R: reset");
+    ImGui::TextDisabled("touch: one finger orbits, two pan and pinch to zoom, a tap on the title opens or closes this panel");
     ImGui::TextDisabled("keys 1-6 schemes, W wireframe, F flat, G glyphs, H heatmap, D drag, E edge tool, T region tool");
     if (ImGui::Button("Copy link to this view")) EM_ASM(navigator.clipboard && navigator.clipboard.writeText(location.href););
   }
-  lab.panelRight = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x;
+  lab.panelRight = open ? ImGui::GetWindowPos().x + ImGui::GetWindowSize().x : 0.0f;  // collapsed, the view takes the width
+  lab.panelScroll = ImGui::GetScrollY(), lab.panelOpen = open;
   ImGui::PopItemWidth();
   ImGui::PopTextWrapPos();
   ImGui::End();
@@ -1645,6 +1665,12 @@ EMSCRIPTEN_KEEPALIVE const char* nl_bench(int repeat) {
 }
 
 //! Makes the n-th C++ allocation from now on (0: the next) throw std::bad_alloc, once; -1: none.
+// A pinch over the view: closer by the ratio of the fingers' spread to the last (the page's glue
+// makes two-finger touches into it; over the panel it does nothing).
+EMSCRIPTEN_KEEPALIVE void nl_pinch(double spread) {
+  if (spread > 0.0 && std::isfinite(spread) && !ImGui::GetIO().WantCaptureMouse) lab.camera.dolly(float(spread));
+}
+
 EMSCRIPTEN_KEEPALIVE void nl_fail_allocation(int n) { ddg::failAllocations(n, 1); }
 
 //! Sets the glyphs' length, in mean edge lengths (clamped to the slider's range).
@@ -1783,13 +1809,19 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"warning\":\"" + jsonEscape(lab.warning) + "\",\"awaiting\":" +
          (lab.awaited ? "{\"name\":\"" + jsonEscape(lab.awaited->name) + "\",\"edits\":" + std::to_string(lab.awaited->edits.size()) + "}" : std::string("null")) + ",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
-         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"meshesShown\":" + std::to_string(lab.meshesShown) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"panelOpen\":" + (lab.panelOpen ? "true" : "false") + ",\"panelScroll\":" + number(lab.panelScroll) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"meshesShown\":" + std::to_string(lab.meshesShown) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
          ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + number(lab.moveMs) + ",\"localUpdateMs\":" + number(lab.localUpdateMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + polygonJson + "}";
   return json.c_str();
 }
 
 }  // extern "C"
+
+EM_BOOL onWheel(int, const EmscriptenWheelEvent* e, void*) {
+  const double perNotch = e->deltaMode == DOM_DELTA_PIXEL ? 100.0 : e->deltaMode == DOM_DELTA_LINE ? 3.0 : 1.0;
+  ImGui::GetIO().MouseWheel -= float(e->deltaY / perNotch), ImGui::GetIO().MouseWheelH -= float(e->deltaX / perNotch);
+  return EM_TRUE;  // the page does not scroll or zoom
+}
 
 int main() {
   if (!glfwInit()) return 1;
@@ -1814,8 +1846,13 @@ int main() {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // state lives in the URL, not in local storage
+  ImGui::GetIO().ConfigWindowsMoveFromTitleBarOnly = true;  // dragging the panel's background scrolls it
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(lab.window, true);
+  // Emscripten's GLFW hands on the browser's raw wheel delta (100 per notch in pixels, 3 in lines, and
+  // down positive): the wheel is read here instead, in notches, up positive, as GLFW does natively.
+  glfwSetScrollCallback(lab.window, nullptr);
+  emscripten_set_wheel_callback("#canvas", nullptr, true, onWheel);
   ImGui_ImplOpenGL3_Init("#version 300 es");
   if (!lab.renderer.init()) return 1;
   char* hash = emscripten_run_script_string("location.hash");

@@ -140,9 +140,25 @@ try {
     await frames(2);
     const cam1 = await cam();
     assert.notEqual(cam1, cam0, 'orbit did not move the camera');
-    await page.mouse.wheel(0, -300);
+    // One notch up (100 pixels, as Chromium sends it) is one step closer, exp(-0.12) of the distance;
+    // down, back. Over the panel a notch down scrolls the panel down, and the view stays.
+    const distance = async () => Number((await cam()).split(',')[2]);
+    const d1 = await distance();
+    await page.mouse.wheel(0, -100);
     await frames(2);
-    assert.notEqual(await cam(), cam1, 'the wheel did not zoom');
+    assert.ok(Math.abs(await distance() / d1 - Math.exp(-0.12)) < 1e-3, `one notch up: distance ${d1} to ${await distance()}`);
+    await page.mouse.wheel(0, 100);
+    await frames(2);
+    assert.ok(Math.abs(await distance() / d1 - 1) < 1e-3, 'one notch down does not undo one up');
+    await page.mouse.move(200, 400);
+    const scrolled = (await state()).panelScroll, camera1 = await cam();
+    await page.mouse.wheel(0, 100);
+    await frames(2);
+    assert.ok((await state()).panelScroll > scrolled, 'a notch down over the panel does not scroll it down');
+    assert.equal(await cam(), camera1);
+    await page.mouse.wheel(0, -1000);
+    await frames(2);
+    await page.mouse.move(900, 400);
     await page.keyboard.press('r');
     await frames(2);
     assert.equal(await cam(), cam0);
@@ -879,6 +895,55 @@ try {
     assert.deepEqual(await size(), [1280, 960]);
     await hidpi.screenshot({ path: path.join(shots, 'hidpi-resized.png') });
     await hidpi.close();
+  });
+
+  await check('a phone: the panel starts collapsed; a finger orbits, two pinch and pan, taps inspect and open the panel, a swipe scrolls it', async () => {
+    const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+    const p = await phone.newPage();
+    p.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+    await p.goto(url);
+    await p.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
+    await p.evaluate(() => window.normalsLab.ready);
+    const st = () => p.evaluate(() => window.normalsLab.state());
+    const frame = async () => { const f = (await st()).frame; await p.waitForFunction((t) => window.normalsLab.state().frame >= t, f + 1, { timeout: 60000 }); };
+    const camera = async () => (await p.evaluate(() => location.hash)).match(/cam=([^&]*)/)[1].split(',').map(Number);
+    const cdp = await phone.newCDPSession(p);
+    const touch = async (type, points) => { await cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points }); await frame(); };
+    // Fingers from `from` to `to` (lists of points, one per finger), in five steps.
+    const gesture = async (from, to) => {
+      await touch('touchStart', from.map((q, id) => ({ ...q, id })));
+      for (let k = 1; k <= 5; ++k)
+        await touch('touchMove', from.map((q, id) => ({ x: q.x + (to[id].x - q.x) * k / 5, y: q.y + (to[id].y - q.y) * k / 5, id })));
+      await touch('touchEnd', []);
+      await frame();
+    };
+    await frame();
+    assert.equal((await st()).panelOpen, false, 'the panel covers the phone at start');
+    await gesture([{ x: 195, y: 430 }], [{ x: 195, y: 430 }]);  // a tap on the mesh: its vertex's table
+    assert.notEqual((await st()).hoverVertex, null, 'a tap on the mesh shows no vertex');
+    const c0 = await camera();
+    await gesture([{ x: 250, y: 430 }], [{ x: 175, y: 455 }]);  // one finger, 75 px left: orbit
+    const c1 = await camera();
+    assert.ok(Math.abs(c1[0] - c0[0] - 75 * 2 * 0.008) < 2e-3, `yaw ${c0[0]} to ${c1[0]} for 150 device pixels`);
+    assert.equal(c1[2], c0[2]);
+    assert.equal((await st()).hoverVertex, null, 'the table stays after an orbit');
+    await gesture([{ x: 175, y: 430 }, { x: 215, y: 430 }], [{ x: 135, y: 430 }, { x: 255, y: 430 }]);  // spread 40 to 120 px
+    const c2 = await camera();
+    assert.ok(Math.abs(c2[2] / c1[2] - 1 / 3) < 2e-3, `pinch: distance ${c1[2]} to ${c2[2]}, not a third`);
+    assert.deepEqual(c2.slice(0, 2), c1.slice(0, 2));
+    await gesture([{ x: 175, y: 430 }, { x: 215, y: 430 }], [{ x: 175, y: 330 }, { x: 215, y: 330 }]);  // both up: pan
+    const c3 = await camera();
+    assert.ok(c3.slice(3).some((t, i) => t !== c2[3 + i]), 'two fingers moving together do not pan');
+    assert.ok(Math.abs(c3[2] / c2[2] - 1) < 2e-3, 'a pan without a spread zooms');
+    await gesture([{ x: 200, y: 15 }], [{ x: 200, y: 15 }]);  // a tap on the title
+    assert.equal((await st()).panelOpen, true, 'a tap on the title does not open the panel');
+    await p.screenshot({ path: path.join(shots, 'phone-panel.png') });
+    const before = (await st()).panelScroll;
+    await gesture([{ x: 14, y: 700 }], [{ x: 14, y: 400 }]);  // the panel's left margin, 300 px up
+    const after = (await st()).panelScroll;
+    assert.ok(after > before + 100 && after <= before + 600 + 1, `a swipe up scrolled the panel from ${before} to ${after} device pixels`);
+    assert.equal((await st()).panelOpen, true);
+    await phone.close();
   });
 
   await check('no console errors', async () => { assert.deepEqual(consoleErrors, []); });
