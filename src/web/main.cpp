@@ -93,6 +93,7 @@ struct Lab {
   std::optional<AwaitedFile> awaited;
   float uiScale = 1.0f;
   int hoverVertex = -1;
+  float hoverWidth = 0.0f;  // the vertex's table, in canvas pixels (0: none shown)
   double lastMouseX = -1, lastMouseY = -1;
 
   // Procedural shape controls (the catalogue of surfaces.h) and the shipped teaching set.
@@ -1138,14 +1139,20 @@ void handleInput() {
 }
 
 void hoverTooltip() {
+  lab.hoverWidth = 0.0f;
   if (lab.hoverVertex < 0 || ImGui::GetIO().WantCaptureMouse) return;
   const Index v = Index(lab.hoverVertex);
   ImGui::BeginTooltip();
   ImGui::Text("vertex %u  (%s%s)", v, counted(lab.mesh->vertexDegree(v), "face").c_str(), lab.mesh->isBoundaryVertex(v) ? ", boundary" : "");
-  if (ImGui::BeginTable("hover", 2 + int(ddg::kSchemeCount), ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+  // Every pair's angle where the table fits (about 600 CSS pixels); on a narrower screen (a phone)
+  // only the angle to the scheme shown.
+  const bool compact = float(lab.width) < 620.0f * uiPixels();
+  const std::size_t shown = std::size_t(lab.scheme);
+  if (ImGui::BeginTable("hover", compact ? 3 : 2 + int(ddg::kSchemeCount), ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
     ImGui::TableSetupColumn("scheme");
     ImGui::TableSetupColumn("normal");
-    for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) ImGui::TableSetupColumn((std::string("deg ") + char('1' + s)).c_str());
+    for (std::size_t s = 0; s < ddg::kSchemeCount; ++s)
+      if (!compact || s == shown) ImGui::TableSetupColumn((std::string(compact ? "deg to " : "deg ") + char('1' + s)).c_str());
     ImGui::TableHeadersRow();
     for (std::size_t a = 0; a < ddg::kSchemeCount; ++a) {
       ImGui::TableNextRow();
@@ -1153,10 +1160,11 @@ void hoverTooltip() {
       ImGui::TextColored(schemeColor(a), "%zu %s", a + 1, std::string(ddg::schemeName(ddg::kSchemes[a])).c_str());
       ImGui::TableNextColumn();
       const auto na = lab.normals[a].at(v);
-      auto shown = [](double x) { return std::abs(x) < 5e-5 ? 0.0 : x; };  // not "-0.0000" for a component that rounds to zero
-      if (na) ImGui::Text("% .4f % .4f % .4f", shown(na->x), shown(na->y), shown(na->z));
+      auto rounded = [](double x) { return std::abs(x) < 5e-5 ? 0.0 : x; };  // not "-0.0000" for a component that rounds to zero
+      if (na) ImGui::Text("% .4f % .4f % .4f", rounded(na->x), rounded(na->y), rounded(na->z));
       else ImGui::TextDisabled("undefined");
       for (std::size_t b = 0; b < ddg::kSchemeCount; ++b) {
+        if (compact && b != shown) continue;
         ImGui::TableNextColumn();
         const auto nb = lab.normals[b].at(v);
         if (na && nb && a != b) ImGui::Text("%.3f", ddg::angleBetween(*na, *nb) * 180.0 / M_PI);
@@ -1165,6 +1173,7 @@ void hoverTooltip() {
     }
     ImGui::EndTable();
   }
+  lab.hoverWidth = ImGui::GetWindowWidth();
   ImGui::EndTooltip();
 }
 
@@ -1803,7 +1812,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
   json = "{\"mesh\":\"" + jsonEscape(lab.meshId) + "\",\"label\":\"" + jsonEscape(lab.mesh ? meshLabel() : std::string()) + "\",\"generate\":\"" + panelShapeId() + "\",\"vertices\":" + std::to_string(lab.mesh ? lab.mesh->nVertices() : 0) +
          ",\"faces\":" + std::to_string(lab.mesh ? lab.mesh->nFaces() : 0) + ",\"scheme\":\"" + std::string(ddg::schemeId(ddg::Scheme(lab.scheme))) +
          "\",\"wireframe\":" + (lab.wireframe ? "true" : "false") + ",\"flat\":" + (lab.flat ? "true" : "false") + ",\"glyphs\":" + (lab.glyphs ? "true" : "false") +
-         ",\"heatmap\":" + (lab.heatmap ? "true" : "false") + ",\"hoverVertex\":" + (lab.hoverVertex < 0 ? std::string("null") : std::to_string(lab.hoverVertex)) +
+         ",\"heatmap\":" + (lab.heatmap ? "true" : "false") + ",\"hoverVertex\":" + (lab.hoverVertex < 0 ? std::string("null") : std::to_string(lab.hoverVertex)) + ",\"hoverWidth\":" + number(lab.hoverWidth) +
          ",\"stats\":" + stats + ",\"undefined\":" +
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"warning\":\"" + jsonEscape(lab.warning) + "\",\"awaiting\":" +

@@ -549,6 +549,7 @@ try {
     const v = (await state()).hoverVertex;
     assert.ok(v >= 0 && v < (await state()).vertices);
     await shot('hover');
+    assert.ok((await state()).hoverWidth > 450, 'the desktop table has not every pair\'s angle');  // the phone's has one column of them
     await page.mouse.move(1090, 20);  // empty background
     await page.waitForFunction(() => window.normalsLab.state().hoverVertex === null, null, { timeout: 30000 });
   });
@@ -920,7 +921,10 @@ try {
     await frame();
     assert.equal((await st()).panelOpen, false, 'the panel covers the phone at start');
     await gesture([{ x: 195, y: 430 }], [{ x: 195, y: 430 }]);  // a tap on the mesh: its vertex's table
-    assert.notEqual((await st()).hoverVertex, null, 'a tap on the mesh shows no vertex');
+    const tapped = await st();
+    assert.notEqual(tapped.hoverVertex, null, 'a tap on the mesh shows no vertex');
+    assert.ok(tapped.hoverWidth > 0 && tapped.hoverWidth <= 780, `the vertex's table is ${tapped.hoverWidth} pixels wide, the phone 780`);
+    await p.screenshot({ path: path.join(shots, 'phone-tap.png') });
     const c0 = await camera();
     await gesture([{ x: 250, y: 430 }], [{ x: 175, y: 455 }]);  // one finger, 75 px left: orbit
     const c1 = await camera();
