@@ -114,8 +114,8 @@ struct Lab {
   Vec3 areaGradient{0.0}, areaGradientFD{0.0}, volumeGradient{0.0}, volumeGradientFD{0.0};
   // Exercise scenes: the current one (or none), Exercise 2.1's point q, the mesh's total vector area.
   int scene = -1;
-  double recomputeMs = 0.0, localUpdateMs = 0.0, glyphMs = 0.0;  // the panel's performance line
-  double parseMs = 0.0, setupMs = 0.0, bvhMs = 0.0, moveMs = 0.0;   // the last OBJ parse, mesh set-up, hierarchy build, vertex move
+  double recomputeMs = 0.0, localUpdateMs = -1.0, glyphMs = 0.0;  // the panel's performance line (−1: no move timed yet)
+  double parseMs = 0.0, setupMs = 0.0, bvhMs = 0.0, moveMs = -1.0;   // the last OBJ parse, mesh set-up, hierarchy build, vertex move
   glm::vec2 sceneQ{0.3f, 0.4f};
   Vec3 vectorArea{0.0};
   // The tessellation lab: how far each scheme's normals moved at the last edge flips.
@@ -342,6 +342,7 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   lab.meshId = std::move(id);
   lab.awaited.reset();  // another mesh shown: a link's file opened from disk is no longer waited for
   ++lab.meshesShown;
+  lab.moveMs = lab.localUpdateMs = -1.0;  // the performance line times this mesh's moves, not the last one's
   lab.hoverVertex = lab.dragVertex = -1;
   lab.dragging = false;
   lab.undo.clear();
@@ -1294,8 +1295,8 @@ void panel() {
   ImGui::PushTextWrapPos(0.0f);
   ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
   ImGui::Text("%s (%s, %s)", meshLabel().c_str(), counted(lab.mesh->nVertices(), "vertex", "vertices").c_str(), counted(lab.mesh->nFaces(), "face").c_str());
-  ImGui::TextDisabled("six schemes: %.*f ms per recompute; a vertex move %s (normals %s); glyphs %s", lab.recomputeMs < 1.0 ? 3 : 1, lab.recomputeMs,
-                      onceText(lab.moveMs).c_str(), onceText(lab.localUpdateMs).c_str(), onceText(lab.glyphMs).c_str());
+  const std::string move = lab.moveMs < 0.0 ? "no vertex moved yet" : "a vertex move " + onceText(lab.moveMs) + " (normals " + onceText(lab.localUpdateMs) + ")";
+  ImGui::TextDisabled("six schemes: %.*f ms per recompute; %s; glyphs %s", lab.recomputeMs < 1.0 ? 3 : 1, lab.recomputeMs, move.c_str(), onceText(lab.glyphMs).c_str());
   if (!lab.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1));
     ImGui::TextWrapped("%s", lab.error.c_str());
@@ -1819,7 +1820,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          (lab.awaited ? "{\"name\":\"" + jsonEscape(lab.awaited->name) + "\",\"edits\":" + std::to_string(lab.awaited->edits.size()) + "}" : std::string("null")) + ",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
          ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"panelOpen\":" + (lab.panelOpen ? "true" : "false") + ",\"panelScroll\":" + number(lab.panelScroll) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"meshesShown\":" + std::to_string(lab.meshesShown) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
-         ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + number(lab.moveMs) + ",\"localUpdateMs\":" + number(lab.localUpdateMs) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
+         ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + (lab.moveMs < 0.0 ? "null" : number(lab.moveMs)) + ",\"localUpdateMs\":" + (lab.localUpdateMs < 0.0 ? "null" : number(lab.localUpdateMs)) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + polygonJson + "}";
   return json.c_str();
 }

@@ -556,6 +556,7 @@ try {
 
   await check('dragging a vertex with the mouse follows the area gradient, and the two gradients agree', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
+    assert.deepEqual([(await state()).moveMs, (await state()).localUpdateMs], [null, null]);  // no move of this mesh timed yet
     await page.mouse.move(900, 400);
     await page.keyboard.press('d');
     await page.waitForFunction(() => window.normalsLab.state().tool === 'drag');
@@ -588,6 +589,7 @@ try {
     await frames(2);
     const s = await state();
     assert.equal(s.dragVertex, i);
+    assert.ok(s.moveMs >= s.localUpdateMs && s.localUpdateMs >= 0, `move ${s.moveMs} ms, normals ${s.localUpdateMs} ms`);
     const p1 = await page.evaluate((v) => window.normalsLab.vertexPosition(v), i);
     const dp = p1.map((x, k) => x - p0[k]);
     assert.ok(Math.hypot(...dp) > 1e-4, `the vertex did not move: ${JSON.stringify(dp)}`);
