@@ -1274,9 +1274,11 @@ void panel() {
   laidOutFor = k;
   ImGui::SetNextWindowPos(ImVec2(10 * k, 10 * k), relayout);
   ImGui::SetNextWindowSize(ImVec2(380 * k, 0), relayout);
-  // Where the panel would cover more than half the screen (a phone), it starts collapsed: the mesh first.
+  // On a screen under 780 CSS pixels wide (a phone, a tablet upright), where the panel at its usual
+  // scale would cover more than half, it starts collapsed: the mesh first. (Not by the projector
+  // scale: a lecturer's link with a large UI opens with the panel.)
   static bool firstFrame = true;
-  if (firstFrame) ImGui::SetNextWindowCollapsed(390 * k > 0.5f * float(lab.width)), firstFrame = false;
+  if (firstFrame) ImGui::SetNextWindowCollapsed(390 * lab.pixelRatio > 0.5f * float(lab.width)), firstFrame = false;
   const bool open = ImGui::Begin("Normals Lab");
   // For a finger, which has no wheel and finds the title's arrow a small target: dragging the panel's
   // background scrolls it (the title bar still moves it), and a tap anywhere on the title opens or

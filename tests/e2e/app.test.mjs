@@ -227,6 +227,7 @@ try {
     // The font rasterised at twice its 13 pixels, not a 13-pixel atlas drawn twice as large (blurred).
     assert.equal(scaled.fontPixels, 26);
     assert.equal(scaled.fontScale, 1);
+    assert.equal(scaled.panelOpen, true, 'a lecturer\'s large UI opens with the panel collapsed');
     await other.screenshot({ path: path.join(shots, 'presentation-scale.png') });
     await other.close();
     // A link's NaN scale or glyph length falls back to the defaults (a NaN would blank the panel).
@@ -893,6 +894,7 @@ try {
     assert.deepEqual(await size(), [1600, 1200]);
     const sharp = await hidpi.evaluate(() => window.normalsLab.state());
     assert.deepEqual([sharp.fontPixels, sharp.fontScale], [26, 1]);  // device pixels, as the canvas
+    assert.equal(sharp.panelOpen, true);  // 800 CSS pixels wide, not a phone: the panel opens
     await hidpi.setViewportSize({ width: 640, height: 480 });
     await hidpi.waitForFunction(() => document.getElementById('canvas').width === 1280, null, { timeout: 30000 });
     assert.deepEqual(await size(), [1280, 960]);
