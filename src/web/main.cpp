@@ -1676,13 +1676,13 @@ EMSCRIPTEN_KEEPALIVE const char* nl_bench(int repeat) {
   return nullptr;
 }
 
-//! Makes the n-th C++ allocation from now on (0: the next) throw std::bad_alloc, once; -1: none.
-// A pinch over the view: closer by the ratio of the fingers' spread to the last (the page's glue
-// makes two-finger touches into it; over the panel it does nothing).
+//! A pinch over the view: closer by the ratio of the fingers' spread to the last (the page's glue
+//! makes two-finger touches into it; over the panel it does nothing).
 EMSCRIPTEN_KEEPALIVE void nl_pinch(double spread) {
   if (spread > 0.0 && std::isfinite(spread) && !ImGui::GetIO().WantCaptureMouse) lab.camera.dolly(float(spread));
 }
 
+//! Makes the n-th C++ allocation from now on (0: the next) throw std::bad_alloc, once; -1: none.
 EMSCRIPTEN_KEEPALIVE void nl_fail_allocation(int n) { ddg::failAllocations(n, 1); }
 
 //! Sets the glyphs' length, in mean edge lengths (clamped to the slider's range).
