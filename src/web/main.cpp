@@ -1278,8 +1278,11 @@ void panel() {
   // scale would cover more than half, it starts collapsed: the mesh first. (Not by the projector
   // scale: a lecturer's link with a large UI opens with the panel.)
   static bool firstFrame = true;
-  if (firstFrame) ImGui::SetNextWindowCollapsed(390 * lab.pixelRatio > 0.5f * float(lab.width)), firstFrame = false;
-  const bool open = ImGui::Begin("Normals Lab");
+  const bool startCollapsed = firstFrame && 390 * lab.pixelRatio > 0.5f * float(lab.width);
+  if (firstFrame) ImGui::SetNextWindowCollapsed(startCollapsed), firstFrame = false;
+  // Collapsed, the title says how to open it (one window, "###panel", whatever its title).
+  const ImGuiWindow* last = ImGui::FindWindowByName("###panel");
+  const bool open = ImGui::Begin((last ? last->Collapsed : startCollapsed) ? "Normals Lab: tap or click here to open###panel" : "Normals Lab###panel");
   // For a finger, which has no wheel and finds the title's arrow a small target: dragging the panel's
   // background scrolls it (the title bar still moves it), and a tap anywhere on the title opens or
   // closes it.
