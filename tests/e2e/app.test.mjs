@@ -943,6 +943,12 @@ try {
     const c3 = await camera();
     assert.ok(c3.slice(3).some((t, i) => t !== c2[3 + i]), 'two fingers moving together do not pan');
     assert.ok(Math.abs(c3[2] / c2[2] - 1) < 2e-3, 'a pan without a spread zooms');
+    for (const type of ['touchStart', 'touchEnd', 'touchStart', 'touchEnd'])  // a double tap: the orbit centre at a vertex of the unit sphere
+      await cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchStart' ? [{ x: 195, y: 430 }] : [] });
+    await frame();
+    await frame();
+    const centre = (await camera()).slice(3);
+    assert.ok(Math.abs(Math.hypot(...centre) - 1) < 0.01, `a double tap set the orbit centre to ${centre}`);
     await gesture([{ x: 200, y: 15 }], [{ x: 200, y: 15 }]);  // a tap on the title
     assert.equal((await st()).panelOpen, true, 'a tap on the title does not open the panel');
     await p.screenshot({ path: path.join(shots, 'phone-panel.png') });
