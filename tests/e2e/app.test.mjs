@@ -943,8 +943,13 @@ try {
     const c3 = await camera();
     assert.ok(c3.slice(3).some((t, i) => t !== c2[3 + i]), 'two fingers moving together do not pan');
     assert.ok(Math.abs(c3[2] / c2[2] - 1) < 2e-3, 'a pan without a spread zooms');
-    for (const type of ['touchStart', 'touchEnd', 'touchStart', 'touchEnd'])  // a double tap: the orbit centre at a vertex of the unit sphere
-      await cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchStart' ? [{ x: 195, y: 430 }] : [] });
+    // A double tap: the orbit centre at a vertex of the unit sphere. Its four events in one task, so
+    // that the taps are well within the app's 400 ms however long SwiftShader takes over a frame.
+    await p.evaluate(() => {
+      const c = document.getElementById('canvas'), finger = new Touch({ identifier: 1, target: c, clientX: 195, clientY: 430 });
+      for (const [type, touches] of [['touchstart', [finger]], ['touchend', []], ['touchstart', [finger]], ['touchend', []]])
+        c.dispatchEvent(new TouchEvent(type, { touches, changedTouches: [finger], bubbles: true, cancelable: true }));
+    });
     await frame();
     await frame();
     const centre = (await camera()).slice(3);
