@@ -133,8 +133,6 @@ struct Lab {
   std::string lastHash;
   int width = 0, height = 0;
   float panelRight = 0.0f;  // where the panel ends, in canvas pixels: the 3-D view starts there
-  float panelScroll = 0.0f;  // for normalsLab.state(): how far the panel is scrolled, and whether it is open
-  bool panelOpen = true;
   float pixelRatio = 1.0f;
 };
 Lab lab;
@@ -1266,6 +1264,9 @@ void studyTable(const ddg::Study& study) {
   ImGui::TextDisabled("h %.3g to %.3g (log), RMS %.3g° to %.3g° (log)", hLo, hHi, eLo, eHi);
 }
 
+// The panel's window as ImGui last drew it (null before the first frame).
+ImGuiWindow* panelWindow() { return ImGui::FindWindowByName("###panel"); }
+
 void panel() {
   // Layout sizes follow the UI scale (projector setting × device pixel ratio), as the font does.
   const float k = uiPixels();
@@ -1281,7 +1282,7 @@ void panel() {
   const bool startCollapsed = firstFrame && 390 * lab.pixelRatio > 0.5f * float(lab.width);
   if (firstFrame) ImGui::SetNextWindowCollapsed(startCollapsed), firstFrame = false;
   // Collapsed, the title says how to open it (one window, "###panel", whatever its title).
-  const ImGuiWindow* last = ImGui::FindWindowByName("###panel");
+  const ImGuiWindow* last = panelWindow();
   const bool open = ImGui::Begin((last ? last->Collapsed : startCollapsed) ? "Normals Lab: tap or click here to open###panel" : "Normals Lab###panel");
   // For a finger, which has no wheel and finds the title's arrow a small target: dragging the panel's
   // background scrolls it (the title bar still moves it), and a tap anywhere on the title opens or
@@ -1487,7 +1488,6 @@ void panel() {
     if (ImGui::Button("Copy link to this view")) EM_ASM(navigator.clipboard && navigator.clipboard.writeText(location.href););
   }
   lab.panelRight = open ? ImGui::GetWindowPos().x + ImGui::GetWindowSize().x : 0.0f;  // collapsed, the view takes the width
-  lab.panelScroll = ImGui::GetScrollY(), lab.panelOpen = open;
   ImGui::PopItemWidth();
   ImGui::PopTextWrapPos();
   ImGui::End();
@@ -1804,6 +1804,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_study() {
 //! The state that matters, as JSON.
 EMSCRIPTEN_KEEPALIVE const char* nl_state() {
   static std::string json;
+  const ImGuiWindow* drawn = panelWindow();
   char stats[320];
   std::snprintf(stats, sizeof stats, "{\"a\":\"%s\",\"b\":\"%s\",\"mean\":%.17g,\"rms\":%.17g,\"p95\":%.17g,\"max\":%.17g,\"count\":%zu,\"undefined\":%zu}",
                 lab.heatA == kExact ? "exact" : std::string(ddg::schemeId(ddg::Scheme(lab.heatA))).c_str(),
@@ -1824,7 +1825,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"warning\":\"" + jsonEscape(lab.warning) + "\",\"awaiting\":" +
          (lab.awaited ? "{\"name\":\"" + jsonEscape(lab.awaited->name) + "\",\"edits\":" + std::to_string(lab.awaited->edits.size()) + "}" : std::string("null")) + ",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
-         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"panelOpen\":" + (lab.panelOpen ? "true" : "false") + ",\"panelScroll\":" + number(lab.panelScroll) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"meshesShown\":" + std::to_string(lab.meshesShown) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"panelOpen\":" + (drawn && !drawn->Collapsed ? "true" : "false") + ",\"panelScroll\":" + number(drawn ? drawn->Scroll.y : 0.0) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"meshesShown\":" + std::to_string(lab.meshesShown) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
          ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + (lab.moveMs < 0.0 ? "null" : number(lab.moveMs)) + ",\"localUpdateMs\":" + (lab.localUpdateMs < 0.0 ? "null" : number(lab.localUpdateMs)) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + polygonJson + "}";
   return json.c_str();

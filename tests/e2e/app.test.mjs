@@ -33,17 +33,23 @@ async function check(name, fn) {
   catch (e) { failed++; console.log(`FAIL ${name}\n     ${e.message.split('\n').join('\n     ')}`); }
 }
 
+// Opens the app at `address` in page p and waits for it to be ready; returns its state() and
+// frames(n), which waits for the app to draw n further frames (SwiftShader is slow: it waits on state).
+async function openApp(p, address) {
+  await p.goto(address);
+  await p.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
+  await p.evaluate(() => window.normalsLab.ready);
+  const state = () => p.evaluate(() => window.normalsLab.state());
+  const frames = async (n) => { const f = (await state()).frame; await p.waitForFunction((t) => window.normalsLab.state().frame >= t, f + n, { timeout: 60000 }); };
+  return { state, frames };
+}
+
 try {
   const page = await browser.newPage({ viewport: { width: 1100, height: 750 } });
   // The one expected error: the 404 of the deliberately missing teaching mesh below.
   page.on('console', (m) => { if (m.type() === 'error' && !m.location().url.endsWith('/meshes/no-such.obj')) consoleErrors.push(m.text()); });
   page.on('pageerror', (e) => consoleErrors.push(String(e)));
-  await page.goto(url);
-  await page.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
-  await page.evaluate(() => window.normalsLab.ready);
-  const state = () => page.evaluate(() => window.normalsLab.state());
-  // Wait for the app to draw a given number of further frames (SwiftShader is slow: wait on state).
-  const frames = async (n) => { const f = (await state()).frame; await page.waitForFunction((t) => window.normalsLab.state().frame >= t, f + n, { timeout: 60000 }); };
+  const { state, frames } = await openApp(page, url);
   const shot = async (name) => { await frames(2); return page.screenshot({ path: path.join(shots, name + '.png') }); };
   // Canvas pixels read back through a 2-D canvas, for counting colours.
   // Only the part right of the panel (x ≥ 400), so that the panel's own colours do not count.
@@ -219,10 +225,7 @@ try {
   await check('the presentation scale travels in the link and scales the panel', async () => {
     const base = await page.evaluate(() => location.href.split('#')[0]);
     const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
-    await other.goto(base + '#mesh=icosphere:2:regular:1&ui=2.00');
-    await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
-    await other.evaluate(() => window.normalsLab.ready);
-    const scaled = await other.evaluate(() => window.normalsLab.state());
+    const scaled = await (await openApp(other, base + '#mesh=icosphere:2:regular:1&ui=2.00')).state();
     assert.equal(scaled.uiScale, 2);
     // The font rasterised at twice its 13 pixels, not a 13-pixel atlas drawn twice as large (blurred).
     assert.equal(scaled.fontPixels, 26);
@@ -886,9 +889,7 @@ try {
   await check('high-DPI screens and window resizes get a canvas of device pixels', async () => {
     const hidpi = await browser.newPage({ viewport: { width: 800, height: 600 }, deviceScaleFactor: 2 });
     hidpi.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
-    await hidpi.goto(url);
-    await hidpi.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
-    await hidpi.evaluate(() => window.normalsLab.ready);
+    await openApp(hidpi, url);
     const size = () => hidpi.evaluate(() => [document.getElementById('canvas').width, document.getElementById('canvas').height]);
     await hidpi.waitForFunction(() => document.getElementById('canvas').width === 1600, null, { timeout: 30000 });
     assert.deepEqual(await size(), [1600, 1200]);
@@ -906,11 +907,8 @@ try {
     const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
     const p = await phone.newPage();
     p.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
-    await p.goto(url);
-    await p.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
-    await p.evaluate(() => window.normalsLab.ready);
-    const st = () => p.evaluate(() => window.normalsLab.state());
-    const frame = async () => { const f = (await st()).frame; await p.waitForFunction((t) => window.normalsLab.state().frame >= t, f + 1, { timeout: 60000 }); };
+    const { state: st, frames: phoneFrames } = await openApp(p, url);
+    const frame = () => phoneFrames(1);
     const camera = async () => (await p.evaluate(() => location.hash)).match(/cam=([^&]*)/)[1].split(',').map(Number);
     const cdp = await phone.newCDPSession(p);
     const touch = async (type, points) => { await cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points }); await frame(); };
