@@ -108,6 +108,7 @@ struct Lab {
 
   // The drag demo (Exercises 2.3–2.6 live): tool, the vertex being dragged, undo, the totals.
   bool dragTool = false, dragging = false;
+  bool alongNormal = false;  // the drag moves the vertex along its normal (as Shift does): a touch screen has no Shift
   int dragVertex = -1;
   std::vector<std::pair<Index, Vec3>> undo;  // (vertex, position before the drag)
   double area = 0.0, volume = 0.0;
@@ -1075,6 +1076,7 @@ void handleInput() {
       if (key == GLFW_KEY_H) lab.heatmap = !lab.heatmap, lab.attributesDirty = true;
       if (key == GLFW_KEY_R) lab.camera.reset(lab.camera.sceneRadius);
       if (key == GLFW_KEY_D) lab.dragTool = !lab.dragTool, lab.edgeTool = lab.regionTool = false;
+      if (key == GLFW_KEY_N) lab.alongNormal = !lab.alongNormal;
       if (key == GLFW_KEY_E) lab.edgeTool = !lab.edgeTool, lab.dragTool = lab.regionTool = false;
       if (key == GLFW_KEY_T) lab.regionTool = !lab.regionTool, lab.dragTool = lab.edgeTool = false;
       if (key == GLFW_KEY_Z && (mods & (GLFW_MOD_CONTROL | GLFW_MOD_SUPER))) undoLastMove();
@@ -1106,7 +1108,8 @@ void handleInput() {
   }
   if (lab.dragging) {
     if (d.x != 0.0f || d.y != 0.0f) {
-      // In the view plane at the vertex's depth, or along its (angle-weighted) normal with Shift.
+      // In the view plane at the vertex's depth, or along its normal (the scheme shown, else angle
+      // weighted; with mean curvature shown, the area gradient's direction) with Shift or the toggle.
       const Index v = Index(lab.dragVertex);
       const Vec3 p = lab.mesh->position(v);
       const double depth = glm::length(p - lab.origin - Vec3(lab.camera.eye()));
@@ -1114,8 +1117,11 @@ void handleInput() {
       const glm::mat4 view = lab.camera.view();
       const Vec3 right(view[0][0], view[1][0], view[2][0]), up(view[0][1], view[1][1], view[2][1]);
       Vec3 step = perPixel * (double(d.x) * right - double(d.y) * up);
-      if (io.KeyShift)
-        if (const auto n = lab.normals[std::size_t(ddg::Scheme::AngleWeighted)].at(v)) step = -perPixel * double(d.y) * *n;
+      if (io.KeyShift || lab.alongNormal) {
+        auto n = lab.normals[std::size_t(lab.scheme)].at(v);
+        if (!n) n = lab.normals[std::size_t(ddg::Scheme::AngleWeighted)].at(v);
+        if (n) step = -perPixel * double(d.y) * *n;  // up the screen: outward
+      }
       moveVertex(v, p + step);
     }
   } else {
@@ -1431,9 +1437,10 @@ void panel() {
       while (undoLastMove()) {
       }
     }
+    ImGui::Checkbox("along its normal (N, or hold Shift)", &lab.alongNormal);
     ImGui::TextWrapped(
-        "Grab a vertex with the left button and move it in the view plane (Shift: along its normal); the right button "
-        "orbits. The gradient of the total area A with respect to the vertex is the sum over its faces of 1/2 u-perp, each "
+        "Grab a vertex with the left button and move it in the view plane, or, up and down the screen, along the normal "
+        "shown (with mean curvature shown: along the area gradient); the right button orbits. The gradient of the total area A with respect to the vertex is the sum over its faces of 1/2 u-perp, each "
         "face's opposite edge turned a quarter toward the vertex (orange arrows, one per face); on triangles it is the "
         "cotan formula 1/2 sum (cot a + cot b)(p - p_j). Moving the vertex along it grows the area fastest. The volume "
         "gradient 1/3 sum A_f N_f (blue) is parallel to the area-weighted normal (green).");
@@ -1823,7 +1830,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          ",\"stats\":" + stats + ",\"undefined\":" +
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"warning\":\"" + jsonEscape(lab.warning) + "\",\"awaiting\":" +
-         (lab.awaited ? "{\"name\":\"" + jsonEscape(lab.awaited->name) + "\",\"edits\":" + std::to_string(lab.awaited->edits.size()) + "}" : std::string("null")) + ",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"area\":" + number(lab.area) +
+         (lab.awaited ? "{\"name\":\"" + jsonEscape(lab.awaited->name) + "\",\"edits\":" + std::to_string(lab.awaited->edits.size()) + "}" : std::string("null")) + ",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"alongNormal\":" + (lab.alongNormal ? "true" : "false") + ",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
          ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"panelOpen\":" + (drawn && !drawn->Collapsed ? "true" : "false") + ",\"panelScroll\":" + number(drawn ? drawn->Scroll.y : 0.0) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"meshesShown\":" + std::to_string(lab.meshesShown) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
          ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + (lab.moveMs < 0.0 ? "null" : number(lab.moveMs)) + ",\"localUpdateMs\":" + (lab.localUpdateMs < 0.0 ? "null" : number(lab.localUpdateMs)) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +

@@ -611,6 +611,59 @@ try {
     await page.waitForFunction((v) => window.normalsLab.vertexPosition(v)[0] !== undefined, i);
     await frames(1);
     assert.deepEqual(await page.evaluate((v) => window.normalsLab.vertexPosition(v), i), p0);
+
+    // Along the normal shown: with Shift held, and with the toggle (N; a touch screen has no Shift).
+    // A drag up and to the right moves the vertex out along that normal only, not the angle-weighted
+    // one the code might take instead (within half their angle: each step follows the normal where
+    // the vertex is, and the mean-curvature one turns as it moves; the area-weighted one, the star's
+    // vector area, does not); with mean curvature shown, that is the area gradient's direction, so
+    // the area grows. The vertex: one near the middle where those normals differ most.
+    const degrees = (a, b) => Math.atan2(Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]), a.reduce((sum, x, k) => sum + x * b[k], 0)) * 180 / Math.PI;
+    const j = await page.evaluate(() => {
+      const nl = window.normalsLab;
+      const deg = (a, b) => Math.atan2(Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]), a.reduce((sum, x, k) => sum + x * b[k], 0));
+      let best = -1, bestApart = 0;
+      for (let v = 0; v < nl.state().vertices; ++v) {
+        const p = nl.vertexScreenPosition(v);
+        if (!p || Math.hypot(p.x - 750, p.y - 375) > 150) continue;
+        const n = nl.vertexNormal(v, 'angle-weighted'), apart = Math.min(deg(n, nl.vertexNormal(v, 'area-weighted')), deg(n, nl.vertexNormal(v, 'mean-curvature')));
+        if (apart > bestApart) bestApart = apart, best = v;
+      }
+      return best;
+    });
+    assert.ok(j >= 0, 'no visible vertex near the middle');
+    const atJ = await page.evaluate((v) => window.normalsLab.vertexScreenPosition(v), j);
+    const pJ = await page.evaluate((v) => window.normalsLab.vertexPosition(v), j);
+    const dragUp = async (scheme) => {
+      await page.keyboard.press(String(['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature'].indexOf(scheme) + 1));
+      await page.waitForFunction((id) => window.normalsLab.state().scheme === id, scheme);
+      const [n0, nAngle] = await page.evaluate(([v, id]) => [window.normalsLab.vertexNormal(v, id), window.normalsLab.vertexNormal(v, 'angle-weighted')], [j, scheme]);
+      await page.mouse.move(atJ.x, atJ.y);
+      await frames(1);
+      await page.mouse.down();
+      await frames(2);
+      await page.mouse.move(atJ.x + 5, atJ.y - 6, { steps: 3 });
+      await frames(1);
+      await page.mouse.up();
+      await frames(2);
+      assert.equal((await state()).dragVertex, j);
+      const d = (await page.evaluate((v) => window.normalsLab.vertexPosition(v), j)).map((x, k) => x - pJ[k]);
+      const apart = degrees(n0, nAngle), off = degrees(d, n0);
+      assert.ok(Math.hypot(...d) > 1e-4 && apart > 0.05 && off < 0.5 * apart, `${scheme}: moved ${JSON.stringify(d)}, ${off}° off its normal (${apart}° from angle weighted's)`);
+      const grew = (await state()).area - area0;
+      await page.keyboard.press('Control+z');
+      await page.waitForFunction(([v, p]) => window.normalsLab.vertexPosition(v).every((x, k) => x === p[k]), [j, pJ]);
+      return grew;
+    };
+    await page.keyboard.down('Shift');
+    await dragUp('area-weighted');
+    await page.keyboard.up('Shift');
+    await page.keyboard.press('n');
+    await page.waitForFunction(() => window.normalsLab.state().alongNormal);
+    assert.ok((await dragUp('mean-curvature')) > 0, 'the area did not grow along the area gradient');
+    await page.keyboard.press('n');
+    await page.keyboard.press(String(['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'gauss-curvature'].indexOf(s0.scheme) + 1));
+    await page.waitForFunction((id) => !window.normalsLab.state().alongNormal && window.normalsLab.state().scheme === id, s0.scheme);
     await page.keyboard.press('d');
     await page.waitForFunction(() => window.normalsLab.state().tool === 'orbit');
   });
