@@ -92,6 +92,35 @@ TEST(Normals, AngleWeightedAtACubeCornerIsTheDiagonalForAnyTriangulation) {
   EXPECT_GT(spread, 5.0);  // equally weighted depends on how many triangles meet there
 }
 
+// The star of an interior vertex has the vector area of its ring of neighbours (Exercise 2.2), so the
+// area-weighted normal there stays put wherever the vertex moves (the app's panel says so); the
+// others turn, and so do the neighbours' area-weighted normals.
+TEST(Normals, AreaWeightedNormalOfAnInteriorVertexDoesNotDependOnWhereItIs) {
+  Random rng(21);
+  for (bool quads : {false, true}) {
+    PolygonSoup soup = cube(3, quads);
+    test::jitter(soup, 0.05, 4);  // non-planar quads too
+    SurfaceMesh m{soup};
+    for (Index v = 0; v < m.nVertices(); v += 7) {
+      const Vec3 home = m.position(v), area0 = *normalAreaWeighted(m, v), equally0 = *normalEquallyWeighted(m, v);
+      const Index neighbour = m.tipVertex(*m.cornersBegin(v));
+      const Vec3 ofNeighbour0 = *normalAreaWeighted(m, neighbour);
+      double equallyTurned = 0.0, neighbourTurned = 0.0;
+      for (int trial = 0; trial < 5; ++trial) {
+        m.setPosition(v, home + test::uniformVector(rng, -0.1, 0.1));
+        const auto area = normalAreaWeighted(m, v);
+        ASSERT_TRUE(area.has_value());
+        EXPECT_LT(degrees(*area, area0), 1e-9) << "vertex " << v << (quads ? " (quads)" : "");
+        equallyTurned = std::max(equallyTurned, degrees(*normalEquallyWeighted(m, v), equally0));
+        neighbourTurned = std::max(neighbourTurned, degrees(*normalAreaWeighted(m, neighbour), ofNeighbour0));
+      }
+      EXPECT_GT(equallyTurned, 0.1);
+      EXPECT_GT(neighbourTurned, 0.1);
+      m.setPosition(v, home);
+    }
+  }
+}
+
 TEST(Normals, MeanCurvatureIsUndefinedOnTheInteriorOfAFlatGrid) {
   for (bool quads : {false, true}) {
     PolygonSoup s = gridPlane(6, 6, quads, Diagonals::Random, 8);

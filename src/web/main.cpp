@@ -48,6 +48,22 @@ const glm::vec3 kSchemeColors[ddg::kSchemeCount] = {{0.902f, 0.624f, 0.0f}, {0.3
                                                     {0.835f, 0.369f, 0.0f}, {0.800f, 0.475f, 0.655f}, {0.0f, 0.447f, 0.698f}};
 // Scheme s's colour for the panel's widgets.
 ImVec4 schemeColor(std::size_t s) { return ImVec4(kSchemeColors[s].x, kSchemeColors[s].y, kSchemeColors[s].z, 1.0f); }
+// Under the schemes' list, the one shown: its term and what sets it apart (the font has Latin-1,
+// not Greek, so the letters are spelt out).
+const char* const kSchemeNotes[ddg::kSchemeCount] = {
+    "sum of N_f: every face counts the same, however small, so the normal changes when the faces "
+    "around p are cut differently.",
+    "sum of A_f N_f, the vector area (1/3 of it is the volume gradient): large faces count more. "
+    "At a vertex inside the surface it depends only on the ring of neighbours, not on where p is.",
+    "sum of theta_f N_f, theta_f the tip angle at p: unchanged however the faces around p are cut "
+    "into flat pieces.",
+    "the area gradient, sum of ½ u_f-perp (the cotan formula on triangles): outward on convex surfaces, "
+    "inward on concave ones, undefined where the surface is flat.",
+    "sum of (e_j × e_j+1) / (|e_j|² |e_j+1|²), e_j = p_j - p (Max 1999): exact when p and its "
+    "neighbours lie on a sphere.",
+    "sum of -½ phi_e ê over the edges e at p, phi_e the signed dihedral angle: the gradient of the "
+    "total mean curvature, outward where the Gauss curvature is positive (beyond the homework).",
+};
 constexpr int kExact = int(ddg::kSchemeCount);  // heatmap comparison against the exact normal
 
 // The glyph length, in mean edge lengths: the slider's range and the default (which links omit).
@@ -1380,7 +1396,9 @@ void panel() {
       if (undefined) ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%zu undefined", undefined);
       else ImGui::TextDisabled("all defined");
     }
-    ImGui::TextDisabled("mean curvature = area gradient (outward on convex surfaces)");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s: %s", std::string(ddg::schemeName(ddg::kSchemes[std::size_t(lab.scheme)])).c_str(), kSchemeNotes[lab.scheme]);
+    ImGui::PopStyleColor();
     if (ImGui::Checkbox("wireframe (W)", &lab.wireframe)) {}
     ImGui::SameLine();
     ImGui::Checkbox("flat (F)", &lab.flat);

@@ -6,7 +6,7 @@
 // (parse, set-up, picking hierarchy, six-scheme recompute), normalsLab.bench(9) (the CLI's bench in
 // the page), edge flips (one random edge, then ten, three times each), and per vertex move while
 // dragging with the mouse, without and with glyphs (the slowest step of ten, and all ten; the app
-// times moveVertex itself).
+// times moveVertex itself), and 400 moves in one task through normalsLab.moveVertex (quantiles).
 import { chromium } from 'playwright-core';
 import http from 'node:http';
 import fs from 'node:fs';
@@ -83,8 +83,21 @@ try {
   await frames(2);
   const glyphMs = (await state()).glyphMs;
   const withGlyphs = await drag();
+  // 400 moves of vertices spread over the mesh through normalsLab.moveVertex, in one task (no frame
+  // drawn between them): the app's timings of each move and of its normals' update, as quantiles.
+  const moves = await page.evaluate(() => {
+    const nl = window.normalsLab, n = nl.state().vertices, move = [], normals = [];
+    for (let k = 0; k < 400; ++k) {
+      const v = (k * 7919) % n, p = nl.vertexPosition(v);
+      nl.moveVertex(v, [p[0] * 1.001, p[1], p[2]]);
+      const s = nl.state();
+      move.push(s.moveMs), normals.push(s.localUpdateMs);
+    }
+    const quantiles = (a) => { a.sort((x, y) => x - y); return { median: a[200], p95: a[380], max: a[399], over1ms: a.filter((x) => x > 1).length }; };
+    return { count: 400, moveMs: quantiles(move), normalsUpdateMs: quantiles(normals) };
+  });
   console.log(JSON.stringify({ vertices: loaded.vertices, faces: loaded.faces, objReadInPageMs: readMs, parseMs: loaded.parseMs, setupMs: loaded.setupMs,
-    bvhMs: loaded.bvhMs, sixSchemesMs: loaded.recomputeMs, bench: bench.ms, flips, drag: plain, glyphBuildMs: glyphMs, dragWithGlyphs: withGlyphs }));
+    bvhMs: loaded.bvhMs, sixSchemesMs: loaded.recomputeMs, bench: bench.ms, flips, drag: plain, glyphBuildMs: glyphMs, dragWithGlyphs: withGlyphs, moves }));
 } finally {
   await browser.close();
   server.close();
