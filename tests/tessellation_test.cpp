@@ -7,9 +7,11 @@
 
 #include "fingerprint.h"
 #include "geometry.h"
+#include "normals.h"
 #include "random.h"
 #include "shapes.h"
 #include "surfaces.h"
+#include "test_util.h"
 
 namespace ddg {
 namespace {
@@ -179,6 +181,44 @@ TEST(Tessellation, RetriangulatingARegionOfQuadsSplitsOnlyItsPolygons) {
   retriangulateRegion(other, region, RegionTriangulation::Random, 8);
   EXPECT_EQ(again.faceVertices, t.faceVertices);
   EXPECT_NE(other.faceVertices, t.faceVertices);
+}
+
+// The app recomputes after flips only the normals of the changed faces' vertices: every scheme's
+// normals, Gauss curvature's too, are then those of a full recompute, to the bit.
+TEST(Tessellation, AfterFlipsOnlyTheChangedFacesVerticesHaveOtherNormals) {
+  PolygonSoup soup = icosphere(3);
+  test::jitter(soup, 0.02, 8);  // irregular triangles: the flips change every scheme
+  const SurfaceMesh m0{soup};
+  const auto normals0 = allVertexNormals(m0);
+  for (const std::size_t count : {1, 5, 60}) {
+    PolygonSoup flipped = m0.soup();
+    ASSERT_EQ(flipRandomEdges(flipped, count, count, &m0), count);
+    const SurfaceMesh m1{flipped};
+    const auto changed = verticesOfChangedFaces(m0, m1);
+    ASSERT_TRUE(changed.has_value());
+    EXPECT_TRUE(std::is_sorted(changed->begin(), changed->end()));
+    EXPECT_LE(changed->size(), 4 * count);  // a flip changes the two faces of one edge: four vertices
+    auto normals = normals0;
+    recomputeNormalsAt(m1, *changed, normals);
+    const auto full = allVertexNormals(m1);
+    std::size_t moved = 0;
+    for (std::size_t s = 0; s < kSchemeCount; ++s) {
+      EXPECT_EQ(normals[s].normal, full[s].normal) << schemeId(kSchemes[s]) << " after " << count << " flips";
+      EXPECT_EQ(normals[s].defined, full[s].defined);
+      for (Index v = 0; v < m1.nVertices(); ++v) moved += normals0[s].normal[v] != full[s].normal[v];
+    }
+    EXPECT_GE(moved, kSchemeCount * count);  // the flips did change normals
+  }
+  // Nothing to say where the vertices moved, or the faces are others in number or size.
+  PolygonSoup moved = m0.soup();
+  moved.positions[7].x += 1e-9;
+  EXPECT_FALSE(verticesOfChangedFaces(m0, SurfaceMesh{moved}).has_value());
+  EXPECT_FALSE(verticesOfChangedFaces(m0, SurfaceMesh{icosphere(2)}).has_value());
+  const SurfaceMesh quads{cube(2, true)};
+  PolygonSoup split = quads.soup();
+  retriangulateRegion(split, {0}, RegionTriangulation::Delaunay);
+  EXPECT_FALSE(verticesOfChangedFaces(quads, SurfaceMesh{split}).has_value());
+  EXPECT_TRUE(verticesOfChangedFaces(m0, m0).value().empty());
 }
 
 }  // namespace

@@ -137,7 +137,7 @@ struct Lab {
   Vec3 vectorArea{0.0};
   // The tessellation lab: how far each scheme's normals moved at the last edge flips.
   std::string flipReport;
-  std::array<double, ddg::kSchemeCount> movedMax{};  // per scheme, the largest angle a normal moved
+  std::array<double, ddg::kSchemeCount> movedMax{}, movedMean{};  // per scheme, the largest and the mean angle a normal moved
   int flipSeed = 1;
   bool edgeTool = false;
   // Region retriangulation: the tool (click a face), how many rings around it, Delaunay or random.
@@ -307,7 +307,10 @@ bool unlessOutOfMemory(const char* what, F&& work) {
 // short runs before anything of it changes — the picking hierarchy into a copy of its own, the GPU
 // buffers' arrays before they are handed over — but the normals, which go into the shown mesh's
 // arrays (fresh ones would hold both meshes' at once), and are then computed again for it.
-void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNormals> exact, bool keepView = false) {
+// `changedOnly`, where given, lists the only vertices whose normals differ from those shown
+// (ddg::verticesOfChangedFaces of the mesh shown and `mesh`): only theirs are recomputed.
+void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNormals> exact, bool keepView = false,
+             const std::vector<Index>* changedOnly = nullptr) {
   const double setupStart = emscripten_get_now();
   Vec3 lo(INFINITY), hi(-INFINITY);
   for (const Vec3& p : mesh.positions()) {
@@ -332,12 +335,22 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
     // into the arrays of the last mesh. Where they must grow, the first call writes fresh memory
     // (on a million faces most of its time: pages the browser hands over on first touch), so the
     // second call is the one timed.
+    // After edge flips only the changed faces' vertices are recomputed (the same bits as a full
+    // recompute, tested; with the report's likewise, a flip on a million faces in Chromium took
+    // 0.24-0.32 s against 0.42-0.56: tests/e2e/large_mesh.mjs, one run each), and the performance
+    // line keeps its figure, of a mesh as large.
     const bool grows = lab.normals[0].normal.capacity() < mesh.nVertices();
-    recomputeNormals(mesh);
-    if (grows) recomputeNormals(mesh);
+    if (changedOnly) {
+      ddg::recomputeNormalsAt(mesh, *changedOnly, lab.normals);
+    } else {
+      recomputeNormals(mesh);
+      if (grows) recomputeNormals(mesh);
+    }
     lab.renderer.setMesh(mesh, origin);
   } catch (...) {
-    if (lab.mesh) recomputeNormals(*lab.mesh);  // into arrays that held them: no memory to find
+    // Into arrays that held them: no memory to find.
+    if (lab.mesh && changedOnly) ddg::recomputeNormalsAt(*lab.mesh, *changedOnly, lab.normals);
+    else if (lab.mesh) recomputeNormals(*lab.mesh);
     throw;
   }
   // From here on nothing allocates: the new mesh replaces the old whole.
@@ -361,7 +374,7 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   lab.hoverVertex = lab.dragVertex = -1;
   lab.dragging = false;
   lab.undo.clear();
-  if (!keepView) lab.flipReport.clear(), lab.movedMax = {};
+  if (!keepView) lab.flipReport.clear(), lab.movedMax = lab.movedMean = {};
   lab.renderer.setOverlay({}, {});
   lab.attributesDirty = lab.glyphsDirty = lab.fitHeatRange = true;
   lab.setupMs = emscripten_get_now() - setupStart;
@@ -420,7 +433,8 @@ SignedAreas exerciseSignedAreas() {
   return {ddg::signedArea(polygon, sceneQPoint(), Vec3(0, 0, 1)), glm::length(ddg::vectorArea(polygon))};
 }
 
-void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCount>& before, const std::string& what);
+void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCount>& before, const std::string& what,
+                           const std::vector<Index>* changed = nullptr);
 
 // The id of a procedural mesh (the form loadProcedural reads), for the mesh shown and for Generate.
 std::string proceduralId(std::string_view shape, int resolution, ddg::Tessellation t, std::uint64_t seed, bool quads) {
@@ -802,14 +816,31 @@ void cotanLabels() {
   }
 }
 
+// The normals shown at `vertices` only, in their order.
+std::array<ddg::VertexNormals, ddg::kSchemeCount> normalsShownAt(const std::vector<Index>& vertices) {
+  std::array<ddg::VertexNormals, ddg::kSchemeCount> out;
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s)
+    for (Index v : vertices) out[s].normal.push_back(lab.normals[s].normal[v]), out[s].defined.push_back(lab.normals[s].defined[v]);
+  return out;
+}
+
 // How far each scheme's normals moved from `before` to the current mesh (same vertices, other
-// triangles): the tessellation lab's report, for the panel and for state().
-void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCount>& before, const std::string& what) {
+// triangles): the tessellation lab's report, for the panel and for state(). Where `changed` lists the
+// only vertices whose normals can have moved, `before` holds theirs alone (normalsShownAt), and every
+// other vertex counts as not moved (the same bits: an angle of exactly 0).
+void reportRetriangulation(const std::array<ddg::VertexNormals, ddg::kSchemeCount>& before, const std::string& what,
+                           const std::vector<Index>* changed) {
   char line[160];
   lab.flipReport = what + ", no vertex moved; each scheme's normals moved by:\n";
+  const auto after = changed ? normalsShownAt(*changed) : std::array<ddg::VertexNormals, ddg::kSchemeCount>{};
   for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
-    const auto st = ddg::angleStatistics(ddg::anglesBetween(before[s], lab.normals[s]));
-    lab.movedMax[s] = st.max;
+    auto st = ddg::angleStatistics(ddg::anglesBetween(before[s], changed ? after[s] : lab.normals[s]));
+    if (changed) {  // the mean over every vertex defined in both: the changed ones' and the others' (defined alike)
+      const std::size_t definedAfter = lab.normals[s].normal.size() - lab.normals[s].countUndefined();
+      const std::size_t compared = definedAfter - (after[s].normal.size() - after[s].countUndefined()) + st.count;
+      st.mean = compared ? st.mean * double(st.count) / double(compared) : 0.0;
+    }
+    lab.movedMax[s] = st.max, lab.movedMean[s] = st.mean;
     std::snprintf(line, sizeof line, "%-17s mean %8.4f°  max %8.4f°\n", std::string(ddg::schemeName(ddg::kSchemes[s])).c_str(), st.mean, st.max);
     lab.flipReport += line;
   }
@@ -828,10 +859,13 @@ struct TriangleEdit {
 // Shows `mesh`, whose triangles the edits have changed (id `id`), keeping the view, and reports how
 // far each scheme's normals moved.
 void showRetriangulated(ddg::SurfaceMesh mesh, std::string id, const std::string& what) {
-  const auto before = lab.normals;
+  // After edge flips only the changed faces' vertices: their normals recomputed, and compared.
+  const auto changed = ddg::verticesOfChangedFaces(*lab.mesh, mesh);
+  const auto before = changed ? normalsShownAt(*changed) : lab.normals;
   auto exact = lab.exact;
-  setMesh(std::move(mesh), std::move(id), std::move(exact), true);
-  if (!unlessOutOfMemory("to report how far the normals moved", [&] { reportRetriangulation(before, what); })) lab.flipReport.clear();
+  const std::vector<Index>* only = changed ? &*changed : nullptr;
+  setMesh(std::move(mesh), std::move(id), std::move(exact), true, only);
+  if (!unlessOutOfMemory("to report how far the normals moved", [&] { reportRetriangulation(before, what, only); })) lab.flipReport.clear();
 }
 
 void retriangulate(TriangleEdit e) { showRetriangulated(ddg::SurfaceMesh{std::move(e.soup)}, lab.meshId + "+" + e.edit, e.what); }
@@ -1624,8 +1658,8 @@ std::string perScheme(F&& value) {
 }
 
 // The last retriangulation's largest normal movement per scheme, as {"scheme": degrees, ...}.
-std::string moved() {
-  return perScheme([](std::size_t s) { return number(lab.movedMax[s]); });
+std::string moved(const std::array<double, ddg::kSchemeCount>& degrees) {
+  return perScheme([&](std::size_t s) { return number(degrees[s]); });
 }
 
 std::string jsonEscape(const std::string& s) {
@@ -1850,7 +1884,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"warning\":\"" + jsonEscape(lab.warning) + "\",\"awaiting\":" +
          (lab.awaited ? "{\"name\":\"" + jsonEscape(lab.awaited->name) + "\",\"edits\":" + std::to_string(lab.awaited->edits.size()) + "}" : std::string("null")) + ",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"alongNormal\":" + (lab.alongNormal ? "true" : "false") + ",\"area\":" + number(lab.area) +
          ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
-         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"panelOpen\":" + (drawn && !drawn->Collapsed ? "true" : "false") + ",\"panelScroll\":" + number(drawn ? drawn->Scroll.y : 0.0) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved() + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"meshesShown\":" + std::to_string(lab.meshesShown) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"panelOpen\":" + (drawn && !drawn->Collapsed ? "true" : "false") + ",\"panelScroll\":" + number(drawn ? drawn->Scroll.y : 0.0) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved(lab.movedMax) + ",\"movedMean\":" + moved(lab.movedMean) + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"meshesShown\":" + std::to_string(lab.meshesShown) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
          ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + (lab.moveMs < 0.0 ? "null" : number(lab.moveMs)) + ",\"localUpdateMs\":" + (lab.localUpdateMs < 0.0 ? "null" : number(lab.localUpdateMs)) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + polygonJson + "}";
   return json.c_str();

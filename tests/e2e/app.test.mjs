@@ -690,6 +690,24 @@ try {
       if (c < Math.cos((0.01 * Math.PI) / 180)) ++changed;
     }
     assert.ok(changed > 0, 'no equally-weighted normal changed');
+    // The report (only the changed faces' vertices looked at) against every vertex's angle here.
+    const schemes = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'gauss-curvature'];
+    const all = () => page.evaluate((ids) => ids.map((id) => Array.from({ length: window.normalsLab.state().vertices }, (_, v) => window.normalsLab.vertexNormal(v, id))), schemes);
+    const n0 = await all();
+    assert.ok((await page.evaluate(() => window.normalsLab.flipEdges(8, 5))) > 0);
+    const n1 = await all(), s = await state();
+    schemes.forEach((id, k) => {
+      let sum = 0, count = 0, max = 0;
+      n0[k].forEach((a, v) => {
+        const b = n1[k][v];
+        if (!a || !b) return;
+        const cross = Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]);
+        const deg = Math.atan2(cross, a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) * 180 / Math.PI;
+        sum += deg, ++count, max = Math.max(max, deg);
+      });
+      assert.ok(max > 0 && Math.abs(s.moved[id] - max) <= 1e-9 * max && Math.abs(s.movedMean[id] - sum / count) <= 1e-9 * max,
+                `${id}: reported max ${s.moved[id]}, mean ${s.movedMean[id]}; here ${max}, ${sum / count}`);
+    });
     await shot('flipped');
   });
 
