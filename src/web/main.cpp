@@ -1492,7 +1492,8 @@ void panel() {
     ImGui::Checkbox("along its normal (N, or hold Shift)", &lab.alongNormal);
     ImGui::TextWrapped(
         "Grab a vertex with the left button and move it in the view plane, or, up and down the screen, along the normal "
-        "shown (with mean curvature shown: along the area gradient); the right button orbits. The gradient of the total area A with respect to the vertex is the sum over its faces of 1/2 u-perp, each "
+        "shown (with mean curvature shown: along the area gradient); the right button orbits. The gradient of the total "
+        "area A with respect to the vertex is the sum over its faces of 1/2 u-perp, each "
         "face's opposite edge turned a quarter toward the vertex (orange arrows, one per face); on triangles it is the "
         "cotan formula 1/2 sum (cot a + cot b)(p - p_j). Moving the vertex along it grows the area fastest. The volume "
         "gradient 1/3 sum A_f N_f (blue) is parallel to the area-weighted normal (green).");
