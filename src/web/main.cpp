@@ -327,7 +327,7 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   // its set-up 0.31-0.37 of it: tests/e2e/large_mesh.mjs, one run at 23d1aa5); anything else is
   // built anew.
   std::optional<ddg::TriangleBvh> bvh;
-  if (lab.bvh && lab.mesh && lab.mesh->positions() == mesh.positions()) bvh = *lab.bvh;
+  if (lab.bvh && lab.mesh && (changedOnly || lab.mesh->positions() == mesh.positions())) bvh = *lab.bvh;  // changedOnly: the same positions, compared already
   if (!bvh || !bvh->refit(mesh)) bvh.emplace(mesh);
   const double bvhMs = emscripten_get_now() - bvhStart;
   try {
