@@ -26,6 +26,11 @@ const browser = await chromium.launch({
   args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking',
          '--disable-component-update', '--disable-sync', '--no-first-run'],
 });
+// The schemes as the CLI names them, in the order of the app's keys 1-6.
+const kSchemes = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'gauss-curvature'];
+// The angle between two vectors in degrees, atan2(|a × b|, a · b) as the core measures it.
+const degreesBetween = (a, b) =>
+  Math.atan2(Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]), a.reduce((sum, x, k) => sum + x * b[k], 0)) * 180 / Math.PI;
 let passed = 0, failed = 0;
 const consoleErrors = [];
 async function check(name, fn) {
@@ -88,7 +93,7 @@ try {
   await check('keys 1-5 select the schemes and change the picture', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:2:random-flips:1')));
     await page.mouse.move(900, 400);  // over the mesh, away from the panel, so keys reach the app
-    const ids = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed'];
+    const ids = kSchemes.slice(0, 5);
     const pictures = [];
     for (let k = 0; k < 5; ++k) {
       await page.keyboard.press(String(k + 1));
@@ -355,8 +360,7 @@ try {
                  'grid.obj: not enough memory to load this mesh');
     await frames(2);
     assert.equal((await state()).mesh, before.mesh);
-    const schemes = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'gauss-curvature'];
-    const rounds = await failEachAllocation(`L.loadObj(${JSON.stringify(obj)}, 'grid.obj');`, schemes);
+    const rounds = await failEachAllocation(`L.loadObj(${JSON.stringify(obj)}, 'grid.obj');`, kSchemes);
     const last = rounds.pop();
     assert.deepEqual([last.mesh.replace(/^obj:[0-9a-f]{16}:/, 'obj:'), last.vertices, last.error], ['obj:grid.obj', 169, '']);
     assert.ok(rounds.length > 30, `only ${rounds.length} allocations in a load`);
@@ -420,10 +424,9 @@ try {
   await check('out of memory at any allocation of a vertex move, the vertex stays with its normals, or moves with them', async () => {
     // Quads and a torus of triangles: the two ways normals are computed.
     for (const [what, load] of [['quads', `L.loadObj(${JSON.stringify(quadPyramidObj)}, 'grid.obj')`], ['triangles', "L.loadShape('torus:16:regular:1')"]]) {
-      const r = await page.evaluate(async ([load]) => {
+      const r = await page.evaluate(async ([load, ids]) => {
         const L = window.normalsLab;
         await new Function('L', `return ${load};`)(L);
-        const ids = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'gauss-curvature'];
         const n = L.state().vertices, v = 40;
         const normals = () => JSON.stringify(Array.from({ length: n }, (_, i) => ids.map((id) => L.vertexNormal(i, id))));
         const p0 = L.vertexPosition(v), target = [p0[0] + 0.3, p0[1] - 0.2, p0[2] + 0.4];
@@ -444,7 +447,7 @@ try {
           if (ok) L.moveVertex(v, p0);
         }
         return { rounds, moveChanged: moved !== before };
-      }, [load]);
+      }, [load, kSchemes]);
       assert.ok(r.rounds, `${what}: the move failed without running out of memory: ${r.error}`);
       assert.ok(r.moveChanged, `${what}: the move changed no normal`);
       const last = r.rounds.pop();
@@ -618,7 +621,6 @@ try {
     // the vertex is, and the mean-curvature one turns as it moves; the area-weighted one, the star's
     // vector area, does not); with mean curvature shown, that is the area gradient's direction, so
     // the area grows. The vertex: one near the middle where those normals differ most.
-    const degrees = (a, b) => Math.atan2(Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]), a.reduce((sum, x, k) => sum + x * b[k], 0)) * 180 / Math.PI;
     const j = await page.evaluate(() => {
       const nl = window.normalsLab;
       const deg = (a, b) => Math.atan2(Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]), a.reduce((sum, x, k) => sum + x * b[k], 0));
@@ -635,7 +637,7 @@ try {
     const atJ = await page.evaluate((v) => window.normalsLab.vertexScreenPosition(v), j);
     const pJ = await page.evaluate((v) => window.normalsLab.vertexPosition(v), j);
     const dragUp = async (scheme) => {
-      await page.keyboard.press(String(['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature'].indexOf(scheme) + 1));
+      await page.keyboard.press(String(kSchemes.indexOf(scheme) + 1));
       await page.waitForFunction((id) => window.normalsLab.state().scheme === id, scheme);
       const [n0, nAngle] = await page.evaluate(([v, id]) => [window.normalsLab.vertexNormal(v, id), window.normalsLab.vertexNormal(v, 'angle-weighted')], [j, scheme]);
       await page.mouse.move(atJ.x, atJ.y);
@@ -648,7 +650,7 @@ try {
       await frames(2);
       assert.equal((await state()).dragVertex, j);
       const d = (await page.evaluate((v) => window.normalsLab.vertexPosition(v), j)).map((x, k) => x - pJ[k]);
-      const apart = degrees(n0, nAngle), off = degrees(d, n0);
+      const apart = degreesBetween(n0, nAngle), off = degreesBetween(d, n0);
       assert.ok(Math.hypot(...d) > 1e-4 && apart > 0.05 && off < 0.5 * apart, `${scheme}: moved ${JSON.stringify(d)}, ${off}° off its normal (${apart}° from angle weighted's)`);
       const grew = (await state()).area - area0;
       await page.keyboard.press('Control+z');
@@ -662,7 +664,7 @@ try {
     await page.waitForFunction(() => window.normalsLab.state().alongNormal);
     assert.ok((await dragUp('mean-curvature')) > 0, 'the area did not grow along the area gradient');
     await page.keyboard.press('n');
-    await page.keyboard.press(String(['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'gauss-curvature'].indexOf(s0.scheme) + 1));
+    await page.keyboard.press(String(kSchemes.indexOf(s0.scheme) + 1));
     await page.waitForFunction((id) => !window.normalsLab.state().alongNormal && window.normalsLab.state().scheme === id, s0.scheme);
     await page.keyboard.press('d');
     await page.waitForFunction(() => window.normalsLab.state().tool === 'orbit');
@@ -691,18 +693,16 @@ try {
     }
     assert.ok(changed > 0, 'no equally-weighted normal changed');
     // The report (only the changed faces' vertices looked at) against every vertex's angle here.
-    const schemes = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'gauss-curvature'];
-    const all = () => page.evaluate((ids) => ids.map((id) => Array.from({ length: window.normalsLab.state().vertices }, (_, v) => window.normalsLab.vertexNormal(v, id))), schemes);
+    const all = () => page.evaluate((ids) => ids.map((id) => Array.from({ length: window.normalsLab.state().vertices }, (_, v) => window.normalsLab.vertexNormal(v, id))), kSchemes);
     const n0 = await all();
     assert.ok((await page.evaluate(() => window.normalsLab.flipEdges(8, 5))) > 0);
     const n1 = await all(), s = await state();
-    schemes.forEach((id, k) => {
+    kSchemes.forEach((id, k) => {
       let sum = 0, count = 0, max = 0;
       n0[k].forEach((a, v) => {
         const b = n1[k][v];
         if (!a || !b) return;
-        const cross = Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]);
-        const deg = Math.atan2(cross, a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) * 180 / Math.PI;
+        const deg = degreesBetween(a, b);
         sum += deg, ++count, max = Math.max(max, deg);
       });
       assert.ok(max > 0 && Math.abs(s.moved[id] - max) <= 1e-9 * max && Math.abs(s.movedMean[id] - sum / count) <= 1e-9 * max,
