@@ -4,7 +4,8 @@
 // installed, OpenMesh 9 on the same meshes. Each case reports `x_floor`, its median time over the
 // plain loop's, the two called in turn (the machines are noisy: ratios travel better than
 // milliseconds), and the five in one call `x_openmesh`, over OpenMesh's cheapest. Also the OBJ reader
-// on the icosphere, and the app's picking hierarchy (its build, and one cast). Run
+// on the icosphere, the app's picking hierarchy (its build, and one cast), and a mesh's build after
+// edge flips. Run
 // build/native/bin/normals_bench.
 #include <benchmark/benchmark.h>
 
@@ -25,6 +26,7 @@
 #include "ray_cast.h"
 #include "shapes.h"
 #include "surfaces.h"
+#include "tessellation.h"
 
 #ifdef NL_HAVE_OPENMESH
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -210,6 +212,23 @@ void BuildBvh(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(ddg::TriangleBvh(m).nodeCount());
 }
 
+// The mesh after ten random edge flips (the app's "flip 10 random edges"), built anew (0) or like the
+// mesh before them (1), as the app builds it. Natively the fresh memory's page faults can take most
+// of the time (glibc hands large blocks back when freed, WebAssembly keeps them): with
+// GLIBC_TUNABLES=glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=4000000000 set,
+// memory is kept as in the page.
+void BuildAfterFlips(benchmark::State& state) {
+  const auto& m = mesh(int(state.range(0)));
+  ddg::PolygonSoup flipped = m.soup();
+  ddg::flipRandomEdges(flipped, 1, 10, &m);
+  for (auto _ : state) {
+    state.PauseTiming();
+    ddg::PolygonSoup soup = flipped;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize((state.range(1) ? ddg::SurfaceMesh(std::move(soup), m) : ddg::SurfaceMesh(std::move(soup))).nEdges());
+  }
+}
+
 // One pick: a ray from a random point in front of the mesh, roughly towards it (seeded).
 void CastRay(benchmark::State& state) {
   const auto& m = mesh(int(state.range(0)));
@@ -244,6 +263,7 @@ BENCHMARK(FiveInOneCall)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillis
 BENCHMARK(SixInOneCall)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(LocalUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ReadObj)->Arg(17)->Arg(6)->Unit(benchmark::kMillisecond);
+BENCHMARK(BuildAfterFlips)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BuildBvh)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(CastRay)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include "random.h"
 #include "shapes.h"
+#include "tessellation.h"
 
 namespace ddg {
 namespace {
@@ -160,6 +162,100 @@ TEST(SurfaceMesh, RejectsNonFiniteCoordinates) {
   EXPECT_THROW(m.setPosition(1, Vec3(0, 0, -1e76)), MeshError);
   EXPECT_THROW(m.setPosition(1, Vec3(0, NAN, 0)), MeshError);
   EXPECT_EQ(m.position(1), Vec3(1, 0, 0));
+}
+
+// Every array of the two meshes' connectivity is the same.
+void expectSameConnectivity(const SurfaceMesh& a, const SurfaceMesh& b) {
+  ASSERT_EQ(a.nHalfedges(), b.nHalfedges());
+  EXPECT_EQ(a.faceVertices(), b.faceVertices());
+  EXPECT_EQ(a.faceStart(), b.faceStart());
+  EXPECT_EQ(a.cornerStart(), b.cornerStart());
+  EXPECT_EQ(a.corners(), b.corners());
+  EXPECT_EQ(a.nEdges(), b.nEdges());
+  for (Index h = 0; h < a.nHalfedges(); ++h) {
+    ASSERT_EQ(a.twin(h), b.twin(h)) << "halfedge " << h;
+    ASSERT_EQ(a.face(h), b.face(h)) << "halfedge " << h;
+  }
+}
+
+TEST(SurfaceMesh, BuiltLikeAnotherMeshAfterFlipsItIsTheMeshBuiltAnew) {
+  for (const PolygonSoup& shape : {icosphere(3), gridPlane(9, 7, false, Diagonals::Random, 3)}) {
+    const SurfaceMesh like{shape};
+    for (std::size_t flips : {1, 5, 40, 2000}) {  // 2000: more faces changed than the local pairing takes
+      PolygonSoup soup = shape;
+      ASSERT_GT(flipRandomEdges(soup, flips, flips, &like), 0u);
+      const SurfaceMesh anew{soup}, fromLike{soup, like};
+      expectSameConnectivity(fromLike, anew);
+      EXPECT_NE(fromLike.connectivityId(), like.connectivityId());
+      EXPECT_EQ(fromLike.positions(), anew.positions());
+    }
+    PolygonSoup region = shape;
+    retriangulateRegion(region, faceRegion(like, 7, 2), RegionTriangulation::Random, 4, &like);
+    expectSameConnectivity(SurfaceMesh(region, like), SurfaceMesh{region});
+  }
+}
+
+// Any triangle in place of one of a grid's: the same mesh as built anew, or the same error.
+TEST(SurfaceMesh, BuiltLikeAnotherMeshAfterAnyEditItHasTheSameMeshOrTheSameError) {
+  const PolygonSoup grid = gridPlane(4, 3, false, Diagonals::Random, 2);
+  const SurfaceMesh like{grid};
+  Random rng(11);
+  std::size_t valid = 0, boundaryPaired = 0;
+  std::array<std::size_t, 8> errors{};
+  for (int trial = 0; trial < 3000; ++trial) {
+    PolygonSoup soup = grid;
+    const int edits = 1 + int(rng.next() % 2);
+    for (int k = 0; k < edits; ++k) {
+      const Index f = Index(rng.next() % grid.nFaces());
+      for (Index j = 0; j < 3; ++j) soup.faceVertices[3 * f + j] = Index(rng.next() % (grid.positions.size() + 1));  // one past: out of range
+    }
+    std::optional<SurfaceMesh> anew;
+    std::optional<MeshError> anewError, likeError;
+    try {
+      anew.emplace(soup);
+    } catch (const MeshError& e) {
+      anewError = e;
+    }
+    try {
+      const SurfaceMesh fromLike(soup, like);
+      ASSERT_TRUE(anew) << "trial " << trial << ": built like the grid, but anew: " << anewError->what();
+      expectSameConnectivity(fromLike, *anew);
+      ++valid;
+      for (Index h = 0; h < like.nHalfedges(); ++h) boundaryPaired += like.isBoundary(h) && !fromLike.isBoundary(h) && like.face(h) == fromLike.face(h) &&
+                                                                     soup.faceVertices[h] == grid.faceVertices[h];
+    } catch (const MeshError& e) {
+      likeError = e;
+    }
+    if (likeError) {
+      ASSERT_TRUE(anewError) << "trial " << trial << ": " << likeError->what();
+      EXPECT_EQ(likeError->kind, anewError->kind);
+      EXPECT_EQ(std::string(likeError->what()), anewError->what());
+      EXPECT_EQ(likeError->face, anewError->face);
+      EXPECT_EQ(likeError->vertex, anewError->vertex);
+      EXPECT_EQ(likeError->faces, anewError->faces);
+      ++errors[std::size_t(likeError->kind)];
+    }
+  }
+  // Each way out was taken: valid meshes (some with a boundary edge of the grid's paired now), and
+  // each error a triangle in place of another can make.
+  EXPECT_GT(valid, 100u);
+  EXPECT_GT(boundaryPaired, 0u);
+  for (auto kind : {MeshError::Kind::IndexOutOfRange, MeshError::Kind::RepeatedVertex, MeshError::Kind::NonManifoldEdge, MeshError::Kind::InconsistentOrientation})
+    EXPECT_GT(errors[std::size_t(kind)], 0u) << int(kind);
+}
+
+TEST(SurfaceMesh, BuiltLikeAnotherMeshItChecksThePositionsToo) {
+  const PolygonSoup sphere = icosphere(1);
+  const SurfaceMesh like{sphere};
+  PolygonSoup soup = sphere;
+  soup.positions[5].z = NAN;
+  try {
+    SurfaceMesh m(soup, like);
+    FAIL();
+  } catch (const MeshError& e) {
+    EXPECT_EQ(e.kind, MeshError::Kind::NonFiniteCoordinate);
+    EXPECT_EQ(e.vertex, 5);
+  }
 }
 
 }  // namespace

@@ -42,21 +42,35 @@ void checkNoRepeatedVertex(const Index* begin, const Index* end, Index f) {
 
 SurfaceMesh::SurfaceMesh(PolygonSoup soup)
     : positions_(std::move(soup.positions)), faceVertices_(std::move(soup.faceVertices)), faceStart_(std::move(soup.faceStart)) {
-  const Index nV = nVertices();
+  checkFacesAndPositions();
+  pairHalfedges();
+  listCorners();
+}
+
+SurfaceMesh::SurfaceMesh(PolygonSoup soup, const SurfaceMesh& like)
+    : positions_(std::move(soup.positions)), faceVertices_(std::move(soup.faceVertices)), faceStart_(std::move(soup.faceStart)) {
+  checkFacesAndPositions();
+  if (pairHalfedgesLike(like)) return;
+  pairHalfedges();  // the whole pairing, and its located errors
+  listCorners();
+}
+
+void SurfaceMesh::checkFacesAndPositions() {
   if (faceStart_.empty() || faceStart_.front() != 0 || faceStart_.back() != faceVertices_.size())
     throw std::invalid_argument("SurfaceMesh: faceStart does not describe faceVertices");
-  const Index nF = nFaces();
-  if (nF == 0) throw MeshError(MeshError::Kind::NoFaces, -1, -1, "the mesh has no faces");
+  if (nFaces() == 0) throw MeshError(MeshError::Kind::NoFaces, -1, -1, "the mesh has no faces");
   static std::atomic<std::uint64_t> built{0};  // meshes may be built on several threads at once
   connectivityId_ = ++built;
-
-  for (Index v = 0; v < nV; ++v) {
+  for (Index v = 0; v < nVertices(); ++v) {
     if (!isFinite(positions_[v]))
       throw MeshError(MeshError::Kind::NonFiniteCoordinate, -1, v, str({"vertex ", num(v), " has a non-finite coordinate"}));
     if (!isInRange(positions_[v]))
       throw MeshError(MeshError::Kind::CoordinateTooLarge, -1, v, str({"vertex ", num(v), " has a coordinate beyond ±1e75"}));
   }
+}
 
+void SurfaceMesh::pairHalfedges() {
+  const Index nV = nVertices(), nF = nFaces();
   const Index nH = Index(faceVertices_.size());
   halfedgeFace_.resize(nH);
   {  // the pairing's scratch arrays end before the corner lists are made, which can reuse their memory
@@ -120,16 +134,67 @@ SurfaceMesh::SurfaceMesh(PolygonSoup soup)
         it = run;
       }
     }
-
   }
+}
 
+void SurfaceMesh::listCorners() {
   // Vertex -> corners, in face order.
-  cornerStart_.assign(std::size_t(nV) + 1, 0);
+  const Index nH = nHalfedges();
+  cornerStart_.assign(std::size_t(nVertices()) + 1, 0);
   for (Index h = 0; h < nH; ++h) ++cornerStart_[tailVertex(h) + 1];
   std::partial_sum(cornerStart_.begin(), cornerStart_.end(), cornerStart_.begin());
   corners_.resize(nH);
   std::vector<Index> fill(cornerStart_.begin(), cornerStart_.end() - 1);
   for (Index h = 0; h < nH; ++h) corners_[fill[tailVertex(h)]++] = h;
+}
+
+bool SurfaceMesh::pairHalfedgesLike(const SurfaceMesh& like) {
+  // Triangles of like's number, on as many vertices: halfedge h is corner h % 3 of face h / 3 in both.
+  const Index nF = nFaces(), nH = nHalfedges();
+  if (!like.isTriangleMesh() || like.nFaces() != nF || like.nVertices() != nVertices() || nH != 3 * nF || faceStart_ != like.faceStart_) return false;
+  std::vector<Index> changed;  // the faces whose vertices differ, in order
+  for (Index f = 0; f < nF; ++f) {
+    const Index* v = faceVertices_.data() + 3 * std::size_t(f);
+    const Index* w = like.faceVertices_.data() + 3 * std::size_t(f);
+    if (v[0] != w[0] || v[1] != w[1] || v[2] != w[2]) {
+      // An index out of range or a repeated vertex: the whole build says where.
+      if (v[0] >= nVertices() || v[1] >= nVertices() || v[2] >= nVertices() || v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) return false;
+      changed.push_back(f);
+    }
+    if (changed.size() > nF / 8) return false;  // so many that the whole pairing is as quick
+  }
+  auto isChanged = [&](Index h) { return std::binary_search(changed.begin(), changed.end(), h / 3); };
+  // The halfedges whose twins can differ from like's: those of the changed faces, and their twins there.
+  std::vector<Index> touched;
+  for (Index f : changed)
+    for (Index h = 3 * f; h < 3 * f + 3; ++h) {
+      touched.push_back(h);
+      if (like.twin_[h] != kNone && !isChanged(like.twin_[h])) touched.push_back(like.twin_[h]);
+    }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  std::size_t pairsBefore = 0;  // twice the pairs among the touched halfedges in like (a pair's two are both touched)
+  for (Index h : touched) pairsBefore += like.twin_[h] != kNone;
+  halfedgeFace_ = like.halfedgeFace_;
+  twin_ = like.twin_;
+  listCorners();
+  for (Index h : touched) twin_[h] = kNone;
+  std::size_t pairsAfter = 0;  // twice the pairs with a touched halfedge
+  for (Index h : touched) {
+    // Its edge's other halfedges, from the corners at either end: one the other way at most, none
+    // the same way. Anything else the whole pairing reports (an edge of three faces, a flipped face).
+    const Index u = tailVertex(h), v = tipVertex(h);
+    Index same = 0, opposite = 0, other = kNone;
+    for (const Index* c = cornersBegin(u); c != cornersEnd(u); ++c) same += tipVertex(*c) == v;
+    for (const Index* c = cornersBegin(v); c != cornersEnd(v); ++c)
+      if (tipVertex(*c) == u) ++opposite, other = *c;
+    if (same != 1 || opposite > 1) return false;
+    if (other == kNone) continue;
+    twin_[h] = other, twin_[other] = h;  // `other` untouched: a boundary edge of like's gains its twin
+    pairsAfter += std::binary_search(touched.begin(), touched.end(), other) ? 1 : 2;
+  }
+  nEdges_ = like.nEdges_ + Index(pairsBefore / 2) - Index(pairsAfter / 2);
+  return true;
 }
 
 void SurfaceMesh::setPosition(Index v, const Vec3& p) {

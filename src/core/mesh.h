@@ -75,6 +75,10 @@ class SurfaceMesh {
 public:
   //! Builds and validates; throws MeshError.
   explicit SurfaceMesh(PolygonSoup soup);
+  //! The same mesh, errors included, built faster where `soup`'s triangles differ from those of
+  //! `like` in a few faces only (edge flips, a region retriangulated): the others' halfedges keep
+  //! like's pairing.
+  SurfaceMesh(PolygonSoup soup, const SurfaceMesh& like);
 
   Index nVertices() const { return Index(positions_.size()); }
   Index nFaces() const { return Index(faceStart_.size() - 1); }
@@ -123,6 +127,10 @@ public:
   std::uint64_t connectivityId() const { return connectivityId_; }
 
 private:
+  void checkFacesAndPositions();
+  void pairHalfedges();  // every halfedge, with its twin or none
+  void listCorners();
+  bool pairHalfedgesLike(const SurfaceMesh& like);  // false: not in a few faces, or invalid there (nothing to keep)
   std::vector<Vec3> positions_;
   std::vector<Index> faceVertices_;
   std::vector<Index> faceStart_;
