@@ -1,5 +1,6 @@
 // Geometry of single faces and corners.
 #include "geometry.h"
+#include "tessellation.h"
 
 #include <gtest/gtest.h>
 
@@ -86,6 +87,33 @@ TEST(Geometry, TriangleAreaGradientIsHalfTheRotatedOppositeEdge) {
     }
     EXPECT_LT(test::relativeError(fd, g), 1e-7);
   }
+}
+
+TEST(Geometry, TheTotalsAfterFlipsAreTheOldOnesLessTheChangedFacesOldAndPlusTheirNew) {
+  PolygonSoup s = test::irregularSphere(3, 1.0, 41);
+  const SurfaceMesh before{s};
+  const MeshTotals total = meshTotals(before);
+  EXPECT_NEAR(total.area, totalArea(before), 1e-12);
+  EXPECT_NEAR(total.volume, enclosedVolume(before), 1e-12);
+  double halfedges = 0.0;
+  for (Index h = 0; h < before.nHalfedges(); ++h) halfedges += glm::length(before.position(before.tipVertex(h)) - before.position(before.tailVertex(h)));
+  EXPECT_NEAR(total.halfedgeLength, halfedges, 1e-10);
+  EXPECT_LT(glm::length(total.vectorArea), 1e-13);  // closed
+  ASSERT_EQ(flipRandomEdges(s, 2, 80, &before), 80u);
+  const SurfaceMesh after{s};
+  const auto change = changedTriangles(before, after);
+  ASSERT_TRUE(change);
+  MeshTotals updated = total;
+  for (Index f : change->faces) updated.add(before, f, -1.0), updated.add(after, f);
+  const MeshTotals anew = meshTotals(after);
+  EXPECT_NEAR(updated.area, anew.area, 1e-12);
+  EXPECT_NEAR(updated.volume, anew.volume, 1e-12);
+  EXPECT_NEAR(updated.halfedgeLength, anew.halfedgeLength, 1e-10);
+  EXPECT_LT(glm::length(updated.vectorArea - anew.vectorArea), 1e-13);
+  // The flips changed them: the check can tell.
+  EXPECT_GT(std::abs(anew.area - total.area), 1e-6);
+  EXPECT_GT(std::abs(anew.volume - total.volume), 1e-6);
+  EXPECT_GT(std::abs(anew.halfedgeLength - total.halfedgeLength), 1e-4);
 }
 
 TEST(Geometry, LocalAreaAndVolumeCarryAllOfTheChangeAndTheirFiniteDifferencesMatchTheGradients) {

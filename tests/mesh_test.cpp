@@ -1,7 +1,9 @@
 // Connectivity and validation of SurfaceMesh.
 #include "mesh.h"
 
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 

@@ -11,6 +11,7 @@
 #include "bench.h"
 #include "ray_cast.h"
 #include "shapes.h"
+#include "tessellation.h"
 #include "test_util.h"
 
 namespace ddg {
@@ -51,6 +52,27 @@ TEST(OutOfMemory, AVertexMovesAllocatingNothingOnceItsNeighboursAreListed) {
     for (std::size_t k = 0; k < kSchemeCount; ++k)
       EXPECT_TRUE(normals[k].normal == full[k].normal && normals[k].defined == full[k].defined) << schemeId(kSchemes[k]) << (quads ? " quads" : " triangles");
   }
+}
+
+TEST(OutOfMemory, AfterFlipsThePickingBoxesRefitAllocatingNothing) {
+  // The app refits the hierarchy to the flipped faces once nothing else can run short.
+  const SurfaceMesh before = jittered(false);
+  TriangleBvh bvh(before);
+  PolygonSoup s = before.soup();
+  ASSERT_EQ(flipRandomEdges(s, 3, 20, &before), 20u);
+  const SurfaceMesh flipped(s, before);
+  const auto change = changedTriangles(before, flipped);
+  ASSERT_TRUE(change);
+  bool refitted = false, threw = false;
+  failAllocations(0, -1);
+  try {
+    refitted = bvh.refitFaces(flipped, change->faces);
+  } catch (const std::bad_alloc&) {
+    threw = true;
+  }
+  failAllocations(-1);
+  EXPECT_TRUE(refitted);
+  EXPECT_FALSE(threw);
 }
 
 TEST(OutOfMemory, TheBenchLeavesTheMeshAndItsNormalsAsTheyWere) {

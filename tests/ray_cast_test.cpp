@@ -82,6 +82,23 @@ TEST(RayCast, RefittingToFlippedTrianglesKeepsTheHitsExact) {
   expectSameHits(flipped, bvh, 13, 500);
 }
 
+TEST(RayCast, RefittingOnlyTheFlippedFacesKeepsTheHitsExact) {
+  // The app refits only the faces that flips changed: their triangles and the boxes above them.
+  PolygonSoup s = icosphere(3);
+  test::jitter(s, 0.08, 12);
+  const SurfaceMesh before{s};
+  TriangleBvh bvh(before);
+  ASSERT_EQ(flipRandomEdges(s, 5, 200, &before), 200u);
+  const SurfaceMesh flipped{s};
+  const auto change = changedTriangles(before, flipped);
+  ASSERT_TRUE(change && change->faces.size() == 400u);
+  ASSERT_TRUE(bvh.refitFaces(flipped, change->faces));
+  expectSameHits(flipped, bvh, 14, 4000);
+  const SurfaceMesh quads{cube(4, /*quads=*/true)};
+  EXPECT_FALSE(bvh.refitFaces(quads, {0}));
+  expectSameHits(flipped, bvh, 15, 500);
+}
+
 TEST(RayCast, AMissIsReportedAsNoFace) {
   const SurfaceMesh m{icosphere(1)};
   const RayHit hit = TriangleBvh(m).cast(m, Vec3(5, 5, 5), Vec3(1, 0, 0));

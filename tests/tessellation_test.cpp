@@ -194,10 +194,17 @@ TEST(Tessellation, AfterFlipsOnlyTheChangedFacesVerticesHaveOtherNormals) {
     PolygonSoup flipped = m0.soup();
     ASSERT_EQ(flipRandomEdges(flipped, count, count, &m0), count);
     const SurfaceMesh m1{flipped};
-    const auto changed = verticesOfChangedFaces(m0, m1);
-    ASSERT_TRUE(changed.has_value());
+    const auto change = changedTriangles(m0, m1);
+    ASSERT_TRUE(change.has_value());
+    const auto* changed = &change->vertices;
     EXPECT_TRUE(std::is_sorted(changed->begin(), changed->end()));
     EXPECT_LE(changed->size(), 4 * count);  // a flip changes the two faces of one edge: four vertices
+    EXPECT_EQ(change->faces.size(), 2 * count);
+    for (Index f = 0, k = 0; f < m1.nFaces(); ++f) {  // the faces listed are those with other vertices
+      const bool listed = k < change->faces.size() && change->faces[k] == f;
+      k += listed;
+      EXPECT_EQ(listed, facePolygon(m0, f) != facePolygon(m1, f)) << "face " << f;
+    }
     auto normals = normals0;
     recomputeNormalsAt(m1, *changed, normals);
     const auto full = allVertexNormals(m1);
@@ -212,13 +219,14 @@ TEST(Tessellation, AfterFlipsOnlyTheChangedFacesVerticesHaveOtherNormals) {
   // Nothing to say where the vertices moved, or the faces are others in number or size.
   PolygonSoup moved = m0.soup();
   moved.positions[7].x += 1e-9;
-  EXPECT_FALSE(verticesOfChangedFaces(m0, SurfaceMesh{moved}).has_value());
-  EXPECT_FALSE(verticesOfChangedFaces(m0, SurfaceMesh{icosphere(2)}).has_value());
+  EXPECT_FALSE(changedTriangles(m0, SurfaceMesh{moved}).has_value());
+  EXPECT_FALSE(changedTriangles(m0, SurfaceMesh{icosphere(2)}).has_value());
   const SurfaceMesh quads{cube(2, true)};
   PolygonSoup split = quads.soup();
   retriangulateRegion(split, {0}, RegionTriangulation::Delaunay);
-  EXPECT_FALSE(verticesOfChangedFaces(quads, SurfaceMesh{split}).has_value());
-  EXPECT_TRUE(verticesOfChangedFaces(m0, m0).value().empty());
+  EXPECT_FALSE(changedTriangles(quads, SurfaceMesh{split}).has_value());
+  EXPECT_TRUE(changedTriangles(m0, m0).value().faces.empty());
+  EXPECT_TRUE(changedTriangles(m0, m0).value().vertices.empty());
 }
 
 }  // namespace

@@ -184,6 +184,11 @@
       const p = Module._nl_vertex_position(i) / 8, a = Module.HEAPF64;
       return [a[p], a[p + 1], a[p + 2]];
     },
+    // The vertices of face f (0-based), in order; [] for a face that does not exist.
+    faceVertices: (f) => {
+      const n = Module._nl_face_degree(f), p = Module._nl_face_vertices(f) / 4;
+      return n ? Array.from(Module.HEAPU32.subarray(p, p + n)) : [];
+    },
     // The normal of vertex i under a scheme (CLI id), or null where it is undefined.
     vertexNormal: (i, scheme) => {
       const s = cString(scheme);

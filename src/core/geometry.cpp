@@ -177,16 +177,19 @@ double circumcentricDualArea(const SurfaceMesh& mesh, Index v) {
   return sum / 8.0;
 }
 
-double enclosedVolume(const SurfaceMesh& mesh, const Vec3& q) {
+double faceVolume(const SurfaceMesh& mesh, Index f, const Vec3& q) {
   const auto& P = mesh.positions();
+  const Index h0 = mesh.faceHalfedge(f);
+  const Vec3 a = P[mesh.tailVertex(h0)] - q;
   double sum = 0.0;
-  for (Index f = 0; f < mesh.nFaces(); ++f) {
-    const Index h0 = mesh.faceHalfedge(f);
-    const Vec3 a = P[mesh.tailVertex(h0)] - q;
-    for (Index k = 1; k + 1 < mesh.faceDegree(f); ++k)
-      sum += glm::dot(a, glm::cross(P[mesh.tailVertex(h0 + k)] - q, P[mesh.tailVertex(h0 + k + 1)] - q));
-  }
+  for (Index k = 1; k + 1 < mesh.faceDegree(f); ++k) sum += glm::dot(a, glm::cross(P[mesh.tailVertex(h0 + k)] - q, P[mesh.tailVertex(h0 + k + 1)] - q));
   return sum / 6.0;
+}
+
+double enclosedVolume(const SurfaceMesh& mesh, const Vec3& q) {
+  double sum = 0.0;
+  for (Index f = 0; f < mesh.nFaces(); ++f) sum += faceVolume(mesh, f, q);
+  return sum;
 }
 
 Vec3 volumeGradient(const SurfaceMesh& mesh, Index v) {
@@ -240,6 +243,19 @@ Vec3 areaGradientFiniteDifference(const SurfaceMesh& mesh, Index v, double h) {
 
 Vec3 volumeGradientFiniteDifference(const SurfaceMesh& mesh, Index v, double h) {
   return centralDifference([&](const Vec3& p) { return volumeAround(mesh, v, p); }, mesh.position(v), h);
+}
+
+void MeshTotals::add(const SurfaceMesh& mesh, Index f, double sign) {
+  const Vec3 a = faceVectorArea(mesh, f);
+  double perimeter = 0.0;
+  for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) perimeter += glm::length(mesh.position(mesh.tipVertex(h)) - mesh.position(mesh.tailVertex(h)));
+  area += sign * glm::length(a), volume += sign * faceVolume(mesh, f), halfedgeLength += sign * perimeter, vectorArea += sign * a;
+}
+
+MeshTotals meshTotals(const SurfaceMesh& mesh) {
+  MeshTotals totals;
+  for (Index f = 0; f < mesh.nFaces(); ++f) totals.add(mesh, f);
+  return totals;
 }
 
 std::vector<Vec3> facePolygon(const SurfaceMesh& mesh, Index f) {

@@ -97,6 +97,8 @@ double circumcentricDualArea(const SurfaceMesh& mesh, Index v);
 //! Enclosed volume Σ of signed tetrahedra (q, p_0, p_k, p_{k+1}) over each face's fan; for a closed
 //! mesh it does not depend on q.
 double enclosedVolume(const SurfaceMesh& mesh, const Vec3& q = Vec3(0.0));
+//! Face f's part of it: the signed volume of the tetrahedra (q, p_0, p_k, p_{k+1}) of its fan.
+double faceVolume(const SurfaceMesh& mesh, Index f, const Vec3& q = Vec3(0.0));
 //! Gradient of the enclosed volume with respect to vertex v, ⅓ Σ_f A_f N_f (Exercise 2.6): exact on
 //! closed triangle meshes; parallel to the area-weighted normal everywhere.
 Vec3 volumeGradient(const SurfaceMesh& mesh, Index v);
@@ -110,6 +112,17 @@ double volumeAround(const SurfaceMesh& mesh, Index v, const Vec3& p);
 //! areaAround / volumeAround (step h): the numbers the drag demo sets beside the analytic gradients.
 Vec3 areaGradientFiniteDifference(const SurfaceMesh& mesh, Index v, double h);
 Vec3 volumeGradientFiniteDifference(const SurfaceMesh& mesh, Index v, double h);
+
+//! The totals the app shows of a mesh: its area Σ |A_f|, enclosed volume, vector area Σ A_f, and the
+//! sum of its halfedges' lengths (interior edges twice; its mean sets the scale of glyphs and steps).
+struct MeshTotals {
+  double area = 0.0, volume = 0.0, halfedgeLength = 0.0;
+  Vec3 vectorArea{0.0};
+  //! Adds face f of `mesh` (sign 1), or takes it away (sign −1): after an edit of a few faces, the
+  //! totals from their change alone.
+  void add(const SurfaceMesh& mesh, Index f, double sign = 1.0);
+};
+MeshTotals meshTotals(const SurfaceMesh& mesh);
 
 //! The face's vertex positions, in order (for the span-based functions).
 std::vector<Vec3> facePolygon(const SurfaceMesh& mesh, Index f);

@@ -207,23 +207,35 @@ RayHit TriangleBvh::cast(const SurfaceMesh& mesh, const Vec3& origin, const Vec3
   return hit;
 }
 
+void TriangleBvh::refitTrianglesOf(const SurfaceMesh& mesh, Index f, bool takeCorners) {
+  // Triangles are numbered face by face: face f's fan starts after all earlier faces' fans.
+  const auto first = std::size_t(std::lower_bound(face_.begin(), face_.end(), f) - face_.begin());
+  const Index h0 = mesh.faceHalfedge(f);
+  for (auto t = first; t < face_.size() && face_[t] == f; ++t) {
+    if (takeCorners) {
+      const Index k = Index(t - first) + 1;
+      corners_[3 * t] = mesh.tailVertex(h0), corners_[3 * t + 1] = mesh.tailVertex(h0 + k), corners_[3 * t + 2] = mesh.tailVertex(h0 + k + 1);
+    }
+    const std::uint32_t leaf = leafOf_[t];
+    fitLeaf(mesh, nodes_[leaf]);
+    for (std::uint32_t p = nodes_[leaf].parent; p != ~0u; p = nodes_[p].parent) {
+      const Node &a = nodes_[nodes_[p].left], &b = nodes_[nodes_[p].left + 1];
+      nodes_[p].lo = glm::min(a.lo, b.lo), nodes_[p].hi = glm::max(a.hi, b.hi);
+    }
+  }
+}
+
 void TriangleBvh::refitAround(const SurfaceMesh& mesh, Index v) {
   // The leaves holding a triangle of a face around v: their boxes, then their ancestors' boxes. A
   // leaf met twice is refitted twice, which is cheaper than a list and allocates nothing (a drag
   // refits after its vertex has moved, when running out of memory would leave the boxes stale).
-  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) {
-    const Index f = mesh.face(*c);
-    // Triangles are numbered face by face: face f's fan starts after all earlier faces' fans.
-    const auto first = std::lower_bound(face_.begin(), face_.end(), f) - face_.begin();
-    for (auto t = std::size_t(first); t < face_.size() && face_[t] == f; ++t) {
-      const std::uint32_t leaf = leafOf_[t];
-      fitLeaf(mesh, nodes_[leaf]);
-      for (std::uint32_t p = nodes_[leaf].parent; p != ~0u; p = nodes_[p].parent) {
-        const Node &a = nodes_[nodes_[p].left], &b = nodes_[nodes_[p].left + 1];
-        nodes_[p].lo = glm::min(a.lo, b.lo), nodes_[p].hi = glm::max(a.hi, b.hi);
-      }
-    }
-  }
+  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) refitTrianglesOf(mesh, mesh.face(*c), false);
+}
+
+bool TriangleBvh::refitFaces(const SurfaceMesh& mesh, const std::vector<Index>& faces) {
+  if (!mesh.isTriangleMesh() || face_.size() != mesh.nFaces()) return false;  // one triangle a face, as in the hierarchy
+  for (Index f : faces) refitTrianglesOf(mesh, f, true);
+  return true;
 }
 
 }  // namespace ddg

@@ -37,6 +37,10 @@ public:
   //! exact; where the triangles moved far from where they were ordered, slower. False (nothing
   //! changed) for faces of other numbers or sizes.
   bool refit(const SurfaceMesh& mesh);
+  //! The same where only `faces` hold other vertices (triangles, as many as the hierarchy's): their
+  //! triangles and the boxes above them, allocating nothing. False (nothing changed) for faces of
+  //! other numbers or sizes.
+  bool refitFaces(const SurfaceMesh& mesh, const std::vector<Index>& faces);
   std::size_t nodeCount() const { return nodes_.size(); }
 
 private:
@@ -47,7 +51,9 @@ private:
   };
   void growBox(const SurfaceMesh& mesh, Node& n, std::uint32_t triangle) const;  // to hold the triangle
   void fitLeaf(const SurfaceMesh& mesh, Node& n) const;
-  void fitBoxes(const SurfaceMesh& mesh);  // every leaf's box from its triangles, then every inner node's
+  void fitBoxes(const SurfaceMesh& mesh);
+  // Face f's triangles' leaves, and their ancestors; `takeCorners`: their vertices from the mesh first.
+  void refitTrianglesOf(const SurfaceMesh& mesh, Index f, bool takeCorners);  // every leaf's box from its triangles, then every inner node's
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> order_;   // triangle ids, grouped by leaf
   std::vector<Index> corners_;         // three vertices per triangle

@@ -167,17 +167,20 @@ RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& fa
   return report;
 }
 
-std::optional<std::vector<Index>> verticesOfChangedFaces(const SurfaceMesh& before, const SurfaceMesh& after) {
+std::optional<TriangleChange> changedTriangles(const SurfaceMesh& before, const SurfaceMesh& after) {
   if (!before.isTriangleMesh() || !after.isTriangleMesh() || before.nFaces() != after.nFaces() || before.positions() != after.positions())
     return std::nullopt;
   const Index* b = before.faceVertices().data();
   const Index* a = after.faceVertices().data();
-  std::vector<Index> vertices;
-  for (std::size_t k = 0; k < 3 * std::size_t(after.nFaces()); k += 3)
-    if (a[k] != b[k] || a[k + 1] != b[k + 1] || a[k + 2] != b[k + 2]) vertices.insert(vertices.end(), {a[k], a[k + 1], a[k + 2], b[k], b[k + 1], b[k + 2]});
-  std::sort(vertices.begin(), vertices.end());
-  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  return vertices;
+  TriangleChange change;
+  for (Index f = 0; f < after.nFaces(); ++f) {
+    const std::size_t k = 3 * std::size_t(f);
+    if (a[k] != b[k] || a[k + 1] != b[k + 1] || a[k + 2] != b[k + 2])
+      change.faces.push_back(f), change.vertices.insert(change.vertices.end(), {a[k], a[k + 1], a[k + 2], b[k], b[k + 1], b[k + 2]});
+  }
+  std::sort(change.vertices.begin(), change.vertices.end());
+  change.vertices.erase(std::unique(change.vertices.begin(), change.vertices.end()), change.vertices.end());
+  return change;
 }
 
 }  // namespace ddg

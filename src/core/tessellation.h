@@ -40,11 +40,14 @@ struct RegionReport {
 RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how, std::uint64_t seed = 1,
                                  const SurfaceMesh* connectivity = nullptr);
 
-//! The vertices of the faces in which `after` differs from `before` (each such face's vertices in
-//! both), sorted: where any scheme's normals can differ between two triangle meshes on the same
-//! vertices with as many faces, as after edge flips (a face's terms depend on it alone, the Gauss
-//! term's dihedral angles on the two faces of an edge, whose ends are those faces' vertices). None
-//! where the positions or the face counts differ, or either mesh has a face that is not a triangle.
-std::optional<std::vector<Index>> verticesOfChangedFaces(const SurfaceMesh& before, const SurfaceMesh& after);
+//! Where two triangle meshes on the same vertices with as many faces differ, as after edge flips:
+//! the faces whose vertices differ, and those faces' vertices in both (sorted): where any scheme's
+//! normals can differ (a face's terms depend on it alone, the Gauss term's dihedral angles on the
+//! two faces of an edge, whose ends are those faces' vertices).
+struct TriangleChange {
+  std::vector<Index> faces, vertices;
+};
+//! None where the positions or the face counts differ, or either mesh has a face that is not a triangle.
+std::optional<TriangleChange> changedTriangles(const SurfaceMesh& before, const SurfaceMesh& after);
 
 }  // namespace ddg

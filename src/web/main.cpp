@@ -80,7 +80,7 @@ struct Lab {
   std::optional<ddg::TriangleBvh> bvh;  // for picking, refitted as vertices move
   std::string meshId;
   Vec3 origin{0.0};
-  double meanEdge = 1.0;
+  double meanEdge = 1.0;  // the mean halfedge length
   std::array<ddg::VertexNormals, ddg::kSchemeCount> normals;
   ddg::NormalsWorkspace workspace;
   std::optional<ddg::VertexNormals> exact;  // procedural shapes whose true normal is known
@@ -127,14 +127,13 @@ struct Lab {
   bool alongNormal = false;  // the drag moves the vertex along its normal (as Shift does): a touch screen has no Shift
   int dragVertex = -1;
   std::vector<std::pair<Index, Vec3>> undo;  // (vertex, position before the drag)
-  double area = 0.0, volume = 0.0;
+  ddg::MeshTotals totals;  // area, volume, vector area (Exercise 2.2's too), halfedge lengths
   Vec3 areaGradient{0.0}, areaGradientFD{0.0}, volumeGradient{0.0}, volumeGradientFD{0.0};
-  // Exercise scenes: the current one (or none), Exercise 2.1's point q, the mesh's total vector area.
+  // Exercise scenes: the current one (or none), Exercise 2.1's point q.
   int scene = -1;
   double recomputeMs = 0.0, localUpdateMs = -1.0, glyphMs = 0.0;  // the panel's performance line (−1: no move timed yet)
   double parseMs = 0.0, setupMs = 0.0, bvhMs = 0.0, moveMs = -1.0;   // the last OBJ parse, mesh set-up, hierarchy build, vertex move
   glm::vec2 sceneQ{0.3f, 0.4f};
-  Vec3 vectorArea{0.0};
   // The tessellation lab: how far each scheme's normals moved at the last edge flips.
   std::string flipReport;
   std::array<double, ddg::kSchemeCount> movedMax{}, movedMean{};  // per scheme, the largest and the mean angle a normal moved
@@ -307,64 +306,73 @@ bool unlessOutOfMemory(const char* what, F&& work) {
 // short runs before anything of it changes — the picking hierarchy into a copy of its own, the GPU
 // buffers' arrays before they are handed over — but the normals, which go into the shown mesh's
 // arrays (fresh ones would hold both meshes' at once), and are then computed again for it.
-// `changedOnly`, where given, lists the only vertices whose normals differ from those shown
-// (ddg::verticesOfChangedFaces of the mesh shown and `mesh`): only theirs are recomputed.
+// `change`, where given, is where `mesh` differs from the mesh shown (ddg::changedTriangles: the same
+// positions, a few other triangles): only its vertices' normals are recomputed, and only its faces'
+// totals, picking boxes and triangles drawn are taken again.
 void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNormals> exact, bool keepView = false,
-             const std::vector<Index>* changedOnly = nullptr) {
+             const ddg::TriangleChange* change = nullptr) {
   const double setupStart = emscripten_get_now();
   Vec3 lo(INFINITY), hi(-INFINITY);
-  for (const Vec3& p : mesh.positions()) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  double edgeSum = 0.0;
-  for (Index h = 0; h < mesh.nHalfedges(); ++h) edgeSum += glm::length(mesh.position(mesh.tipVertex(h)) - mesh.position(mesh.tailVertex(h)));
-  const Vec3 origin = 0.5 * (lo + hi);
+  if (!change || !keepView)  // for the view; after edge flips, kept
+    for (const Vec3& p : mesh.positions()) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  const Vec3 origin = change ? lab.origin : 0.5 * (lo + hi);  // the same positions: the same origin
+  ddg::MeshTotals totals = change ? lab.totals : ddg::meshTotals(mesh);
+  if (change)
+    for (Index f : change->faces) totals.add(*lab.mesh, f, -1.0), totals.add(mesh, f);
   const double bvhStart = emscripten_get_now();
-  // Other triangles on the same vertices (edge flips, another tessellation): the hierarchy shown,
-  // copied and refitted, where its faces are as many and as large (a million faces in Chromium:
-  // 0.34 s to build, 0.05-0.07 s to copy and refit after the first flip's 0.23; a flip 0.47-0.50 s,
-  // its set-up 0.31-0.37 of it: tests/e2e/large_mesh.mjs, one run at 23d1aa5); anything else is
-  // built anew.
+  // Other triangles on the same vertices (another tessellation): the hierarchy shown, copied and
+  // refitted, where its faces are as many and as large (a million faces in Chromium: 0.34 s to build,
+  // 0.05-0.07 s to copy and refit after the first flip's 0.23: tests/e2e/large_mesh.mjs, one run at
+  // 23d1aa5); anything else is built anew. After edge flips (`change`), the hierarchy shown is
+  // refitted in place to the changed faces alone, once nothing can run short.
   std::optional<ddg::TriangleBvh> bvh;
-  if (lab.bvh && lab.mesh && (changedOnly || lab.mesh->positions() == mesh.positions())) bvh = *lab.bvh;  // changedOnly: the same positions, compared already
-  if (!bvh || !bvh->refit(mesh)) bvh.emplace(mesh);
-  const double bvhMs = emscripten_get_now() - bvhStart;
+  if (!change) {
+    if (lab.bvh && lab.mesh && lab.mesh->positions() == mesh.positions()) bvh = *lab.bvh;
+    if (!bvh || !bvh->refit(mesh)) bvh.emplace(mesh);
+  }
+  double bvhMs = emscripten_get_now() - bvhStart;
   try {
     // The performance line: what one full recompute of all six schemes costs on this mesh, here,
     // into the arrays of the last mesh. Where they must grow, the first call writes fresh memory
     // (on a million faces most of its time: pages the browser hands over on first touch), so the
     // second call is the one timed.
     // After edge flips only the changed faces' vertices are recomputed (the same bits as a full
-    // recompute, tested; with the report's likewise, a flip on a million faces in Chromium took
-    // 0.24-0.32 s against 0.42-0.56: tests/e2e/large_mesh.mjs, one run each), and the performance
-    // line keeps its figure, of a mesh as large.
+    // recompute, tested), and the performance line keeps its figure, of a mesh as large. With the
+    // rest of a flip local too, a flip on a million faces in Chromium took 0.08-0.18 s against
+    // 0.22-0.25, the first 0.18 s against 1.44 (tests/e2e/large_mesh.mjs, one run each).
     const bool grows = lab.normals[0].normal.capacity() < mesh.nVertices();
-    if (changedOnly) {
-      ddg::recomputeNormalsAt(mesh, *changedOnly, lab.normals);
+    if (change) {
+      ddg::recomputeNormalsAt(mesh, change->vertices, lab.normals);
+      lab.renderer.setTriangles(mesh, change->faces);
     } else {
       recomputeNormals(mesh);
       if (grows) recomputeNormals(mesh);
+      lab.renderer.setMesh(mesh, origin);
     }
-    lab.renderer.setMesh(mesh, origin);
   } catch (...) {
     // Into arrays that held them: no memory to find.
-    if (lab.mesh && changedOnly) ddg::recomputeNormalsAt(*lab.mesh, *changedOnly, lab.normals);
+    if (lab.mesh && change) ddg::recomputeNormalsAt(*lab.mesh, change->vertices, lab.normals);
     else if (lab.mesh) recomputeNormals(*lab.mesh);
     throw;
   }
   // From here on nothing allocates: the new mesh replaces the old whole.
-  lab.meanEdge = edgeSum / std::max<Index>(mesh.nHalfedges(), 1);
+  if (change) {
+    const double refitStart = emscripten_get_now();
+    lab.bvh->refitFaces(mesh, change->faces);
+    bvhMs = emscripten_get_now() - refitStart;
+  } else {
+    lab.bvh = std::move(bvh);
+  }
+  lab.totals = totals;
+  lab.meanEdge = totals.halfedgeLength / std::max<Index>(mesh.nHalfedges(), 1);
   lab.origin = origin;
-  lab.bvh = std::move(bvh);
   lab.bvhMs = bvhMs;
   lab.exact = std::move(exact);
   if (!lab.exact && lab.heatB == kExact) lab.heatB = int(ddg::Scheme::AngleWeighted);
   if (!keepView) lab.camera.reset(std::max(float(0.5 * glm::length(hi - lo)), 1e-6f));
-  lab.area = ddg::totalArea(mesh);
-  lab.volume = ddg::enclosedVolume(mesh);
-  lab.vectorArea = Vec3(0.0);
-  for (Index f = 0; f < mesh.nFaces(); ++f) lab.vectorArea += ddg::faceVectorArea(mesh, f);
   lab.scene = -1;
   lab.mesh = std::move(mesh);
   lab.meshId = std::move(id);
@@ -636,20 +644,18 @@ std::optional<glm::vec2> screenPosition(Index v) {
 bool moveVertex(Index v, const Vec3& p) {
   const double moveStart = emscripten_get_now();
   auto& m = *lab.mesh;
-  const Vec3 old = m.position(v);
-  auto vectorAreaAround = [&] {
-    Vec3 sum(0.0);
-    for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c) sum += ddg::faceVectorArea(m, m.face(*c));
-    return sum;
+  // The totals change by the faces around v alone.
+  ddg::MeshTotals totals = lab.totals;
+  auto addFacesAround = [&](double sign) {
+    for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c) totals.add(m, m.face(*c), sign);
   };
   std::vector<Index> affected;
   try {
-    const double area = ddg::areaAround(m, v, p) - ddg::areaAround(m, v, old), volume = ddg::volumeAround(m, v, p) - ddg::volumeAround(m, v, old);
     affected = ddg::verticesSharingAFace(m, v);
-    const Vec3 before = vectorAreaAround();
+    addFacesAround(-1.0);
     m.setPosition(v, p);
-    lab.area += area, lab.volume += volume;
-    lab.vectorArea += vectorAreaAround() - before;
+    addFacesAround(1.0);
+    lab.totals = totals;
   } catch (const ddg::MeshError& e) {
     lab.error = e.what();
     return false;
@@ -794,7 +800,7 @@ void sceneOverlay(std::vector<glm::vec3>& points, std::vector<glm::vec3>& colors
     centroid /= double(m.nVertices());
     const glm::vec3 from(centroid - lab.origin);
     points.push_back(from);
-    points.push_back(from + glm::vec3(lab.vectorArea / std::max(std::sqrt(lab.area), 1e-300)));
+    points.push_back(from + glm::vec3(lab.totals.vectorArea / std::max(std::sqrt(lab.totals.area), 1e-300)));
     colors.push_back(glm::vec3(0.8f, 0.475f, 0.655f));
   }
 }
@@ -860,15 +866,16 @@ struct TriangleEdit {
 // far each scheme's normals moved.
 void showRetriangulated(ddg::SurfaceMesh mesh, std::string id, const std::string& what) {
   // After edge flips only the changed faces' vertices: their normals recomputed, and compared.
-  const auto changed = ddg::verticesOfChangedFaces(*lab.mesh, mesh);
-  const auto before = changed ? normalsShownAt(*changed) : lab.normals;
+  const auto change = ddg::changedTriangles(*lab.mesh, mesh);
+  const auto before = change ? normalsShownAt(change->vertices) : lab.normals;
   auto exact = lab.exact;
-  const std::vector<Index>* only = changed ? &*changed : nullptr;
-  setMesh(std::move(mesh), std::move(id), std::move(exact), true, only);
+  const std::vector<Index>* only = change ? &change->vertices : nullptr;
+  setMesh(std::move(mesh), std::move(id), std::move(exact), true, change ? &*change : nullptr);
   if (!unlessOutOfMemory("to report how far the normals moved", [&] { reportRetriangulation(before, what, only); })) lab.flipReport.clear();
 }
 
-void retriangulate(TriangleEdit e) { showRetriangulated(ddg::SurfaceMesh{std::move(e.soup)}, lab.meshId + "+" + e.edit, e.what); }
+// The edited triangles' mesh is built from the shown one's pairing where few faces changed.
+void retriangulate(TriangleEdit e) { showRetriangulated(ddg::SurfaceMesh(std::move(e.soup), *lab.mesh), lab.meshId + "+" + e.edit, e.what); }
 
 // `count` random edges of `mesh` flipped (seeded), `flipped` of them flippable; none on a mesh not of
 // triangles (said in the panel).
@@ -998,7 +1005,7 @@ bool replayEdits(const std::vector<std::string>& edits) {
                                       number(p[4]), report);
         }
         if (!e) return;
-        ddg::SurfaceMesh next{std::move(e->soup)};
+        ddg::SurfaceMesh next(std::move(e->soup), mesh);
         editedId = (edited ? editedId : lab.meshId) + "+" + e->edit, what = std::move(e->what);
         edited = std::move(next), ++run, applied = true;
       });
@@ -1475,7 +1482,7 @@ void panel() {
         ImGui::Text("sum of signed areas %.12f", areas.sum);
         ImGui::Text("polygon area        %.12f", areas.area);
       }
-      const Vec3& a = lab.vectorArea;
+      const Vec3& a = lab.totals.vectorArea;
       ImGui::Text("vector area (% .6f, % .6f, % .6f)", a.x, a.y, a.z);
     }
   }
@@ -1497,7 +1504,7 @@ void panel() {
         "face's opposite edge turned a quarter toward the vertex (orange arrows, one per face); on triangles it is the "
         "cotan formula 1/2 sum (cot a + cot b)(p - p_j). Moving the vertex along it grows the area fastest. The volume "
         "gradient 1/3 sum A_f N_f (blue) is parallel to the area-weighted normal (green).");
-    ImGui::Text("area %.9g   volume %.9g", lab.area, lab.volume);
+    ImGui::Text("area %.9g   volume %.9g", lab.totals.area, lab.totals.volume);
     if (lab.dragVertex >= 0) {
       const Vec3 &g = lab.areaGradient, &fd = lab.areaGradientFD;
       ImGui::Text("vertex %d", lab.dragVertex);
@@ -1809,6 +1816,12 @@ EMSCRIPTEN_KEEPALIVE const double* nl_vertex_position(int i) {
   return out;
 }
 
+//! The vertices of face f (nFaceVertices(f) of them), or none for a face that does not exist.
+EMSCRIPTEN_KEEPALIVE const Index* nl_face_vertices(int f) {
+  return lab.mesh && f >= 0 && Index(f) < lab.mesh->nFaces() ? lab.mesh->faceVertices().data() + lab.mesh->faceStart()[Index(f)] : nullptr;
+}
+EMSCRIPTEN_KEEPALIVE int nl_face_degree(int f) { return lab.mesh && f >= 0 && Index(f) < lab.mesh->nFaces() ? int(lab.mesh->faceDegree(Index(f))) : 0; }
+
 //! Normal of vertex i under the scheme with CLI id `scheme`: [x, y, z, defined].
 EMSCRIPTEN_KEEPALIVE const double* nl_vertex_normal(int i, const char* scheme) {
   static double out[4];
@@ -1883,10 +1896,10 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          ",\"stats\":" + stats + ",\"undefined\":" +
          std::to_string(lab.mesh ? lab.normals[std::size_t(lab.scheme)].countUndefined() : 0) + ",\"frame\":" + std::to_string(lab.frame) +
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"warning\":\"" + jsonEscape(lab.warning) + "\",\"awaiting\":" +
-         (lab.awaited ? "{\"name\":\"" + jsonEscape(lab.awaited->name) + "\",\"edits\":" + std::to_string(lab.awaited->edits.size()) + "}" : std::string("null")) + ",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"alongNormal\":" + (lab.alongNormal ? "true" : "false") + ",\"area\":" + number(lab.area) +
-         ",\"volume\":" + number(lab.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
+         (lab.awaited ? "{\"name\":\"" + jsonEscape(lab.awaited->name) + "\",\"edits\":" + std::to_string(lab.awaited->edits.size()) + "}" : std::string("null")) + ",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"alongNormal\":" + (lab.alongNormal ? "true" : "false") + ",\"area\":" + number(lab.totals.area) +
+         ",\"volume\":" + number(lab.totals.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
          ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"panelOpen\":" + (drawn && !drawn->Collapsed ? "true" : "false") + ",\"panelScroll\":" + number(drawn ? drawn->Scroll.y : 0.0) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved(lab.movedMax) + ",\"movedMean\":" + moved(lab.movedMean) + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"meshesShown\":" + std::to_string(lab.meshesShown) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
-         ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + (lab.moveMs < 0.0 ? "null" : number(lab.moveMs)) + ",\"localUpdateMs\":" + (lab.localUpdateMs < 0.0 ? "null" : number(lab.localUpdateMs)) + ",\"vectorArea\":" + vec(lab.vectorArea) + ",\"scene\":" +
+         ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + (lab.moveMs < 0.0 ? "null" : number(lab.moveMs)) + ",\"localUpdateMs\":" + (lab.localUpdateMs < 0.0 ? "null" : number(lab.localUpdateMs)) + ",\"vectorArea\":" + vec(lab.totals.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + polygonJson + "}";
   return json.c_str();
 }

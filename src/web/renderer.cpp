@@ -128,31 +128,62 @@ void Renderer::updateVertexAttributes(ddg::Index v, const ddg::Vec3& normal, flo
   glBufferSubData(GL_ARRAY_BUFFER, GLintptr(v) * 5 * GLintptr(sizeof(float)), sizeof data, data);
 }
 
+namespace {
+// The triangles drawn, a fan per polygon (drawing only), and the edges of the wireframe.
+std::vector<GLuint> triangleIndices(const ddg::SurfaceMesh& mesh) {
+  std::vector<GLuint> triangles;
+  triangles.reserve(3 * (mesh.nHalfedges() - 2 * mesh.nFaces()));
+  for (ddg::Index f = 0; f < mesh.nFaces(); ++f) {
+    const ddg::Index h0 = mesh.faceHalfedge(f);
+    for (ddg::Index k = 1; k + 1 < mesh.faceDegree(f); ++k) triangles.insert(triangles.end(), {mesh.tailVertex(h0), mesh.tailVertex(h0 + k), mesh.tailVertex(h0 + k + 1)});
+  }
+  return triangles;
+}
+std::vector<GLuint> edgeIndices(const ddg::SurfaceMesh& mesh) {
+  std::vector<GLuint> edges;
+  edges.reserve(2 * mesh.nEdges());
+  for (ddg::Index h = 0; h < mesh.nHalfedges(); ++h)
+    if (mesh.isEdgeRepresentative(h)) edges.insert(edges.end(), {mesh.tailVertex(h), mesh.tipVertex(h)});
+  return edges;
+}
+}  // namespace
+
 void Renderer::setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin) {
   vertexCount_ = mesh.nVertices();
   std::vector<float> positions;
   positions.reserve(3 * vertexCount_);
   for (const ddg::Vec3& p : mesh.positions())
     for (int k = 0; k < 3; ++k) positions.push_back(float(p[k] - origin[k]));
-  std::vector<GLuint> triangles, edges;
-  triangles.reserve(3 * (mesh.nHalfedges() - 2 * mesh.nFaces()));
-  for (ddg::Index f = 0; f < mesh.nFaces(); ++f) {
-    const ddg::Index h0 = mesh.faceHalfedge(f);
-    for (ddg::Index k = 1; k + 1 < mesh.faceDegree(f); ++k)  // drawing only: a fan per polygon
-      triangles.insert(triangles.end(), {mesh.tailVertex(h0), mesh.tailVertex(h0 + k), mesh.tailVertex(h0 + k + 1)});
-  }
-  for (ddg::Index h = 0; h < mesh.nHalfedges(); ++h)
-    if (mesh.isEdgeRepresentative(h)) edges.insert(edges.end(), {mesh.tailVertex(h), mesh.tipVertex(h)});
+  const std::vector<GLuint> triangles = triangleIndices(mesh), edges = edgeIndices(mesh);
   glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(float)), positions.data(), GL_STATIC_DRAW);
   glBindVertexArray(meshVao_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(), GL_STATIC_DRAW);
+  setEdges(edges);
+  triangleIndexCount_ = GLsizei(triangles.size());
+  glyphs_.count = overlay_.count = 0;
+}
+
+void Renderer::setEdges(const std::vector<GLuint>& edges) {
   glBindVertexArray(wireVao_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(edges.size() * sizeof(GLuint)), edges.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
-  triangleIndexCount_ = GLsizei(triangles.size());
   edgeIndexCount_ = GLsizei(edges.size());
-  glyphs_.count = overlay_.count = 0;
+}
+
+void Renderer::setTriangles(const ddg::SurfaceMesh& mesh, const std::vector<ddg::Index>& faces) {
+  const std::vector<GLuint> edges = edgeIndices(mesh);  // first: out of memory, nothing has changed
+  glBindVertexArray(meshVao_);
+  if (faces.size() > mesh.nFaces() / 64) {  // many: one upload, not a call a face
+    const std::vector<GLuint> triangles = triangleIndices(mesh);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(), GL_STATIC_DRAW);
+  } else {
+    for (ddg::Index f : faces) {
+      const GLuint* t = mesh.faceVertices().data() + 3 * std::size_t(f);  // a triangle mesh: face f is triangle f
+      glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, GLintptr(3 * sizeof(GLuint) * f), 3 * sizeof(GLuint), t);
+    }
+  }
+  setEdges(edges);
 }
 
 void Renderer::setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined) {

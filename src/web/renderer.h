@@ -25,6 +25,9 @@ public:
   //! New mesh: positions relative to `origin` (float precision near the mesh), draw triangles (fans
   //! of each polygon) and polygon edges for the wireframe.
   void setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin);
+  //! After edge flips (a triangle mesh, as many faces, the same positions): the triangles of `faces`
+  //! and the wireframe's edges from `mesh`; out of memory, nothing has changed.
+  void setTriangles(const ddg::SurfaceMesh& mesh, const std::vector<ddg::Index>& faces);
   //! Per-vertex shading attributes: normal, heatmap value, defined (1) or not (0).
   void setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined);
   //! Glyphs, kGlyphFloats each, in runs of one colour (a scheme's), drawn DrawSettings::glyphLength long.
@@ -39,6 +42,7 @@ public:
   void draw(const glm::mat4& view, const glm::mat4& projection, const DrawSettings& s) const;
 
 private:
+  void setEdges(const std::vector<GLuint>& edges);  // the wireframe's
   GLuint meshProgram_ = 0, lineProgram_ = 0, glyphProgram_ = 0;
   GLuint meshVao_ = 0, positionVbo_ = 0, attributeVbo_ = 0, triangleIbo_ = 0;
   GLuint wireVao_ = 0, wireIbo_ = 0, wireColorVbo_ = 0;

@@ -670,7 +670,7 @@ try {
     await page.waitForFunction(() => window.normalsLab.state().tool === 'orbit');
   });
 
-  await check('a seeded edge flip changes equally-weighted normals and moves no vertex', async () => {
+  await check('a seeded edge flip changes equally-weighted normals and moves no vertex; the report and the area and volume follow', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
     const before = await page.evaluate(() => {
       const out = [];
@@ -694,9 +694,24 @@ try {
     assert.ok(changed > 0, 'no equally-weighted normal changed');
     // The report (only the changed faces' vertices looked at) against every vertex's angle here.
     const all = () => page.evaluate((ids) => ids.map((id) => Array.from({ length: window.normalsLab.state().vertices }, (_, v) => window.normalsLab.vertexNormal(v, id))), kSchemes);
-    const n0 = await all();
+    const n0 = await all(), s0 = await state();
     assert.ok((await page.evaluate(() => window.normalsLab.flipEdges(8, 5))) > 0);
     const n1 = await all(), s = await state();
+    // The area and volume shown, updated by the flipped faces alone, against sums over every face here.
+    const sums = await page.evaluate(() => {
+      const L = window.normalsLab, sub = (a, b) => a.map((x, k) => x - b[k]);
+      const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+      let area = 0, volume = 0;
+      for (let f = 0; f < L.state().faces; ++f) {
+        const [a, b, c] = L.faceVertices(f).map((v) => L.vertexPosition(v));
+        area += Math.hypot(...cross(sub(b, a), sub(c, a))) / 2;
+        volume += cross(b, c).reduce((sum, x, k) => sum + x * a[k], 0) / 6;
+      }
+      return { area, volume };
+    });
+    assert.ok(Math.abs(s.area - sums.area) <= 1e-12 * sums.area && Math.abs(s.volume - sums.volume) <= 1e-12 * sums.volume &&
+              Math.abs(s.area - s0.area) > 1e-9 * sums.area && Math.abs(s.volume - s0.volume) > 1e-9 * sums.volume,
+              `area ${s0.area} → ${s.area}, volume ${s0.volume} → ${s.volume}; summed here ${JSON.stringify(sums)}`);
     kSchemes.forEach((id, k) => {
       let sum = 0, count = 0, max = 0;
       n0[k].forEach((a, v) => {
