@@ -51,9 +51,9 @@ private:
   };
   void growBox(const SurfaceMesh& mesh, Node& n, std::uint32_t triangle) const;  // to hold the triangle
   void fitLeaf(const SurfaceMesh& mesh, Node& n) const;
-  void fitBoxes(const SurfaceMesh& mesh);
+  void fitBoxes(const SurfaceMesh& mesh);  // every leaf's box from its triangles, then every inner node's
   // Face f's triangles' leaves, and their ancestors; `takeCorners`: their vertices from the mesh first.
-  void refitTrianglesOf(const SurfaceMesh& mesh, Index f, bool takeCorners);  // every leaf's box from its triangles, then every inner node's
+  void refitTrianglesOf(const SurfaceMesh& mesh, Index f, bool takeCorners);
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> order_;   // triangle ids, grouped by leaf
   std::vector<Index> corners_;         // three vertices per triangle
