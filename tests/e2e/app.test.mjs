@@ -726,6 +726,34 @@ try {
     await shot('flipped');
   });
 
+  await check('after edge flips the mesh, its heatmap and glyphs are drawn as the same mesh loaded anew draws them, and the statistics follow', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:4:jitter:3')));
+    await page.mouse.move(1095, 745);  // over no vertex: no table
+    for (const [key, field] of [['h', 'heatmap'], ['g', 'glyphs']])
+      if (!(await state())[field]) {
+        await page.keyboard.press(key);
+        await page.waitForFunction((f) => window.normalsLab.state()[f] === true, field);
+      }
+    const view = async () => { await frames(2); return page.screenshot({ clip: { x: 400, y: 0, width: 700, height: 750 } }); };  // right of the panel
+    const before = await view(), stats0 = (await state()).stats;
+    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(9, 40)), 40);  // few faces: written in place
+    const flipped = await view(), stats1 = (await state()).stats;
+    // The flipped mesh as an OBJ (coordinates round-trip exactly), loaded: a whole upload of everything.
+    const error = await page.evaluate(() => {
+      const L = window.normalsLab, s = L.state(), lines = [];
+      for (let v = 0; v < s.vertices; ++v) lines.push('v ' + L.vertexPosition(v).join(' '));
+      for (let f = 0; f < s.faces; ++f) lines.push('f ' + L.faceVertices(f).map((v) => v + 1).join(' '));
+      return L.loadObj(lines.join('\n') + '\n', 'flipped.obj');
+    });
+    assert.equal(error, null);
+    const loaded = await view(), stats2 = (await state()).stats;
+    assert.ok(differ(before, flipped), 'the flips do not show');
+    assert.ok(!differ(flipped, loaded), 'after the flips the picture differs from that of the same mesh loaded anew');
+    assert.notDeepEqual(stats1, stats0);
+    assert.deepEqual(stats1, stats2);
+  });
+
+
   await check('the exercise scenes open from a link, and the patch keeps its vector area while its interior moves', async () => {
     for (const scene of ['polygon', 'patch', 'band', 'triangle', 'one-ring'])
       assert.ok(await page.evaluate((id) => window.normalsLab.loadShape('scene:' + id), scene), scene);
