@@ -136,6 +136,8 @@ struct Lab {
   int scene = -1;
   double recomputeMs = 0.0, localUpdateMs = -1.0, glyphMs = 0.0;  // the panel's performance line (−1: no move timed yet)
   double parseMs = 0.0, setupMs = 0.0, bvhMs = 0.0, moveMs = -1.0;   // the last OBJ parse, mesh set-up, hierarchy build, vertex move
+  double editMs = -1.0;   // the last edit of the triangles (edge flips, a region): its normals' recompute (−1: none on this mesh)
+  Index editVertices = 0;  // and at how many vertices: those of the changed faces
   glm::vec2 sceneQ{0.3f, 0.4f};
   // The tessellation lab: how far each scheme's normals moved at the last edge flips.
   std::string flipReport;
@@ -335,6 +337,7 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   // 23d1aa5); anything else is built anew. After edge flips (`change`), the hierarchy shown is
   // refitted in place to the changed faces alone, once nothing can run short.
   std::optional<ddg::TriangleBvh> bvh;
+  double editMs = -1.0;
   if (!change) {
     if (lab.bvh && lab.mesh && lab.mesh->positions() == mesh.positions()) bvh = *lab.bvh;
     if (!bvh || !bvh->refit(mesh)) bvh.emplace(mesh);
@@ -346,12 +349,15 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
     // (on a million faces most of its time: pages the browser hands over on first touch), so the
     // second call is the one timed.
     // After edge flips only the changed faces' vertices are recomputed (the same bits as a full
-    // recompute, tested), and the performance line keeps its figure, of a mesh as large. With the
-    // rest of a flip local too, a flip on a million faces in Chromium took 0.08-0.18 s against
-    // 0.22-0.25, the first 0.18 s against 1.44 (tests/e2e/large_mesh.mjs, one run each).
+    // recompute, tested), timed for the performance line, which keeps the full recompute's figure
+    // (of a mesh as large) beside it. With the rest of a flip local too, a flip on a million faces
+    // in Chromium took 0.08-0.18 s against 0.22-0.25, the first 0.18 s against 1.44
+    // (tests/e2e/large_mesh.mjs, one run each).
     const bool grows = lab.normals[0].normal.capacity() < mesh.nVertices();
     if (change) {
+      const double t0 = emscripten_get_now();
       ddg::recomputeNormalsAt(mesh, change->vertices, lab.normals);
+      editMs = emscripten_get_now() - t0;
       lab.renderer.setTriangles(mesh, change->faces);
     } else {
       recomputeNormals(mesh);
@@ -385,6 +391,7 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   lab.awaited.reset();  // another mesh shown: a link's file opened from disk is no longer waited for
   ++lab.meshesShown;
   lab.moveMs = lab.localUpdateMs = -1.0;  // the performance line times this mesh's moves, not the last one's
+  lab.editMs = editMs, lab.editVertices = change ? Index(change->vertices.size()) : 0;  // and its edit, if it is one
   lab.hoverVertex = lab.dragVertex = -1;
   lab.dragging = false;
   lab.undo.clear();
@@ -1384,8 +1391,11 @@ void panel() {
   ImGui::PushTextWrapPos(0.0f);
   ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
   ImGui::Text("%s (%s, %s)", meshLabel().c_str(), counted(lab.mesh->nVertices(), "vertex", "vertices").c_str(), counted(lab.mesh->nFaces(), "face").c_str());
+  // After an edit of the triangles, what it recomputed: a lecturer shows that a flip costs its few vertices, not the mesh.
+  const std::string edit = lab.editMs < 0.0 ? "" : "the last edit recomputed " + counted(lab.editVertices, "vertex", "vertices") + ": " + onceText(lab.editMs) + "; ";
   const std::string move = lab.moveMs < 0.0 ? "no vertex moved yet" : "a vertex move " + onceText(lab.moveMs) + " (normals " + onceText(lab.localUpdateMs) + ")";
-  ImGui::TextDisabled("six schemes: %.*f ms per recompute; %s; glyphs %s", lab.recomputeMs < 1.0 ? 3 : 1, lab.recomputeMs, move.c_str(), onceText(lab.glyphMs).c_str());
+  ImGui::TextDisabled("six schemes: %.*f ms per recompute; %s%s; glyphs %s", lab.recomputeMs < 1.0 ? 3 : 1, lab.recomputeMs, edit.c_str(), move.c_str(),
+                      onceText(lab.glyphMs).c_str());
   if (!lab.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1));
     ImGui::TextWrapped("%s", lab.error.c_str());
@@ -1920,7 +1930,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          (lab.awaited ? "{\"name\":\"" + jsonEscape(lab.awaited->name) + "\",\"edits\":" + std::to_string(lab.awaited->edits.size()) + "}" : std::string("null")) + ",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"alongNormal\":" + (lab.alongNormal ? "true" : "false") + ",\"area\":" + number(lab.totals.area) +
          ",\"volume\":" + number(lab.totals.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
          ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"panelOpen\":" + (drawn && !drawn->Collapsed ? "true" : "false") + ",\"panelScroll\":" + number(drawn ? drawn->Scroll.y : 0.0) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved(lab.movedMax) + ",\"movedMean\":" + moved(lab.movedMean) + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"meshesShown\":" + std::to_string(lab.meshesShown) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
-         ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + (lab.moveMs < 0.0 ? "null" : number(lab.moveMs)) + ",\"localUpdateMs\":" + (lab.localUpdateMs < 0.0 ? "null" : number(lab.localUpdateMs)) + ",\"vectorArea\":" + vec(lab.totals.vectorArea) + ",\"scene\":" +
+         ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + (lab.moveMs < 0.0 ? "null" : number(lab.moveMs)) + ",\"localUpdateMs\":" + (lab.localUpdateMs < 0.0 ? "null" : number(lab.localUpdateMs)) + ",\"editMs\":" + (lab.editMs < 0.0 ? "null" : number(lab.editMs)) + ",\"editVertices\":" + std::to_string(lab.editVertices) + ",\"vectorArea\":" + vec(lab.totals.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + polygonJson + "}";
   return json.c_str();
 }

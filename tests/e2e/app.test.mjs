@@ -694,9 +694,14 @@ try {
     assert.ok(changed > 0, 'no equally-weighted normal changed');
     // The report (only the changed faces' vertices looked at) against every vertex's angle here.
     const all = () => page.evaluate((ids) => ids.map((id) => Array.from({ length: window.normalsLab.state().vertices }, (_, v) => window.normalsLab.vertexNormal(v, id))), kSchemes);
-    const n0 = await all(), s0 = await state();
+    const faces = () => page.evaluate(() => Array.from({ length: window.normalsLab.state().faces }, (_, f) => window.normalsLab.faceVertices(f)));
+    const n0 = await all(), s0 = await state(), f0 = await faces();
     assert.ok((await page.evaluate(() => window.normalsLab.flipEdges(8, 5))) > 0);
-    const n1 = await all(), s = await state();
+    const n1 = await all(), s = await state(), f1 = await faces();
+    // The performance line's edit: the vertices of the faces that changed, recomputed alone.
+    const touched = new Set(f1.flatMap((f, k) => (f.join() === f0[k].join() ? [] : [...f, ...f0[k]])));
+    assert.ok(touched.size > 0 && s.editVertices === touched.size && s.editMs >= 0,
+              `the edit recomputed ${s.editVertices} vertices in ${s.editMs} ms; ${touched.size} are on changed faces`);
     // The area and volume shown, updated by the flipped faces alone, against sums over every face here.
     const sums = await page.evaluate(() => {
       const L = window.normalsLab, sub = (a, b) => a.map((x, k) => x - b[k]);
@@ -724,6 +729,8 @@ try {
                 `${id}: reported max ${s.moved[id]}, mean ${s.movedMean[id]}; here ${max}, ${sum / count}`);
     });
     await shot('flipped');
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:2')));
+    assert.deepEqual([(await state()).editMs, (await state()).editVertices], [null, 0]);  // another mesh: no edit of it yet
   });
 
   await check('after edge flips the mesh, its heatmap and glyphs are drawn as the same mesh loaded anew draws them, and the statistics follow', async () => {
