@@ -229,5 +229,105 @@ TEST(Tessellation, AfterFlipsOnlyTheChangedFacesVerticesHaveOtherNormals) {
   EXPECT_TRUE(changedTriangles(m0, m0).value().vertices.empty());
 }
 
+// A line list kept through edits by EdgeSlots, as the app's wireframe is: every edge of `mesh` once,
+// each at the slot of its representative halfedge, and nothing else.
+void expectLinesOf(const SurfaceMesh& mesh, const EdgeSlots& slots, const std::vector<Index>& lines, const char* what, int step) {
+  ASSERT_EQ(lines.size(), 2 * std::size_t(mesh.nEdges())) << what << " " << step;
+  std::vector<bool> taken(mesh.nEdges(), false);
+  for (Index h = 0; h < mesh.nHalfedges(); ++h) {
+    const Index k = slots.slot(h);
+    if (!mesh.isEdgeRepresentative(h)) {
+      ASSERT_EQ(k, kNone) << what << " " << step << ", halfedge " << h;
+      continue;
+    }
+    ASSERT_LT(k, mesh.nEdges()) << what << " " << step << ", halfedge " << h;
+    ASSERT_FALSE(taken[k]) << what << " " << step << ": slot " << k << " twice";
+    taken[k] = true;
+    ASSERT_EQ(lines[2 * k], mesh.tailVertex(h)) << what << " " << step << ", slot " << k;
+    ASSERT_EQ(lines[2 * k + 1], mesh.tipVertex(h)) << what << " " << step << ", slot " << k;
+  }
+}
+
+// Applies the edit from `before` to `after` to the slots and the lines (rewritten where update says
+// alone); false where update declines.
+bool applyEdit(const SurfaceMesh& before, const SurfaceMesh& after, EdgeSlots& slots, std::vector<Index>& lines, std::size_t& rewritten) {
+  const auto change = changedTriangles(before, after);
+  EXPECT_TRUE(change.has_value());
+  const auto written = slots.update(before, after, *change);
+  if (!written) return false;
+  EXPECT_TRUE(std::is_sorted(written->begin(), written->end()));
+  EXPECT_LE(written->size(), 9 * change->faces.size());
+  for (Index h : *written) lines[2 * slots.slot(h)] = after.tailVertex(h), lines[2 * slots.slot(h) + 1] = after.tipVertex(h);
+  rewritten += written->size();
+  return true;
+}
+
+// The wireframe after edge flips and region retriangulations is rewritten at the slots of the edges
+// the edit changed alone, and lists every edge of the new mesh once.
+TEST(Tessellation, EdgeSlotsKeepALineListOfTheEdgesThroughFlipsAndRegions) {
+  for (PolygonSoup soup : {icosphere(3), gridPlane(9, 7, false, Diagonals::Random, 3)}) {
+    test::jitter(soup, 0.02, 5);
+    SurfaceMesh mesh{soup};
+    EdgeSlots slots(mesh);
+    std::vector<Index> lines = edgeEnds(mesh);
+    expectLinesOf(mesh, slots, lines, "at first", 0);
+    std::size_t rewritten = 0, faces = 0;
+    for (int step = 1; step <= 40; ++step) {
+      PolygonSoup edited = mesh.soup();
+      if (step % 10 == 0) retriangulateRegion(edited, faceRegion(mesh, Index(step), 1), RegionTriangulation::Random, std::uint64_t(step), &mesh);
+      else flipRandomEdges(edited, std::uint64_t(step), std::size_t(1 + step % 7), &mesh);
+      SurfaceMesh next{edited, mesh};
+      faces += changedTriangles(mesh, next)->faces.size();
+      ASSERT_TRUE(applyEdit(mesh, next, slots, lines, rewritten)) << "step " << step;
+      mesh = std::move(next);
+      expectLinesOf(mesh, slots, lines, "after step", step);
+    }
+    EXPECT_GT(faces, 100u);
+    EXPECT_LE(rewritten, 9 * faces);  // a few slots a changed face, not the mesh's
+  }
+}
+
+// Any triangle in place of one of a grid's (a boundary edge may gain its twin, or an edge lose one),
+// edit after edit: where the edges are as many, the lines rewritten at the slots given are the new
+// mesh's edges; where not, update declines and the slots still list the mesh before (and the edges
+// are then listed anew, as the app does).
+TEST(Tessellation, EdgeSlotsFollowAnyEditOfTheTrianglesOrDecline) {
+  const PolygonSoup grid = gridPlane(4, 3, false, Diagonals::Random, 2);
+  SurfaceMesh mesh{grid};
+  EdgeSlots slots(mesh);
+  std::vector<Index> lines = edgeEnds(mesh);
+  Random rng(12);
+  std::size_t applied = 0, declined = 0, rewritten = 0, unpaired = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    PolygonSoup soup = mesh.soup();
+    const Index f = Index(rng.next() % soup.nFaces());
+    for (Index j = 0; j < 3; ++j) soup.faceVertices[3 * f + j] = Index(rng.next() % soup.positions.size());
+    std::optional<SurfaceMesh> next;
+    try {
+      next.emplace(soup);
+    } catch (const MeshError&) {
+      continue;
+    }
+    if (next->nEdges() != mesh.nEdges()) {
+      const EdgeSlots kept = slots;
+      ASSERT_FALSE(applyEdit(mesh, *next, slots, lines, rewritten)) << "trial " << trial;
+      for (Index h = 0; h < mesh.nHalfedges(); ++h) ASSERT_EQ(slots.slot(h), kept.slot(h)) << "trial " << trial;
+      ++declined;
+      mesh = std::move(*next), slots = EdgeSlots(mesh), lines = edgeEnds(mesh);  // as the app then lists the edges anew
+      continue;
+    }
+    // An edge of an unchanged face that loses its twin in the edited face: found only through the
+    // twins before the edit.
+    for (Index h = 0; h < mesh.nHalfedges(); ++h) unpaired += h / 3 != f && !mesh.isBoundary(h) && mesh.twin(h) / 3 == f && next->isBoundary(h);
+    ASSERT_TRUE(applyEdit(mesh, *next, slots, lines, rewritten)) << "trial " << trial;
+    mesh = std::move(*next);
+    expectLinesOf(mesh, slots, lines, "trial", trial);
+    ++applied;
+  }
+  EXPECT_GT(applied, 1000u);
+  EXPECT_GT(declined, 1000u);
+  EXPECT_GT(unpaired, 100u);
+}
+
 }  // namespace
 }  // namespace ddg

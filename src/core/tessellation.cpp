@@ -183,4 +183,46 @@ std::optional<TriangleChange> changedTriangles(const SurfaceMesh& before, const 
   return change;
 }
 
+std::vector<Index> edgeEnds(const SurfaceMesh& mesh) {
+  std::vector<Index> ends;
+  ends.reserve(2 * std::size_t(mesh.nEdges()));
+  for (Index h = 0; h < mesh.nHalfedges(); ++h)
+    if (mesh.isEdgeRepresentative(h)) ends.insert(ends.end(), {mesh.tailVertex(h), mesh.tipVertex(h)});
+  return ends;
+}
+
+EdgeSlots::EdgeSlots(const SurfaceMesh& mesh) : slot_(mesh.nHalfedges(), kNone) {
+  Index next = 0;
+  for (Index h = 0; h < mesh.nHalfedges(); ++h)
+    if (mesh.isEdgeRepresentative(h)) slot_[h] = next++;
+}
+
+std::optional<std::vector<Index>> EdgeSlots::update(const SurfaceMesh& before, const SurfaceMesh& after, const TriangleChange& change) {
+  if (before.nEdges() != after.nEdges() || after.nHalfedges() != slot_.size()) return std::nullopt;
+  // A halfedge whose face is unchanged, and whose twin is in none of the changed faces before or
+  // after, has the same twin in both (the unchanged face across), so it represents its edge in both
+  // or in neither. Only the changed faces' halfedges and their twins, before and after, are looked at.
+  std::vector<Index> around;
+  around.reserve(9 * change.faces.size());
+  for (Index f : change.faces)
+    for (Index h = 3 * f; h < 3 * f + 3; ++h) {
+      around.push_back(h);
+      if (!before.isBoundary(h)) around.push_back(before.twin(h));
+      if (!after.isBoundary(h)) around.push_back(after.twin(h));
+    }
+  std::sort(around.begin(), around.end());
+  around.erase(std::unique(around.begin(), around.end()), around.end());
+  std::vector<Index> freed, written;
+  for (Index h : around) {
+    if (slot_[h] != kNone) freed.push_back(slot_[h]);
+    if (after.isEdgeRepresentative(h)) written.push_back(h);
+  }
+  if (freed.size() != written.size()) return std::nullopt;  // as many edges, so as many representatives here: not reached
+  // Nothing allocates from here on: an edit runs short of memory before any slot has moved.
+  for (Index h : around) slot_[h] = kNone;
+  std::sort(freed.begin(), freed.end());
+  for (std::size_t k = 0; k < written.size(); ++k) slot_[written[k]] = freed[k];
+  return written;
+}
+
 }  // namespace ddg

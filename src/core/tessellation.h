@@ -50,4 +50,26 @@ struct TriangleChange {
 //! None where the positions or the face counts differ, or either mesh has a face that is not a triangle.
 std::optional<TriangleChange> changedTriangles(const SurfaceMesh& before, const SurfaceMesh& after);
 
+//! Every edge's two ends, tail and tip of the halfedge that represents it, edges in the order of
+//! those halfedges: the wireframe's line list, and the slots EdgeSlots starts from.
+std::vector<Index> edgeEnds(const SurfaceMesh& mesh);
+
+//! Where each edge of a mesh is in a list of its edges (edgeEnds' order at first), kept through
+//! edits of the triangles so that an edge that stays keeps its place: the edges an edit takes away
+//! leave their slots to those it makes, and a line list drawn from the slots is rewritten there alone.
+class EdgeSlots {
+public:
+  explicit EdgeSlots(const SurfaceMesh& mesh);
+  //! The slot of halfedge h's edge where h represents it (SurfaceMesh::isEdgeRepresentative), else kNone.
+  Index slot(Index h) const { return slot_[h]; }
+  //! From the mesh listed (`before`) to `after`, which differ by `change` (changedTriangles(before,
+  //! after)): the halfedges of `after` given a slot again, sorted, whose tails and tips are to be
+  //! written there (every slot the edit can have changed is among theirs). None, and nothing
+  //! changed, where the edges are not as many.
+  std::optional<std::vector<Index>> update(const SurfaceMesh& before, const SurfaceMesh& after, const TriangleChange& change);
+
+private:
+  std::vector<Index> slot_;  // per halfedge
+};
+
 }  // namespace ddg

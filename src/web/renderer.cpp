@@ -129,7 +129,7 @@ void Renderer::updateVertexAttributes(ddg::Index v, const ddg::Vec3& normal, flo
 }
 
 namespace {
-// The triangles drawn, a fan per polygon (drawing only), and the edges of the wireframe.
+// The triangles drawn, a fan per polygon (drawing only).
 std::vector<GLuint> triangleIndices(const ddg::SurfaceMesh& mesh) {
   std::vector<GLuint> triangles;
   triangles.reserve(3 * (mesh.nHalfedges() - 2 * mesh.nFaces()));
@@ -139,13 +139,6 @@ std::vector<GLuint> triangleIndices(const ddg::SurfaceMesh& mesh) {
   }
   return triangles;
 }
-std::vector<GLuint> edgeIndices(const ddg::SurfaceMesh& mesh) {
-  std::vector<GLuint> edges;
-  edges.reserve(2 * mesh.nEdges());
-  for (ddg::Index h = 0; h < mesh.nHalfedges(); ++h)
-    if (mesh.isEdgeRepresentative(h)) edges.insert(edges.end(), {mesh.tailVertex(h), mesh.tipVertex(h)});
-  return edges;
-}
 }  // namespace
 
 void Renderer::setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin) {
@@ -154,12 +147,14 @@ void Renderer::setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin) {
   positions.reserve(3 * vertexCount_);
   for (const ddg::Vec3& p : mesh.positions())
     for (int k = 0; k < 3; ++k) positions.push_back(float(p[k] - origin[k]));
-  const std::vector<GLuint> triangles = triangleIndices(mesh), edges = edgeIndices(mesh);
+  static_assert(sizeof(ddg::Index) == sizeof(GLuint));  // the core's vertex indices are handed to GL as they are
+  const std::vector<GLuint> triangles = triangleIndices(mesh), edges = ddg::edgeEnds(mesh);
   glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(float)), positions.data(), GL_STATIC_DRAW);
   glBindVertexArray(meshVao_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(), GL_STATIC_DRAW);
   setEdges(edges);
+  edgeSlots_.reset();
   triangleIndexCount_ = GLsizei(triangles.size());
   glyphs_.count = overlay_.count = 0;
 }
@@ -169,21 +164,41 @@ void Renderer::setEdges(const std::vector<GLuint>& edges) {
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(edges.size() * sizeof(GLuint)), edges.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
   edgeIndexCount_ = GLsizei(edges.size());
+  ++edgeListUploads_;
 }
 
-void Renderer::setTriangles(const ddg::SurfaceMesh& mesh, const std::vector<ddg::Index>& faces) {
-  const std::vector<GLuint> edges = edgeIndices(mesh);  // first: out of memory, nothing has changed
+void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMesh& mesh, const ddg::TriangleChange& change) {
+  // First what can run short, the slots moved last of it (update changes nothing unless it succeeds):
+  // out of memory, nothing has changed.
+  const bool many = change.faces.size() > mesh.nFaces() / 64;  // one upload, not a call a face
+  const std::vector<GLuint> triangles = many ? triangleIndices(mesh) : std::vector<GLuint>{};
+  std::optional<std::vector<ddg::Index>> written;
+  if (edgeSlots_ && !many) written = edgeSlots_->update(before, mesh, change);
+  std::optional<ddg::EdgeSlots> slots;
+  std::vector<GLuint> edges;
+  if (!written) slots.emplace(mesh), edges = ddg::edgeEnds(mesh);
   glBindVertexArray(meshVao_);
-  if (faces.size() > mesh.nFaces() / 64) {  // many: one upload, not a call a face
-    const std::vector<GLuint> triangles = triangleIndices(mesh);
+  if (many) {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(), GL_STATIC_DRAW);
   } else {
-    for (ddg::Index f : faces) {
+    for (ddg::Index f : change.faces) {
       const GLuint* t = mesh.faceVertices().data() + 3 * std::size_t(f);  // a triangle mesh: face f is triangle f
       glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, GLintptr(3 * sizeof(GLuint) * f), 3 * sizeof(GLuint), t);
     }
   }
-  setEdges(edges);
+  if (!written) {
+    // The first edit of this mesh, or one of many faces: every edge, and their slots from now on.
+    // Whole, the edge list was most of a flip's time on a million faces under headless Chromium.
+    setEdges(edges);
+    edgeSlots_ = std::move(slots);
+    return;
+  }
+  glBindVertexArray(wireVao_);
+  for (ddg::Index h : *written) {
+    const GLuint ends[2] = {mesh.tailVertex(h), mesh.tipVertex(h)};
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, GLintptr(2 * sizeof(GLuint) * edgeSlots_->slot(h)), sizeof ends, ends);
+  }
+  glBindVertexArray(0);
 }
 
 void Renderer::setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined) {

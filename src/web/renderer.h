@@ -6,9 +6,11 @@
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <optional>
 #include <vector>
 
 #include "mesh.h"
+#include "tessellation.h"
 
 struct DrawSettings {
   bool flat = false, wireframe = true, heatmap = false, glyphs = false;
@@ -25,9 +27,10 @@ public:
   //! New mesh: positions relative to `origin` (float precision near the mesh), draw triangles (fans
   //! of each polygon) and polygon edges for the wireframe.
   void setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin);
-  //! After edge flips (a triangle mesh, as many faces, the same positions): the triangles of `faces`
-  //! and the wireframe's edges from `mesh`; out of memory, nothing has changed.
-  void setTriangles(const ddg::SurfaceMesh& mesh, const std::vector<ddg::Index>& faces);
+  //! After edge flips (a triangle mesh, as many faces, the same positions): the triangles of the
+  //! changed faces, and the wireframe's lines where its edges changed (after the first such edit of
+  //! a mesh, which lists them all); out of memory, nothing has changed.
+  void setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMesh& mesh, const ddg::TriangleChange& change);
   //! Per-vertex shading attributes: normal, heatmap value, defined (1) or not (0).
   void setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined);
   //! Glyphs, kGlyphFloats each, in runs of one colour (a scheme's), drawn DrawSettings::glyphLength long.
@@ -40,6 +43,8 @@ public:
   void updateVertex(ddg::Index v, const glm::vec3& position);
   void updateVertexAttributes(ddg::Index v, const ddg::Vec3& normal, float value, std::uint8_t defined);
   void draw(const glm::mat4& view, const glm::mat4& projection, const DrawSettings& s) const;
+  //! How many times the wireframe's edges have been uploaded whole (state(): an edit after the first writes its changed lines alone).
+  int edgeListUploads() const { return edgeListUploads_; }
 
 private:
   void setEdges(const std::vector<GLuint>& edges);  // the wireframe's
@@ -54,6 +59,8 @@ private:
   void setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
   Lines glyphs_, overlay_;               // glyphs_.count counts glyphs, overlay_.count line ends
   std::vector<glm::vec3> glyphColors_;   // a run of glyphs_.count / size() glyphs each
+  std::optional<ddg::EdgeSlots> edgeSlots_;  // where the wireframe's index buffer holds each edge, once a mesh shown has been edited
   GLsizei triangleIndexCount_ = 0, edgeIndexCount_ = 0;
+  int edgeListUploads_ = 0;
   std::size_t vertexCount_ = 0;
 };

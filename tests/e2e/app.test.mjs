@@ -372,13 +372,13 @@ try {
   });
 
   await check('out of memory at any allocation of an edge flip, the mesh shown stays whole (or is flipped, short of its report)', async () => {
-    const torus = 'torus:16:regular:1';
+    const torus = 'torus:16:regular:1+flips:2:5';  // edited once, and few faces flipped: the flips rewrite the wireframe's changed lines alone
     assert.equal(await page.evaluate((id) => window.normalsLab.loadShape(id), torus), true);
     const before = await state();
     assert.equal(before.mesh, torus);
-    const rounds = await failEachAllocation('L.flipEdges(3, 20);', ['equally-weighted', 'angle-weighted', 'gauss-curvature']);
+    const rounds = await failEachAllocation('L.flipEdges(3, 5);', ['equally-weighted', 'angle-weighted', 'gauss-curvature']);
     const last = rounds.pop();
-    assert.deepEqual([last.mesh, last.error], [torus + '+flips:3:20', '']);
+    assert.deepEqual([last.mesh, last.error], [torus + '+flips:3:5', '']);
     let reportsLost = 0;
     for (const r of rounds) {
       if (r.mesh === torus) {
@@ -387,10 +387,12 @@ try {
         assert.ok(r.normalsKept, `allocation ${r.n}: the shown mesh's normals changed`);
       } else {
         ++reportsLost;
-        assert.deepEqual([r.mesh, r.error], [torus + '+flips:3:20', 'not enough memory to report how far the normals moved'], `allocation ${r.n}`);
+        assert.deepEqual([r.mesh, r.error], [torus + '+flips:3:5', 'not enough memory to report how far the normals moved'], `allocation ${r.n}`);
       }
     }
     assert.ok(rounds.length - reportsLost > 30 && reportsLost > 0, `${rounds.length - reportsLost} failed flips, ${reportsLost} lost reports`);
+    // No flip listed every edge: the uploads are those of the loads after a lost report, two each (the shape, then its edit).
+    assert.equal((await state()).edgeListUploads, before.edgeListUploads + 2 * reportsLost);
     await frames(1);
   });
 
@@ -733,10 +735,10 @@ try {
     assert.deepEqual([(await state()).editMs, (await state()).editVertices], [null, 0]);  // another mesh: no edit of it yet
   });
 
-  await check('after edge flips the mesh, its heatmap and glyphs are drawn as the same mesh loaded anew draws them, and the statistics follow', async () => {
+  await check('after edge flips the mesh, its heatmap, glyphs and wireframe are drawn as the same mesh loaded anew draws them, and the statistics follow', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:4:jitter:3')));
     await page.mouse.move(1095, 745);  // over no vertex: no table
-    for (const [key, field] of [['h', 'heatmap'], ['g', 'glyphs']])
+    for (const [key, field] of [['h', 'heatmap'], ['g', 'glyphs'], ['w', 'wireframe']])
       if (!(await state())[field]) {
         await page.keyboard.press(key);
         await page.waitForFunction((f) => window.normalsLab.state()[f] === true, field);
@@ -744,6 +746,10 @@ try {
     const view = async () => { await frames(2); return page.screenshot({ clip: { x: 400, y: 0, width: 700, height: 750 } }); };  // right of the panel
     const before = await view(), stats0 = (await state()).stats;
     assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(9, 40)), 40);  // few faces: written in place
+    // A second edit: the wireframe's lines rewritten where its edges changed (the first lists them all).
+    const uploads = (await state()).edgeListUploads;
+    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(10, 30)), 30);
+    assert.equal((await state()).edgeListUploads, uploads, 'the second edit uploaded every edge');
     const flipped = await view(), stats1 = (await state()).stats;
     // The flipped mesh as an OBJ (coordinates round-trip exactly), loaded: a whole upload of everything.
     const error = await page.evaluate(() => {

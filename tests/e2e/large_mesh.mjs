@@ -69,13 +69,14 @@ try {
   // The kernels in the page, as `normals-lab bench FILE --repeat 9` times them (one thread).
   const bench = await page.evaluate(() => window.normalsLab.bench(9));
   // Edge flips as the panel's buttons make them (one random edge, then ten), three of each: the time
-  // normalsLab.flipEdges takes in the page, and the app's set-up of the flipped mesh within it.
+  // normalsLab.flipEdges takes in the page, and the app's set-up of the flipped mesh within it (its
+  // normals' recompute, at how many vertices, and whether the wireframe's edges were uploaded whole).
   const flips = [];
   for (const count of [1, 1, 1, 10, 10, 10]) {
     const ms = await page.evaluate(([seed, c]) => { const t0 = performance.now(); const n = window.normalsLab.flipEdges(seed, c); return [performance.now() - t0, n]; },
                                    [flips.length + 1, count]);
     const s = await state();
-    flips.push({ count, flipped: ms[1], ms: ms[0], setupMs: s.setupMs, bvhMs: s.bvhMs });
+    flips.push({ count, flipped: ms[1], ms: ms[0], setupMs: s.setupMs, bvhMs: s.bvhMs, normalsMs: s.editMs, normalsAt: s.editVertices, edgeListUploads: s.edgeListUploads });
   }
   await page.keyboard.press('d');
   const plain = await drag();
