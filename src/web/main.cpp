@@ -337,12 +337,12 @@ void setMesh(ddg::SurfaceMesh mesh, std::string id, std::optional<ddg::VertexNor
   // 23d1aa5); anything else is built anew. After edge flips (`change`), the hierarchy shown is
   // refitted in place to the changed faces alone, once nothing can run short.
   std::optional<ddg::TriangleBvh> bvh;
-  double editMs = -1.0;
   if (!change) {
     if (lab.bvh && lab.mesh && lab.mesh->positions() == mesh.positions()) bvh = *lab.bvh;
     if (!bvh || !bvh->refit(mesh)) bvh.emplace(mesh);
   }
   double bvhMs = emscripten_get_now() - bvhStart;
+  double editMs = -1.0;  // after edge flips, the changed vertices' recompute
   try {
     // The performance line: what one full recompute of all six schemes costs on this mesh, here,
     // into the arrays of the last mesh. Where they must grow, the first call writes fresh memory

@@ -187,7 +187,8 @@ void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMe
     }
   }
   if (!written) {
-    // The first edit of this mesh, or one of many faces: every edge, and their slots from now on.
+    // The first edit of this mesh, one of many faces, or one that changes the number of edges: every
+    // edge, and their slots from now on.
     // Whole, the edge list was most of a flip's time on a million faces under headless Chromium.
     setEdges(edges);
     edgeSlots_ = std::move(slots);
