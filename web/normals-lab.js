@@ -3,8 +3,9 @@
 (function () {
   'use strict';
   // Files larger than this are refused before reading: reading needs about six times the file's size
-  // of the WebAssembly heap (its copy, the line index and face text, the mesh, six normals),
-  // and the heap is at most 2 GiB. (normalsLab.maxFileBytes changes it, for tests.)
+  // of the WebAssembly heap (its copy, the line index and face text, the mesh, six normals; the
+  // 115 MB OBJ of the 1M-face torus left a heap of 598 MB, 5.2 times, tests/e2e/large_mesh.mjs's
+  // heapPerFileByte), and the heap is at most 2 GiB. (normalsLab.maxFileBytes changes it, for tests.)
   let maxFileBytes = 256 * 1024 * 1024;
   const megabytes = (n) => (n < 1048576 ? `${n} bytes` : `${(n / 1048576).toFixed(0)} MB`);
   const tooLarge = (name, size) => `${name}: ${megabytes(size)} is more than the ${megabytes(maxFileBytes)} this page can load`;

@@ -2,7 +2,7 @@
 // Usage: node large_mesh.mjs SITE_DIR MESH.obj
 // e.g.   build/native/bin/normals-lab generate icosphere --resolution 8 -o /tmp/ico8.obj
 //        node tests/e2e/large_mesh.mjs build/web/site /tmp/ico8.obj
-// Prints one JSON object: the OBJ's read (fetch + parse + set-up) in the page, the app's own timings
+// Prints one JSON object: the OBJ's read (fetch + parse + set-up) in the page, the heap it took, the app's own timings
 // (parse, set-up, picking hierarchy, six-scheme recompute), normalsLab.bench(9) (the CLI's bench in
 // the page), edge flips (one random edge, then ten, three times each), and per vertex move while
 // dragging with the mouse, without and with glyphs (the slowest step of ten, and all ten; the app
@@ -39,6 +39,9 @@ try {
   const readMs = await page.evaluate(async () => { const t0 = performance.now(); await window.normalsLab.loadShipped('large.obj'); return performance.now() - t0; });
   const loaded = await state();
   if (!loaded.mesh.startsWith('file:large')) throw new Error(`not loaded: ${loaded.error}`);
+  // The WebAssembly heap only grows: its size after the load is the load's peak, against the file's
+  // size (web/normals-lab.js refuses files by that ratio).
+  const heapBytes = await page.evaluate(() => Module.HEAP8.length), fileBytes = fs.statSync(mesh).size;
   // A point of the view over the mesh: the centre first, then outwards along the middle row (the
   // centre of a torus is its hole).
   const overMesh = async () => {
@@ -97,7 +100,7 @@ try {
     const quantiles = (a) => { a.sort((x, y) => x - y); return { median: a[200], p95: a[380], max: a[399], over1ms: a.filter((x) => x > 1).length }; };
     return { count: 400, moveMs: quantiles(move), normalsUpdateMs: quantiles(normals) };
   });
-  console.log(JSON.stringify({ vertices: loaded.vertices, faces: loaded.faces, objReadInPageMs: readMs, parseMs: loaded.parseMs, setupMs: loaded.setupMs,
+  console.log(JSON.stringify({ vertices: loaded.vertices, faces: loaded.faces, fileBytes, heapAfterLoadBytes: heapBytes, heapPerFileByte: heapBytes / fileBytes, objReadInPageMs: readMs, parseMs: loaded.parseMs, setupMs: loaded.setupMs,
     bvhMs: loaded.bvhMs, sixSchemesMs: loaded.recomputeMs, bench: bench.ms, flips, drag: plain, glyphBuildMs: glyphMs, dragWithGlyphs: withGlyphs, moves }));
 } finally {
   await browser.close();
