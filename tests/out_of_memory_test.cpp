@@ -75,6 +75,39 @@ TEST(OutOfMemory, AfterFlipsThePickingBoxesRefitAllocatingNothing) {
   EXPECT_FALSE(threw);
 }
 
+TEST(OutOfMemory, EdgeSlotsShortOfMemoryAtAnyAllocationOfAnEditMoveNoSlot) {
+  // The app's wireframe follows an edit through EdgeSlots::update; out of memory, the mesh shown
+  // stays, so its slots must too.
+  const SurfaceMesh before = jittered(false);
+  PolygonSoup s = before.soup();
+  ASSERT_EQ(flipRandomEdges(s, 4, 20, &before), 20u);
+  const SurfaceMesh flipped(s, before);
+  const auto change = changedTriangles(before, flipped);
+  ASSERT_TRUE(change);
+  const EdgeSlots listed(before);
+  int failed = 0;
+  for (long n = 0;; ++n) {
+    EdgeSlots slots = listed;
+    failAllocations(n, -1);
+    bool threw = false;
+    std::optional<std::vector<Index>> written;
+    try {
+      written = slots.update(before, flipped, *change);
+    } catch (const std::bad_alloc&) {
+      threw = true;
+    }
+    failAllocations(-1);
+    if (!threw) {
+      ASSERT_TRUE(written.has_value());
+      EXPECT_FALSE(written->empty());
+      break;
+    }
+    ++failed;
+    for (Index h = 0; h < before.nHalfedges(); ++h) ASSERT_EQ(slots.slot(h), listed.slot(h)) << "allocation " << n << ", halfedge " << h;
+  }
+  EXPECT_GE(failed, 3);  // its lists: the halfedges around the edit, the slots freed, the halfedges written
+}
+
 TEST(OutOfMemory, TheBenchLeavesTheMeshAndItsNormalsAsTheyWere) {
   // The app times the mesh on show; out of memory at any allocation of the timing (the local
   // update moves vertices), it must keep that mesh and its normals bit for bit.

@@ -149,12 +149,16 @@ void Renderer::setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin) {
     for (int k = 0; k < 3; ++k) positions.push_back(float(p[k] - origin[k]));
   static_assert(sizeof(ddg::Index) == sizeof(GLuint));  // the core's vertex indices are handed to GL as they are
   const std::vector<GLuint> triangles = triangleIndices(mesh), edges = ddg::edgeEnds(mesh);
+  // On triangles, where the edges are, so that even the first edit's lines are written alone: whole,
+  // the first flip of the 2.4M-face torus waited 3.1 s under headless Chromium's software GL.
+  std::optional<ddg::EdgeSlots> slots;
+  if (mesh.isTriangleMesh()) slots.emplace(mesh);
   glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(float)), positions.data(), GL_STATIC_DRAW);
   glBindVertexArray(meshVao_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(), GL_STATIC_DRAW);
   setEdges(edges);
-  edgeSlots_.reset();
+  edgeSlots_ = std::move(slots);
   triangleIndexCount_ = GLsizei(triangles.size());
   glyphs_.count = overlay_.count = 0;
 }
@@ -187,9 +191,8 @@ void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMe
     }
   }
   if (!written) {
-    // The first edit of this mesh, one of many faces, or one that changes the number of edges: every
-    // edge, and their slots from now on.
-    // Whole, the edge list was most of a flip's time on a million faces under headless Chromium.
+    // An edit of many faces, or one that changes the number of edges: every edge, and their slots
+    // from now on.
     setEdges(edges);
     edgeSlots_ = std::move(slots);
     return;

@@ -28,8 +28,7 @@ public:
   //! of each polygon) and polygon edges for the wireframe.
   void setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin);
   //! After edge flips (a triangle mesh, as many faces, the same positions): the triangles of the
-  //! changed faces, and the wireframe's lines where its edges changed (after the first such edit of
-  //! a mesh, which lists them all); out of memory, nothing has changed.
+  //! changed faces, and the wireframe's lines where its edges changed; out of memory, nothing has changed.
   void setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMesh& mesh, const ddg::TriangleChange& change);
   //! Per-vertex shading attributes: normal, heatmap value, defined (1) or not (0).
   void setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined);
@@ -43,7 +42,7 @@ public:
   void updateVertex(ddg::Index v, const glm::vec3& position);
   void updateVertexAttributes(ddg::Index v, const ddg::Vec3& normal, float value, std::uint8_t defined);
   void draw(const glm::mat4& view, const glm::mat4& projection, const DrawSettings& s) const;
-  //! How many times the wireframe's edges have been uploaded whole (state(): an edit after the first writes its changed lines alone).
+  //! How many times the wireframe's edges have been uploaded whole (state(): an edit of few triangles writes its changed lines alone).
   int edgeListUploads() const { return edgeListUploads_; }
 
 private:
@@ -59,7 +58,7 @@ private:
   void setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
   Lines glyphs_, overlay_;               // glyphs_.count counts glyphs, overlay_.count line ends
   std::vector<glm::vec3> glyphColors_;   // a run of glyphs_.count / size() glyphs each
-  std::optional<ddg::EdgeSlots> edgeSlots_;  // where the wireframe's index buffer holds each edge, once a mesh shown has been edited
+  std::optional<ddg::EdgeSlots> edgeSlots_;  // where the wireframe's index buffer holds each edge (a mesh of triangles)
   GLsizei triangleIndexCount_ = 0, edgeIndexCount_ = 0;
   int edgeListUploads_ = 0;
   std::size_t vertexCount_ = 0;

@@ -372,7 +372,7 @@ try {
   });
 
   await check('out of memory at any allocation of an edge flip, the mesh shown stays whole (or is flipped, short of its report)', async () => {
-    const torus = 'torus:16:regular:1+flips:2:5';  // edited once, and few faces flipped: the flips rewrite the wireframe's changed lines alone
+    const torus = 'torus:16:regular:1';  // few faces flipped: the wireframe's changed lines rewritten alone
     assert.equal(await page.evaluate((id) => window.normalsLab.loadShape(id), torus), true);
     const before = await state();
     assert.equal(before.mesh, torus);
@@ -391,8 +391,8 @@ try {
       }
     }
     assert.ok(rounds.length - reportsLost > 30 && reportsLost > 0, `${rounds.length - reportsLost} failed flips, ${reportsLost} lost reports`);
-    // No flip listed every edge: the uploads are those of the loads after a lost report, two each (the shape, then its edit).
-    assert.equal((await state()).edgeListUploads, before.edgeListUploads + 2 * reportsLost);
+    // No flip listed every edge: the uploads are those of the loads after a lost report.
+    assert.equal((await state()).edgeListUploads, before.edgeListUploads + reportsLost);
     await frames(1);
   });
 
@@ -745,11 +745,11 @@ try {
       }
     const view = async () => { await frames(2); return page.screenshot({ clip: { x: 400, y: 0, width: 700, height: 750 } }); };  // right of the panel
     const before = await view(), stats0 = (await state()).stats;
-    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(9, 40)), 40);  // few faces: written in place
-    // A second edit: the wireframe's lines rewritten where its edges changed (the first lists them all).
+    // Two edits of few faces: written in place, the wireframe's lines too (no edge list uploaded).
     const uploads = (await state()).edgeListUploads;
+    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(9, 40)), 40);
     assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(10, 30)), 30);
-    assert.equal((await state()).edgeListUploads, uploads, 'the second edit uploaded every edge');
+    assert.equal((await state()).edgeListUploads, uploads, 'an edit uploaded every edge');
     const flipped = await view(), stats1 = (await state()).stats;
     // The flipped mesh as an OBJ (coordinates round-trip exactly), loaded: a whole upload of everything.
     const error = await page.evaluate(() => {
