@@ -2,10 +2,11 @@
 // scripting API for instructors' consoles and for the browser tests.
 (function () {
   'use strict';
-  // Files larger than this are refused before reading: reading needs about six times the file's size
-  // of the WebAssembly heap (its copy, the line index and face text, the mesh, six normals; the
-  // 115 MB OBJ of the 1M-face torus left a heap of 598 MB, 5.2 times, tests/e2e/large_mesh.mjs's
-  // heapPerFileByte), and the heap is at most 2 GiB. (normalsLab.maxFileBytes changes it, for tests.)
+  // Files larger than this are refused before reading: reading needs four to five times the file's
+  // size of the WebAssembly heap (its copy, the line index and face text, the mesh, six normals; the
+  // 115 MB OBJ of the 1M-face torus left a heap of 494 MB, 4.3 times, the 268 MB one of the 2.4M-face
+  // torus 1.05 GB, 3.9 times: tests/e2e/large_mesh.mjs's heapPerFileByte), and the heap is at most
+  // 2 GiB. (normalsLab.maxFileBytes changes it, for tests.)
   let maxFileBytes = 256 * 1024 * 1024;
   const megabytes = (n) => (n < 1048576 ? `${n} bytes` : `${(n / 1048576).toFixed(0)} MB`);
   const tooLarge = (name, size) => `${name}: ${megabytes(size)} is more than the ${megabytes(maxFileBytes)} this page can load`;
@@ -41,7 +42,8 @@
     return message;
   }
 
-  // Hands bytes to the core; returns null or the located error (the previous mesh stays).
+  // Hands bytes to the core, which frees them once read; returns null or the located error (the
+  // previous mesh stays).
   function loadBytes(bytes, name, shipped = false) {
     if (bytes.length > maxFileBytes) return reportError(tooLarge(name, bytes.length));
     const data = Module._malloc(Math.max(bytes.length, 1));
@@ -52,7 +54,6 @@
       const error = Module._nl_load_obj(data, bytes.length, namePtr, shipped ? 1 : 0);
       return error ? Module.UTF8ToString(error) : null;
     } finally {
-      Module._free(data);
       Module._free(namePtr);
     }
   }

@@ -10,8 +10,10 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <iterator>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -1727,9 +1729,11 @@ std::string studyJson(const ddg::Study& study) {
 
 extern "C" {
 
-//! Loads OBJ bytes; returns null on success, else the located error (the previous mesh stays).
-EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, const char* name, int shipped) {
+//! Loads OBJ bytes, which it takes (allocated by malloc) and frees once read; returns null on
+//! success, else the located error (the previous mesh stays).
+EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(char* bytes, int length, const char* name, int shipped) {
   static std::string message;
+  std::unique_ptr<char, void (*)(void*)> owned(bytes, std::free);
   try {
     ddg::ObjReadReport report;
     const double t0 = emscripten_get_now();
@@ -1737,9 +1741,11 @@ EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(const char* bytes, int length, cons
     lab.parseMs = emscripten_get_now() - t0;
     // A shipped mesh is named in a link by its name (file:NAME), a file opened from disk by its
     // fingerprint and name too: a link can only wait for it.
-    const std::string_view file(bytes, std::size_t(length));
+    std::string id = shipped ? "file:" + std::string(name) : fileOpenedId(std::string_view(bytes, std::size_t(length)), name);
+    // The file freed before the mesh is set up, whose arrays can then reuse its memory.
+    owned.reset();
     const std::optional<Lab::AwaitedFile> awaited = lab.awaited;
-    setMesh(std::move(m), shipped ? "file:" + std::string(name) : fileOpenedId(file, name), std::nullopt);
+    setMesh(std::move(m), std::move(id), std::nullopt);
     lab.error.clear();
     lab.warning.clear();
     for (const auto& w : report.warnings) lab.warning += "warning: " + w + "\n";

@@ -351,6 +351,19 @@ try {
     return rounds;
   }, [action, ids]);
 
+  await check('a file\'s bytes are freed once read, before the mesh is set up: a hundred loads of a 4 MB file leave the heap as two did', async () => {
+    const [after2, after100] = await page.evaluate(() => {
+      const L = window.normalsLab, text = '# ' + 'x'.repeat(4 << 20) + '\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n', heaps = [];
+      for (let k = 1; k <= 100; ++k) {
+        if (L.loadObj(text, 'long-comment.obj') !== null) throw new Error('not loaded');
+        if (k === 2 || k === 100) heaps.push(Module.HEAP8.length);
+      }
+      return heaps;
+    });
+    assert.ok(after100 - after2 < 16 << 20, `the heap grew from ${after2} to ${after100} bytes`);  // kept, the bytes would take 400 MB more
+    assert.equal((await state()).mesh.replace(/^obj:[0-9a-f]{16}:/, 'obj:'), 'obj:long-comment.obj');
+  });
+
   await check('out of memory at any allocation of a load, the mesh shown stays, whole, and is drawn', async () => {
     assert.equal(await page.evaluate(() => window.normalsLab.loadShape('torus:16')), true);
     const before = await state();
