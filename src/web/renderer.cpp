@@ -149,16 +149,12 @@ void Renderer::setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin) {
     for (int k = 0; k < 3; ++k) positions.push_back(float(p[k] - origin[k]));
   static_assert(sizeof(ddg::Index) == sizeof(GLuint));  // the core's vertex indices are handed to GL as they are
   const std::vector<GLuint> triangles = triangleIndices(mesh), edges = ddg::edgeEnds(mesh);
-  // On triangles, where the edges are, so that even the first edit's lines are written alone: whole,
-  // the first flip of the 2.4M-face torus waited 3.1 s under headless Chromium's software GL.
-  std::optional<ddg::EdgeSlots> slots;
-  if (mesh.isTriangleMesh()) slots.emplace(mesh);
   glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(float)), positions.data(), GL_STATIC_DRAW);
   glBindVertexArray(meshVao_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(), GL_STATIC_DRAW);
   setEdges(edges);
-  edgeSlots_ = std::move(slots);
+  edgeSlots_.reset();  // listed at the first edit, from the edges as uploaded here
   triangleIndexCount_ = GLsizei(triangles.size());
   glyphs_.count = overlay_.count = 0;
 }
@@ -177,6 +173,10 @@ void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMe
   const bool many = change.faces.size() > mesh.nFaces() / 64;  // one upload, not a call a face
   const std::vector<GLuint> triangles = many ? triangleIndices(mesh) : std::vector<GLuint>{};
   std::optional<std::vector<ddg::Index>> written;
+  // The slots of `before`'s edges, in the order setMesh uploaded them, where not listed yet: even the
+  // first edit's lines are written alone (whole, the first flip of the 2.4M-face torus waited 3.1 s
+  // for the upload under headless Chromium's software GL), and a mesh never edited lists none.
+  if (!edgeSlots_ && !many) edgeSlots_.emplace(before);
   if (edgeSlots_ && !many) written = edgeSlots_->update(before, mesh, change);
   std::optional<ddg::EdgeSlots> slots;
   std::vector<GLuint> edges;

@@ -58,7 +58,7 @@ private:
   void setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
   Lines glyphs_, overlay_;               // glyphs_.count counts glyphs, overlay_.count line ends
   std::vector<glm::vec3> glyphColors_;   // a run of glyphs_.count / size() glyphs each
-  std::optional<ddg::EdgeSlots> edgeSlots_;  // where the wireframe's index buffer holds each edge (a mesh of triangles)
+  std::optional<ddg::EdgeSlots> edgeSlots_;  // where the wireframe's index buffer holds each edge, once a mesh has been edited
   GLsizei triangleIndexCount_ = 0, edgeIndexCount_ = 0;
   int edgeListUploads_ = 0;
   std::size_t vertexCount_ = 0;

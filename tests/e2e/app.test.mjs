@@ -385,10 +385,11 @@ try {
   });
 
   await check('out of memory at any allocation of an edge flip, the mesh shown stays whole (or is flipped, short of its report)', async () => {
-    const torus = 'torus:16:regular:1';  // few faces flipped: the wireframe's changed lines rewritten alone
+    const torus = 'torus:16:regular:1';
     assert.equal(await page.evaluate((id) => window.normalsLab.loadShape(id), torus), true);
     const before = await state();
     assert.equal(before.mesh, torus);
+    // Few faces flipped: the wireframe's changed lines rewritten alone.
     const rounds = await failEachAllocation('L.flipEdges(3, 5);', ['equally-weighted', 'angle-weighted', 'gauss-curvature']);
     const last = rounds.pop();
     assert.deepEqual([last.mesh, last.error], [torus + '+flips:3:5', '']);
