@@ -176,11 +176,11 @@ void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMe
   // The slots of `before`'s edges, in the order setMesh uploaded them, where not listed yet: even the
   // first edit's lines are written alone (whole, the first flip of the 2.4M-face torus waited 3.1 s
   // for the upload under headless Chromium's software GL), and a mesh never edited lists none.
-  if (!edgeSlots_ && !many) edgeSlots_.emplace(before);
-  if (edgeSlots_ && !many) written = edgeSlots_->update(before, mesh, change);
-  std::optional<ddg::EdgeSlots> slots;
-  std::vector<GLuint> edges;
-  if (!written) slots.emplace(mesh), edges = ddg::edgeEnds(mesh);
+  if (!many) {
+    if (!edgeSlots_) edgeSlots_.emplace(before);
+    written = edgeSlots_->update(before, mesh, change);
+  }
+  const std::vector<GLuint> edges = written ? std::vector<GLuint>{} : ddg::edgeEnds(mesh);
   glBindVertexArray(meshVao_);
   if (many) {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(), GL_STATIC_DRAW);
@@ -191,10 +191,10 @@ void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMe
     }
   }
   if (!written) {
-    // An edit of many faces, or one that changes the number of edges: every edge, and their slots
-    // from now on.
+    // An edit of many faces, or one that changes the number of edges: every edge, whose slots the
+    // next edit lists from this upload, as after setMesh.
     setEdges(edges);
-    edgeSlots_ = std::move(slots);
+    edgeSlots_.reset();
     return;
   }
   glBindVertexArray(wireVao_);
