@@ -163,16 +163,8 @@ bool SurfaceMesh::pairHalfedgesLike(const SurfaceMesh& like) {
     }
     if (changed.size() > nF / 8) return false;  // so many that the whole pairing is as quick
   }
-  auto isChanged = [&](Index h) { return std::binary_search(changed.begin(), changed.end(), h / 3); };
   // The halfedges whose twins can differ from like's: those of the changed faces, and their twins there.
-  std::vector<Index> touched;
-  for (Index f : changed)
-    for (Index h = 3 * f; h < 3 * f + 3; ++h) {
-      touched.push_back(h);
-      if (like.twin_[h] != kNone && !isChanged(like.twin_[h])) touched.push_back(like.twin_[h]);
-    }
-  std::sort(touched.begin(), touched.end());
-  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  const std::vector<Index> touched = halfedgesOfAndAcross(changed, like);
   std::size_t pairsBefore = 0;  // twice the pairs among the touched halfedges in like (a pair's two are both touched)
   for (Index h : touched) pairsBefore += like.twin_[h] != kNone;
   halfedgeFace_ = like.halfedgeFace_;
@@ -208,6 +200,20 @@ bool SurfaceMesh::isBoundaryVertex(Index v) const {
   for (const Index* c = cornersBegin(v); c != cornersEnd(v); ++c)
     if (isBoundary(*c) || isBoundary(prev(*c))) return true;
   return false;
+}
+
+std::vector<Index> halfedgesOfAndAcross(const std::vector<Index>& faces, const SurfaceMesh& a, const SurfaceMesh* b) {
+  std::vector<Index> around;
+  around.reserve((b ? 9 : 6) * faces.size());
+  for (Index f : faces)
+    for (Index h = 3 * f; h < 3 * f + 3; ++h) {
+      around.push_back(h);
+      if (!a.isBoundary(h)) around.push_back(a.twin(h));
+      if (b && !b->isBoundary(h)) around.push_back(b->twin(h));
+    }
+  std::sort(around.begin(), around.end());
+  around.erase(std::unique(around.begin(), around.end()), around.end());
+  return around;
 }
 
 PolygonSoup SurfaceMesh::soup() const { return PolygonSoup{positions_, faceVertices_, faceStart_}; }

@@ -142,4 +142,9 @@ private:
   std::uint64_t connectivityId_ = 0;
 };
 
+//! The halfedges of triangles `faces` (of triangle meshes, as many faces in each) with their twins
+//! in `a` and, where given, in `b`, sorted, each once: where an edit of those triangles can change
+//! the pairing.
+std::vector<Index> halfedgesOfAndAcross(const std::vector<Index>& faces, const SurfaceMesh& a, const SurfaceMesh* b = nullptr);
+
 }  // namespace ddg

@@ -202,16 +202,7 @@ std::optional<std::vector<Index>> EdgeSlots::update(const SurfaceMesh& before, c
   // A halfedge whose face is unchanged, and whose twin is in none of the changed faces before or
   // after, has the same twin in both (the unchanged face across), so it represents its edge in both
   // or in neither. Only the changed faces' halfedges and their twins, before and after, are looked at.
-  std::vector<Index> around;
-  around.reserve(9 * change.faces.size());
-  for (Index f : change.faces)
-    for (Index h = 3 * f; h < 3 * f + 3; ++h) {
-      around.push_back(h);
-      if (!before.isBoundary(h)) around.push_back(before.twin(h));
-      if (!after.isBoundary(h)) around.push_back(after.twin(h));
-    }
-  std::sort(around.begin(), around.end());
-  around.erase(std::unique(around.begin(), around.end()), around.end());
+  const std::vector<Index> around = halfedgesOfAndAcross(change.faces, before, &after);
   std::vector<Index> freed, written;
   for (Index h : around) {
     if (slot_[h] != kNone) freed.push_back(slot_[h]);
