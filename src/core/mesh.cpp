@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <utility>
 
 namespace ddg {
 namespace {
@@ -148,6 +149,52 @@ void SurfaceMesh::listCorners() {
   for (Index h = 0; h < nH; ++h) corners_[fill[tailVertex(h)]++] = h;
 }
 
+void SurfaceMesh::listCornersLike(const SurfaceMesh& like, const std::vector<Index>& changed) {
+  // The corners of the changed triangles, after the edit and before, as (tail, halfedge): sorted,
+  // each vertex's in halfedge (= face) order.
+  std::vector<std::pair<Index, Index>> added, removed;
+  added.reserve(3 * changed.size()), removed.reserve(3 * changed.size());
+  for (Index f : changed)
+    for (Index h = 3 * f; h < 3 * f + 3; ++h) added.emplace_back(faceVertices_[h], h), removed.emplace_back(like.faceVertices_[h], h);
+  std::sort(added.begin(), added.end()), std::sort(removed.begin(), removed.end());
+  std::vector<Index> vertices;  // the vertices whose corners change, in order
+  vertices.reserve(added.size() + removed.size());
+  for (const auto& c : added) vertices.push_back(c.first);
+  for (const auto& c : removed) vertices.push_back(c.first);
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  // Built in vertex order by appending: between those vertices, like's corners as they are, at
+  // starts shifted by the degrees changed before them.
+  const Index nV = nVertices();
+  cornerStart_.resize(std::size_t(nV) + 1);
+  corners_.clear(), corners_.reserve(nHalfedges());
+  Index v = 0;
+  std::int64_t shift = 0;
+  auto keepUpTo = [&](Index end) {
+    corners_.insert(corners_.end(), like.corners_.begin() + like.cornerStart_[v], like.corners_.begin() + like.cornerStart_[end]);
+    for (; v < end; ++v) cornerStart_[v] = Index(like.cornerStart_[v] + shift);
+  };
+  std::size_t a = 0, r = 0;  // u's runs of added and removed
+  for (Index u : vertices) {
+    keepUpTo(u);
+    cornerStart_[u] = Index(corners_.size());
+    // like's corners at u less those of changed triangles, merged with theirs after the edit.
+    for (const Index* c = like.cornersBegin(u); c != like.cornersEnd(u); ++c) {
+      if (r < removed.size() && removed[r] == std::make_pair(u, *c)) {
+        ++r;
+        continue;
+      }
+      for (; a < added.size() && added[a].first == u && added[a].second < *c; ++a) corners_.push_back(added[a].second);
+      corners_.push_back(*c);
+    }
+    for (; a < added.size() && added[a].first == u; ++a) corners_.push_back(added[a].second);
+    v = u + 1;
+    shift = std::int64_t(corners_.size()) - std::int64_t(like.cornerStart_[v]);
+  }
+  keepUpTo(nV);
+  cornerStart_[nV] = Index(corners_.size());
+}
+
 bool SurfaceMesh::pairHalfedgesLike(const SurfaceMesh& like) {
   // Triangles of like's number, on as many vertices: halfedge h is corner h % 3 of face h / 3 in both.
   const Index nF = nFaces(), nH = nHalfedges();
@@ -169,7 +216,7 @@ bool SurfaceMesh::pairHalfedgesLike(const SurfaceMesh& like) {
   for (Index h : touched) pairsBefore += like.twin_[h] != kNone;
   halfedgeFace_ = like.halfedgeFace_;
   twin_ = like.twin_;
-  listCorners();
+  listCornersLike(like, changed);
   for (Index h : touched) twin_[h] = kNone;
   std::size_t pairsAfter = 0;  // twice the pairs with a touched halfedge
   for (Index h : touched) {

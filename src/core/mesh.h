@@ -77,7 +77,7 @@ public:
   explicit SurfaceMesh(PolygonSoup soup);
   //! The same mesh, errors included, built faster where `soup`'s triangles differ from those of
   //! `like` in a few faces only (edge flips, a region retriangulated): the others' halfedges keep
-  //! like's pairing.
+  //! like's pairing, and the vertices not on a changed face like's corner lists.
   SurfaceMesh(PolygonSoup soup, const SurfaceMesh& like);
 
   Index nVertices() const { return Index(positions_.size()); }
@@ -130,6 +130,7 @@ private:
   void checkFacesAndPositions();
   void pairHalfedges();  // every halfedge, with its twin or none
   void listCorners();
+  void listCornersLike(const SurfaceMesh& like, const std::vector<Index>& changed);  // like's lists, those at the changed triangles' vertices anew
   bool pairHalfedgesLike(const SurfaceMesh& like);  // false: not in a few faces, or invalid there (nothing to keep)
   std::vector<Vec3> positions_;
   std::vector<Index> faceVertices_;
