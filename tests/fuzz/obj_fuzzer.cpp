@@ -1,17 +1,83 @@
 // libFuzzer target: bytes through the OBJ reader, mesh validation and every scheme. Any input must
-// either be refused with an InputError or give normals that are unit where defined and zero where not.
+// either be refused with an InputError or give normals that are unit where defined and zero where not;
+// and a triangle mesh edited as the app edits it must build like itself (SurfaceMesh(soup, like)) to
+// the mesh, or the error, of a build anew, its wireframe's slots following the edit.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "geometry.h"
 #include "normals.h"
 #include "obj_io.h"
+#include "tessellation.h"
 
 namespace {
 void check(bool ok) {
   if (!ok) std::abort();  // a finding: libFuzzer saves the input
+}
+
+bool sameConnectivity(const ddg::SurfaceMesh& a, const ddg::SurfaceMesh& b) {
+  if (a.faceVertices() != b.faceVertices() || a.faceStart() != b.faceStart() || a.cornerStart() != b.cornerStart() || a.corners() != b.corners() ||
+      a.nEdges() != b.nEdges())
+    return false;
+  for (ddg::Index h = 0; h < a.nHalfedges(); ++h)
+    if (a.twin(h) != b.twin(h) || a.face(h) != b.face(h)) return false;
+  return true;
+}
+
+// The wireframe's line list kept through the edit from `before` to `after` (EdgeSlots, as the app
+// keeps it): rewritten where update says, it holds every edge of `after` once, at its representative's
+// slot; where update declines, the edges are not as many.
+void checkWireframeFollows(const ddg::SurfaceMesh& before, const ddg::SurfaceMesh& after) {
+  ddg::EdgeSlots slots(before);
+  std::vector<ddg::Index> lines = ddg::edgeEnds(before);
+  const auto change = ddg::changedTriangles(before, after);
+  check(change.has_value());
+  const auto written = slots.update(before, after, *change);
+  if (!written) return check(before.nEdges() != after.nEdges());
+  for (ddg::Index h : *written) lines[2 * slots.slot(h)] = after.tailVertex(h), lines[2 * slots.slot(h) + 1] = after.tipVertex(h);
+  check(lines.size() == 2 * std::size_t(after.nEdges()));
+  std::vector<bool> taken(after.nEdges(), false);
+  for (ddg::Index h = 0; h < after.nHalfedges(); ++h) {
+    const ddg::Index k = slots.slot(h);
+    if (!after.isEdgeRepresentative(h)) {
+      check(k == ddg::kNone);
+      continue;
+    }
+    check(k < after.nEdges() && !taken[k]);
+    taken[k] = true;
+    check(lines[2 * k] == after.tailVertex(h) && lines[2 * k + 1] == after.tipVertex(h));
+  }
+}
+
+// Edge flips drawn from the input's size, and on some inputs one triangle replaced by three of its
+// bytes' vertices (one past the last among them: out of range), as any edit may: the mesh built like
+// `mesh` is the mesh built anew, or both fail with the same message.
+void checkEditedBuild(const ddg::SurfaceMesh& mesh, const std::uint8_t* data, std::size_t size) {
+  ddg::PolygonSoup soup = mesh.soup();
+  ddg::flipRandomEdges(soup, size, 1 + size % 7, &mesh);
+  if (size % 3 == 0 && size >= 3) {
+    const std::size_t f = (data[0] * 256u + data[1]) % mesh.nFaces();
+    for (std::size_t j = 0; j < 3; ++j) soup.faceVertices[3 * f + j] = ddg::Index(data[j] % (mesh.nVertices() + 1));
+  }
+  std::optional<ddg::SurfaceMesh> anew;
+  std::optional<std::string> anewError;
+  try {
+    anew.emplace(soup);
+  } catch (const ddg::MeshError& e) {
+    anewError = e.what();
+  }
+  try {
+    const ddg::SurfaceMesh like(soup, mesh);
+    check(anew && sameConnectivity(like, *anew));
+    checkWireframeFollows(mesh, like);
+  } catch (const ddg::MeshError& e) {
+    check(anewError && *anewError == e.what());
+  }
 }
 }  // namespace
 
@@ -34,6 +100,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check(std::isfinite(g.x) && std::isfinite(g.y) && std::isfinite(g.z));
     }
     check(std::isfinite(ddg::totalArea(mesh)));
+    if (mesh.isTriangleMesh()) checkEditedBuild(mesh, data, size);
   } catch (const ddg::InputError&) {
     // refused, with a located message: fine
   }
