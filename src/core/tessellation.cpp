@@ -67,6 +67,7 @@ std::size_t flipInRounds(PolygonSoup& soup, std::size_t maxFlips, int maxRounds,
     auto key = [](Index a, Index b) { return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b); };
     auto isEdge = [&](Index c, Index d) { return made.count(key(c, d)) != 0 || (unmade.count(key(c, d)) == 0 && isEdgeOf(mesh, c, d)); };
     std::vector<Index> candidates;
+    candidates.reserve(mesh.nEdges());  // one allocation, not a growing array's copies
     for (Index h = 0; h < mesh.nHalfedges(); ++h)
       if (!mesh.isBoundary(h) && h < mesh.twin(h)) candidates.push_back(h);
     order(candidates);
