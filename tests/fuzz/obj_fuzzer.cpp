@@ -54,9 +54,9 @@ void checkWireframeFollows(const ddg::SurfaceMesh& before, const ddg::SurfaceMes
   }
 }
 
-// Edge flips drawn from the input's size, and on some inputs one triangle replaced by three of its
-// bytes' vertices (one past the last among them: out of range), as any edit may: the mesh built like
-// `mesh` is the mesh built anew, or both fail with the same message.
+// Edge flips drawn from the input's size, and on some inputs one triangle replaced by vertices its
+// first bytes name (modulo one more than the vertices: an index out of range among them), as any
+// edit may: the mesh built like `mesh` is the mesh built anew, or both fail with the same message.
 void checkEditedBuild(const ddg::SurfaceMesh& mesh, const std::uint8_t* data, std::size_t size) {
   ddg::PolygonSoup soup = mesh.soup();
   ddg::flipRandomEdges(soup, size, 1 + size % 7, &mesh);
