@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mesh_checks.h"
 #include "random.h"
 #include "shapes.h"
 #include "tessellation.h"
@@ -166,20 +167,6 @@ TEST(SurfaceMesh, RejectsNonFiniteCoordinates) {
   EXPECT_EQ(m.position(1), Vec3(1, 0, 0));
 }
 
-// Every array of the two meshes' connectivity is the same.
-void expectSameConnectivity(const SurfaceMesh& a, const SurfaceMesh& b) {
-  ASSERT_EQ(a.nHalfedges(), b.nHalfedges());
-  EXPECT_EQ(a.faceVertices(), b.faceVertices());
-  EXPECT_EQ(a.faceStart(), b.faceStart());
-  EXPECT_EQ(a.cornerStart(), b.cornerStart());
-  EXPECT_EQ(a.corners(), b.corners());
-  EXPECT_EQ(a.nEdges(), b.nEdges());
-  for (Index h = 0; h < a.nHalfedges(); ++h) {
-    ASSERT_EQ(a.twin(h), b.twin(h)) << "halfedge " << h;
-    ASSERT_EQ(a.face(h), b.face(h)) << "halfedge " << h;
-  }
-}
-
 TEST(SurfaceMesh, BuiltLikeAnotherMeshAfterFlipsItIsTheMeshBuiltAnew) {
   for (const PolygonSoup& shape : {icosphere(3), gridPlane(9, 7, false, Diagonals::Random, 3)}) {
     const SurfaceMesh like{shape};
@@ -187,13 +174,13 @@ TEST(SurfaceMesh, BuiltLikeAnotherMeshAfterFlipsItIsTheMeshBuiltAnew) {
       PolygonSoup soup = shape;
       ASSERT_GT(flipRandomEdges(soup, flips, flips, &like), 0u);
       const SurfaceMesh anew{soup}, fromLike{soup, like};
-      expectSameConnectivity(fromLike, anew);
+      EXPECT_EQ(test::connectivityDifference(fromLike, anew), "");
       EXPECT_NE(fromLike.connectivityId(), like.connectivityId());
       EXPECT_EQ(fromLike.positions(), anew.positions());
     }
     PolygonSoup region = shape;
     retriangulateRegion(region, faceRegion(like, 7, 2), RegionTriangulation::Random, 4, &like);
-    expectSameConnectivity(SurfaceMesh(region, like), SurfaceMesh{region});
+    EXPECT_EQ(test::connectivityDifference(SurfaceMesh(region, like), SurfaceMesh{region}), "");
   }
 }
 
@@ -221,7 +208,7 @@ TEST(SurfaceMesh, BuiltLikeAnotherMeshAfterAnyEditItHasTheSameMeshOrTheSameError
     try {
       const SurfaceMesh fromLike(soup, like);
       ASSERT_TRUE(anew) << "trial " << trial << ": built like the grid, but anew: " << anewError->what();
-      expectSameConnectivity(fromLike, *anew);
+      EXPECT_EQ(test::connectivityDifference(fromLike, *anew), "");
       ++valid;
       for (Index h = 0; h < like.nHalfedges(); ++h) boundaryPaired += like.isBoundary(h) && !fromLike.isBoundary(h) && like.face(h) == fromLike.face(h) &&
                                                                      soup.faceVertices[h] == grid.faceVertices[h];

@@ -7,6 +7,7 @@
 
 #include "fingerprint.h"
 #include "geometry.h"
+#include "mesh_checks.h"
 #include "normals.h"
 #include "random.h"
 #include "shapes.h"
@@ -229,25 +230,6 @@ TEST(Tessellation, AfterFlipsOnlyTheChangedFacesVerticesHaveOtherNormals) {
   EXPECT_TRUE(changedTriangles(m0, m0).value().vertices.empty());
 }
 
-// A line list kept through edits by EdgeSlots, as the app's wireframe is: every edge of `mesh` once,
-// each at the slot of its representative halfedge, and nothing else.
-void expectLinesOf(const SurfaceMesh& mesh, const EdgeSlots& slots, const std::vector<Index>& lines, const char* what, int step) {
-  ASSERT_EQ(lines.size(), 2 * std::size_t(mesh.nEdges())) << what << " " << step;
-  std::vector<bool> taken(mesh.nEdges(), false);
-  for (Index h = 0; h < mesh.nHalfedges(); ++h) {
-    const Index k = slots.slot(h);
-    if (!mesh.isEdgeRepresentative(h)) {
-      ASSERT_EQ(k, kNone) << what << " " << step << ", halfedge " << h;
-      continue;
-    }
-    ASSERT_LT(k, mesh.nEdges()) << what << " " << step << ", halfedge " << h;
-    ASSERT_FALSE(taken[k]) << what << " " << step << ": slot " << k << " twice";
-    taken[k] = true;
-    ASSERT_EQ(lines[2 * k], mesh.tailVertex(h)) << what << " " << step << ", slot " << k;
-    ASSERT_EQ(lines[2 * k + 1], mesh.tipVertex(h)) << what << " " << step << ", slot " << k;
-  }
-}
-
 // Applies the edit from `before` to `after` to the slots and the lines (rewritten where update says
 // alone); false where update declines.
 bool applyEdit(const SurfaceMesh& before, const SurfaceMesh& after, EdgeSlots& slots, std::vector<Index>& lines, std::size_t& rewritten) {
@@ -257,7 +239,7 @@ bool applyEdit(const SurfaceMesh& before, const SurfaceMesh& after, EdgeSlots& s
   if (!written) return false;
   EXPECT_TRUE(std::is_sorted(written->begin(), written->end()));
   EXPECT_LE(written->size(), 9 * change->faces.size());
-  for (Index h : *written) lines[2 * slots.slot(h)] = after.tailVertex(h), lines[2 * slots.slot(h) + 1] = after.tipVertex(h);
+  test::writeLines(after, slots, *written, lines);
   rewritten += written->size();
   return true;
 }
@@ -270,7 +252,7 @@ TEST(Tessellation, EdgeSlotsKeepALineListOfTheEdgesThroughFlipsAndRegions) {
     SurfaceMesh mesh{soup};
     EdgeSlots slots(mesh);
     std::vector<Index> lines = edgeEnds(mesh);
-    expectLinesOf(mesh, slots, lines, "at first", 0);
+    ASSERT_EQ(test::lineListDifference(mesh, slots, lines), "") << "at first";
     std::size_t rewritten = 0, faces = 0;
     for (int step = 1; step <= 40; ++step) {
       PolygonSoup edited = mesh.soup();
@@ -280,7 +262,7 @@ TEST(Tessellation, EdgeSlotsKeepALineListOfTheEdgesThroughFlipsAndRegions) {
       faces += changedTriangles(mesh, next)->faces.size();
       ASSERT_TRUE(applyEdit(mesh, next, slots, lines, rewritten)) << "step " << step;
       mesh = std::move(next);
-      expectLinesOf(mesh, slots, lines, "after step", step);
+      ASSERT_EQ(test::lineListDifference(mesh, slots, lines), "") << "after step " << step;
     }
     EXPECT_GT(faces, 100u);
     EXPECT_LE(rewritten, 9 * faces);  // a few slots a changed face, not the mesh's
@@ -321,7 +303,7 @@ TEST(Tessellation, EdgeSlotsFollowAnyEditOfTheTrianglesOrDecline) {
     for (Index h = 0; h < mesh.nHalfedges(); ++h) unpaired += h / 3 != f && !mesh.isBoundary(h) && mesh.twin(h) / 3 == f && next->isBoundary(h);
     ASSERT_TRUE(applyEdit(mesh, *next, slots, lines, rewritten)) << "trial " << trial;
     mesh = std::move(*next);
-    expectLinesOf(mesh, slots, lines, "trial", trial);
+    ASSERT_EQ(test::lineListDifference(mesh, slots, lines), "") << "trial " << trial;
     ++applied;
   }
   EXPECT_GT(applied, 1000u);

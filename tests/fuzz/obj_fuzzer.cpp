@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "../mesh_checks.h"
 #include "geometry.h"
 #include "normals.h"
 #include "obj_io.h"
@@ -18,15 +19,6 @@
 namespace {
 void check(bool ok) {
   if (!ok) std::abort();  // a finding: libFuzzer saves the input
-}
-
-bool sameConnectivity(const ddg::SurfaceMesh& a, const ddg::SurfaceMesh& b) {
-  if (a.faceVertices() != b.faceVertices() || a.faceStart() != b.faceStart() || a.cornerStart() != b.cornerStart() || a.corners() != b.corners() ||
-      a.nEdges() != b.nEdges())
-    return false;
-  for (ddg::Index h = 0; h < a.nHalfedges(); ++h)
-    if (a.twin(h) != b.twin(h) || a.face(h) != b.face(h)) return false;
-  return true;
 }
 
 // The wireframe's line list kept through the edit from `before` to `after` (EdgeSlots, as the app
@@ -39,19 +31,8 @@ void checkWireframeFollows(const ddg::SurfaceMesh& before, const ddg::SurfaceMes
   check(change.has_value());
   const auto written = slots.update(before, after, *change);
   if (!written) return check(before.nEdges() != after.nEdges());
-  for (ddg::Index h : *written) lines[2 * slots.slot(h)] = after.tailVertex(h), lines[2 * slots.slot(h) + 1] = after.tipVertex(h);
-  check(lines.size() == 2 * std::size_t(after.nEdges()));
-  std::vector<bool> taken(after.nEdges(), false);
-  for (ddg::Index h = 0; h < after.nHalfedges(); ++h) {
-    const ddg::Index k = slots.slot(h);
-    if (!after.isEdgeRepresentative(h)) {
-      check(k == ddg::kNone);
-      continue;
-    }
-    check(k < after.nEdges() && !taken[k]);
-    taken[k] = true;
-    check(lines[2 * k] == after.tailVertex(h) && lines[2 * k + 1] == after.tipVertex(h));
-  }
+  ddg::test::writeLines(after, slots, *written, lines);
+  check(ddg::test::lineListDifference(after, slots, lines).empty());
 }
 
 // Edge flips drawn from the input's size, and on some inputs one triangle replaced by vertices its
@@ -73,7 +54,7 @@ void checkEditedBuild(const ddg::SurfaceMesh& mesh, const std::uint8_t* data, st
   }
   try {
     const ddg::SurfaceMesh like(soup, mesh);
-    check(anew && sameConnectivity(like, *anew));
+    check(anew && ddg::test::connectivityDifference(like, *anew).empty());
     checkWireframeFollows(mesh, like);
   } catch (const ddg::MeshError& e) {
     check(anewError && *anewError == e.what());
