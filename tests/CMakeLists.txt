@@ -35,6 +35,14 @@ target_compile_definitions(core_tests PRIVATE NL_SHARED_MESHES="${NL_SHARED_MESH
 if(EMSCRIPTEN)
   # NODERAWFS: the tests read the real file system (test data, shared meshes) under node.
   target_link_options(core_tests PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1)
+  # And with pthreads, as the app's app-threads.js runs the core: the pass on two threads, to the bit
+  # (GoogleTest compiled in, with -pthread as every object of the module must be).
+  set(NL_GTEST_DIR /usr/src/googletest/googletest)
+  add_executable(core_tests_threads ${NL_CORE_TESTS} ${NL_GTEST_DIR}/src/gtest-all.cc ${NL_GTEST_DIR}/src/gtest_main.cc)
+  target_include_directories(core_tests_threads SYSTEM PRIVATE ${NL_GTEST_DIR}/include ${NL_GTEST_DIR})
+  target_link_libraries(core_tests_threads PRIVATE ddg_core_threads)
+  target_compile_definitions(core_tests_threads PRIVATE NL_SHARED_MESHES="${NL_SHARED_MESHES}" NL_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+  target_link_options(core_tests_threads PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sPTHREAD_POOL_SIZE=2 -sMAXIMUM_MEMORY=2GB -Wno-pthreads-mem-growth)
 endif()
 
 if(NOT EMSCRIPTEN)
@@ -45,6 +53,7 @@ if(NOT EMSCRIPTEN)
 
   set(NL_WASM_BUILD_DIR "${CMAKE_SOURCE_DIR}/build/web" CACHE PATH "Where the web preset builds (for the WASM test run)")
   add_test(NAME core_tests_wasm COMMAND node --no-experimental-fetch ${NL_WASM_BUILD_DIR}/bin/core_tests.js)
+  add_test(NAME core_tests_wasm_threads COMMAND node --no-experimental-fetch ${NL_WASM_BUILD_DIR}/bin/core_tests_threads.js)
 
   # The same suites built by the sanitize preset (AddressSanitizer + UndefinedBehaviorSanitizer,
   # which stop at the first report), so every run of the tests also runs them clean.

@@ -232,9 +232,9 @@ TEST(Normals, LocalUpdatesOnATriangleMeshAreBitExact) {
 }
 
 // How many threads the pass starts when asked for `threads` on a large enough mesh: the WebAssembly
-// build has no pthreads, so one.
+// build without pthreads (core_tests_wasm; core_tests_wasm_threads has them), one.
 unsigned threadsStarted([[maybe_unused]] unsigned threads) {
-#ifdef __EMSCRIPTEN__
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
   return 1u;
 #else
   return threads;

@@ -160,11 +160,11 @@
     state: () => (runtimeReady ? JSON.parse(Module.UTF8ToString(Module._nl_state())) : null),
     setScheme: (id) => Module.ccall('nl_set_scheme', 'number', ['string'], [id]) === 1,
     setGlyphLength: (edges) => Module._nl_set_glyph_length(edges),
-    // Times the mesh shown as `normals-lab bench` does, `repeat` rounds: {vertices, faces, threads,
-    // ms: {plain-loop, each scheme, all (the five), six (and Gauss curvature), local-update}} (medians),
-    // or null with no mesh (or no memory).
-    bench: (repeat = 5) => {
-      const p = Module._nl_bench(repeat);
+    // Times the mesh shown as `normals-lab bench` does, `repeat` rounds on `threads` threads (at most
+    // state().passThreads): {vertices, faces, threads, ms: {plain-loop, each scheme, all (the five),
+    // six (and Gauss curvature), local-update}} (medians), or null with no mesh (or no memory).
+    bench: (repeat = 5, threads = 1) => {
+      const p = Module._nl_bench(repeat, threads);
       return p ? JSON.parse(Module.UTF8ToString(p)) : null;
     },
     loadShape: (id) => Module.ccall('nl_load_shape', 'number', ['string'], [id]) === 1,
@@ -222,4 +222,13 @@
     return { x: r.left + a[p] * scale, y: r.top + a[p + 1] * scale };
   }
   window.normalsLab = api;
+
+  // The app itself: with pthreads where the page is cross-origin isolated (served with COOP and COEP
+  // headers: shared memory, so the normals' pass runs on two threads), else on one thread, as any
+  // static host serves it. The heap grows only on this thread (the workers' pass allocates nothing),
+  // so the views Module.HEAP* stay current here.
+  const app = document.createElement('script');
+  app.src = window.crossOriginIsolated ? 'app-threads.js' : 'app.js';
+  app.onerror = () => setStatus(`Normals Lab could not load ${app.src}`);
+  document.body.appendChild(app);
 })();

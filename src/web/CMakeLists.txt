@@ -4,11 +4,14 @@ set(NL_IMGUI_DIR "${CMAKE_SOURCE_DIR}/.deps/imgui" CACHE PATH "Dear ImGui source
 if(NOT EXISTS ${NL_IMGUI_DIR}/imgui.cpp)
   message(FATAL_ERROR "Dear ImGui sources not found in ${NL_IMGUI_DIR}: run script/setup")
 endif()
-add_library(imgui STATIC
-  ${NL_IMGUI_DIR}/imgui.cpp ${NL_IMGUI_DIR}/imgui_draw.cpp ${NL_IMGUI_DIR}/imgui_tables.cpp ${NL_IMGUI_DIR}/imgui_widgets.cpp
-  ${NL_IMGUI_DIR}/backends/imgui_impl_glfw.cpp ${NL_IMGUI_DIR}/backends/imgui_impl_opengl3.cpp)
-target_include_directories(imgui SYSTEM PUBLIC ${NL_IMGUI_DIR} ${NL_IMGUI_DIR}/backends)
-target_compile_definitions(imgui PUBLIC IMGUI_IMPL_OPENGL_ES3)
+foreach(imgui IN ITEMS imgui imgui_threads)
+  add_library(${imgui} STATIC
+    ${NL_IMGUI_DIR}/imgui.cpp ${NL_IMGUI_DIR}/imgui_draw.cpp ${NL_IMGUI_DIR}/imgui_tables.cpp ${NL_IMGUI_DIR}/imgui_widgets.cpp
+    ${NL_IMGUI_DIR}/backends/imgui_impl_glfw.cpp ${NL_IMGUI_DIR}/backends/imgui_impl_opengl3.cpp)
+  target_include_directories(${imgui} SYSTEM PUBLIC ${NL_IMGUI_DIR} ${NL_IMGUI_DIR}/backends)
+  target_compile_definitions(${imgui} PUBLIC IMGUI_IMPL_OPENGL_ES3)
+endforeach()
+target_compile_options(imgui_threads PUBLIC -pthread)
 
 set(NL_SHADERS mesh.vert mesh.frag lines.vert lines.frag glyphs.vert)
 set(NL_SHADER_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/shaders.h)
@@ -19,15 +22,27 @@ add_custom_command(OUTPUT ${NL_SHADER_HEADER}
   DEPENDS ${NL_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake)
 
 set(NL_SITE ${CMAKE_BINARY_DIR}/site)
-add_executable(normals_lab_app main.cpp renderer.cpp ${NL_SHADER_HEADER})
-set_target_properties(normals_lab_app PROPERTIES OUTPUT_NAME app RUNTIME_OUTPUT_DIRECTORY ${NL_SITE})
-target_include_directories(normals_lab_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(normals_lab_app PRIVATE ddg_core nl_allocation_failure imgui)
-target_compile_options(normals_lab_app PRIVATE ${NL_WARNINGS} -Wno-dollar-in-identifier-extension)  # EM_ASM uses $0
-target_link_options(normals_lab_app PRIVATE
-  -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sENVIRONMENT=web
+# The app twice: app.js on one thread, for any static host; app-threads.js with pthreads (the pass on
+# two threads), which needs SharedArrayBuffer, so a page that is cross-origin isolated (served with
+# COOP and COEP headers, as script/server does); the page picks one (web/index.html).
+set(NL_APP_LINK_OPTIONS
+  -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
   -sEXPORTED_FUNCTIONS=[_main,_malloc,_free,_nl_load_obj,_nl_set_scheme,_nl_set_glyph_length,_nl_bench,_nl_load_shape,_nl_replay_edits,_nl_apply_hash,_nl_state,_nl_set_shipped,_nl_report_error,_nl_vertex_screen,_nl_vertex_position,_nl_face_vertices,_nl_face_degree,_nl_vertex_normal,_nl_move_vertex,_nl_flip_edges,_nl_retriangulate_region,_nl_scene_q_screen,_nl_fail_allocation,_nl_study,_nl_pinch]
   -sEXPORTED_RUNTIME_METHODS=[ccall,UTF8ToString,stringToUTF8,lengthBytesUTF8,HEAPU8,HEAPU32,HEAPF64])
+function(nl_app target output core allocation imgui)
+  add_executable(${target} main.cpp renderer.cpp ${NL_SHADER_HEADER})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${output} RUNTIME_OUTPUT_DIRECTORY ${NL_SITE})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  target_link_libraries(${target} PRIVATE ${core} ${allocation} ${imgui})
+  target_compile_options(${target} PRIVATE ${NL_WARNINGS} -Wno-dollar-in-identifier-extension)  # EM_ASM uses $0
+  target_link_options(${target} PRIVATE ${NL_APP_LINK_OPTIONS} ${ARGN})
+endfunction()
+nl_app(normals_lab_app app ddg_core nl_allocation_failure imgui -sENVIRONMENT=web)
+# One worker besides the page's thread, started with the module (a thread asked for later would start
+# asynchronously, and the pass joins its threads at once); the heap's limit is given, as shared memory
+# needs one: the 2 GiB that growth reaches by default.
+nl_app(normals_lab_app_threads app-threads ddg_core_threads nl_allocation_failure_threads imgui_threads
+       -sENVIRONMENT=web,worker -pthread -sPTHREAD_POOL_SIZE=1 -sMAXIMUM_MEMORY=2GB -Wno-pthreads-mem-growth)
 
 # The page and its glue are copied beside app.js/app.wasm (the site is plain static files), and the
 # teaching set into site/meshes/ with a list for the page's picker: each copy depends on its source,
@@ -48,5 +63,6 @@ foreach(source IN ITEMS ${CMAKE_SOURCE_DIR}/web/index.html ${CMAKE_SOURCE_DIR}/w
 endforeach()
 add_custom_target(normals_lab_site ALL DEPENDS ${NL_SITE_FILES})
 add_dependencies(normals_lab_app normals_lab_site)
+add_dependencies(normals_lab_app_threads normals_lab_site)
 list(JOIN NL_MESH_NAMES ", " NL_MESH_JSON)
 file(WRITE ${NL_SITE}/meshes/index.json "[${NL_MESH_JSON}]\n")

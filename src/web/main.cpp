@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -137,6 +138,7 @@ struct Lab {
   // Exercise scenes: the current one (or none), Exercise 2.1's point q.
   int scene = -1;
   double recomputeMs = 0.0, localUpdateMs = -1.0, glyphMs = 0.0;  // the panel's performance line (−1: no move timed yet)
+  unsigned recomputeThreads = 1;  // and on how many threads that recompute ran
   double parseMs = 0.0, setupMs = 0.0, bvhMs = 0.0, moveMs = -1.0;   // the last OBJ parse, mesh set-up, hierarchy build, vertex move
   double editMs = -1.0;   // the last edit of the triangles (edge flips, a region): its normals' recompute (−1: none on this mesh)
   Index editVertices = 0;  // and at how many vertices: those of the changed faces
@@ -270,28 +272,50 @@ std::string meshLabel() {
   return label;
 }
 
+// The threads of the whole-mesh pass: two with pthreads (app-threads.js, a cross-origin isolated
+// page; its one worker starts with the module), else one.
+unsigned passThreads() {
+#if defined(__EMSCRIPTEN_PTHREADS__)
+  static const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+  return threads;
+#else
+  return 1;
+#endif
+}
+
+// Whether the page's clock resolves microseconds: in a cross-origin isolated page (5 µs in
+// Chromium); elsewhere it ticks in tenths of a millisecond.
+bool fineClock() {
+  static const bool fine = EM_ASM_INT({ return self.crossOriginIsolated ? 1 : 0; }) != 0;
+  return fine;
+}
+
 // Recomputes every scheme's normals of `mesh` into the app's arrays, timing the call (the panel's
-// "per recompute"). The page's clock ticks in tenths of a millisecond (no cross-origin isolation),
-// longer than a small mesh's recompute: that one is made again, with the same result, until a
-// millisecond has passed, and the mean is shown.
+// "per recompute"). A page that is not cross-origin isolated has a clock that ticks in tenths of a
+// millisecond, longer than a small mesh's recompute: that one is made again, with the same result,
+// until a millisecond has passed, and the mean is shown.
 void recomputeNormals(const ddg::SurfaceMesh& mesh) {
   using S = ddg::Scheme;
+  const unsigned threads = passThreads();
   const double t0 = emscripten_get_now();
   int calls = 0;
   double elapsed = 0.0;
   do {
     ddg::vertexNormalsInto(mesh, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed, S::GaussCurvature},
-                           lab.workspace, lab.normals);
+                           lab.workspace, lab.normals, threads);
     elapsed = emscripten_get_now() - t0, ++calls;
   } while (elapsed < 1.0 && calls < 1000);
   lab.recomputeMs = elapsed / calls;
+  lab.recomputeThreads = mesh.isTriangleMesh() ? lab.workspace.threads : 1;  // the pass takes fewer on a small mesh
 }
 
-// A duration read once on the page's clock, as the panel shows it: below one tick, "< 0.1 ms".
+// A duration read once on the page's clock, as the panel shows it: on a coarse clock, below one tick
+// "< 0.1 ms"; on a fine one, below a millisecond to a microsecond.
 std::string onceText(double ms) {
   char text[32];
-  if (ms < 0.1) return "< 0.1 ms";
-  std::snprintf(text, sizeof text, "%.1f ms", ms);
+  if (fineClock() && ms < 1.0) std::snprintf(text, sizeof text, "%.3f ms", ms);
+  else if (ms < 0.1) return "< 0.1 ms";
+  else std::snprintf(text, sizeof text, "%.1f ms", ms);
   return text;
 }
 
@@ -1396,7 +1420,8 @@ void panel() {
   // After an edit of the triangles, what it recomputed: a lecturer shows that a flip costs its few vertices, not the mesh.
   const std::string edit = lab.editMs < 0.0 ? "" : "the last edit recomputed " + counted(lab.editVertices, "vertex", "vertices") + ": " + onceText(lab.editMs) + "; ";
   const std::string move = lab.moveMs < 0.0 ? "no vertex moved yet" : "a vertex move " + onceText(lab.moveMs) + " (normals " + onceText(lab.localUpdateMs) + ")";
-  ImGui::TextDisabled("six schemes: %.*f ms per recompute; %s%s; glyphs %s", lab.recomputeMs < 1.0 ? 3 : 1, lab.recomputeMs, edit.c_str(), move.c_str(),
+  ImGui::TextDisabled("six schemes: %.*f ms per recompute%s; %s%s; glyphs %s", lab.recomputeMs < 1.0 ? 3 : 1, lab.recomputeMs,
+                      lab.recomputeThreads > 1 ? " on two threads" : "", edit.c_str(), move.c_str(),
                       onceText(lab.glyphMs).c_str());
   if (!lab.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1));
@@ -1768,14 +1793,14 @@ EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(char* bytes, int length, const char
   return message.c_str();
 }
 
-//! Times the normals of the mesh shown, as `normals-lab bench` does (one thread): its JSON object,
-//! or null with no mesh or when it runs out of memory (said in the panel). The mesh and its normals
-//! end as they began.
-EMSCRIPTEN_KEEPALIVE const char* nl_bench(int repeat) {
+//! Times the normals of the mesh shown, as `normals-lab bench` does, on one thread or on up to the
+//! pass's (passThreads): its JSON object, or null with no mesh or when it runs out of memory (said
+//! in the panel). The mesh and its normals end as they began.
+EMSCRIPTEN_KEEPALIVE const char* nl_bench(int repeat, int threads) {
   static std::string json;
   if (!lab.mesh) return nullptr;
   try {
-    json = ddg::benchJson(*lab.mesh, 1, std::clamp(repeat, 1, 1000), lab.workspace, lab.normals);
+    json = ddg::benchJson(*lab.mesh, std::clamp(unsigned(std::max(threads, 1)), 1u, passThreads()), std::clamp(repeat, 1, 1000), lab.workspace, lab.normals);
     return json.c_str();
   } catch (const std::bad_alloc&) {
     lab.error = "bench: not enough memory to time this mesh";
@@ -1935,7 +1960,7 @@ EMSCRIPTEN_KEEPALIVE const char* nl_state() {
          ",\"error\":\"" + jsonEscape(lab.error) + "\",\"warning\":\"" + jsonEscape(lab.warning) + "\",\"awaiting\":" +
          (lab.awaited ? "{\"name\":\"" + jsonEscape(lab.awaited->name) + "\",\"edits\":" + std::to_string(lab.awaited->edits.size()) + "}" : std::string("null")) + ",\"tool\":\"" + (lab.dragTool ? "drag" : lab.edgeTool ? "edge" : lab.regionTool ? "region" : "orbit") + "\",\"alongNormal\":" + (lab.alongNormal ? "true" : "false") + ",\"area\":" + number(lab.totals.area) +
          ",\"volume\":" + number(lab.totals.volume) + ",\"dragVertex\":" + (lab.dragVertex < 0 ? std::string("null") : std::to_string(lab.dragVertex)) +
-         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"panelOpen\":" + (drawn && !drawn->Collapsed ? "true" : "false") + ",\"panelScroll\":" + number(drawn ? drawn->Scroll.y : 0.0) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved(lab.movedMax) + ",\"movedMean\":" + moved(lab.movedMean) + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"edgeListUploads\":" + std::to_string(lab.renderer.edgeListUploads()) + ",\"meshesShown\":" + std::to_string(lab.meshesShown) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
+         ",\"areaGradient\":" + vec(lab.areaGradient) + ",\"areaGradientFD\":" + vec(lab.areaGradientFD) + ",\"volumeGradient\":" + vec(lab.volumeGradient) + ",\"uiScale\":" + number(lab.uiScale) + ",\"panelOpen\":" + (drawn && !drawn->Collapsed ? "true" : "false") + ",\"panelScroll\":" + number(drawn ? drawn->Scroll.y : 0.0) + ",\"fontPixels\":" + number(ImGui::GetIO().Fonts->Fonts.empty() ? 0.0 : ImGui::GetIO().Fonts->Fonts[0]->FontSize) + ",\"fontScale\":" + number(ImGui::GetIO().FontGlobalScale) + ",\"moved\":" + moved(lab.movedMax) + ",\"movedMean\":" + moved(lab.movedMean) + ",\"recomputeMs\":" + number(lab.recomputeMs) + ",\"recomputeThreads\":" + std::to_string(lab.recomputeThreads) + ",\"passThreads\":" + std::to_string(passThreads()) + ",\"fineClock\":" + (fineClock() ? "true" : "false") + ",\"glyphMs\":" + number(lab.glyphMs) + ",\"glyphLength\":" + number(lab.glyphLength) + ",\"glyphBuilds\":" + std::to_string(lab.glyphBuilds) + ",\"edgeListUploads\":" + std::to_string(lab.renderer.edgeListUploads()) + ",\"meshesShown\":" + std::to_string(lab.meshesShown) + ",\"parseMs\":" + number(lab.parseMs) + ",\"setupMs\":" + number(lab.setupMs) +
          ",\"bvhMs\":" + number(lab.bvhMs) + ",\"moveMs\":" + (lab.moveMs < 0.0 ? "null" : number(lab.moveMs)) + ",\"localUpdateMs\":" + (lab.localUpdateMs < 0.0 ? "null" : number(lab.localUpdateMs)) + ",\"editMs\":" + (lab.editMs < 0.0 ? "null" : number(lab.editMs)) + ",\"editVertices\":" + std::to_string(lab.editVertices) + ",\"vectorArea\":" + vec(lab.totals.vectorArea) + ",\"scene\":" +
          (lab.scene < 0 ? std::string("null") : "\"" + std::string(kScenes[lab.scene].id) + "\"") + polygonJson + "}";
   return json.c_str();

@@ -10,11 +10,18 @@ import assert from 'node:assert/strict';
 const [site, shots] = process.argv.slice(2);
 fs.mkdirSync(shots, { recursive: true });
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.css': 'text/css' };
+// Served as script/server serves it: cross-origin isolated (COOP and COEP), so the page runs the
+// app's pthreads build; a page asked for with ?isolation=off is not, and runs the one-thread build,
+// as a static host without those headers would serve it.
 const server = http.createServer((req, res) => {
-  const file = path.join(site, decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/\/$/, '/index.html'));
+  const request = new URL(req.url, 'http://x');
+  const file = path.join(site, decodeURIComponent(request.pathname).replace(/\/$/, '/index.html'));
   fs.readFile(file, (err, data) => {
     if (err) { res.writeHead(404); res.end(); return; }
-    res.writeHead(200, { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' });
+    const headers = { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' };
+    if (request.searchParams.get('isolation') !== 'off')
+      headers['Cross-Origin-Opener-Policy'] = 'same-origin', headers['Cross-Origin-Embedder-Policy'] = 'require-corp';
+    res.writeHead(200, headers);
     res.end(data);
   });
 });
@@ -1102,6 +1109,31 @@ try {
     assert.ok(after > before + 100 && after <= before + 600 + 1, `a swipe up scrolled the panel from ${before} to ${after} device pixels`);
     assert.equal((await st()).panelOpen, true);
     await phone.close();
+  });
+
+  await check('cross-origin isolated, the pass runs on two threads with the one-thread build\'s normals to the bit, and the clock times a vertex move in microseconds', async () => {
+    const shape = 'icosphere:6:regular:1';  // 81,920 faces: two threads' worth (32,768 faces each at least)
+    const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+    assert.equal(await page.evaluate(() => window.crossOriginIsolated), true);
+    assert.ok(await page.evaluate((id) => window.normalsLab.loadShape(id), shape));
+    const s = await state();
+    assert.deepEqual([s.passThreads, s.recomputeThreads, s.fineClock], [Math.min(cores, 2), Math.min(cores, 2), true]);
+    const b = await page.evaluate(() => window.normalsLab.bench(1, 2));
+    assert.equal(b.threads, Math.min(cores, 2));
+    const threaded = await normalsOf(page);
+    // A vertex move's local update, some tens of microseconds: on the fine clock above zero.
+    assert.ok(await page.evaluate(() => window.normalsLab.moveVertex(7, window.normalsLab.vertexPosition(7).map((x) => x * 1.01))));
+    const moved = await state();
+    assert.ok(moved.localUpdateMs > 0 && moved.localUpdateMs < 50, `the local update read ${moved.localUpdateMs} ms`);
+    const plain = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    plain.on('pageerror', (e) => consoleErrors.push(String(e)));
+    const { state: plainState } = await openApp(plain, url + '?isolation=off');
+    assert.equal(await plain.evaluate(() => window.crossOriginIsolated), false);
+    assert.ok(await plain.evaluate((id) => window.normalsLab.loadShape(id), shape));
+    const p = await plainState();
+    assert.deepEqual([p.passThreads, p.recomputeThreads, p.fineClock, p.vertices], [1, 1, false, s.vertices]);
+    assert.equal(await normalsOf(plain), threaded);
+    await plain.close();
   });
 
   await check('no console errors', async () => { assert.deepEqual(consoleErrors, []); });

@@ -1,5 +1,5 @@
 // Measures the web app on a large mesh in headless Chromium (not a test: it prints what it timed).
-// Usage: node large_mesh.mjs SITE_DIR MESH.obj
+// Usage: node large_mesh.mjs SITE_DIR MESH.obj [--no-isolation]
 // e.g.   build/native/bin/normals-lab generate icosphere --resolution 8 -o /tmp/ico8.obj
 //        node tests/e2e/large_mesh.mjs build/web/site /tmp/ico8.obj
 // Prints one JSON object: the OBJ's read (fetch + parse + set-up) in the page, the heap it took, the app's own timings
@@ -7,19 +7,25 @@
 // the page), edge flips (one random edge, then ten, three times each), and per vertex move while
 // dragging with the mouse, without and with glyphs (the slowest step of ten, and all ten; the app
 // times moveVertex itself), and 400 moves in one task through normalsLab.moveVertex (quantiles).
+// The page is served cross-origin isolated, as script/server serves it (the pthreads build: the
+// pass on two threads, and `bench2`, the bench on two); --no-isolation serves it as a static host
+// without those headers would (the one-thread build).
 import { chromium } from 'playwright-core';
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
 
-const [site, mesh] = process.argv.slice(2);
+const [site, mesh, option] = process.argv.slice(2);
+const isolated = option !== '--no-isolation';
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.css': 'text/css' };
 const server = http.createServer((req, res) => {
   const name = decodeURIComponent(new URL(req.url, 'http://x').pathname);
   const file = name === '/meshes/large.obj' ? mesh : path.join(site, name.replace(/\/$/, '/index.html'));
   fs.readFile(file, (err, data) => {
     if (err) { res.writeHead(404); res.end(); return; }
-    res.writeHead(200, { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' });
+    const headers = { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' };
+    if (isolated) headers['Cross-Origin-Opener-Policy'] = 'same-origin', headers['Cross-Origin-Embedder-Policy'] = 'require-corp';
+    res.writeHead(200, headers);
     res.end(data);
   });
 });
@@ -71,6 +77,7 @@ try {
   };
   // The kernels in the page, as `normals-lab bench FILE --repeat 9` times them (one thread).
   const bench = await page.evaluate(() => window.normalsLab.bench(9));
+  const bench2 = loaded.passThreads > 1 ? (await page.evaluate(() => window.normalsLab.bench(9, 2))).ms : null;
   // Edge flips as the panel's buttons make them (one random edge, then ten), three of each: the time
   // normalsLab.flipEdges takes in the page, and the app's set-up of the flipped mesh within it (its
   // normals' recompute, at how many vertices, and whether the wireframe's edges were uploaded whole).
@@ -101,7 +108,8 @@ try {
     return { count: 400, moveMs: quantiles(move), normalsUpdateMs: quantiles(normals) };
   });
   console.log(JSON.stringify({ vertices: loaded.vertices, faces: loaded.faces, fileBytes, heapAfterLoadBytes: heapBytes, heapPerFileByte: heapBytes / fileBytes, objReadInPageMs: readMs, parseMs: loaded.parseMs, setupMs: loaded.setupMs,
-    bvhMs: loaded.bvhMs, sixSchemesMs: loaded.recomputeMs, bench: bench.ms, flips, drag: plain, glyphBuildMs: glyphMs, dragWithGlyphs: withGlyphs, moves }));
+    bvhMs: loaded.bvhMs, sixSchemesMs: loaded.recomputeMs, crossOriginIsolated: await page.evaluate(() => window.crossOriginIsolated),
+    passThreads: loaded.passThreads, recomputeThreads: loaded.recomputeThreads, bench: bench.ms, bench2, flips, drag: plain, glyphBuildMs: glyphMs, dragWithGlyphs: withGlyphs, moves }));
 } finally {
   await browser.close();
   server.close();
