@@ -42,7 +42,7 @@ if(EMSCRIPTEN)
   target_include_directories(core_tests_threads SYSTEM PRIVATE ${NL_GTEST_DIR}/include ${NL_GTEST_DIR})
   target_link_libraries(core_tests_threads PRIVATE ddg_core_threads)
   target_compile_definitions(core_tests_threads PRIVATE NL_SHARED_MESHES="${NL_SHARED_MESHES}" NL_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
-  target_link_options(core_tests_threads PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sPTHREAD_POOL_SIZE=2 -sMAXIMUM_MEMORY=2GB -Wno-pthreads-mem-growth)
+  target_link_options(core_tests_threads PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sMAXIMUM_MEMORY=2GB)
 endif()
 
 if(NOT EMSCRIPTEN)

@@ -1,6 +1,7 @@
 // The five vertex normals.
 #include "normals.h"
 
+#include <algorithm>
 
 #include <gtest/gtest.h>
 
@@ -232,10 +233,13 @@ TEST(Normals, LocalUpdatesOnATriangleMeshAreBitExact) {
 }
 
 // How many threads the pass starts when asked for `threads` on a large enough mesh: the WebAssembly
-// build without pthreads (core_tests_wasm; core_tests_wasm_threads has them), one.
+// build without pthreads (core_tests_wasm), one; with them (core_tests_wasm_threads), up to its
+// workers and the calling thread.
 unsigned threadsStarted([[maybe_unused]] unsigned threads) {
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
   return 1u;
+#elif defined(__EMSCRIPTEN_PTHREADS__)
+  return std::min(threads, unsigned(NL_WASM_THREADS));
 #else
   return threads;
 #endif

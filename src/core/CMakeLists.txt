@@ -42,10 +42,15 @@ endfunction()
 
 nl_core_library(ddg_core)
 if(EMSCRIPTEN)
-  # Every object of a pthreads module must be compiled with -pthread (shared memory, atomics).
+  # Every object of a pthreads module must be compiled with -pthread (shared memory, atomics). The
+  # pass takes at most NL_WASM_THREADS threads there, its workers started with the module (one asked
+  # for later would start only after the call that joins it had returned).
+  set(NL_WASM_THREADS 2)
+  math(EXPR NL_WASM_WORKERS "${NL_WASM_THREADS} - 1")
   nl_core_library(ddg_core_threads)
   target_compile_options(ddg_core_threads PUBLIC -pthread)
-  target_link_options(ddg_core_threads PUBLIC -pthread)
+  target_compile_definitions(ddg_core_threads PUBLIC NL_WASM_THREADS=${NL_WASM_THREADS})
+  target_link_options(ddg_core_threads PUBLIC -pthread -sPTHREAD_POOL_SIZE=${NL_WASM_WORKERS} -Wno-pthreads-mem-growth)
 endif()
 
 # Out of memory on demand (allocation_failure.h), linked only by the programs that test it: the app

@@ -800,6 +800,8 @@ void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threa
   if (!mesh.isTriangleMesh()) return polygonNormalsInto(mesh, mask, ws, out);
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
   threads = 1;  // a WASM build without pthreads has no second thread to start
+#elif defined(__EMSCRIPTEN_PTHREADS__)
+  threads = std::min(threads, unsigned(NL_WASM_THREADS));  // the workers that start with the module (src/core/CMakeLists.txt)
 #endif
   // Below ~32k faces per thread starting one costs more than it saves.
   threads = std::clamp<unsigned>(std::min<unsigned>(threads, mesh.nFaces() / 32768), 1u, 64u);

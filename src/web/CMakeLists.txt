@@ -38,11 +38,10 @@ function(nl_app target output core allocation imgui)
   target_link_options(${target} PRIVATE ${NL_APP_LINK_OPTIONS} ${ARGN})
 endfunction()
 nl_app(normals_lab_app app ddg_core nl_allocation_failure imgui -sENVIRONMENT=web)
-# One worker besides the page's thread, started with the module (a thread asked for later would start
-# asynchronously, and the pass joins its threads at once); the heap's limit is given, as shared memory
-# needs one: the 2 GiB that growth reaches by default.
+# The pass's worker comes with ddg_core_threads; the heap's limit is given, as shared memory needs
+# one: the 2 GiB that growth reaches by default.
 nl_app(normals_lab_app_threads app-threads ddg_core_threads nl_allocation_failure_threads imgui_threads
-       -sENVIRONMENT=web,worker -pthread -sPTHREAD_POOL_SIZE=1 -sMAXIMUM_MEMORY=2GB -Wno-pthreads-mem-growth)
+       -sENVIRONMENT=web,worker -sMAXIMUM_MEMORY=2GB)
 
 # The page and its glue are copied beside app.js/app.wasm (the site is plain static files), and the
 # teaching set into site/meshes/ with a list for the page's picker: each copy depends on its source,

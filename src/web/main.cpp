@@ -272,11 +272,12 @@ std::string meshLabel() {
   return label;
 }
 
-// The threads of the whole-mesh pass: two with pthreads (app-threads.js, a cross-origin isolated
-// page; its one worker starts with the module), else one.
+// The threads of the whole-mesh pass: with pthreads (app-threads.js, a cross-origin isolated page)
+// as many as the workers that start with the module and the page's thread (two), and the cores allow;
+// else one.
 unsigned passThreads() {
 #if defined(__EMSCRIPTEN_PTHREADS__)
-  static const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+  static const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, unsigned(NL_WASM_THREADS));
   return threads;
 #else
   return 1;
