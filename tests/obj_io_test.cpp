@@ -2,9 +2,15 @@
 #include "obj_io.h"
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <thread>
+#if !defined(__EMSCRIPTEN__)
+#include <sys/stat.h>
+#endif
 
 #include <gtest/gtest.h>
 
@@ -193,6 +199,34 @@ TEST(ObjIo, WriteObjFileLeavesNoPartialFileWhenItCannotWrite) {
   EXPECT_FALSE(std::ifstream(path + ".tmp").good());
   std::remove(path.c_str());
 }
+
+#if !defined(__EMSCRIPTEN__)
+TEST(ObjIo, ReadsAPipeAsItReadsAFile) {
+  // A file is read in one piece of its size; a pipe has no size, and is read as a stream: the same
+  // mesh either way.
+  const SurfaceMesh m{icosphere(3)};
+  std::ostringstream out;
+  writeObj(out, m);
+  const std::string path = ::testing::TempDir() + "normals_lab_io_test.fifo";
+  std::remove(path.c_str());
+  ASSERT_EQ(mkfifo(path.c_str(), 0600), 0);
+  std::signal(SIGPIPE, SIG_IGN);  // a reader that stopped early fails the test, not the process
+  std::thread writer([&] { std::ofstream(path, std::ios::binary) << out.str(); });
+  std::optional<SurfaceMesh> back;
+  EXPECT_NO_THROW(back.emplace(readObj(path)));
+  writer.join();
+  std::remove(path.c_str());
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->faceVertices(), m.faceVertices());
+  EXPECT_EQ(back->positions(), m.positions());
+  const std::string file = ::testing::TempDir() + "normals_lab_io_test_file.obj";
+  std::ofstream(file, std::ios::binary) << out.str();
+  const SurfaceMesh fromFile = readObj(file);
+  std::remove(file.c_str());
+  EXPECT_EQ(fromFile.faceVertices(), m.faceVertices());
+  EXPECT_EQ(fromFile.positions(), m.positions());
+}
+#endif
 
 }  // namespace
 }  // namespace ddg

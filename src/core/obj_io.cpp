@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "decimal.h"
@@ -283,7 +284,22 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
 SurfaceMesh readObj(const std::string& path, ObjReadReport* report) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // A file of known size in one read into memory not written first; character by character (a pipe,
+  // which has no size) the 115 MB of the 1M-face torus took a third of the CLI's read, growing copies.
+  std::unique_ptr<char[]> block;
+  std::string streamed;
+  std::string_view bytes;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size > 0 && in.seekg(0, std::ios::beg)) {
+    block.reset(new char[std::size_t(size)]);
+    in.read(block.get(), size);
+    bytes = std::string_view(block.get(), std::size_t(in.gcount()));  // shorter if the file shrank meanwhile
+  } else {
+    in.clear();
+    streamed.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    bytes = streamed;
+  }
   if (in.bad()) throw InputError(path, 0, "cannot read the file");
   const std::string directory = directoryOf(path);
   return parse(bytes, path, &directory, report);
