@@ -1421,8 +1421,8 @@ void panel() {
   // After an edit of the triangles, what it recomputed: a lecturer shows that a flip costs its few vertices, not the mesh.
   const std::string edit = lab.editMs < 0.0 ? "" : "the last edit recomputed " + counted(lab.editVertices, "vertex", "vertices") + ": " + onceText(lab.editMs) + "; ";
   const std::string move = lab.moveMs < 0.0 ? "no vertex moved yet" : "a vertex move " + onceText(lab.moveMs) + " (normals " + onceText(lab.localUpdateMs) + ")";
-  ImGui::TextDisabled("six schemes: %.*f ms per recompute%s; %s%s; glyphs %s", lab.recomputeMs < 1.0 ? 3 : 1, lab.recomputeMs,
-                      lab.recomputeThreads > 1 ? " on two threads" : "", edit.c_str(), move.c_str(),
+  const std::string threads = lab.recomputeThreads > 1 ? " on " + std::to_string(lab.recomputeThreads) + " threads" : "";
+  ImGui::TextDisabled("six schemes: %.*f ms per recompute%s; %s%s; glyphs %s", lab.recomputeMs < 1.0 ? 3 : 1, lab.recomputeMs, threads.c_str(), edit.c_str(), move.c_str(),
                       onceText(lab.glyphMs).c_str());
   if (!lab.error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1));

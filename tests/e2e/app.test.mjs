@@ -1118,6 +1118,9 @@ try {
     assert.ok(await page.evaluate((id) => window.normalsLab.loadShape(id), shape));
     const s = await state();
     assert.deepEqual([s.passThreads, s.recomputeThreads, s.fineClock], [Math.min(cores, 2), Math.min(cores, 2), true]);
+    await page.mouse.move(200, 300);
+    await page.mouse.wheel(0, -100000);  // the panel's top, where the performance line says so
+    await shot('two-threads');
     const b = await page.evaluate(() => window.normalsLab.bench(1, 2));
     assert.equal(b.threads, Math.min(cores, 2));
     const threaded = await normalsOf(page);
