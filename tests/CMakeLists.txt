@@ -81,4 +81,7 @@ if(NOT EMSCRIPTEN)
   # script/setup); screenshots land in build/e2e/ for people to look at.
   add_test(NAME web_e2e COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/app.test.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
+  # Again served as a static host without the isolation headers serves it: the one-thread build.
+  add_test(NAME web_e2e_plain COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/app.test.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e-plain --no-isolation
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
 endif()

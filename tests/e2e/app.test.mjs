@@ -1,5 +1,5 @@
 // End-to-end test of the web app in headless Chromium (Debian's), driven by playwright-core.
-// Usage: node app.test.mjs SITE_DIR SCREENSHOT_DIR
+// Usage: node app.test.mjs SITE_DIR SCREENSHOT_DIR [--no-isolation]
 import { chromium } from 'playwright-core';
 import http from 'node:http';
 import fs from 'node:fs';
@@ -7,26 +7,30 @@ import path from 'node:path';
 import os from 'node:os';
 import assert from 'node:assert/strict';
 
-const [site, shots] = process.argv.slice(2);
+const [site, shots, option] = process.argv.slice(2);
+const isolated = option !== '--no-isolation';
 fs.mkdirSync(shots, { recursive: true });
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.css': 'text/css' };
-// Served as script/server serves it: cross-origin isolated (COOP and COEP), so the page runs the
-// app's pthreads build; a page asked for with ?isolation=off is not, and runs the one-thread build,
-// as a static host without those headers would serve it.
-const server = http.createServer((req, res) => {
-  const request = new URL(req.url, 'http://x');
-  const file = path.join(site, decodeURIComponent(request.pathname).replace(/\/$/, '/index.html'));
-  fs.readFile(file, (err, data) => {
-    if (err) { res.writeHead(404); res.end(); return; }
-    const headers = { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' };
-    if (request.searchParams.get('isolation') !== 'off')
-      headers['Cross-Origin-Opener-Policy'] = 'same-origin', headers['Cross-Origin-Embedder-Policy'] = 'require-corp';
-    res.writeHead(200, headers);
-    res.end(data);
+// Served as script/server serves it: cross-origin isolated (COOP and COEP on every response, the
+// worker's script among them), so the page runs the app's pthreads build; with --no-isolation as a
+// static host without those headers serves it, so the page runs the one-thread build. A second
+// server serves the other way (otherUrl), for the check that compares the two builds.
+const serve = async (withHeaders) => {
+  const server = http.createServer((req, res) => {
+    const file = path.join(site, decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/\/$/, '/index.html'));
+    fs.readFile(file, (err, data) => {
+      if (err) { res.writeHead(404); res.end(); return; }
+      const headers = { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' };
+      if (withHeaders) headers['Cross-Origin-Opener-Policy'] = 'same-origin', headers['Cross-Origin-Embedder-Policy'] = 'require-corp';
+      res.writeHead(200, headers);
+      res.end(data);
+    });
   });
-});
-await new Promise((r) => server.listen(0, '127.0.0.1', r));
-const url = `http://127.0.0.1:${server.address().port}/`;
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  return server;
+};
+const server = await serve(isolated), otherServer = await serve(!isolated);
+const url = `http://127.0.0.1:${server.address().port}/`, otherUrl = `http://127.0.0.1:${otherServer.address().port}/`;
 
 const browser = await chromium.launch({
   executablePath: '/usr/bin/chromium',
@@ -1111,38 +1115,41 @@ try {
     await phone.close();
   });
 
-  await check('cross-origin isolated, the pass runs on two threads with the one-thread build\'s normals to the bit, and the clock times a vertex move in microseconds', async () => {
+  await check(isolated ? 'cross-origin isolated, the pass runs on two threads with the one-thread build\'s normals to the bit, and the clock times a vertex move in microseconds'
+                       : 'not cross-origin isolated, the page runs the one-thread build, with the pthreads build\'s normals to the bit', async () => {
     const shape = 'icosphere:6:regular:1';  // 81,920 faces: two threads' worth (32,768 faces each at least)
     const cores = await page.evaluate(() => navigator.hardwareConcurrency);
-    assert.equal(await page.evaluate(() => window.crossOriginIsolated), true);
+    const threads = (iso) => (iso ? Math.min(cores, 2) : 1);
+    assert.equal(await page.evaluate(() => window.crossOriginIsolated), isolated);
     assert.ok(await page.evaluate((id) => window.normalsLab.loadShape(id), shape));
     const s = await state();
-    assert.deepEqual([s.passThreads, s.recomputeThreads, s.fineClock], [Math.min(cores, 2), Math.min(cores, 2), true]);
+    assert.deepEqual([s.passThreads, s.recomputeThreads, s.fineClock], [threads(isolated), threads(isolated), isolated]);
     await page.mouse.move(200, 300);
-    await page.mouse.wheel(0, -100000);  // the panel's top, where the performance line says so
-    await shot('two-threads');
+    await page.mouse.wheel(0, -100000);  // the panel's top, where the performance line gives the threads
+    await shot(isolated ? 'two-threads' : 'one-thread');
     const b = await page.evaluate(() => window.normalsLab.bench(1, 2));
-    assert.equal(b.threads, Math.min(cores, 2));
-    const threaded = await normalsOf(page);
+    assert.equal(b.threads, threads(isolated));
+    const here = await normalsOf(page);
     // A vertex move's local update, some tens of microseconds: on the fine clock above zero.
     assert.ok(await page.evaluate(() => window.normalsLab.moveVertex(7, window.normalsLab.vertexPosition(7).map((x) => x * 1.01))));
     const moved = await state();
-    assert.ok(moved.localUpdateMs > 0 && moved.localUpdateMs < 50, `the local update read ${moved.localUpdateMs} ms`);
-    const plain = await browser.newPage({ viewport: { width: 1100, height: 750 } });
-    plain.on('pageerror', (e) => consoleErrors.push(String(e)));
-    const { state: plainState } = await openApp(plain, url + '?isolation=off');
-    assert.equal(await plain.evaluate(() => window.crossOriginIsolated), false);
-    assert.ok(await plain.evaluate((id) => window.normalsLab.loadShape(id), shape));
-    const p = await plainState();
-    assert.deepEqual([p.passThreads, p.recomputeThreads, p.fineClock, p.vertices], [1, 1, false, s.vertices]);
-    assert.equal(await normalsOf(plain), threaded);
-    await plain.close();
+    assert.ok(moved.localUpdateMs >= (isolated ? 1e-9 : 0) && moved.localUpdateMs < 50, `the local update read ${moved.localUpdateMs} ms`);
+    // The other build, on a page served the other way.
+    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    other.on('pageerror', (e) => consoleErrors.push(String(e)));
+    const { state: otherState } = await openApp(other, otherUrl);
+    assert.equal(await other.evaluate(() => window.crossOriginIsolated), !isolated);
+    assert.ok(await other.evaluate((id) => window.normalsLab.loadShape(id), shape));
+    const o = await otherState();
+    assert.deepEqual([o.passThreads, o.recomputeThreads, o.fineClock, o.vertices], [threads(!isolated), threads(!isolated), !isolated, s.vertices]);
+    assert.equal(await normalsOf(other), here);
+    await other.close();
   });
 
   await check('no console errors', async () => { assert.deepEqual(consoleErrors, []); });
 } finally {
   await browser.close();
-  server.close();
+  server.close(), otherServer.close();
 }
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);
