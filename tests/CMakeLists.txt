@@ -22,26 +22,27 @@ set(NL_CORE_TESTS
 if(EMSCRIPTEN)
   set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
   set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
-  add_subdirectory(/usr/src/googletest/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+  set(NL_GTEST_DIR /usr/src/googletest/googletest)  # Debian's googletest sources
+  add_subdirectory(${NL_GTEST_DIR} ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
   set(NL_GTEST gtest_main)
 else()
   find_package(GTest REQUIRED)
   set(NL_GTEST GTest::gtest_main)
 endif()
 
+set(NL_CORE_TEST_DEFINITIONS NL_SHARED_MESHES="${NL_SHARED_MESHES}" NL_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 add_executable(core_tests ${NL_CORE_TESTS})
 target_link_libraries(core_tests PRIVATE ddg_core ${NL_GTEST})
-target_compile_definitions(core_tests PRIVATE NL_SHARED_MESHES="${NL_SHARED_MESHES}" NL_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+target_compile_definitions(core_tests PRIVATE ${NL_CORE_TEST_DEFINITIONS})
 if(EMSCRIPTEN)
   # NODERAWFS: the tests read the real file system (test data, shared meshes) under node.
   target_link_options(core_tests PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1)
   # And with pthreads, as the app's app-threads.js runs the core: the pass on two threads, to the bit
   # (GoogleTest compiled in, with -pthread as every object of the module must be).
-  set(NL_GTEST_DIR /usr/src/googletest/googletest)
   add_executable(core_tests_threads ${NL_CORE_TESTS} ${NL_GTEST_DIR}/src/gtest-all.cc ${NL_GTEST_DIR}/src/gtest_main.cc)
   target_include_directories(core_tests_threads SYSTEM PRIVATE ${NL_GTEST_DIR}/include ${NL_GTEST_DIR})
   target_link_libraries(core_tests_threads PRIVATE ddg_core_threads)
-  target_compile_definitions(core_tests_threads PRIVATE NL_SHARED_MESHES="${NL_SHARED_MESHES}" NL_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+  target_compile_definitions(core_tests_threads PRIVATE ${NL_CORE_TEST_DEFINITIONS})
   target_link_options(core_tests_threads PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sMAXIMUM_MEMORY=2GB)
 endif()
 
