@@ -225,10 +225,24 @@
 
   // The app itself: with pthreads where the page is cross-origin isolated (served with COOP and COEP
   // headers: shared memory, so the normals' pass runs on two threads), else on one thread, as any
-  // static host serves it. The heap grows only on this thread (the workers' pass allocates nothing),
-  // so the views Module.HEAP* stay current here.
-  const app = document.createElement('script');
-  app.src = window.crossOriginIsolated ? 'app-threads.js' : 'app.js';
-  app.onerror = () => setStatus(`Normals Lab could not load ${app.src}`);
-  document.body.appendChild(app);
+  // static host serves it. The pthreads build's worker must be served with COEP too, or the browser
+  // refuses it and that build never starts: where it is not, the one-thread build. The heap grows
+  // only on this thread (the workers' pass allocates nothing), so the views Module.HEAP* stay
+  // current here.
+  async function appScript() {
+    if (!window.crossOriginIsolated) return 'app.js';
+    try {
+      const worker = await fetch('app-threads.worker.js', { method: 'HEAD' });
+      if (worker.ok && /require-corp|credentialless/.test(worker.headers.get('Cross-Origin-Embedder-Policy') || '')) return 'app-threads.js';
+    } catch (e) {
+      console.warn('app-threads.worker.js: ' + e.message);
+    }
+    return 'app.js';
+  }
+  appScript().then((src) => {
+    const app = document.createElement('script');
+    app.src = src;
+    app.onerror = () => setStatus(`Normals Lab could not load ${src}`);
+    document.body.appendChild(app);
+  });
 })();

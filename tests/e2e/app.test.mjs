@@ -14,14 +14,16 @@ const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'applic
 // Served as script/server serves it: cross-origin isolated (COOP and COEP on every response, the
 // worker's script among them), so the page runs the app's pthreads build; with --no-isolation as a
 // static host without those headers serves it, so the page runs the one-thread build. A second
-// server serves the other way (otherUrl), for the check that compares the two builds.
+// server serves the other way (otherUrl), for the check that compares the two builds, and a third
+// sends the headers with the page alone (pageOnlyUrl), which leaves the pthreads build no worker.
 const serve = async (withHeaders) => {
   const server = http.createServer((req, res) => {
     const file = path.join(site, decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/\/$/, '/index.html'));
     fs.readFile(file, (err, data) => {
       if (err) { res.writeHead(404); res.end(); return; }
       const headers = { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' };
-      if (withHeaders) headers['Cross-Origin-Opener-Policy'] = 'same-origin', headers['Cross-Origin-Embedder-Policy'] = 'require-corp';
+      if (withHeaders === true || (withHeaders === 'page' && file.endsWith('.html')))
+        headers['Cross-Origin-Opener-Policy'] = 'same-origin', headers['Cross-Origin-Embedder-Policy'] = 'require-corp';
       res.writeHead(200, headers);
       res.end(data);
     });
@@ -29,8 +31,9 @@ const serve = async (withHeaders) => {
   await new Promise((r) => server.listen(0, '127.0.0.1', r));
   return server;
 };
-const server = await serve(isolated), otherServer = await serve(!isolated);
-const url = `http://127.0.0.1:${server.address().port}/`, otherUrl = `http://127.0.0.1:${otherServer.address().port}/`;
+const server = await serve(isolated), otherServer = await serve(!isolated), pageOnlyServer = await serve('page');
+const at = (s) => `http://127.0.0.1:${s.address().port}/`;
+const url = at(server), otherUrl = at(otherServer), pageOnlyUrl = at(pageOnlyServer);
 
 const browser = await chromium.launch({
   executablePath: '/usr/bin/chromium',
@@ -1115,8 +1118,9 @@ try {
     await phone.close();
   });
 
-  await check(isolated ? 'cross-origin isolated, the pass runs on two threads with the one-thread build\'s normals to the bit, and the clock times a vertex move in microseconds'
-                       : 'not cross-origin isolated, the page runs the one-thread build, with the pthreads build\'s normals to the bit', async () => {
+  await check((isolated ? 'cross-origin isolated, the pass runs on two threads with the one-thread build\'s normals to the bit, and the clock times a vertex move in microseconds'
+                        : 'not cross-origin isolated, the page runs the one-thread build, with the pthreads build\'s normals to the bit') +
+              '; isolated with a worker\'s script that is not, the one-thread build', async () => {
     const shape = 'icosphere:6:regular:1';  // 81,920 faces: two threads' worth (32,768 faces each at least)
     const cores = await page.evaluate(() => navigator.hardwareConcurrency);
     const threads = (iso) => (iso ? Math.min(cores, 2) : 1);
@@ -1144,12 +1148,22 @@ try {
     assert.deepEqual([o.passThreads, o.recomputeThreads, o.fineClock, o.vertices], [threads(!isolated), threads(!isolated), !isolated, s.vertices]);
     assert.equal(await normalsOf(other), here);
     await other.close();
+    // Isolated, but the worker's script served without the headers: the one-thread build, working.
+    const pageOnly = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    pageOnly.on('pageerror', (e) => consoleErrors.push(String(e)));
+    const { state: pageOnlyState } = await openApp(pageOnly, pageOnlyUrl);
+    assert.equal(await pageOnly.evaluate(() => window.crossOriginIsolated), true);
+    assert.ok(await pageOnly.evaluate((id) => window.normalsLab.loadShape(id), shape));
+    const q = await pageOnlyState();
+    assert.deepEqual([q.passThreads, q.recomputeThreads, q.fineClock, q.vertices], [1, 1, true, s.vertices]);
+    assert.equal(await normalsOf(pageOnly), here);
+    await pageOnly.close();
   });
 
   await check('no console errors', async () => { assert.deepEqual(consoleErrors, []); });
 } finally {
   await browser.close();
-  server.close(), otherServer.close();
+  server.close(), otherServer.close(), pageOnlyServer.close();
 }
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);
