@@ -1138,26 +1138,20 @@ try {
     assert.ok(await page.evaluate(() => window.normalsLab.moveVertex(7, window.normalsLab.vertexPosition(7).map((x) => x * 1.01))));
     const moved = await state();
     assert.ok(moved.localUpdateMs >= (isolated ? 1e-9 : 0) && moved.localUpdateMs < 50, `the local update read ${moved.localUpdateMs} ms`);
-    // The other build, on a page served the other way.
-    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
-    other.on('pageerror', (e) => consoleErrors.push(String(e)));
-    const { state: otherState } = await openApp(other, otherUrl);
-    assert.equal(await other.evaluate(() => window.crossOriginIsolated), !isolated);
-    assert.ok(await other.evaluate((id) => window.normalsLab.loadShape(id), shape));
-    const o = await otherState();
-    assert.deepEqual([o.passThreads, o.recomputeThreads, o.fineClock, o.vertices], [threads(!isolated), threads(!isolated), !isolated, s.vertices]);
-    assert.equal(await normalsOf(other), here);
-    await other.close();
-    // Isolated, but the worker's script served without the headers: the one-thread build, working.
-    const pageOnly = await browser.newPage({ viewport: { width: 1100, height: 750 } });
-    pageOnly.on('pageerror', (e) => consoleErrors.push(String(e)));
-    const { state: pageOnlyState } = await openApp(pageOnly, pageOnlyUrl);
-    assert.equal(await pageOnly.evaluate(() => window.crossOriginIsolated), true);
-    assert.ok(await pageOnly.evaluate((id) => window.normalsLab.loadShape(id), shape));
-    const q = await pageOnlyState();
-    assert.deepEqual([q.passThreads, q.recomputeThreads, q.fineClock, q.vertices], [1, 1, true, s.vertices]);
-    assert.equal(await normalsOf(pageOnly), here);
-    await pageOnly.close();
+    // The same mesh on a page served another way: its isolation and its build's threads, the same normals.
+    const servedAt = async (address, iso, passThreads) => {
+      const p = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+      p.on('pageerror', (e) => consoleErrors.push(String(e)));
+      const { state: st } = await openApp(p, address);
+      assert.equal(await p.evaluate(() => window.crossOriginIsolated), iso);
+      assert.ok(await p.evaluate((id) => window.normalsLab.loadShape(id), shape));
+      const o = await st();
+      assert.deepEqual([o.passThreads, o.recomputeThreads, o.fineClock, o.vertices], [passThreads, passThreads, iso, s.vertices]);
+      assert.equal(await normalsOf(p), here);
+      await p.close();
+    };
+    await servedAt(otherUrl, !isolated, threads(!isolated));  // the other build
+    await servedAt(pageOnlyUrl, true, 1);  // isolated, but the worker's script without the headers: the one-thread build
   });
 
   await check('no console errors', async () => { assert.deepEqual(consoleErrors, []); });
