@@ -284,8 +284,9 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
 SurfaceMesh readObj(const std::string& path, ObjReadReport* report) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
-  // A file of known size in one read into memory not written first; character by character (a pipe,
-  // which has no size) the 115 MB of the 1M-face torus took a third of the CLI's read, growing copies.
+  // A file of known size in one read into memory not written first; a pipe, which has no size, as a
+  // stream into a growing string (its copies were 14% of the samples of a read of the 1M-face torus in
+  // perf; read in one piece, 1057-1150 ms against 1103-1320).
   std::unique_ptr<char[]> block;
   std::string streamed;
   std::string_view bytes;
