@@ -1,39 +1,22 @@
 // End-to-end test of the web app in headless Chromium (Debian's), driven by playwright-core.
 // Usage: node app.test.mjs SITE_DIR SCREENSHOT_DIR [--no-isolation]
 import { chromium } from 'playwright-core';
-import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
 import os from 'node:os';
 import assert from 'node:assert/strict';
+import { serveSite } from './site_server.mjs';
 
 const [site, shots, option] = process.argv.slice(2);
 const isolated = option !== '--no-isolation';
 fs.mkdirSync(shots, { recursive: true });
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.css': 'text/css' };
-// Served as script/server serves it: cross-origin isolated (COOP and COEP on every response, the
-// worker's script among them), so the page runs the app's pthreads build; with --no-isolation as a
-// static host without those headers serves it, so the page runs the one-thread build. A second
+// Served as script/server serves it (cross-origin isolated: the pthreads build), or with
+// --no-isolation as a static host without those headers serves it (the one-thread build). A second
 // server serves the other way (otherUrl), for the check that compares the two builds, and a third
 // sends the headers with the page alone (pageOnlyUrl), which leaves the pthreads build no worker.
-const serve = async (withHeaders) => {
-  const server = http.createServer((req, res) => {
-    const file = path.join(site, decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/\/$/, '/index.html'));
-    fs.readFile(file, (err, data) => {
-      if (err) { res.writeHead(404); res.end(); return; }
-      const headers = { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' };
-      if (withHeaders === true || (withHeaders === 'page' && file.endsWith('.html')))
-        headers['Cross-Origin-Opener-Policy'] = 'same-origin', headers['Cross-Origin-Embedder-Policy'] = 'require-corp';
-      res.writeHead(200, headers);
-      res.end(data);
-    });
-  });
-  await new Promise((r) => server.listen(0, '127.0.0.1', r));
-  return server;
-};
-const server = await serve(isolated), otherServer = await serve(!isolated), pageOnlyServer = await serve('page');
-const at = (s) => `http://127.0.0.1:${s.address().port}/`;
-const url = at(server), otherUrl = at(otherServer), pageOnlyUrl = at(pageOnlyServer);
+const server = await serveSite(site, { isolation: isolated }), otherServer = await serveSite(site, { isolation: !isolated });
+const pageOnlyServer = await serveSite(site, { isolation: 'page' });
+const url = server.url, otherUrl = otherServer.url, pageOnlyUrl = pageOnlyServer.url;
 
 const browser = await chromium.launch({
   executablePath: '/usr/bin/chromium',

@@ -11,25 +11,12 @@
 // pass on two threads, and `bench2`, the bench on two); --no-isolation serves it as a static host
 // without those headers would (the one-thread build).
 import { chromium } from 'playwright-core';
-import http from 'node:http';
 import fs from 'node:fs';
-import path from 'node:path';
+import { serveSite } from './site_server.mjs';
 
 const [site, mesh, option] = process.argv.slice(2);
 const isolated = option !== '--no-isolation';
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.css': 'text/css' };
-const server = http.createServer((req, res) => {
-  const name = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-  const file = name === '/meshes/large.obj' ? mesh : path.join(site, name.replace(/\/$/, '/index.html'));
-  fs.readFile(file, (err, data) => {
-    if (err) { res.writeHead(404); res.end(); return; }
-    const headers = { 'Content-Type': types[path.extname(file)] || 'application/octet-stream' };
-    if (isolated) headers['Cross-Origin-Opener-Policy'] = 'same-origin', headers['Cross-Origin-Embedder-Policy'] = 'require-corp';
-    res.writeHead(200, headers);
-    res.end(data);
-  });
-});
-await new Promise((r) => server.listen(0, '127.0.0.1', r));
+const server = await serveSite(site, { isolation: isolated, files: { '/meshes/large.obj': mesh } });
 const browser = await chromium.launch({
   executablePath: '/usr/bin/chromium',
   args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking',
@@ -37,7 +24,7 @@ const browser = await chromium.launch({
 });
 try {
   const page = await browser.newPage({ viewport: { width: 1100, height: 750 } });
-  await page.goto(`http://127.0.0.1:${server.address().port}/`);
+  await page.goto(server.url);
   await page.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
   await page.evaluate(() => window.normalsLab.ready);
   const state = () => page.evaluate(() => window.normalsLab.state());
