@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/common.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 struct OrbitCamera {
+  static constexpr float kMaxPitch = 1.55f;  //!< radians: short of the poles, where lookAt's up vector fails
   glm::vec3 target{0.0f};
   float distance = 3.0f, yaw = 0.6f, pitch = 0.35f;
   float sceneRadius = 1.0f;  //!< sets the near and far planes and the pan speed
@@ -29,7 +31,7 @@ struct OrbitCamera {
   }
   void orbit(float dx, float dy) {  // pixels
     yaw -= dx * 0.008f;
-    pitch = std::clamp(pitch + dy * 0.008f, -1.55f, 1.55f);
+    pitch = std::clamp(pitch + dy * 0.008f, -kMaxPitch, kMaxPitch);
   }
   void pan(float dx, float dy, float viewportHeight) {
     const glm::mat4 v = view();
@@ -39,5 +41,15 @@ struct OrbitCamera {
   }
   //! Closer by `factor` (a pinch's spread ratio), within 0.05 to 50 scene radii.
   void dolly(float factor) { distance = std::clamp(distance / factor, sceneRadius * 0.05f, sceneRadius * 50.0f); }
+  //! A view as a link gives it (finite numbers), held to the limits orbiting and zooming keep: a
+  //! pitch short of the poles (lookAt's up vector), a distance within 0.05 to 50 scene radii, and a
+  //! target within 10^4 scene radii (in floats, eye − target rounds to zero, and lookAt gives NaN,
+  //! once the target is 2^24 distances away).
+  void set(float yaw_, float pitch_, float distance_, const glm::vec3& target_) {
+    yaw = yaw_;
+    pitch = std::clamp(pitch_, -kMaxPitch, kMaxPitch);
+    distance = std::clamp(distance_, sceneRadius * 0.05f, sceneRadius * 50.0f);
+    target = glm::clamp(target_, glm::vec3(-1e4f * sceneRadius), glm::vec3(1e4f * sceneRadius));
+  }
   void zoom(float wheel) { dolly(std::exp(0.12f * wheel)); }  // wheel in notches, up positive
 };

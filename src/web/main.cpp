@@ -1159,13 +1159,22 @@ void applyHash(const std::string& hash) {
     lab.awaited = std::move(awaited);
   }
   if (lab.heatB == kExact && !lab.exact) lab.heatB = int(ddg::Scheme::AngleWeighted);
-  const auto c = split(cam, ',');
-  if (c.size() == 6) {
-    lab.camera.yaw = std::stof(c[0]);
-    lab.camera.pitch = std::stof(c[1]);
-    lab.camera.distance = std::stof(c[2]);
-    lab.camera.target = glm::vec3(std::stof(c[3]), std::stof(c[4]), std::stof(c[5]));
+  if (cam.empty()) return;
+  // Six finite floats or none (std::stof threw on "1e99" and on text, and took "nan"): a link edited
+  // by hand keeps the mesh's own view, and says why.
+  const auto parts = split(cam, ',');
+  std::vector<float> c;
+  for (const std::string& text : parts) {
+    char* end = nullptr;
+    const double x = std::strtod(text.c_str(), &end);
+    if (!text.empty() && *end == '\0' && std::abs(x) <= FLT_MAX) c.push_back(float(x));
   }
+  if (parts.size() != 6 || c.size() != 6) {
+    lab.error += std::string(lab.error.empty() ? "" : "\n") + "the link's view 'cam=" + cam +
+                 "' is not six finite numbers (yaw, pitch, distance, target x, y, z): the mesh's own view is shown";
+    return;
+  }
+  lab.camera.set(c[0], c[1], c[2], glm::vec3(c[3], c[4], c[5]));
 }
 
 void selectScheme(int s) {

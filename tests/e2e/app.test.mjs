@@ -40,7 +40,8 @@ async function check(name, fn) {
 async function openApp(p, address) {
   await p.goto(address);
   await p.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
-  await p.evaluate(() => window.normalsLab.ready);
+  // The first frame, within a minute: an app that aborts before it never draws one, and the check fails rather than waits.
+  await p.evaluate(() => Promise.race([window.normalsLab.ready, new Promise((_, reject) => setTimeout(() => reject(new Error('no first frame within 60 s')), 60000))]));
   const state = () => p.evaluate(() => window.normalsLab.state());
   const frames = async (n) => { const f = (await state()).frame; await p.waitForFunction((t) => window.normalsLab.state().frame >= t, f + n, { timeout: 60000 }); };
   return { state, frames };
@@ -192,6 +193,33 @@ try {
     const s = await other.evaluate(() => window.normalsLab.state());
     assert.equal(s.mesh, 'cube:2:random-flips:1');
     assert.equal(s.scheme, 'sphere-inscribed');
+    await other.close();
+  });
+
+  await check('a link\'s view that is not six finite numbers shows the mesh\'s own view and says why; one out of range is held to the orbit\'s limits', async () => {
+    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    other.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+    other.on('pageerror', (e) => consoleErrors.push(String(e)));
+    const camOf = async () => (await other.evaluate(() => location.hash)).match(/cam=([^&]*)/)[1];
+    const open = async (hash) => { await other.goto('about:blank'); return openApp(other, url + hash); };  // loaded anew, not a hash change
+    const own = await open('#mesh=cube:2:random-flips:1');
+    await own.frames(1);
+    const ownView = await camOf();
+    for (const cam of ['1e99,0,1e99,0,0,0', 'nan,nan,nan,nan,nan,nan', 'a,b,c,d,e,f', '0.2,0.3,4']) {
+      const { state, frames } = await open('#mesh=cube:2:random-flips:1&cam=' + cam);
+      await frames(1);
+      const s = await state();
+      assert.equal(s.mesh, 'cube:2:random-flips:1', cam);
+      assert.ok(s.error.includes(`'cam=${cam}' is not six finite numbers`), `${cam}: ${s.error}`);
+      assert.equal(await camOf(), ownView, cam);
+    }
+    // Below the pole and behind the target: the pitch the orbit stops at, the nearest distance it zooms to.
+    const { state, frames } = await open('#mesh=cube:2:random-flips:1&cam=0.5,-9,-5,0,0,0');
+    await frames(1);
+    assert.equal((await state()).error, '');
+    const [yaw, pitch, distance] = (await camOf()).split(',').map(Number);
+    assert.deepEqual([yaw, pitch], [0.5, -1.55]);
+    assert.ok(distance > 0 && distance < 0.1, `distance ${distance}`);
     await other.close();
   });
 
