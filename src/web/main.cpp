@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -197,6 +198,10 @@ std::vector<std::string> split(const std::string& s, char sep) {
   }
   return parts;
 }
+
+// The integer a link's text begins with (0 where none), clamped to [lo, hi]: std::atoi's result out
+// of int's range is undefined, strtoll's is its limit.
+int clampedInt(const std::string& text, int lo, int hi) { return int(std::clamp<long long>(std::strtoll(text.c_str(), nullptr, 10), lo, hi)); }
 
 // Files opened from disk in links: a link can name such a file but not carry it. Its id is
 // obj:FINGERPRINT:NAME, the name percent-encoded so that a '+', '&' or '#' in it does not end the id
@@ -510,9 +515,9 @@ bool loadProcedural(const std::string& id) {
   }
   if (p.empty() || ddg::tessellationsOf(p[0]).empty()) return false;
   ddg::ShapeOptions options;
-  options.resolution = p.size() > 1 ? std::atoi(p[1].c_str()) : 0;
+  options.resolution = p.size() > 1 ? clampedInt(p[1], INT_MIN, INT_MAX) : 0;
   if (p.size() > 2) options.tessellation = ddg::tessellationFromId(p[2]);
-  options.seed = p.size() > 3 ? std::uint64_t(std::max(0, std::atoi(p[3].c_str()))) : 1;
+  options.seed = p.size() > 3 ? std::uint64_t(clampedInt(p[3], 0, INT_MAX)) : 1;
   options.quads = p.size() > 4 && p[4] == "quads";
   try {
     ddg::ShapeMesh shape = ddg::makeShape(p[0], options);
@@ -1073,10 +1078,19 @@ bool replayEdits(const std::vector<std::string>& edits) {
   return show();
 }
 
-// A mesh id as a link holds it: a procedural id, then the edits to replay on it.
+// A mesh id as a link holds it: a procedural id, then the edits to replay on it. An id of no shape
+// or scene says so in the panel (a mistyped link showed the default mesh without a word).
 bool loadMeshId(const std::string& id) {
   const auto parts = split(id, '+');
-  if (parts.empty() || !loadProcedural(parts[0])) return false;
+  if (parts.empty() || !loadProcedural(parts[0])) {
+    if (lab.error.empty()) {
+      std::string shapes, scenes;
+      for (std::string_view shape : ddg::kShapeIds) shapes += (shapes.empty() ? "" : ", ") + std::string(shape);
+      for (const Scene& scene : kScenes) scenes += (scenes.empty() ? "scene:" : ", scene:") + std::string(scene.id);
+      lab.error = "no mesh is called '" + id + "': the shapes are " + shapes + " (SHAPE:RESOLUTION:TESSELLATION:SEED), the exercise scenes " + scenes;
+    }
+    return false;
+  }
   replayEdits(std::vector<std::string>(parts.begin() + 1, parts.end()));
   return true;
 }
@@ -1126,6 +1140,10 @@ void applyHash(const std::string& hash) {
       // A file opened from disk: the mesh shown stays until the user opens that file.
       const auto parts = split(v, '+');  // not empty: v begins with "obj:"
       auto [fingerprint, name] = fileOpenedOf(parts[0]);
+      if (name.empty()) {  // nothing to ask for
+        lab.error = "the link's mesh '" + v + "' names no file";
+        continue;
+      }
       lab.awaited = Lab::AwaitedFile{v, std::move(fingerprint), std::move(name), std::vector<std::string>(parts.begin() + 1, parts.end())};
     } else if (k == "mesh" && v.rfind("file:", 0) == 0) {
       lab.awaited.reset();
@@ -1147,11 +1165,11 @@ void applyHash(const std::string& hash) {
     else if (k == "flat") lab.flat = v == "1";
     else if (k == "glyphs") lab.glyphs = v != "0", lab.allGlyphs = v == "all";
     else if (k == "heat") lab.heatmap = v == "1";
-    else if (k == "ha") lab.heatA = std::clamp(std::atoi(v.c_str()), 0, kExact - 1);
-    else if (k == "hb") lab.heatB = std::clamp(std::atoi(v.c_str()), 0, kExact);
+    else if (k == "ha") lab.heatA = clampedInt(v, 0, kExact - 1);
+    else if (k == "hb") lab.heatB = clampedInt(v, 0, kExact);
     else if (k == "cam") cam = v;
-    else if (k == "ui") lab.uiScale = clampedOr(std::atof(v.c_str()), 0.75f, 3.0f, 1.0f);
-    else if (k == "glen") lab.glyphLength = clampedOr(std::atof(v.c_str()), kGlyphLength.lo, kGlyphLength.hi, kGlyphLength.standard);
+    else if (k == "ui") lab.uiScale = clampedOr(std::strtod(v.c_str(), nullptr), 0.75f, 3.0f, 1.0f);
+    else if (k == "glen") lab.glyphLength = clampedOr(std::strtod(v.c_str(), nullptr), kGlyphLength.lo, kGlyphLength.hi, kGlyphLength.standard);
   }
   if (!lab.mesh) {  // a link's mesh that failed keeps the one shown, with its error; one that waits for a file shows this meanwhile
     auto awaited = std::move(lab.awaited);

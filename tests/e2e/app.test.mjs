@@ -196,7 +196,7 @@ try {
     await other.close();
   });
 
-  await check('a link\'s view that is not six finite numbers shows the mesh\'s own view and says why; one out of range is held to the orbit\'s limits', async () => {
+  await check('a link\'s view that is not six finite numbers shows the mesh\'s own view and says why, one out of range is held to the orbit\'s limits; a link to a mesh the app does not have says so', async () => {
     const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
     other.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
     other.on('pageerror', (e) => consoleErrors.push(String(e)));
@@ -220,6 +220,16 @@ try {
     const [yaw, pitch, distance] = (await camOf()).split(',').map(Number);
     assert.deepEqual([yaw, pitch], [0.5, -1.55]);
     assert.ok(distance > 0 && distance < 0.1, `distance ${distance}`);
+    // A mesh the app does not have: the default shows, and the panel says which meshes there are.
+    for (const [mesh, said] of [['blob:3', "no mesh is called 'blob:3': the shapes are uv-sphere, icosphere"], ['scene:nope', 'the exercise scenes scene:polygon'],
+                                ['obj:', "the link's mesh 'obj:' names no file"]]) {
+      const { state, frames } = await open('#mesh=' + mesh);
+      await frames(1);
+      const s = await state();
+      assert.equal(s.mesh, 'icosphere:3:regular:1', mesh);
+      assert.equal(s.awaiting, null, mesh);
+      assert.ok(s.error.includes(said), `${mesh}: ${s.error}`);
+    }
     await other.close();
   });
 
