@@ -123,6 +123,9 @@ TEST(Cli, BadInputExitsOneWithOneLocatedLineAndNoOutputFile) {
   const CliRun missing = run("compare /nonexistent.obj");
   EXPECT_EQ(missing.status, 1);
   EXPECT_EQ(missing.err, "error: /nonexistent.obj: cannot open: No such file or directory\n");
+  const CliRun directory = run("normals / --scheme area-weighted");
+  EXPECT_EQ(directory.status, 1);
+  EXPECT_EQ(directory.err, "error: /: is a directory, not an OBJ file\n");
 }
 
 TEST(Cli, UsageErrorsExitTwoWithTheUsage) {

@@ -106,6 +106,16 @@ TEST(ObjIo, MissingFileIsAnError) {
   }
 }
 
+TEST(ObjIo, ADirectoryIsAnError) {
+  try {
+    readObj(::testing::TempDir());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), ::testing::TempDir() + ": is a directory, not an OBJ file");
+    EXPECT_EQ(e.line, 0u);
+  }
+}
+
 TEST(ObjIo, MaterialLibraryIsAWarningNotAnError) {
   ObjReadReport report;
   const SurfaceMesh m = readObjFromBuffer("mtllib absent.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj", &report);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -284,6 +285,10 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
 SurfaceMesh readObj(const std::string& path, ObjReadReport* report) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+  // A directory opens, and its end is far past any file's (ext4: 2^63 − 1): read as a file of that
+  // size, it was "not enough memory".
+  std::error_code notFound;
+  if (std::filesystem::is_directory(path, notFound)) throw InputError(path, 0, "is a directory, not an OBJ file");
   // A file of known size in one read into memory not written first; a pipe, which has no size, as a
   // stream into a growing string (its copies were 14% of the samples of a read of the 1M-face torus in
   // perf; read in one piece, 1057-1150 ms against 1103-1320).
