@@ -1876,8 +1876,13 @@ EMSCRIPTEN_KEEPALIVE int nl_load_shape(const char* id) {
 }
 
 //! Applies a link's state (location.hash, "#mesh=…&scheme=…"): the page calls it when the hash
-//! changes (the app's own updates of it do not fire the event).
-EMSCRIPTEN_KEEPALIVE void nl_apply_hash(const char* hash) { unlessOutOfMemory("to open the link", [&] { applyHash(hash); }); }
+//! changes (the app's own updates of it do not fire the event). The next frame writes the hash of
+//! what is shown, even where that is the state before (a link that did not apply: else the address
+//! bar kept its text, a "nan" with it).
+EMSCRIPTEN_KEEPALIVE void nl_apply_hash(const char* hash) {
+  unlessOutOfMemory("to open the link", [&] { applyHash(hash); });
+  lab.lastHash.clear();
+}
 
 //! Replays the edits of a link ("+flips:3:20+flip:5-9…") on the mesh shown: 1 when all applied.
 EMSCRIPTEN_KEEPALIVE int nl_replay_edits(const char* edits) {

@@ -213,6 +213,11 @@ try {
       assert.ok(s.error.includes(`'cam=${cam}' is not six finite numbers`), `${cam}: ${s.error}`);
       assert.equal(await camOf(), ownView, cam);
     }
+    // The same, pasted over the link of the page (a hash change): the address bar then shows the view kept.
+    await other.evaluate(() => { location.hash = '#mesh=cube:2:random-flips:1&cam=nan,nan,nan,nan,nan,nan'; });
+    await other.waitForFunction(() => window.normalsLab.state().error.includes("'cam=nan"), null, { timeout: 60000 });
+    await own.frames(2);
+    assert.equal(await camOf(), ownView);
     // Below the pole and behind the target: the pitch the orbit stops at, the nearest distance it zooms to.
     const { state, frames } = await open('#mesh=cube:2:random-flips:1&cam=0.5,-9,-5,0,0,0');
     await frames(1);
