@@ -1180,6 +1180,29 @@ try {
     await servedAt(pageOnlyUrl, true, 1);  // isolated, but the worker's script without the headers: the one-thread build
   });
 
+  await check('60 links of random, hostile parts pasted over the page: the app goes on drawing, and neither the address bar nor state() holds a NaN or an infinity', async () => {
+    const p = await browser.newPage({ viewport: { width: 800, height: 600 } });
+    p.on('pageerror', (e) => consoleErrors.push(String(e)));  // not the console's 404s: some links name teaching-set files that are not there
+    const { state } = await openApp(p, url);
+    let seed = 20261220;  // a seeded generator: the same links every run
+    const pick = (a) => { seed = (seed * 1103515245 + 12345) % 2147483648; return a[Math.floor((seed / 2147483648) * a.length)]; };
+    const numbers = ['0', '1', '-1', '3', '1e99', 'nan', 'inf', '-inf', '', 'abc', '99999999999999999999', '0.5', '-0', '1e-320', '4294967296'];
+    const n = () => pick(numbers);
+    const edit = () => pick([`flips:${n()}:${n()}`, `flip:${n()}-${n()}`, `region:${n()}:${n()}:${pick(['delaunay', 'random', 'x'])}:${n()}`, `move:${n()}:${n()}:${n()}:${n()}`, '', ':']);
+    const mesh = () => pick([`${pick(['icosphere', 'torus', 'cube', 'plane', 'schwarz-lantern', 'blob'])}:${pick(['1', '2', '0', '-1', '99', 'x'])}:${pick(['regular', 'random-flips', 'fans', 'x'])}:${n()}`,
+                             `scene:${pick(['polygon', 'band', 'x'])}`, `file:${pick(['bump-regular.obj', 'x.obj', ''])}`]) + `+${edit()}+${edit()}`;
+    for (let i = 0; i < 60; ++i) {
+      const link = `#mesh=${mesh()}&scheme=${pick(['angle-weighted', 'x'])}&ha=${n()}&hb=${n()}&cam=${[n(), n(), n(), n(), n(), n()].join(',')}&ui=${n()}&glen=${n()}`;
+      const frame = (await state()).frame;
+      await p.evaluate((h) => { location.hash = h; }, link);
+      await p.waitForFunction((t) => window.normalsLab.state().frame >= t + 2, frame, { timeout: 60000 });
+      const [hash, json] = await p.evaluate(() => [location.hash, JSON.stringify(window.normalsLab.state())]);
+      assert.doesNotMatch(hash, /nan|inf/i, link);
+      assert.doesNotMatch(json.replace(/"(error|warning)":"[^"]*"/g, ''), /NaN|Infinity|\bnan\b|\binf\b/, link);
+    }
+    await p.close();
+  });
+
   await check('no console errors', async () => { assert.deepEqual(consoleErrors, []); });
 } finally {
   await browser.close();
