@@ -287,8 +287,8 @@ SurfaceMesh readObj(const std::string& path, ObjReadReport* report) {
   if (!in) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
   // A directory opens, and its end is far past any file's (ext4: 2^63 − 1): read as a file of that
   // size, it was "not enough memory".
-  std::error_code notFound;
-  if (std::filesystem::is_directory(path, notFound)) throw InputError(path, 0, "is a directory, not an OBJ file");
+  std::error_code unknown;  // where the type cannot be told, the read below says what is wrong
+  if (std::filesystem::is_directory(path, unknown)) throw InputError(path, 0, "is a directory, not an OBJ file");
   // A file of known size in one read into memory not written first; a pipe, which has no size, as a
   // stream into a growing string (its copies were 14% of the samples of a read of the 1M-face torus in
   // perf; read in one piece, 1057-1150 ms against 1103-1320).

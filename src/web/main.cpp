@@ -1082,8 +1082,9 @@ bool replayEdits(const std::vector<std::string>& edits) {
 // or scene says so in the panel (a mistyped link showed the default mesh without a word).
 bool loadMeshId(const std::string& id) {
   const auto parts = split(id, '+');
+  const std::string before = lab.error;
   if (parts.empty() || !loadProcedural(parts[0])) {
-    if (lab.error.empty()) {
+    if (lab.error == before) {  // loadProcedural said nothing: no such shape or scene (an earlier error is superseded)
       std::string shapes, scenes;
       for (std::string_view shape : ddg::kShapeIds) shapes += (shapes.empty() ? "" : ", ") + std::string(shape);
       for (const Scene& scene : kScenes) scenes += (scenes.empty() ? "scene:" : ", scene:") + std::string(scene.id);
