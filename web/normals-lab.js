@@ -182,9 +182,10 @@
     vertexScreenPosition: (i) => toPage(Module._nl_vertex_screen(i)),
     // Where Exercise 2.1's point q is on the page ({x, y}), or null outside that scene.
     sceneQScreenPosition: () => toPage(Module._nl_scene_q_screen()),
+    // The position of vertex i (0-based), or null for a vertex that does not exist.
     vertexPosition: (i) => {
       const p = Module._nl_vertex_position(i) / 8, a = Module.HEAPF64;
-      return [a[p], a[p + 1], a[p + 2]];
+      return a[p + 3] ? [a[p], a[p + 1], a[p + 2]] : null;
     },
     // The vertices of face f (0-based), in order; [] for a face that does not exist.
     faceVertices: (f) => {

@@ -978,7 +978,10 @@ int flipEdges(std::uint64_t seed, std::size_t count) {
   std::size_t flipped = 0;
   if (lab.mesh)
     unlessOutOfMemory("to flip the edges", [&] {
-      if (auto e = randomFlipsOf(*lab.mesh, seed, count, flipped)) retriangulate(std::move(*e));
+      auto e = randomFlipsOf(*lab.mesh, seed, count, flipped);
+      if (e && flipped > 0) retriangulate(std::move(*e));
+      // The mesh as it was: no edit for the link to carry.
+      else if (e) lab.error = count == 0 ? "no edge to flip: the count is 0" : "no edge could flip: every interior edge's other diagonal is an edge already, or there is no interior edge";
     });
   return int(flipped);
 }
@@ -1611,7 +1614,7 @@ void panel() {
     if (ImGui::Checkbox("edge tool (E): click an edge to flip it", &lab.edgeTool)) lab.dragTool = lab.regionTool = false;
     if (ImGui::Button("flip 10 random edges")) flipEdges(std::uint64_t(lab.flipSeed++), 10);
     ImGui::SameLine();
-    if (ImGui::Button("flip 10%")) flipEdges(std::uint64_t(lab.flipSeed++), lab.mesh->nEdges() / 10);
+    if (ImGui::Button("flip 10%")) flipEdges(std::uint64_t(lab.flipSeed++), std::max<std::size_t>(lab.mesh->nEdges() / 10, 1));
     if (ImGui::Checkbox("region tool (T): click a face to retriangulate around it", &lab.regionTool)) lab.dragTool = lab.edgeTool = false;
     ImGui::SliderInt("rings around the face", &lab.regionRings, 0, 8);
     ImGui::RadioButton("Delaunay", &lab.regionMode, 0);
@@ -1904,11 +1907,12 @@ EMSCRIPTEN_KEEPALIVE const double* nl_vertex_screen(int i) {
   return out;
 }
 
-//! Position of vertex i: [x, y, z].
+//! Position of vertex i and whether there is such a vertex: [x, y, z, exists].
 EMSCRIPTEN_KEEPALIVE const double* nl_vertex_position(int i) {
-  static double out[3];
-  const Vec3 p = lab.mesh && i >= 0 && Index(i) < lab.mesh->nVertices() ? lab.mesh->position(Index(i)) : Vec3(0.0);
-  out[0] = p.x, out[1] = p.y, out[2] = p.z;
+  static double out[4];
+  const bool exists = lab.mesh && i >= 0 && Index(i) < lab.mesh->nVertices();
+  const Vec3 p = exists ? lab.mesh->position(Index(i)) : Vec3(0.0);
+  out[0] = p.x, out[1] = p.y, out[2] = p.z, out[3] = exists ? 1.0 : 0.0;
   return out;
 }
 

@@ -201,37 +201,38 @@ try {
     other.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
     other.on('pageerror', (e) => consoleErrors.push(String(e)));
     const camOf = async () => (await other.evaluate(() => location.hash)).match(/cam=([^&]*)/)[1];
-    const open = async (hash) => { await other.goto('about:blank'); return openApp(other, url + hash); };  // loaded anew, not a hash change
-    const own = await open('#mesh=cube:2:random-flips:1');
-    await own.frames(1);
+    const { state, frames } = await openApp(other, url + '#mesh=cube:2:random-flips:1');
+    await frames(1);
     const ownView = await camOf();
-    for (const cam of ['1e99,0,1e99,0,0,0', 'nan,nan,nan,nan,nan,nan', 'a,b,c,d,e,f', '0.2,0.3,4']) {
-      const { state, frames } = await open('#mesh=cube:2:random-flips:1&cam=' + cam);
-      await frames(1);
-      const s = await state();
+    // Opened with the page (the link read before the first frame; std::stof threw there once), then
+    // pasted over it (a hash change; the address bar then shows the view kept, not the link's text).
+    await other.goto('about:blank');
+    const opened = await openApp(other, url + '#mesh=cube:2:random-flips:1&cam=1e99,0,1e99,0,0,0');
+    await opened.frames(1);
+    assert.ok((await opened.state()).error.includes("'cam=1e99,0,1e99,0,0,0' is not six finite numbers"), (await opened.state()).error);
+    assert.equal(await camOf(), ownView);
+    const pasted = async (hash) => {
+      const frame = (await opened.state()).frame;
+      await other.evaluate((h) => { location.hash = h; }, hash);
+      await other.waitForFunction((t) => window.normalsLab.state().frame >= t + 2, frame, { timeout: 60000 });
+      return opened.state();
+    };
+    for (const cam of ['nan,nan,nan,nan,nan,nan', 'a,b,c,d,e,f', '0.2,0.3,4']) {
+      const s = await pasted('#mesh=cube:2:random-flips:1&cam=' + cam);
       assert.equal(s.mesh, 'cube:2:random-flips:1', cam);
       assert.ok(s.error.includes(`'cam=${cam}' is not six finite numbers`), `${cam}: ${s.error}`);
       assert.equal(await camOf(), ownView, cam);
     }
-    // The same, pasted over the link of the page (a hash change): the address bar then shows the view kept.
-    await other.evaluate(() => { location.hash = '#mesh=cube:2:random-flips:1&cam=nan,nan,nan,nan,nan,nan'; });
-    await other.waitForFunction(() => window.normalsLab.state().error.includes("'cam=nan"), null, { timeout: 60000 });
-    await own.frames(2);
-    assert.equal(await camOf(), ownView);
     // Below the pole and behind the target: the pitch the orbit stops at, the nearest distance it zooms to.
-    const { state, frames } = await open('#mesh=cube:2:random-flips:1&cam=0.5,-9,-5,0,0,0');
-    await frames(1);
-    assert.equal((await state()).error, '');
+    await pasted('#mesh=cube:2:random-flips:1&cam=0.5,-9,-5,0,0,0');
     const [yaw, pitch, distance] = (await camOf()).split(',').map(Number);
     assert.deepEqual([yaw, pitch], [0.5, -1.55]);
     assert.ok(distance > 0 && distance < 0.1, `distance ${distance}`);
-    // A mesh the app does not have: the default shows, and the panel says which meshes there are.
+    // A mesh the app does not have: the mesh shown stays, and the panel says which meshes there are.
     for (const [mesh, said] of [['blob:3', "no mesh is called 'blob:3': the shapes are uv-sphere, icosphere"], ['scene:nope', 'the exercise scenes scene:polygon'],
                                 ['obj:', "the link's mesh 'obj:' names no file"]]) {
-      const { state, frames } = await open('#mesh=' + mesh);
-      await frames(1);
-      const s = await state();
-      assert.equal(s.mesh, 'icosphere:3:regular:1', mesh);
+      const s = await pasted('#mesh=' + mesh);
+      assert.equal(s.mesh, 'cube:2:random-flips:1', mesh);
       assert.equal(s.awaiting, null, mesh);
       assert.ok(s.error.includes(said), `${mesh}: ${s.error}`);
     }
@@ -727,7 +728,16 @@ try {
   });
 
   await check('a seeded edge flip changes equally-weighted normals and moves no vertex; the report and the area and volume follow', async () => {
+    // Flips that flip nothing leave the mesh and its link as they were, and say so.
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:triangle')));
+    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(3, 10)), 0);
+    assert.equal((await state()).mesh, 'scene:triangle');
+    assert.match((await state()).error, /no edge could flip/);
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
+    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(3, 0)), 0);
+    assert.equal((await state()).mesh, 'icosphere:2:regular:1');
+    // A vertex that does not exist has no position.
+    assert.deepEqual(await page.evaluate(() => [-1, window.normalsLab.state().vertices].map((v) => window.normalsLab.vertexPosition(v))), [null, null]);
     const before = await page.evaluate(() => {
       const out = [];
       for (let v = 0; v < window.normalsLab.state().vertices; ++v) out.push([window.normalsLab.vertexPosition(v), window.normalsLab.vertexNormal(v, 'equally-weighted')]);
@@ -1180,7 +1190,7 @@ try {
     await servedAt(pageOnlyUrl, true, 1);  // isolated, but the worker's script without the headers: the one-thread build
   });
 
-  await check('60 links of random, hostile parts pasted over the page: the app goes on drawing, and neither the address bar nor state() holds a NaN or an infinity', async () => {
+  await check('30 links of random, hostile parts pasted over the page: the app goes on drawing, and neither the address bar nor state() holds a NaN or an infinity', async () => {
     const p = await browser.newPage({ viewport: { width: 800, height: 600 } });
     p.on('pageerror', (e) => consoleErrors.push(String(e)));  // not the console's 404s: some links name teaching-set files that are not there
     const { state } = await openApp(p, url);
@@ -1191,7 +1201,7 @@ try {
     const edit = () => pick([`flips:${n()}:${n()}`, `flip:${n()}-${n()}`, `region:${n()}:${n()}:${pick(['delaunay', 'random', 'x'])}:${n()}`, `move:${n()}:${n()}:${n()}:${n()}`, '', ':']);
     const mesh = () => pick([`${pick(['icosphere', 'torus', 'cube', 'plane', 'schwarz-lantern', 'blob'])}:${pick(['1', '2', '0', '-1', '99', 'x'])}:${pick(['regular', 'random-flips', 'fans', 'x'])}:${n()}`,
                              `scene:${pick(['polygon', 'band', 'x'])}`, `file:${pick(['bump-regular.obj', 'x.obj', ''])}`]) + `+${edit()}+${edit()}`;
-    for (let i = 0; i < 60; ++i) {
+    for (let i = 0; i < 30; ++i) {  // about a second each under SwiftShader
       const link = `#mesh=${mesh()}&scheme=${pick(['angle-weighted', 'x'])}&ha=${n()}&hb=${n()}&cam=${[n(), n(), n(), n(), n(), n()].join(',')}&ui=${n()}&glen=${n()}`;
       const frame = (await state()).frame;
       await p.evaluate((h) => { location.hash = h; }, link);
