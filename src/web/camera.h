@@ -39,16 +39,18 @@ struct OrbitCamera {
     const float perPixel = 2.0f * distance * std::tan(glm::radians(22.5f)) / viewportHeight;
     target += (-dx * right + dy * up) * perPixel;
   }
-  //! Closer by `factor` (a pinch's spread ratio), within 0.05 to 50 scene radii.
-  void dolly(float factor) { distance = std::clamp(distance / factor, sceneRadius * 0.05f, sceneRadius * 50.0f); }
+  //! d within the distances zooming reaches: 0.05 to 50 scene radii.
+  float zoomable(float d) const { return std::clamp(d, sceneRadius * 0.05f, sceneRadius * 50.0f); }
+  //! Closer by `factor` (a pinch's spread ratio), within the distances zooming reaches.
+  void dolly(float factor) { distance = zoomable(distance / factor); }
   //! A view as a link gives it (finite numbers), held to the limits orbiting and zooming keep: a
-  //! pitch short of the poles (lookAt's up vector), a distance within 0.05 to 50 scene radii, and a
+  //! pitch short of the poles (lookAt's up vector), a distance zooming reaches, and a
   //! target within 10^4 scene radii (in floats, eye − target rounds to zero, and lookAt gives NaN,
   //! once the target is 2^24 distances away).
   void set(float yaw_, float pitch_, float distance_, const glm::vec3& target_) {
     yaw = yaw_;
     pitch = std::clamp(pitch_, -kMaxPitch, kMaxPitch);
-    distance = std::clamp(distance_, sceneRadius * 0.05f, sceneRadius * 50.0f);
+    distance = zoomable(distance_);
     target = glm::clamp(target_, glm::vec3(-1e4f * sceneRadius), glm::vec3(1e4f * sceneRadius));
   }
   void zoom(float wheel) { dolly(std::exp(0.12f * wheel)); }  // wheel in notches, up positive

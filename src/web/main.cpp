@@ -1183,7 +1183,7 @@ void applyHash(const std::string& hash) {
   if (lab.heatB == kExact && !lab.exact) lab.heatB = int(ddg::Scheme::AngleWeighted);
   if (cam.empty()) return;
   // Six finite floats or none (std::stof threw on "1e99" and on text, and took "nan"): a link edited
-  // by hand keeps the mesh's own view, and says why.
+  // by hand leaves the view as it was (opened with the page, the mesh's own), and says why.
   const auto parts = split(cam, ',');
   std::vector<float> c;
   for (const std::string& text : parts) {
@@ -1193,7 +1193,7 @@ void applyHash(const std::string& hash) {
   }
   if (parts.size() != 6 || c.size() != 6) {
     lab.error += std::string(lab.error.empty() ? "" : "\n") + "the link's view 'cam=" + cam +
-                 "' is not six finite numbers (yaw, pitch, distance, target x, y, z): the mesh's own view is shown";
+                 "' is not six finite numbers (yaw, pitch, distance, target x, y, z): the view stays as it was";
     return;
   }
   lab.camera.set(c[0], c[1], c[2], glm::vec3(c[3], c[4], c[5]));

@@ -196,7 +196,7 @@ try {
     await other.close();
   });
 
-  await check('a link\'s view that is not six finite numbers shows the mesh\'s own view and says why, one out of range is held to the orbit\'s limits; a link to a mesh the app does not have says so', async () => {
+  await check('a link\'s view that is not six finite numbers leaves the view as it was and says why, one out of range is held to the orbit\'s limits; a link to a mesh the app does not have says so', async () => {
     const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
     other.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
     other.on('pageerror', (e) => consoleErrors.push(String(e)));
