@@ -976,12 +976,13 @@ TriangleEdit regionRetriangulationOf(const ddg::SurfaceMesh& mesh, Index face, i
 
 int flipEdges(std::uint64_t seed, std::size_t count) {
   std::size_t flipped = 0;
-  if (lab.mesh)
+  if (lab.mesh && count == 0) lab.error = "no edge to flip: the count is 0";  // before the soup's copy and the shuffle of every edge
+  else if (lab.mesh)
     unlessOutOfMemory("to flip the edges", [&] {
       auto e = randomFlipsOf(*lab.mesh, seed, count, flipped);
       if (e && flipped > 0) retriangulate(std::move(*e));
       // The mesh as it was: no edit for the link to carry.
-      else if (e) lab.error = count == 0 ? "no edge to flip: the count is 0" : "no edge could flip: every interior edge's other diagonal is an edge already, or there is no interior edge";
+      else if (e) lab.error = "no edge could flip: every interior edge's other diagonal is an edge already, or there is no interior edge";
     });
   return int(flipped);
 }
