@@ -25,6 +25,7 @@ if(EMSCRIPTEN)
   file(MAKE_DIRECTORY ${NL_SYSINC})
   file(CREATE_LINK /usr/include/glm ${NL_SYSINC}/glm SYMBOLIC)
   file(CREATE_LINK /usr/include/tiny_obj_loader.h ${NL_SYSINC}/tiny_obj_loader.h SYMBOLIC)
+  file(CREATE_LINK /usr/include/nlohmann ${NL_SYSINC}/nlohmann SYMBOLIC)
   target_include_directories(nl_thirdparty SYSTEM INTERFACE ${NL_SYSINC})
   # C++ exceptions carry the located input errors: on at compile and at link.
   add_compile_options(-fexceptions)
@@ -40,6 +41,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 add_subdirectory(src/core)
+add_subdirectory(src/lab)
 add_subdirectory(src/cli)  # under Emscripten too: node runs it, e.g. to compare the WASM kernels with native
 if(EMSCRIPTEN)
   add_subdirectory(src/web)

@@ -1,5 +1,5 @@
-# The core suite runs twice: natively, and compiled to WASM under node (the web preset builds it;
-# the native ctest runs it), so every run proves the core portable.
+# The core suite, with the lab's (src/lab, the app's model), runs natively and compiled to WASM under
+# node (the web preset builds it; the native ctest runs it), so every run proves both portable.
 set(NL_CORE_TESTS
   analysis_test.cpp
   bench_test.cpp
@@ -17,6 +17,11 @@ set(NL_CORE_TESTS
   study_test.cpp
   surfaces_test.cpp
   tessellation_test.cpp
+  lab/edits_test.cpp
+  lab/exercises_test.cpp
+  lab/link_test.cpp
+  lab/mesh_id_test.cpp
+  lab/view_test.cpp
 )
 
 if(EMSCRIPTEN)
@@ -30,9 +35,10 @@ else()
   set(NL_GTEST GTest::gtest_main)
 endif()
 
-set(NL_CORE_TEST_DEFINITIONS NL_SHARED_MESHES="${NL_SHARED_MESHES}" NL_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+set(NL_CORE_TEST_DEFINITIONS NL_SHARED_MESHES="${NL_SHARED_MESHES}" NL_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus"
+                              NL_LINK_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/lab/link_corpus.jsonl" NL_README="${CMAKE_SOURCE_DIR}/README.md")
 add_executable(core_tests ${NL_CORE_TESTS})
-target_link_libraries(core_tests PRIVATE ddg_core ${NL_GTEST})
+target_link_libraries(core_tests PRIVATE ddg_lab ${NL_GTEST})
 target_compile_definitions(core_tests PRIVATE ${NL_CORE_TEST_DEFINITIONS})
 if(EMSCRIPTEN)
   # NODERAWFS: the tests read the real file system (test data, shared meshes) under node.
@@ -41,13 +47,15 @@ if(EMSCRIPTEN)
   # (GoogleTest compiled in, with -pthread as every object of the module must be).
   add_executable(core_tests_threads ${NL_CORE_TESTS} ${NL_GTEST_DIR}/src/gtest-all.cc ${NL_GTEST_DIR}/src/gtest_main.cc)
   target_include_directories(core_tests_threads SYSTEM PRIVATE ${NL_GTEST_DIR}/include ${NL_GTEST_DIR})
-  target_link_libraries(core_tests_threads PRIVATE ddg_core_threads)
+  target_link_libraries(core_tests_threads PRIVATE ddg_lab_threads)
   target_compile_definitions(core_tests_threads PRIVATE ${NL_CORE_TEST_DEFINITIONS})
   target_link_options(core_tests_threads PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sMAXIMUM_MEMORY=2GB)
 endif()
 
 if(NOT EMSCRIPTEN)
   add_test(NAME core_tests COMMAND core_tests)
+  # The core and the lab stay portable: no GL, ImGui, GLFW or Emscripten header in them.
+  add_test(NAME layering COMMAND sh -c "! grep -rnE '#include *[<\"](GL|GLES[0-9]*|GLFW|emscripten|imgui)' ${CMAKE_SOURCE_DIR}/src/core ${CMAKE_SOURCE_DIR}/src/lab")
   # Again with the choices of two-double vectors (the baseline code's) on this machine's clone.
   add_test(NAME core_tests_two_lanes COMMAND core_tests)
   set_tests_properties(core_tests_two_lanes PROPERTIES ENVIRONMENT NL_TWO_LANES=1)
@@ -68,9 +76,14 @@ if(NOT EMSCRIPTEN)
   set(NL_FUZZ_BUILD_DIR "${CMAKE_SOURCE_DIR}/build/fuzz" CACHE PATH "Where the fuzz preset builds")
   add_test(NAME obj_fuzz COMMAND sh -c "mkdir -p ${NL_FUZZ_BUILD_DIR}/work && exec ${NL_FUZZ_BUILD_DIR}/bin/obj_fuzzer -seed=1 -max_total_time=60 -max_len=4096 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=${NL_FUZZ_BUILD_DIR}/work/ ${NL_FUZZ_BUILD_DIR}/work ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 
-  add_executable(out_of_memory_tests out_of_memory_test.cpp)
-  target_link_libraries(out_of_memory_tests PRIVATE ddg_core nl_allocation_failure GTest::gtest_main)
+  add_executable(out_of_memory_tests out_of_memory_test.cpp lab/out_of_memory_test.cpp)
+  target_link_libraries(out_of_memory_tests PRIVATE ddg_lab nl_allocation_failure GTest::gtest_main)
   add_test(NAME out_of_memory_tests COMMAND out_of_memory_tests)
+
+  # The lab's model under seeded random actions, sanitized: 100,000 of them in ctest.
+  add_executable(lab_soak lab/soak.cpp)
+  target_link_libraries(lab_soak PRIVATE ddg_lab)
+  add_test(NAME lab_soak COMMAND ${NL_SANITIZE_BUILD_DIR}/bin/lab_soak --actions 100000 --seed 1)
 
   add_executable(cli_tests cli_test.cpp)
   target_link_libraries(cli_tests PRIVATE ddg_core GTest::gtest_main)

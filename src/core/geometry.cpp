@@ -265,4 +265,27 @@ std::vector<Vec3> facePolygon(const SurfaceMesh& mesh, Index f) {
   return polygon;
 }
 
+Vec3 faceCentroid(const SurfaceMesh& mesh, Index f) {
+  Vec3 sum(0.0);
+  for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) sum += mesh.position(mesh.tailVertex(h));
+  return sum / double(mesh.faceDegree(f));
+}
+
+Vec3 vertexCentroid(const SurfaceMesh& mesh) {
+  Vec3 sum(0.0);
+  for (const Vec3& x : mesh.positions()) sum += x;
+  return sum / double(std::max<Index>(mesh.nVertices(), 1));
+}
+
+Index nearestEdgeOfFace(const SurfaceMesh& mesh, Index f, const Vec3& at) {
+  double best = INFINITY;
+  Index nearest = mesh.faceStart()[f];
+  for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) {
+    const Vec3 p = mesh.position(mesh.tailVertex(h)), q = mesh.position(mesh.tipVertex(h));
+    const double t = std::clamp(glm::dot(at - p, q - p) / std::max(glm::dot(q - p, q - p), 1e-300), 0.0, 1.0);
+    if (const double d = glm::length(at - (p + t * (q - p))); d < best) best = d, nearest = h;
+  }
+  return nearest;
+}
+
 }  // namespace ddg

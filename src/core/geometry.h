@@ -127,4 +127,11 @@ MeshTotals meshTotals(const SurfaceMesh& mesh);
 //! The face's vertex positions, in order (for the span-based functions).
 std::vector<Vec3> facePolygon(const SurfaceMesh& mesh, Index f);
 
+//! The mean of the face's vertex positions.
+Vec3 faceCentroid(const SurfaceMesh& mesh, Index f);
+//! The mean of every vertex position of the mesh.
+Vec3 vertexCentroid(const SurfaceMesh& mesh);
+//! The halfedge of face f whose edge (as a segment) is nearest to the point `at`.
+Index nearestEdgeOfFace(const SurfaceMesh& mesh, Index f, const Vec3& at);
+
 }  // namespace ddg

@@ -29,18 +29,19 @@ set(NL_APP_LINK_OPTIONS
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
   -sEXPORTED_FUNCTIONS=[_main,_malloc,_free,_nl_load_obj,_nl_set_scheme,_nl_set_glyph_length,_nl_bench,_nl_load_shape,_nl_replay_edits,_nl_apply_hash,_nl_state,_nl_set_shipped,_nl_report_error,_nl_vertex_screen,_nl_vertex_position,_nl_face_vertices,_nl_face_degree,_nl_vertex_normal,_nl_move_vertex,_nl_flip_edges,_nl_retriangulate_region,_nl_scene_q_screen,_nl_fail_allocation,_nl_study,_nl_pinch]
   -sEXPORTED_RUNTIME_METHODS=[ccall,UTF8ToString,stringToUTF8,lengthBytesUTF8,HEAPU8,HEAPU32,HEAPF64])
-function(nl_app target output core allocation imgui)
-  add_executable(${target} main.cpp renderer.cpp ${NL_SHADER_HEADER})
+set(NL_WEB_SOURCES app.cpp browser.cpp frame.cpp gpu_sync.cpp input.cpp js_api.cpp main.cpp panel.cpp picking.cpp renderer.cpp state_json.cpp widgets.cpp)
+function(nl_app target output lab allocation imgui)
+  add_executable(${target} ${NL_WEB_SOURCES} ${NL_SHADER_HEADER})
   set_target_properties(${target} PROPERTIES OUTPUT_NAME ${output} RUNTIME_OUTPUT_DIRECTORY ${NL_SITE})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-  target_link_libraries(${target} PRIVATE ${core} ${allocation} ${imgui})
+  target_link_libraries(${target} PRIVATE ${lab} ${allocation} ${imgui})
   target_compile_options(${target} PRIVATE ${NL_WARNINGS} -Wno-dollar-in-identifier-extension)  # EM_ASM uses $0
   target_link_options(${target} PRIVATE ${NL_APP_LINK_OPTIONS} ${ARGN})
 endfunction()
-nl_app(normals_lab_app app ddg_core nl_allocation_failure imgui -sENVIRONMENT=web)
+nl_app(normals_lab_app app ddg_lab nl_allocation_failure imgui -sENVIRONMENT=web)
 # The pass's worker comes with ddg_core_threads; the heap's limit is given, as shared memory needs
 # one: the 2 GiB that growth reaches by default.
-nl_app(normals_lab_app_threads app-threads ddg_core_threads nl_allocation_failure_threads imgui_threads
+nl_app(normals_lab_app_threads app-threads ddg_lab_threads nl_allocation_failure_threads imgui_threads
        -sENVIRONMENT=web,worker -sMAXIMUM_MEMORY=2GB)
 
 # The page and its glue are copied beside app.js/app.wasm (the site is plain static files), and the

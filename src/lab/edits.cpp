@@ -1,0 +1,350 @@
+#include "edits.h"
+
+#include <cstdio>
+
+#include "analysis.h"
+#include "clock.h"
+#include "obj_io.h"
+#include "surfaces.h"
+#include "text.h"
+
+namespace lab {
+
+std::string knownMeshes() {
+  std::string why;
+  parseMeshId("", &why);
+  return why;
+}
+
+// What every mesh shown resets: the scene, the moves to undo, a file waited for; and, where the view
+// is not kept, the last report of how far the normals moved.
+Change Editor::shown(Change change, bool keepView) {
+  scene_ = nullptr;
+  undo_.clear();
+  awaited.reset();
+  ++meshesShown;
+  if (!keepView) moved = {};
+  return change;
+}
+
+bool Editor::open(std::string_view idText, Change& change) {
+  std::string why;
+  const auto parsed = parseMeshId(idText, &why);
+  const bool shapeOrScene = parsed && (std::holds_alternative<ProceduralBase>(parsed->id.base) || std::holds_alternative<SceneBase>(parsed->id.base));
+  if (!shapeOrScene) {
+    messages.error = "no mesh is called '" + std::string(idText) + "': " + (parsed ? knownMeshes() : why);
+    return false;
+  }
+  if (const auto* scene = std::get_if<SceneBase>(&parsed->id.base)) change.merge(openScene(*findScene(scene->id)));
+  else change.merge(openProcedural(std::get<ProceduralBase>(parsed->id.base)));
+  if (!change.shown()) return false;
+  replay(parsed->id.edits, parsed->editTexts, parsed->badEdit, change);
+  return true;
+}
+
+Change Editor::openScene(const Scene& scene) {
+  Change change = shown(doc_.show(ddg::SurfaceMesh{scene.build()}, MeshId{SceneBase{scene.id}, {}}, std::nullopt), false);
+  scene_ = &scene;
+  return change;
+}
+
+// The exact normals come along, for the heatmap. The same vertices under another tessellation keep
+// the view, and the report says how far each scheme moved.
+Change Editor::openProcedural(const ProceduralBase& base) {
+  try {
+    ddg::ShapeMesh shape = ddg::makeShape(base.shape, {base.resolution, base.tessellation, base.seed, base.quads});
+    ddg::SurfaceMesh m{shape.soup};
+    const bool sameVertices = !doc_.empty() && doc_.mesh().positions() == m.positions();
+    const Normals before = sameVertices ? doc_.normals() : Normals{};
+    Change change = shown(doc_.show(std::move(m), MeshId{base, {}}, std::move(shape.exact), sameVertices), sameVertices);
+    const std::string what = "tessellation now " + std::string(ddg::tessellationId(base.tessellation));
+    if (sameVertices && !messages.unlessOutOfMemory("to report how far the normals moved", [&] { report(before, what, nullptr); })) moved = {};
+    return change;
+  } catch (const std::bad_alloc&) {
+    messages.error = "not enough memory to make " + formatBase(base);
+  } catch (const std::exception& e) {
+    messages.error = e.what();
+  }
+  return {};
+}
+
+bool Editor::loadObj(std::string_view bytes, const std::string& name, bool shipped, const std::function<void()>& release, Change& change) {
+  try {
+    ddg::ObjReadReport read;
+    const double t0 = nowMs();
+    ddg::SurfaceMesh m = ddg::readObjFromBuffer(bytes, name, &read);
+    parseMs = nowMs() - t0;
+    // A shipped mesh is named in links by its name, a file opened from disk by its fingerprint too.
+    MeshId id{shipped ? MeshBase{ShippedBase{name}} : MeshBase{openedFileOf(bytes, name)}, {}};
+    if (release) release();  // the bytes go before the set-up, whose arrays can then reuse their memory
+    const std::optional<AwaitedFile> waited = awaited;
+    change.merge(shown(doc_.show(std::move(m), std::move(id), std::nullopt), false));
+    messages.error.clear(), messages.warning.clear();
+    for (const auto& w : read.warnings) messages.warning += "warning: " + w + "\n";
+    if (!waited || shipped) return true;
+    const auto& file = std::get<OpenedFileBase>(doc_.id().base);
+    const bool same = waited->file.fingerprint.empty() ? waited->file.name == name : file.fingerprint == waited->file.fingerprint;
+    if (same) messages.unlessOutOfMemory("to replay the link's edits", [&] { replay(waited->edits, waited->editTexts, waited->badEdit, change); });
+    else if (waited->editCount > 0)
+      messages.warning += name + " is not the file the link was made with (" + waited->file.name + (waited->file.name == name ? ", other contents" : "") +
+                          "): its " + std::to_string(waited->editCount) + " edits were not replayed\n";
+    return true;
+  } catch (const ddg::InputError& e) {
+    messages.error = e.what();
+  } catch (const std::bad_alloc&) {
+    messages.error = name + ": not enough memory to load this mesh";
+  } catch (const std::exception& e) {
+    messages.error = name + ": " + e.what();
+  }
+  return false;
+}
+
+bool Editor::await(std::string_view linkText) {
+  const auto parsed = parseMeshId(linkText);
+  if (!parsed) {
+    messages.error = "the link's mesh '" + std::string(linkText) + "' names no file";
+    return false;
+  }
+  AwaitedFile file{std::string(linkText), std::get<OpenedFileBase>(parsed->id.base), parsed->id.edits, parsed->editTexts, parsed->badEdit, 0};
+  file.editCount = split(linkText, '+').size() - 1;
+  awaited = std::move(file);
+  return true;
+}
+
+std::optional<Editor::TriangleEdit> Editor::randomFlipsOf(const ddg::SurfaceMesh& mesh, std::uint64_t seed, std::size_t count, std::size_t& flipped) {
+  if (!mesh.isTriangleMesh()) {
+    messages.error = "edge flips need a triangle mesh";
+    return std::nullopt;
+  }
+  ddg::PolygonSoup soup = mesh.soup();
+  flipped = ddg::flipRandomEdges(soup, seed, count, &mesh);
+  return TriangleEdit{std::move(soup), counted(flipped, "edge") + " flipped", RandomFlipsEdit{seed, count}};
+}
+
+std::optional<Editor::TriangleEdit> Editor::edgeFlipOf(const ddg::SurfaceMesh& mesh, std::uint64_t a, std::uint64_t b) {
+  const std::string edge = std::to_string(a + 1) + "-" + std::to_string(b + 1);
+  ddg::PolygonSoup soup = mesh.soup();
+  if (a >= mesh.nVertices() || b >= mesh.nVertices() || !ddg::flipEdge(soup, Index(a), Index(b), &mesh)) {
+    messages.error = "edge " + edge + " cannot flip: it is on the boundary or beside a polygon, or the other diagonal is an edge already";
+    return std::nullopt;
+  }
+  messages.error.clear();
+  return TriangleEdit{std::move(soup), "edge " + edge + " flipped", FlipEdit{a, b}};
+}
+
+// None where cutting the region's polygons would make an invalid mesh (a diagonal that is an edge
+// already, as where a triangle sits on a quad along two of its sides): refused, saying why.
+std::optional<Editor::TriangleEdit> Editor::regionOf(const ddg::SurfaceMesh& mesh, const RegionEdit& e, ddg::RegionReport& report) {
+  const std::vector<Index> region = ddg::faceRegion(mesh, Index(e.face), e.rings);
+  ddg::PolygonSoup soup = mesh.soup();
+  try {
+    report = ddg::retriangulateRegion(soup, region, e.how, e.seed, &mesh);
+  } catch (const ddg::MeshError& error) {
+    messages.error = "the edit '" + formatEdit(e) + "' is refused: it would make " + error.what();
+    return std::nullopt;
+  }
+  messages.error.clear();
+  const bool delaunay = e.how == ddg::RegionTriangulation::Delaunay;
+  return TriangleEdit{std::move(soup),
+                      std::to_string(region.size()) + " faces around face " + std::to_string(e.face + 1) + " retriangulated (" +
+                          (delaunay ? "Delaunay" : "random") + "): " + counted(report.polygonsSplit, "polygon") + " split, " +
+                          counted(report.flips, "edge") + " flipped",
+                      e};
+}
+
+// An edit of the triangles as a link holds it, where it applies to `mesh` (none: it does not).
+std::optional<Editor::TriangleEdit> Editor::triangleEditOf(const ddg::SurfaceMesh& mesh, const Edit& edit) {
+  std::size_t flipped = 0;
+  ddg::RegionReport report;
+  if (const auto* e = std::get_if<RandomFlipsEdit>(&edit)) return randomFlipsOf(mesh, e->seed, std::size_t(e->count), flipped);
+  // An edge between two triangles flips on a mesh of polygons too, as the edge tool flips it.
+  if (const auto* e = std::get_if<FlipEdit>(&edit)) return edgeFlipOf(mesh, e->a, e->b);
+  if (const auto* e = std::get_if<RegionEdit>(&edit); e && e->face < mesh.nFaces()) return regionOf(mesh, *e, report);
+  return std::nullopt;
+}
+
+// How far each scheme's normals moved from `before` to the mesh shown (same vertices, other
+// triangles). Where `changed` lists the only vertices whose normals can have moved, `before` holds
+// theirs alone, and every other vertex counts as not moved (the same bits: an angle of exactly 0).
+void Editor::report(const Normals& before, const std::string& what, const std::vector<Index>* changed) {
+  moved.text = what + ", no vertex moved; each scheme's normals moved by:\n";
+  const Normals after = changed ? doc_.normalsAt(*changed) : Normals{};
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+    const ddg::VertexNormals& now = doc_.normals()[s];
+    auto st = ddg::angleStatistics(ddg::anglesBetween(before[s], changed ? after[s] : now));
+    if (changed) {  // the mean over every vertex defined in both: the changed ones' and the others' (defined alike)
+      const std::size_t compared = now.normal.size() - now.countUndefined() - (after[s].normal.size() - after[s].countUndefined()) + st.count;
+      st.mean = compared ? st.mean * double(st.count) / double(compared) : 0.0;
+    }
+    moved.max[s] = st.max, moved.mean[s] = st.mean;
+    char line[160];
+    std::snprintf(line, sizeof line, "%-17s mean %8.4f°  max %8.4f°\n", std::string(ddg::schemeName(ddg::kSchemes[s])).c_str(), st.mean, st.max);
+    moved.text += line;
+  }
+}
+
+// After edge flips only the changed faces' vertices: their normals recomputed, and compared.
+Change Editor::showRetriangulated(ddg::SurfaceMesh mesh, MeshId id, const std::string& what) {
+  auto triangles = ddg::changedTriangles(doc_.mesh(), mesh);
+  const Normals before = triangles ? doc_.normalsAt(triangles->vertices) : doc_.normals();
+  const bool local = triangles.has_value();
+  Change change = shown(doc_.showEdited(std::move(mesh), std::move(id), std::move(triangles)), true);
+  const std::vector<Index>* only = local ? &change.vertices : nullptr;
+  if (!messages.unlessOutOfMemory("to report how far the normals moved", [&] { report(before, what, only); })) moved = {};
+  return change;
+}
+
+// The edited triangles' mesh, built from `like`'s pairing where few faces changed. None where the
+// edit would make an invalid mesh (a region's polygon cut along a diagonal that is an edge already):
+// refused, saying why.
+std::optional<ddg::SurfaceMesh> Editor::built(TriangleEdit& e, const ddg::SurfaceMesh& like) {
+  try {
+    return ddg::SurfaceMesh(std::move(e.soup), like);
+  } catch (const ddg::MeshError& error) {
+    messages.error = "the edit '" + formatEdit(e.edit) + "' is refused: it would make " + error.what();
+    return std::nullopt;
+  }
+}
+
+Change Editor::retriangulate(TriangleEdit e) {
+  auto mesh = built(e, doc_.mesh());
+  if (!mesh) return {};
+  MeshId id = doc_.id();
+  id.edits.push_back(e.edit);
+  return showRetriangulated(std::move(*mesh), std::move(id), e.what);
+}
+
+Change Editor::flipRandomEdges(std::uint64_t seed, std::size_t count, std::size_t& flipped) {
+  flipped = 0;
+  Change change;
+  if (doc_.empty()) return change;
+  if (count == 0) {  // said before the soup's copy and the shuffle of every edge
+    messages.error = "no edge to flip: the count is 0";
+    return change;
+  }
+  messages.unlessOutOfMemory("to flip the edges", [&] {
+    auto e = randomFlipsOf(doc_.mesh(), seed, count, flipped);
+    if (e && flipped > 0) change = retriangulate(std::move(*e));
+    else if (e) messages.error = "no edge could flip: every interior edge's other diagonal is an edge already, or there is no interior edge";
+  });
+  return change;
+}
+
+Change Editor::flipEdge(Index a, Index b) {
+  auto e = edgeFlipOf(doc_.mesh(), a, b);
+  return e ? retriangulate(std::move(*e)) : Change{};
+}
+
+Change Editor::retriangulateRegion(Index face, int rings, ddg::RegionTriangulation how, std::uint64_t seed, ddg::RegionReport& report) {
+  auto e = regionOf(doc_.mesh(), RegionEdit{face, rings, how, seed}, report);
+  return e ? retriangulate(std::move(*e)) : Change{};
+}
+
+// A run of edits of the triangles is made on a mesh of its own and shown once, at its end: showing
+// a mesh (its hierarchy, normals, buffers) was most of an edit's time on large meshes.
+bool Editor::replay(const std::vector<Edit>& edits, const std::vector<std::string>& texts, const std::optional<std::string>& badEdit, Change& change) {
+  std::optional<ddg::SurfaceMesh> edited;  // the run's triangles so far, not shown yet
+  MeshId editedId;
+  std::string what;
+  int run = 0;
+  auto show = [&] {  // false out of memory: the mesh shown stays as it was before the run
+    const bool ok = !edited || messages.unlessOutOfMemory("to show the link's edits", [&] {
+      change.merge(showRetriangulated(std::move(*edited), editedId, run == 1 ? what : std::to_string(run) + " edits of the link replayed"));
+    });
+    edited.reset(), run = 0;
+    return ok;
+  };
+  auto stop = [&](const std::string& text) {
+    show();
+    if (messages.error.empty()) messages.error = "the link's edit '" + text + "' does not apply to this mesh";
+    return false;
+  };
+  for (std::size_t i = 0; i < edits.size(); ++i) {
+    const Edit& edit = edits[i];
+    const ddg::SurfaceMesh& mesh = edited ? *edited : doc_.mesh();
+    bool applied = false;
+    if (const auto* m = std::get_if<MoveEdit>(&edit)) {
+      if (m->vertex < mesh.nVertices()) {
+        if (!show()) return false;
+        const std::size_t recorded = doc_.id().edits.size();
+        change.merge(move(Index(m->vertex), m->position));
+        applied = doc_.id().edits.size() > recorded;  // a move records itself where the vertex moved
+      }
+    } else {
+      messages.unlessOutOfMemory("to replay the link's edits", [&] {
+        auto e = triangleEditOf(mesh, edit);
+        auto next = e ? built(*e, mesh) : std::nullopt;
+        if (!next) return;
+        if (!edited) editedId = doc_.id();
+        editedId.edits.push_back(e->edit), what = std::move(e->what);
+        edited = std::move(*next), ++run, applied = true;
+      });
+    }
+    if (!applied) return stop(i < texts.size() ? texts[i] : formatEdit(edit));
+  }
+  if (badEdit) return stop(*badEdit);
+  return show();
+}
+
+// A move's room in the undo list and in the id is made before the vertex moves: once it has moved,
+// recording it allocates nothing, and the id always reopens to the mesh.
+bool Editor::beginDrag(Index v) {
+  return messages.unlessOutOfMemory("to drag the vertex", [&] {
+    doc_.id().edits.reserve(doc_.id().edits.size() + 1);
+    undo_.emplace_back(v, doc_.mesh().position(v));
+  });
+}
+
+Change Editor::moveTo(Index v, const Vec3& p) {
+  try {
+    return doc_.moveVertex(v, p);
+  } catch (const ddg::MeshError& e) {
+    messages.error = e.what();
+  } catch (const std::bad_alloc&) {
+    messages.error = "not enough memory to move the vertex";
+  }
+  return {};
+}
+
+Change Editor::dragTo(Index v, const Vec3& p) { return moveTo(v, p); }
+
+void Editor::endDrag() { recordLastMove(); }
+
+// The last entry of the undo list has moved to where its vertex is now: the id records it, or the
+// entry goes where the vertex did not move.
+void Editor::recordLastMove() {
+  if (undo_.empty()) return;
+  const auto [v, was] = undo_.back();
+  if (doc_.mesh().position(v) == was) return undo_.pop_back();
+  doc_.id().edits.push_back(MoveEdit{v, doc_.mesh().position(v)});  // into the room beginDrag made
+}
+
+Change Editor::move(Index v, const Vec3& p) {
+  if (!messages.unlessOutOfMemory("to move the vertex", [&] {
+        doc_.id().edits.reserve(doc_.id().edits.size() + 1);
+        undo_.emplace_back(v, doc_.mesh().position(v));
+      }))
+    return {};
+  Change change = moveTo(v, p);
+  if (!change.any()) {
+    undo_.pop_back();
+    return change;
+  }
+  recordLastMove();
+  return change;
+}
+
+bool Editor::undoMove(Change& change) {
+  if (undo_.empty()) return false;
+  const auto [v, p] = undo_.back();
+  Change step = moveTo(v, p);
+  if (!step.any()) return false;
+  undo_.pop_back();
+  change.merge(std::move(step));
+  auto& edits = doc_.id().edits;
+  if (!edits.empty())
+    if (const auto* last = std::get_if<MoveEdit>(&edits.back()); last && last->vertex == v) edits.pop_back();
+  return true;
+}
+
+}  // namespace lab

@@ -1,0 +1,106 @@
+#pragma once
+//! The lab's model: the document shown and what is done to it (shapes and scenes opened, files
+//! loaded, edge flips, regions retriangulated, vertices moved and moves undone, a link's edits
+//! replayed), with the messages the panel shows. Each call returns what changed.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "document.h"
+#include "exercises.h"
+#include "mesh_id.h"
+#include "messages.h"
+
+namespace lab {
+
+//! How far each scheme's normals moved at the last retriangulation (no vertex moving).
+struct MovedReport {
+  std::string text;  //!< empty: none on this mesh
+  std::array<double, ddg::kSchemeCount> max{}, mean{};
+};
+
+//! A link's file opened from disk, waited for until the user opens it.
+struct AwaitedFile {
+  std::string linkText;  //!< the link's mesh field, kept in the address bar meanwhile
+  OpenedFileBase file;
+  std::vector<Edit> edits;
+  std::vector<std::string> editTexts;
+  std::optional<std::string> badEdit;
+  std::size_t editCount = 0;  //!< the link's edits, the one that is none among them
+};
+
+class Editor {
+public:
+  explicit Editor(unsigned threads = 1) : doc_(threads) {}
+  Document& document() { return doc_; }
+  const Document& document() const { return doc_; }
+
+  Messages messages;
+  MovedReport moved;
+  std::optional<AwaitedFile> awaited;
+  double parseMs = 0.0;  //!< the last OBJ parse
+  int meshesShown = 0;   //!< how many times a mesh was shown (a link's run of edits shows it once)
+  const Scene* scene() const { return scene_; }
+
+  //! A mesh id's text (a procedural shape or a scene, then edits): shown, then its edits replayed.
+  //! False where it names no such mesh or the shape cannot be made (said in the panel).
+  bool open(std::string_view idText, Change& change);
+  Change openProcedural(const ProceduralBase& base);
+  Change openScene(const Scene& scene);
+  //! OBJ bytes: parsed, `release` called (the bytes may go), shown; a link's awaited file gets its
+  //! edits replayed. False, with the located error in messages.error, where it does not load.
+  bool loadObj(std::string_view bytes, const std::string& name, bool shipped, const std::function<void()>& release, Change& change);
+  //! A link's file opened from disk: waited for (the mesh shown stays). False where it names no file.
+  bool await(std::string_view linkText);
+
+  //! `count` random edges flipped (seeded); how many flipped into `flipped`.
+  Change flipRandomEdges(std::uint64_t seed, std::size_t count, std::size_t& flipped);
+  //! The edge of vertices a and b (0-based) flipped.
+  Change flipEdge(Index a, Index b);
+  //! The faces within `rings` rings of `face` retriangulated.
+  Change retriangulateRegion(Index face, int rings, ddg::RegionTriangulation how, std::uint64_t seed, ddg::RegionReport& report);
+  //! A link's edits on the mesh shown; stops at the first that does not apply (said, as the link
+  //! spells it: `texts`, or where none is given, as links write it). False then.
+  bool replay(const std::vector<Edit>& edits, const std::vector<std::string>& texts, const std::optional<std::string>& badEdit, Change& change);
+
+  //! A drag: its start (the undo entry), its steps (not in the id), its end (recorded in the id).
+  bool beginDrag(Index v);
+  Change dragTo(Index v, const Vec3& p);
+  void endDrag();
+  //! One recorded, undoable move.
+  Change move(Index v, const Vec3& p);
+  //! The last move taken back; false where there is none or it could not be.
+  bool undoMove(Change& change);
+  bool canUndo() const { return !undo_.empty(); }
+
+private:
+  struct TriangleEdit {
+    ddg::PolygonSoup soup;
+    std::string what;
+    Edit edit;
+  };
+  std::optional<TriangleEdit> randomFlipsOf(const ddg::SurfaceMesh& mesh, std::uint64_t seed, std::size_t count, std::size_t& flipped);
+  std::optional<TriangleEdit> edgeFlipOf(const ddg::SurfaceMesh& mesh, std::uint64_t a, std::uint64_t b);
+  std::optional<TriangleEdit> regionOf(const ddg::SurfaceMesh& mesh, const RegionEdit& edit, ddg::RegionReport& report);
+  std::optional<TriangleEdit> triangleEditOf(const ddg::SurfaceMesh& mesh, const Edit& edit);
+  std::optional<ddg::SurfaceMesh> built(TriangleEdit& e, const ddg::SurfaceMesh& like);
+  Change shown(Change change, bool keepView);
+  Change showRetriangulated(ddg::SurfaceMesh mesh, MeshId id, const std::string& what);
+  Change retriangulate(TriangleEdit e);
+  void report(const Normals& before, const std::string& what, const std::vector<Index>* changed);
+  Change moveTo(Index v, const Vec3& p);
+  void recordLastMove();
+
+  Document doc_;
+  const Scene* scene_ = nullptr;
+  std::vector<std::pair<Index, Vec3>> undo_;  // (vertex, where it was before the move)
+};
+
+//! The meshes there are, as the panel names them where a link names none of them.
+std::string knownMeshes();
+
+}  // namespace lab

@@ -1,0 +1,66 @@
+#pragma once
+//! The homework's exercises as scenes: a mesh, a paragraph, and what the canvas draws over it (plain
+//! segments in mesh coordinates), with the numbers the panel shows.
+
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "geometry.h"
+#include "mesh.h"
+#include "palette.h"
+
+namespace lab {
+
+using ddg::Index;
+using ddg::Vec3;
+
+enum class SceneKind { SignedAreas, VectorAreaPatch, VectorAreaBand, TriangleGradient, CotanOneRing };
+
+struct Scene {
+  SceneKind kind;
+  const char* id;     //!< in links: scene:ID
+  const char* title;
+  const char* text;
+  ddg::PolygonSoup (*build)();
+  bool dragTool;      //!< opened with the drag tool on
+};
+extern const Scene kScenes[5];
+//! The scene with this id; none where there is no such scene.
+const Scene* findScene(std::string_view id);
+
+struct Segment {
+  Vec3 from, to;
+  Rgb colour;
+};
+
+//! Exercise 2.1's two numbers: the signed areas of the triangles (q, p_i, p_i+1) summed, and the area.
+struct SignedAreas {
+  double sum, area;
+};
+//! Of the polygon scene's one face (in the plane z = 0), from q.
+SignedAreas signedAreas(const ddg::SurfaceMesh& polygon, const Vec3& q);
+
+//! The gradients at a dragged vertex, by their formulas and by finite differences (steps of 10⁻⁶
+//! mean edges).
+struct DragGradients {
+  Vec3 area{0.0}, areaFD{0.0}, volume{0.0}, volumeFD{0.0};
+};
+DragGradients dragGradients(const ddg::SurfaceMesh& mesh, Index v, double meanEdge);
+//! Their arrows: the area gradient and each face's own ½ u⊥ (one scale, so they add up on screen),
+//! the volume gradient, and the area-weighted normal where it is defined.
+std::vector<Segment> dragArrows(const ddg::SurfaceMesh& mesh, Index v, const DragGradients& g, double meanEdge,
+                                const std::optional<Vec3>& areaWeighted);
+
+//! What a scene draws: the signed triangles from q (2.1), the vector area from the centroid (2.2).
+std::vector<Segment> sceneOverlay(const Scene& scene, const ddg::SurfaceMesh& mesh, const Vec3& q, const ddg::MeshTotals& totals);
+
+//! Exercise 2.4's weights cot α + cot β on the edges at v, with their midpoints.
+struct EdgeWeight {
+  Vec3 midpoint;
+  double weight;
+};
+std::vector<EdgeWeight> cotanWeightsAround(const ddg::SurfaceMesh& mesh, Index v);
+
+}  // namespace lab

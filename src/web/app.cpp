@@ -1,0 +1,87 @@
+#include "app.h"
+
+#include <algorithm>
+#include <iterator>
+
+#include "browser.h"
+#include "surfaces.h"
+
+const char* toolId(Tool t) {
+  switch (t) {
+    case Tool::Drag: return "drag";
+    case Tool::Edge: return "edge";
+    case Tool::Region: return "region";
+    case Tool::Orbit: break;
+  }
+  return "orbit";
+}
+
+lab::ProceduralBase ShapeControls::base() const {
+  const std::string_view name = ddg::kShapeIds[std::size_t(kind)];
+  const auto tessellations = ddg::tessellationsOf(name);
+  lab::ProceduralBase b;
+  b.shape = std::string(name);
+  b.resolution = resolution > 0 ? resolution : ddg::defaultResolution(name);
+  b.tessellation = tessellations[std::size_t(std::clamp(tessellation, 0, int(tessellations.size()) - 1))];
+  b.seed = std::uint64_t(std::max(0, seed));
+  b.quads = quads;
+  return b;
+}
+
+void ShapeControls::show(const lab::ProceduralBase& b) {
+  const auto names = std::find(std::begin(ddg::kShapeIds), std::end(ddg::kShapeIds), b.shape);
+  const auto tessellations = ddg::tessellationsOf(b.shape);
+  kind = int(names == std::end(ddg::kShapeIds) ? 0 : names - std::begin(ddg::kShapeIds));
+  tessellation = int(std::find(tessellations.begin(), tessellations.end(), b.tessellation) - tessellations.begin());
+  resolution = b.resolution, seed = int(std::min<std::uint64_t>(b.seed, 1u << 30)), quads = b.quads;
+}
+
+App::App(unsigned threads, bool fine) : editor(threads), gpu(renderer), passThreads(threads), fineClock(fine) {
+  editor.document().onStage([this](const ddg::SurfaceMesh& next, const ddg::Vec3& origin, const ddg::TriangleChange* change) {
+    gpu.stage(doc(), next, origin, change);
+  });
+}
+
+void App::apply(const lab::Change& change) {
+  view.follow(change, doc());
+  if (change.shown()) hoverVertex = drag.vertex = -1, drag.dragging = false;
+  // The panel's shape controls show a shape shown (a link or the console may have chosen it), so
+  // that Generate starts from it; out of memory they keep what they showed (the mesh is whole).
+  if (const auto* procedural = std::get_if<lab::ProceduralBase>(&doc().id().base); procedural && change.mesh) try {
+      shape.show(*procedural);
+    } catch (const std::bad_alloc&) {
+    }
+  gpu.apply(doc(), change, view);
+  if (change.triangles) gpu.statisticsDirty = true;
+  // A move's statistics over the whole mesh: live up to kLiveStatistics vertices (a few
+  // milliseconds), once the drag ends on larger meshes (and a frame later when memory runs short).
+  constexpr ddg::Index kLiveStatistics = 200000;
+  if (!change.shown() && !change.moved.empty() && doc().mesh().nVertices() <= kLiveStatistics &&
+      !messages().unlessOutOfMemory("for the statistics", [&] { view.heat.update(doc()); }))
+    gpu.statisticsDirty = true;
+}
+
+void App::selectScheme(ddg::Scheme s) {
+  view.scheme = s;
+  gpu.attributesDirty = gpu.glyphsDirty = true;
+}
+
+bool App::openMeshId(const std::string& id) {
+  lab::Change change;
+  const bool opened = editor.open(id, change);
+  apply(change);
+  return opened;
+}
+
+bool App::runStudy() {
+  const lab::ProceduralBase b = shape.base();
+  return studyJustRun = messages().unlessOutOfMemory("for the convergence study", [&] { study = ddg::convergenceStudy(b.shape, b.tessellation, 5, b.seed); });
+}
+
+void App::applyLink(const std::string& hash) {
+  const lab::LinkOutcome opened = lab::openLink(hash, editor, view);
+  apply(opened.change);
+  if (opened.attributes) gpu.attributesDirty = true;
+  if (opened.glyphs) gpu.glyphsDirty = true;
+  if (opened.fetch) browser::loadShipped(opened.fetch->first, opened.fetch->second);
+}

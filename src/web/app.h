@@ -1,0 +1,101 @@
+#pragma once
+//! The app: one object holding the model (lab::Editor), the view of it and the drawing, and the
+//! frame that runs input → panel → GPU sync → draw → link.
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "edits.h"
+#include "gpu_sync.h"
+#include "link.h"
+#include "renderer.h"
+#include "study.h"
+#include "view.h"
+
+struct GLFWwindow;
+
+//! What the mouse and fingers do on the mesh.
+enum class Tool { Orbit, Drag, Edge, Region };
+const char* toolId(Tool t);
+
+//! The panel's shape controls (the catalogue of surfaces.h): what Generate makes.
+struct ShapeControls {
+  int kind = 1, resolution = 3, tessellation = 0, seed = 1;
+  bool quads = false;
+  lab::ProceduralBase base() const;
+  void show(const lab::ProceduralBase& base);  //!< the controls set to a shape shown
+};
+
+//! Clicks and keys as the GLFW callbacks saw them, for the next frame (a tap within one slow frame
+//! still counts, and so do two clicks as a double-click).
+struct PointerQueue {
+  std::vector<std::pair<int, int>> keyPresses;  //!< (key, mods)
+  bool doubleClicked = false;
+  double lastClickTime = -1e9, lastClickX = 0, lastClickY = 0;
+  double lastMouseX = -1, lastMouseY = -1;
+};
+
+//! The drag demo (Exercises 2.3–2.6 live) and Exercise 2.1's point q.
+struct DragState {
+  bool dragging = false, alongNormal = false;
+  int vertex = -1;
+  lab::DragGradients gradients;
+  bool draggingQ = false;
+  float q[2] = {0.3f, 0.4f};
+  ddg::Vec3 qPoint() const { return ddg::Vec3(q[0], q[1], 0.0); }
+};
+
+//! What the JS API hands back through pointers: kept here, not in statics.
+struct ApiBuffers {
+  std::string text;
+  double numbers[4] = {0, 0, 0, 0};
+};
+
+struct App {
+  explicit App(unsigned threads, bool fineClock);
+
+  GLFWwindow* window = nullptr;
+  lab::Editor editor;
+  Renderer renderer;
+  GpuSync gpu;
+  lab::View view;
+  Tool tool = Tool::Orbit;
+  ShapeControls shape;
+  DragState drag;
+  PointerQueue pointer;
+  ApiBuffers api;
+  const unsigned passThreads;
+  const bool fineClock;
+
+  std::vector<std::string> shipped;  //!< file names under meshes/, handed over by the page
+  int shippedChoice = 0;
+  std::optional<ddg::Study> study;   //!< the last convergence study the panel ran
+  bool studyJustRun = false;         //!< the panel then opens its section and scrolls to it
+  int regionRings = 2, regionMode = 0, flipSeed = 1;
+  int hoverVertex = -1;
+  float hoverWidth = 0.0f;  //!< the vertex's table, in canvas pixels (0: none shown)
+
+  int width = 0, height = 0;
+  float pixelRatio = 1.0f;
+  float panelRight = 0.0f;  //!< where the panel ends, in canvas pixels: the 3-D view starts there
+  float panelLaidOutFor = 0.0f, atlasScale = 0.0f;
+  bool firstPanelFrame = true, readyReported = false;
+  long frame = 0;
+  std::string lastHash;
+
+  const lab::Document& doc() const { return editor.document(); }
+  lab::Messages& messages() { return editor.messages; }
+  float uiPixels() const { return view.uiScale * pixelRatio; }  //!< canvas pixels per CSS pixel of the UI
+
+  //! After the model changed: the view, the drawing and the heatmap follow.
+  void apply(const lab::Change& change);
+  void selectScheme(ddg::Scheme s);
+  //! The link's state applied (a link opened or pasted).
+  void applyLink(const std::string& hash);
+  //! Procedural shapes and scenes by id (then edits), as links and the console name them.
+  bool openMeshId(const std::string& id);
+  bool runStudy();
+  void runFrame();
+};

@@ -1,0 +1,30 @@
+#pragma once
+//! The page around the app: every call into JavaScript and Emscripten's browser API.
+
+#include <string>
+
+namespace browser {
+
+//! The threads the whole-mesh pass takes: with pthreads (app-threads.js, a cross-origin isolated
+//! page) the workers started with the module and the page's thread, as the cores allow; else one.
+unsigned passThreads();
+//! Whether the page's clock resolves microseconds (cross-origin isolated); else tenths of a ms.
+bool fineClock();
+double nowMs();
+
+std::string locationHash();
+void replaceHash(const std::string& hash);  //!< without a history entry or a hashchange event
+void copyLinkToClipboard();
+void openFilePicker();
+//! Fetches meshes/NAME into the app; then replays `edits` ("+…", may be empty) on it.
+void loadShipped(const std::string& name, const std::string& edits);
+void reportReady();  //!< resolves normalsLab.ready, once the first frame is drawn
+
+struct CanvasSize {
+  int width, height;  //!< device pixels
+  float pixelRatio;
+};
+//! The canvas's CSS size in device pixels; the drawing buffer set to it where it changed.
+CanvasSize fitCanvas(const CanvasSize& last);
+
+}  // namespace browser

@@ -1,0 +1,109 @@
+// One frame of the app: input, the panel, what the GPU lacks, the drawing, and the link.
+
+#include <GLES3/gl3.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "app.h"
+#include "browser.h"
+#include "imgui.h"
+#include "imgui_impl_glfw.h"
+#include "imgui_impl_opengl3.h"
+#include "imgui_internal.h"  // ErrorCheckEndFrameRecover: a frame cut short by std::bad_alloc
+#include "input.h"
+#include "panel.h"
+#include "picking.h"
+#include "widgets.h"
+
+namespace {
+
+// The UI drawn at `scale` canvas pixels per CSS pixel: the font rasterised at that size and the
+// style's sizes scaled with it. The atlas is rebuilt only when the scale passes an eighth;
+// FontGlobalScale covers the rest. Between ImGui_ImplOpenGL3_NewFrame and ImGui::NewFrame.
+void applyUiScale(App& app, float scale) {
+  const float steps = std::max(1.0f, std::round(scale * 8.0f)) / 8.0f;
+  ImGuiIO& io = ImGui::GetIO();
+  if (steps != app.atlasScale) {
+    app.atlasScale = steps;
+    io.Fonts->Clear();
+    ImFontConfig font;
+    font.SizePixels = 13.0f * steps;  // ProggyClean's own size, 13 pixels, times the scale
+    io.Fonts->AddFontDefault(&font);
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+    ImGuiStyle style;
+    ImGui::StyleColorsDark(&style);
+    style.ScaleAllSizes(steps);
+    ImGui::GetStyle() = style;
+  }
+  io.FontGlobalScale = scale / app.atlasScale;
+}
+
+// The dragged vertex's gradients and their arrows, with the scene's own overlay.
+void updateOverlay(App& app) {
+  const lab::Document& doc = app.doc();
+  std::vector<lab::Segment> segments;
+  if (app.drag.vertex >= 0) {
+    const ddg::Index v = ddg::Index(app.drag.vertex);
+    app.drag.gradients = lab::dragGradients(doc.mesh(), v, doc.meanEdge());
+    segments = lab::dragArrows(doc.mesh(), v, app.drag.gradients, doc.meanEdge(), doc.normals(ddg::Scheme::AreaWeighted).at(v));
+  }
+  if (const lab::Scene* scene = app.editor.scene()) {
+    const auto more = lab::sceneOverlay(*scene, doc.mesh(), app.drag.qPoint(), doc.totals());
+    segments.insert(segments.end(), more.begin(), more.end());
+  }
+  app.gpu.setOverlay(segments, doc.origin());
+}
+
+void draw(App& app) {
+  ImGui::Render();
+  glViewport(0, 0, app.width, app.height);
+  glClearColor(0.96f, 0.96f, 0.97f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  DrawSettings s;
+  s.flat = app.view.flat, s.wireframe = app.view.wireframe, s.heatmap = app.view.heatmap, s.glyphs = app.view.glyphs;
+  s.glyphLength = float(app.view.glyphLength * app.doc().meanEdge());
+  s.heatRange = glm::vec2(0.0f, app.view.heat.max);
+  const Viewport vp = viewportOf(app.width, app.height, app.panelRight);
+  glViewport(GLint(vp.x0), 0, GLsizei(vp.width), GLsizei(vp.height));
+  app.renderer.draw(app.view.camera.view(), app.view.camera.projection(vp.aspect()), s);
+  glViewport(0, 0, app.width, app.height);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+}  // namespace
+
+void App::runFrame() {
+  glfwPollEvents();
+  const browser::CanvasSize canvas = browser::fitCanvas({width, height, pixelRatio});
+  width = canvas.width, height = canvas.height, pixelRatio = canvas.pixelRatio;
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::GetIO().DisplaySize = ImVec2(float(width), float(height));  // canvas pixels, as GLFW reports the mouse
+  ImGui::GetIO().DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+  applyUiScale(*this, uiPixels());
+  ImGui::NewFrame();
+  // Out of memory in a frame, what it edits is whole (edits are all-or-nothing); what it draws is
+  // cut short: the panel's open windows closed, the arrows and the link as on the last frame.
+  try {
+    handleInput(*this);
+    drawPanel(*this);
+    hoverTooltip(*this);
+    gpu.sync(doc(), view, messages());
+    if (!gpu.syncGlyphs(doc(), view, messages())) view.glyphs = false;  // built when shown
+    updateOverlay(*this);
+    cotanLabels(*this);
+  } catch (const std::bad_alloc&) {
+    ImGui::ErrorCheckEndFrameRecover(nullptr);
+    messages().error = "not enough memory to draw everything";
+  }
+  draw(*this);
+  ++frame;
+  messages().unlessOutOfMemory("to update the link", [&] {
+    std::string hash = lab::formatLink(lab::linkOf(editor, view));
+    if (hash == lastHash) return;
+    browser::replaceHash(hash);
+    lastHash = std::move(hash);
+  });
+  if (!readyReported) readyReported = true, browser::reportReady();
+}

@@ -1,0 +1,10 @@
+#pragma once
+//! Keys, mouse and touch (as ImGui and the GLFW callbacks hand them over) into camera moves and the
+//! tools' actions on the model.
+
+struct App;
+
+//! One frame's input, where the panel does not take it.
+void handleInput(App& app);
+//! The last move taken back (Ctrl+Z, the panel's undo); false where there was none.
+bool undoMove(App& app);

@@ -1,0 +1,307 @@
+#include "panel.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cstdio>
+#include <iterator>
+
+#include "app.h"
+#include "browser.h"
+#include "imgui_internal.h"  // the panel's window: collapsed, scrolled, its title bar
+#include "input.h"
+#include "prose.h"
+#include "surfaces.h"
+#include "widgets.h"
+
+using lab::counted;
+
+namespace {
+
+// A duration read once on the page's clock: on a coarse clock, below one tick "< 0.1 ms"; on a fine
+// one, below a millisecond to a microsecond.
+std::string onceText(const App& app, double ms) {
+  char text[32];
+  if (app.fineClock && ms < 1.0) std::snprintf(text, sizeof text, "%.3f ms", ms);
+  else if (ms < 0.1) return "< 0.1 ms";
+  else std::snprintf(text, sizeof text, "%.1f ms", ms);
+  return text;
+}
+
+// What the last operations cost: a lecturer shows that a flip costs its few vertices, not the mesh.
+void performanceLine(const App& app) {
+  const lab::Timings& t = app.doc().timings();
+  const std::string edit = t.editMs < 0.0 ? "" : "the last edit recomputed " + counted(t.editVertices, "vertex", "vertices") + ": " + onceText(app, t.editMs) + "; ";
+  const std::string move = t.moveMs < 0.0 ? "no vertex moved yet" : "a vertex move " + onceText(app, t.moveMs) + " (normals " + onceText(app, t.localUpdateMs) + ")";
+  const std::string threads = t.recomputeThreads > 1 ? " on " + std::to_string(t.recomputeThreads) + " threads" : "";
+  ImGui::TextDisabled("six schemes: %.*f ms per recompute%s; %s%s; glyphs %s", t.recomputeMs < 1.0 ? 3 : 1, t.recomputeMs, threads.c_str(), edit.c_str(),
+                      move.c_str(), onceText(app, app.gpu.glyphMs).c_str());
+}
+
+void messageLines(App& app) {
+  lab::Messages& m = app.messages();
+  if (!m.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1));
+    ImGui::TextWrapped("%s", m.error.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::SmallButton("dismiss")) m.error.clear();
+  }
+  if (!m.warning.empty()) ImGui::TextWrapped("%s", m.warning.c_str());
+  if (const auto& awaited = app.editor.awaited) {
+    const std::size_t n = awaited->editCount;
+    ImGui::TextWrapped("This link is of %s, a file opened from disk: a link names it but cannot carry it. Open it here%s.", awaited->file.name.c_str(),
+                       n == 0 ? "" : n == 1 ? " and the link's edit is replayed on it" : (" and the link's " + std::to_string(n) + " edits are replayed on it").c_str());
+    if (ImGui::SmallButton("Open it...")) browser::openFilePicker();
+    ImGui::SameLine();
+    if (ImGui::SmallButton("dismiss##awaited")) app.editor.awaited.reset();
+  }
+}
+
+void shapeControls(App& app) {
+  ShapeControls& s = app.shape;
+  std::vector<std::string> names(std::begin(ddg::kShapeIds), std::end(ddg::kShapeIds));
+  std::vector<const char*> items;
+  for (const auto& n : names) items.push_back(n.c_str());
+  if (ImGui::Combo("shape", &s.kind, items.data(), int(items.size()))) s.tessellation = 0, s.resolution = ddg::defaultResolution(ddg::kShapeIds[std::size_t(s.kind)]);
+  const std::string_view kind = ddg::kShapeIds[std::size_t(s.kind)];
+  const auto tessellations = ddg::tessellationsOf(kind);
+  s.tessellation = std::min(s.tessellation, int(tessellations.size()) - 1);
+  if (ImGui::BeginCombo("tessellation", std::string(ddg::tessellationId(tessellations[std::size_t(s.tessellation)])).c_str())) {
+    for (std::size_t t = 0; t < tessellations.size(); ++t)
+      if (ImGui::Selectable(std::string(ddg::tessellationId(tessellations[t])).c_str(), int(t) == s.tessellation)) s.tessellation = int(t);
+    ImGui::EndCombo();
+  }
+  ImGui::SliderInt(kind == "icosphere" ? "subdivisions" : "resolution", &s.resolution, 1, kind == "icosphere" ? 7 : 256, "%d", ImGuiSliderFlags_Logarithmic);
+  ImGui::InputInt("seed", &s.seed);
+  ImGui::Checkbox("quads (regular, jitter)", &s.quads);
+  if (ImGui::Button("Generate")) app.apply(app.editor.openProcedural(s.base()));
+  ImGui::TextDisabled("%s", prose::kSameShape);
+}
+
+void meshSection(App& app) {
+  if (!ImGui::CollapsingHeader("Mesh", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  shapeControls(app);
+  if (!app.shipped.empty()) {
+    std::vector<const char*> names;
+    for (const auto& n : app.shipped) names.push_back(n.c_str());
+    // Narrow enough that its label and the Load button fit on the line at any UI scale.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float load = ImGui::CalcTextSize("Load").x + 2 * style.FramePadding.x;
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("teaching set").x - style.ItemInnerSpacing.x - style.ItemSpacing.x - load);
+    ImGui::Combo("teaching set", &app.shippedChoice, names.data(), int(names.size()));
+    ImGui::SameLine();
+    if (ImGui::Button("Load")) browser::loadShipped(app.shipped[std::size_t(app.shippedChoice)], "");
+  }
+  if (ImGui::Button("Open OBJ...")) browser::openFilePicker();
+  ImGui::SameLine();
+  ImGui::TextDisabled("or drop an .obj file onto the page");
+}
+
+void schemeList(App& app, float k) {
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+    // The swatch is the glyph legend: each scheme's glyphs are drawn in its colour.
+    ImGui::ColorButton(("##swatch" + std::to_string(s)).c_str(), schemeColor(s), ImGuiColorEditFlags_NoTooltip, ImVec2(ImGui::GetFrameHeight(), ImGui::GetFrameHeight()));
+    ImGui::SameLine();
+    ImGui::PushStyleColor(ImGuiCol_CheckMark, schemeColor(s));
+    const std::string label = std::to_string(s + 1) + "  " + schemeName(s);
+    if (ImGui::RadioButton(label.c_str(), app.view.scheme == ddg::kSchemes[s])) app.selectScheme(ddg::kSchemes[s]);
+    ImGui::PopStyleColor();
+    ImGui::SameLine(270 * k);
+    const std::size_t undefined = app.doc().normals()[s].countUndefined();
+    if (undefined) ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%zu undefined", undefined);
+    else ImGui::TextDisabled("all defined");
+  }
+}
+
+void normalsSection(App& app, float k) {
+  if (!ImGui::CollapsingHeader("Normals", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  schemeList(app, k);
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  const std::size_t shown = std::size_t(app.view.scheme);
+  ImGui::TextWrapped("%s: %s", schemeName(shown).c_str(), prose::kSchemeNotes[shown]);
+  ImGui::PopStyleColor();
+  ImGui::Checkbox("wireframe (W)", &app.view.wireframe);
+  ImGui::SameLine();
+  ImGui::Checkbox("flat (F)", &app.view.flat);
+  if (ImGui::Checkbox("glyphs (G)", &app.view.glyphs)) app.gpu.glyphsDirty = true;
+  ImGui::SameLine();
+  if (ImGui::Checkbox("all schemes", &app.view.allGlyphs)) app.gpu.glyphsDirty = true;
+  ImGui::SliderFloat("glyph length", &app.view.glyphLength, lab::kGlyphLength.lo, lab::kGlyphLength.hi, "%.1f edges", ImGuiSliderFlags_Logarithmic);
+  if (ImGui::SliderInt("every n-th vertex", &app.view.glyphStride, 1, 64)) app.gpu.glyphsDirty = true;
+  ImGui::TextDisabled("magenta: undefined normal");
+}
+
+// A heatmap target's combo: the schemes, and the exact normal where the mesh has one.
+bool heatTargetCombo(const char* label, lab::HeatTarget& target, bool exactToo) {
+  std::vector<std::string> names;
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) names.push_back(schemeName(s));
+  if (exactToo) names.push_back("exact normal");
+  std::vector<const char*> items;
+  for (const auto& n : names) items.push_back(n.c_str());
+  int index = target.scheme ? int(*target.scheme) : int(ddg::kSchemeCount);
+  if (!ImGui::Combo(label, &index, items.data(), int(items.size()))) return false;
+  target = index == int(ddg::kSchemeCount) ? lab::HeatTarget::exact() : lab::HeatTarget{ddg::kSchemes[std::size_t(index)]};
+  return true;
+}
+
+void heatmapSection(App& app) {
+  if (!ImGui::CollapsingHeader("Heatmap: angle between normals", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  lab::Heatmap& heat = app.view.heat;
+  if (ImGui::Checkbox("show heatmap (H)", &app.view.heatmap)) app.gpu.attributesDirty = true;
+  if (heatTargetCombo("scheme A", heat.a, false)) app.gpu.attributesDirty = heat.fitRange = true;
+  if (heatTargetCombo("scheme B", heat.b, app.doc().exact().has_value())) app.gpu.attributesDirty = heat.fitRange = true;
+  if (ImGui::SliderFloat("range max", &heat.max, 0.001f, 180.0f, "%.3f°", ImGuiSliderFlags_Logarithmic)) app.gpu.attributesDirty = true;
+  if (ImGui::SmallButton("fit to 95th percentile")) heat.max = float(std::max(heat.stats.p95, 1e-3)), app.gpu.attributesDirty = true;
+  colorBar(heat.max);
+  ImGui::Text("mean %.4f°  rms %.4f°", heat.stats.mean, heat.stats.rms);
+  ImGui::Text("p95 %.4f°  max %.4f°", heat.stats.p95, heat.stats.max);
+  ImGui::Text("compared %zu vertices, %zu undefined", heat.stats.count, heat.stats.undefined);
+  ImGui::PlotHistogram("##histogram", heat.histogram.data(), int(heat.histogram.size()), 0, "vertices per bin", 0.0f, FLT_MAX, ImVec2(0, 60));
+}
+
+void exercisesSection(App& app) {
+  if (!ImGui::CollapsingHeader("Exercises", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  for (const lab::Scene& scene : lab::kScenes)
+    if (ImGui::Selectable(scene.title, app.editor.scene() == &scene)) {
+      app.apply(app.editor.openScene(scene));
+      app.tool = scene.dragTool ? Tool::Drag : Tool::Orbit;
+    }
+  const lab::Scene* scene = app.editor.scene();
+  if (!scene) return;
+  ImGui::Separator();
+  ImGui::TextWrapped("%s", scene->text);
+  if (scene->kind == lab::SceneKind::SignedAreas) {
+    ImGui::DragFloat2("q", app.drag.q, 0.01f, -3.0f, 5.0f);
+    ImGui::TextDisabled("or grab q (where the triangles meet) on the canvas");
+    const lab::SignedAreas areas = lab::signedAreas(app.doc().mesh(), app.drag.qPoint());
+    ImGui::Text("sum of signed areas %.12f", areas.sum);
+    ImGui::Text("polygon area        %.12f", areas.area);
+  }
+  const ddg::Vec3& a = app.doc().totals().vectorArea;
+  ImGui::Text("vector area (% .6f, % .6f, % .6f)", a.x, a.y, a.z);
+}
+
+void dragReadout(const App& app) {
+  const lab::DragGradients& g = app.drag.gradients;
+  ImGui::Text("vertex %d", app.drag.vertex);
+  ImGui::Text("area gradient, %s: (% .6g, % .6g, % .6g)", app.doc().mesh().isTriangleMesh() ? "cotan" : "sum of 1/2 u-perp", g.area.x, g.area.y, g.area.z);
+  ImGui::Text("by finite differences:    (% .6g, % .6g, % .6g)", g.areaFD.x, g.areaFD.y, g.areaFD.z);
+  ImGui::Text("  angle between %.3g°, length ratio %.9f", ddg::angleBetween(g.area, g.areaFD) * 180.0 / M_PI,
+              glm::length(g.areaFD) / std::max(glm::length(g.area), 1e-300));
+  ImGui::Text("volume gradient 1/3 sum A N: (% .6g, % .6g, % .6g)", g.volume.x, g.volume.y, g.volume.z);
+  ImGui::Text("  vs finite differences: %.3g°", ddg::angleBetween(g.volume, g.volumeFD) * 180.0 / M_PI);
+  if (const auto n = app.doc().normals(ddg::Scheme::AreaWeighted).at(ddg::Index(app.drag.vertex)))
+    ImGui::Text("  vs the area-weighted normal: %.3g°", ddg::angleBetween(g.volume, *n) * 180.0 / M_PI);
+}
+
+void dragSection(App& app) {
+  if (!ImGui::CollapsingHeader("Drag a vertex: the area gradient", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  bool dragTool = app.tool == Tool::Drag;
+  if (ImGui::Checkbox("drag tool (D)", &dragTool)) app.tool = dragTool ? Tool::Drag : Tool::Orbit;
+  ImGui::SameLine();
+  if (ImGui::Button("undo (Ctrl+Z)")) undoMove(app);
+  ImGui::SameLine();
+  if (ImGui::Button("reset"))
+    while (undoMove(app)) {
+    }
+  ImGui::Checkbox("along its normal (N, or hold Shift)", &app.drag.alongNormal);
+  ImGui::TextWrapped("%s", prose::kDragTool);
+  ImGui::Text("area %.9g   volume %.9g", app.doc().totals().area, app.doc().totals().volume);
+  if (app.drag.vertex >= 0) dragReadout(app);
+}
+
+void tessellationSection(App& app) {
+  if (!ImGui::CollapsingHeader("Tessellation lab")) return;
+  ImGui::TextWrapped("%s", prose::kTessellationLab);
+  bool edgeTool = app.tool == Tool::Edge, regionTool = app.tool == Tool::Region;
+  if (ImGui::Checkbox("edge tool (E): click an edge to flip it", &edgeTool)) app.tool = edgeTool ? Tool::Edge : Tool::Orbit;
+  std::size_t flipped = 0;
+  if (ImGui::Button("flip 10 random edges")) app.apply(app.editor.flipRandomEdges(std::uint64_t(app.flipSeed++), 10, flipped));
+  ImGui::SameLine();
+  if (ImGui::Button("flip 10%"))
+    app.apply(app.editor.flipRandomEdges(std::uint64_t(app.flipSeed++), std::max<std::size_t>(app.doc().mesh().nEdges() / 10, 1), flipped));
+  if (ImGui::Checkbox("region tool (T): click a face to retriangulate around it", &regionTool)) app.tool = regionTool ? Tool::Region : Tool::Orbit;
+  ImGui::SliderInt("rings around the face", &app.regionRings, 0, 8);
+  ImGui::RadioButton("Delaunay", &app.regionMode, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("random flips", &app.regionMode, 1);
+  ImGui::TextDisabled("%s", prose::kRegionNote);
+  if (!app.editor.moved.text.empty()) ImGui::TextUnformatted(app.editor.moved.text.c_str());
+}
+
+void convergenceSection(App& app, float k) {
+  if (app.studyJustRun) ImGui::SetNextItemOpen(true);
+  if (!ImGui::CollapsingHeader("Convergence under refinement")) return;
+  ImGui::TextWrapped("%s", prose::kConvergence);
+  if (ImGui::Button("run the study")) app.runStudy();
+  if (app.study) studyTable(*app.study, k);
+  if (app.studyJustRun) ImGui::SetScrollHereY(1.0f), app.studyJustRun = false;
+}
+
+void viewSection(App& app) {
+  if (!ImGui::CollapsingHeader("View")) return;
+  ImGui::SliderFloat("UI scale (projector)", &app.view.uiScale, lab::kUiScale.lo, lab::kUiScale.hi, "%.2f");
+  for (const char* line : prose::kViewHelp) ImGui::TextDisabled("%s", line);
+  if (ImGui::Button("Copy link to this view")) browser::copyLinkToClipboard();
+}
+
+}  // namespace
+
+ImGuiWindow* panelWindow() { return ImGui::FindWindowByName("###panel"); }
+
+namespace {
+
+// Laid out at the UI scale (projector setting × device pixel ratio), as the font is. On a screen
+// under 780 CSS pixels wide the panel starts collapsed: the mesh first. Collapsed, its title says
+// how to open it. Returns whether it is open.
+bool beginPanel(App& app, float k) {
+  const ImGuiCond relayout = k != app.panelLaidOutFor ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  app.panelLaidOutFor = k;
+  ImGui::SetNextWindowPos(ImVec2(10 * k, 10 * k), relayout);
+  ImGui::SetNextWindowSize(ImVec2(380 * k, 0), relayout);
+  const bool startCollapsed = app.firstPanelFrame && 390 * app.pixelRatio > 0.5f * float(app.width);
+  if (app.firstPanelFrame) ImGui::SetNextWindowCollapsed(startCollapsed), app.firstPanelFrame = false;
+  const ImGuiWindow* last = panelWindow();
+  return ImGui::Begin((last ? last->Collapsed : startCollapsed) ? "Normals Lab: tap or click here to open###panel" : "Normals Lab###panel");
+}
+
+// For a finger, which has no wheel and finds the title's arrow a small target: dragging the panel's
+// background scrolls it (the title bar still moves it), and a tap anywhere on the title toggles it.
+void touchPanel(bool open) {
+  ImGuiWindow* window = ImGui::GetCurrentWindow();
+  const ImGuiIO& io = ImGui::GetIO();
+  if (open && ImGui::GetActiveID() == window->MoveId && !GImGui->MovingWindow && ImGui::IsMouseDragging(0, 0.0f))
+    ImGui::SetScrollY(ImGui::GetScrollY() - io.MouseDelta.y);
+  const ImRect title = window->TitleBarRect();
+  const float pastArrow = title.Min.x + 2.0f * ImGui::GetStyle().FramePadding.x + ImGui::GetFontSize();  // the arrow toggles by itself
+  if (ImGui::IsMouseReleased(0) && GImGui->HoveredWindow == window && title.Contains(io.MouseClickedPos[0]) && title.Contains(io.MousePos) &&
+      io.MouseClickedPos[0].x > pastArrow && io.MouseDragMaxDistanceSqr[0] < io.MouseDragThreshold * io.MouseDragThreshold)
+    ImGui::SetWindowCollapsed(open);
+}
+
+}  // namespace
+
+void drawPanel(App& app) {
+  const float k = app.uiPixels();
+  const bool open = beginPanel(app, k);
+  touchPanel(open);
+  // Text wraps at the panel's edge, and widgets leave room for their labels (the longest is the
+  // region tool's): nothing is cut off at any UI scale.
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
+  const auto& m = app.doc().mesh();
+  ImGui::Text("%s (%s, %s)", lab::meshLabel(app.doc().id()).c_str(), counted(m.nVertices(), "vertex", "vertices").c_str(), counted(m.nFaces(), "face").c_str());
+  performanceLine(app);
+  messageLines(app);
+  meshSection(app);
+  normalsSection(app, k);
+  heatmapSection(app);
+  exercisesSection(app);
+  dragSection(app);
+  tessellationSection(app);
+  convergenceSection(app, k);
+  viewSection(app);
+  app.panelRight = open ? ImGui::GetWindowPos().x + ImGui::GetWindowSize().x : 0.0f;  // collapsed, the view takes the width
+  ImGui::PopItemWidth();
+  ImGui::PopTextWrapPos();
+  ImGui::End();
+}

@@ -1,0 +1,61 @@
+#include "picking.h"
+
+#include <algorithm>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+
+using ddg::Vec3;
+
+Viewport viewportOf(int canvasWidth, int canvasHeight, float panelRight) {
+  const float w = float(canvasWidth), h = float(std::max(canvasHeight, 1));
+  if (panelRight > 0.0f && w > 2.2f * panelRight) return {panelRight, w - panelRight, h};
+  return {0.0f, std::max(w, 1.0f), h};
+}
+
+glm::mat4 Picker::viewProjection() const { return camera.projection(viewport.aspect()) * camera.view(); }
+
+Ray Picker::rayThrough(double mx, double my) const {
+  const glm::mat4 inv = glm::inverse(viewProjection());
+  const float x = float(2.0 * (mx - viewport.x0) / viewport.width - 1.0), y = float(1.0 - 2.0 * my / viewport.height);
+  const glm::vec4 a = inv * glm::vec4(x, y, -1, 1), b = inv * glm::vec4(x, y, 1, 1);
+  const Vec3 o = Vec3(glm::vec3(a) / a.w) + doc.origin();
+  return {o, glm::normalize(Vec3(glm::vec3(b) / b.w) + doc.origin() - o)};
+}
+
+Hit Picker::cast(const Ray& ray) const {
+  Hit hit;
+  if (doc.empty()) return hit;
+  const ddg::RayHit r = doc.bvh().cast(doc.mesh(), ray.origin, ray.direction);
+  if (r.face == ddg::kNone) return hit;
+  hit.t = r.t, hit.face = int(r.face);
+  const Vec3 at = ray.origin + r.t * ray.direction;
+  double nearest = INFINITY;
+  for (ddg::Index c : r.triangle)
+    if (const double dist = glm::length(doc.mesh().position(c) - at); dist < nearest) nearest = dist, hit.vertex = int(c);
+  return hit;
+}
+
+std::optional<glm::vec2> Picker::project(const Vec3& x) const {
+  const glm::vec4 clip = viewProjection() * glm::vec4(glm::vec3(x - doc.origin()), 1.0f);
+  if (clip.w <= 0.0f) return std::nullopt;
+  return glm::vec2(viewport.x0 + (clip.x / clip.w + 1.0f) * 0.5f * viewport.width, (1.0f - clip.y / clip.w) * 0.5f * viewport.height);
+}
+
+std::optional<glm::vec2> Picker::vertexOnScreen(ddg::Index v) const {
+  const auto px = project(doc.mesh().position(v));
+  if (!px || px->x < viewport.x0 || px->x > viewport.x0 + viewport.width || px->y < 0.0f || px->y > viewport.height) return std::nullopt;
+  const Ray ray = rayThrough(px->x, px->y);
+  const double distance = glm::length(doc.mesh().position(v) - ray.origin);
+  if (cast(ray).t < distance - 1e-3 * camera.sceneRadius) return std::nullopt;  // something is in front
+  return px;
+}
+
+std::optional<glm::vec2> Picker::onPlaneZ0(double mx, double my) const {
+  const Ray ray = rayThrough(mx, my);
+  if (std::abs(ray.direction.z) < 1e-9) return std::nullopt;
+  const double t = -ray.origin.z / ray.direction.z;
+  if (t <= 0.0) return std::nullopt;
+  const Vec3 at = ray.origin + t * ray.direction;
+  return glm::vec2(float(at.x), float(at.y));
+}

@@ -1,0 +1,53 @@
+#pragma once
+//! Every sentence the panel shows about the mathematics, in one place.
+
+#include "normals.h"
+
+namespace prose {
+
+//! Under the schemes' list, the one shown: its term and what sets it apart (the font has Latin-1,
+//! not Greek, so the letters are spelt out).
+inline const char* const kSchemeNotes[ddg::kSchemeCount] = {
+    "sum of N_f: every face counts the same, however small, so the normal changes when the faces "
+    "around p are cut differently.",
+    "sum of A_f N_f, the vector area (1/3 of it is the volume gradient): large faces count more. "
+    "At a vertex inside the surface it depends only on the ring of neighbours, not on where p is.",
+    "sum of theta_f N_f, theta_f the tip angle at p: unchanged however the faces around p are cut "
+    "into flat pieces.",
+    "the area gradient, sum of ½ u_f-perp (the cotan formula on triangles): outward on convex surfaces, "
+    "inward on concave ones, undefined where the surface is flat.",
+    "sum of (e_j × e_j+1) / (|e_j|² |e_j+1|²), e_j = p_j - p (Max 1999): exact when p and its "
+    "neighbours lie on a sphere.",
+    "sum of -½ phi_e ê over the edges e at p, phi_e the signed dihedral angle: the gradient of the "
+    "total mean curvature, outward where the Gauss curvature is positive (beyond the homework).",
+};
+
+inline const char* const kDragTool =
+    "Grab a vertex with the left button and move it in the view plane, or, up and down the screen, along the normal "
+    "shown (with mean curvature shown: along the area gradient); the right button orbits. The gradient of the total "
+    "area A with respect to the vertex is the sum over its faces of 1/2 u-perp, each "
+    "face's opposite edge turned a quarter toward the vertex (orange arrows, one per face); on triangles it is the "
+    "cotan formula 1/2 sum (cot a + cot b)(p - p_j). Moving the vertex along it grows the area fastest. The volume "
+    "gradient 1/3 sum A_f N_f (blue) is parallel to the area-weighted normal (green).";
+
+inline const char* const kTessellationLab =
+    "Flip edges of the triangulation without moving any vertex - at random, or by clicking one with the "
+    "edge tool - or pick another tessellation of a shape above, and see which schemes' normals move.";
+
+inline const char* const kConvergence =
+    "The shape above with its tessellation, in triangles, refined five times (the resolution doubling from "
+    "half its default): each scheme's RMS angle to the exact normal at interior vertices, and the order fitted to "
+    "log error against log h (order 2: the error falls fourfold as h halves). Mean and Gauss curvature are "
+    "compared with sign(H) N and sign(K) N, where |H| and |K| are at least a tenth of their largest.";
+
+inline const char* const kSameShape = "same shape, other tessellation: same vertices, other triangles";
+inline const char* const kRegionNote = "polygons in the region become triangles; then its edges flip";
+
+inline const char* const kViewHelp[] = {
+    "left-drag orbit, right/shift-drag pan, wheel zoom",
+    "double-click: orbit about that point, R: reset",
+    "touch: one finger orbits, two pan and pinch to zoom, a tap on the title opens or closes this panel",
+    "keys 1-6 schemes, W wireframe, F flat, G glyphs, H heatmap, D drag, E edge tool, T region tool",
+};
+
+}  // namespace prose

@@ -1,0 +1,163 @@
+#include "widgets.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "app.h"
+#include "picking.h"
+
+ImVec4 imColor(lab::Rgb c) { return ImVec4(c.r, c.g, c.b, 1.0f); }
+
+std::string schemeName(std::size_t s) { return std::string(ddg::schemeName(ddg::kSchemes[s])); }
+
+namespace {
+
+// One row of the hover table: the scheme, its normal, the angles to the others (or to the one shown).
+void hoverRow(const App& app, ddg::Index v, std::size_t a, bool compact) {
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  ImGui::TextColored(schemeColor(a), "%zu %s", a + 1, schemeName(a).c_str());
+  ImGui::TableNextColumn();
+  const auto na = app.doc().normals()[a].at(v);
+  auto rounded = [](double x) { return std::abs(x) < 5e-5 ? 0.0 : x; };  // not "-0.0000" for a component that rounds to zero
+  if (na) ImGui::Text("% .4f % .4f % .4f", rounded(na->x), rounded(na->y), rounded(na->z));
+  else ImGui::TextDisabled("undefined");
+  for (std::size_t b = 0; b < ddg::kSchemeCount; ++b) {
+    if (compact && ddg::kSchemes[b] != app.view.scheme) continue;
+    ImGui::TableNextColumn();
+    const auto nb = app.doc().normals()[b].at(v);
+    if (na && nb && a != b) ImGui::Text("%.3f", ddg::angleBetween(*na, *nb) * 180.0 / M_PI);
+    else ImGui::TextDisabled("-");
+  }
+}
+
+}  // namespace
+
+void hoverTooltip(App& app) {
+  app.hoverWidth = 0.0f;
+  if (app.hoverVertex < 0 || ImGui::GetIO().WantCaptureMouse) return;
+  const ddg::Index v = ddg::Index(app.hoverVertex);
+  const auto& m = app.doc().mesh();
+  ImGui::BeginTooltip();
+  ImGui::Text("vertex %u  (%s%s)", v, lab::counted(m.vertexDegree(v), "face").c_str(), m.isBoundaryVertex(v) ? ", boundary" : "");
+  // Every pair's angle where the table fits (about 600 CSS pixels); on a narrower screen (a phone)
+  // only the angle to the scheme shown.
+  const bool compact = float(app.width) < 620.0f * app.uiPixels();
+  if (ImGui::BeginTable("hover", compact ? 3 : 2 + int(ddg::kSchemeCount), ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+    ImGui::TableSetupColumn("scheme");
+    ImGui::TableSetupColumn("normal");
+    for (std::size_t s = 0; s < ddg::kSchemeCount; ++s)
+      if (!compact || ddg::kSchemes[s] == app.view.scheme) ImGui::TableSetupColumn((std::string(compact ? "deg to " : "deg ") + char('1' + s)).c_str());
+    ImGui::TableHeadersRow();
+    for (std::size_t a = 0; a < ddg::kSchemeCount; ++a) hoverRow(app, v, a, compact);
+    ImGui::EndTable();
+  }
+  app.hoverWidth = ImGui::GetWindowWidth();
+  ImGui::EndTooltip();
+}
+
+void colorBar(float max) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x, h = ImGui::GetFrameHeight();
+  const int n = 64;
+  for (int i = 0; i < n; ++i)
+    dl->AddRectFilled(ImVec2(p.x + w * i / n, p.y), ImVec2(p.x + w * (i + 1) / n + 1, p.y + h), ImGui::ColorConvertFloat4ToU32(imColor(lab::viridis((i + 0.5f) / n))));
+  ImGui::Dummy(ImVec2(w, h));
+  char mid[32], end[32];  // labels at the left end, the middle and the right end of the bar
+  std::snprintf(mid, sizeof mid, "%.3g°", max * 0.5);
+  std::snprintf(end, sizeof end, "%.3g°", max);
+  const float x0 = ImGui::GetCursorPosX();
+  ImGui::Text("0°");
+  ImGui::SameLine(x0 + 0.5f * (w - ImGui::CalcTextSize(mid).x));
+  ImGui::TextUnformatted(mid);
+  ImGui::SameLine(x0 + w - ImGui::CalcTextSize(end).x);
+  ImGui::TextUnformatted(end);
+}
+
+namespace {
+
+// A scheme's error at one level as the panel writes it: "n/a" where no vertex was compared, "exact"
+// below rounding (ddg::kExactDegrees).
+std::string studyError(const ddg::AngleStatistics& e) {
+  if (e.count == 0) return "n/a";
+  if (!ddg::aboveRounding(e)) return "exact";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g°", e.rms);
+  return text;
+}
+
+void studyRows(const ddg::Study& study) {
+  const auto& coarse = study.levels.front();
+  const auto& fine = study.levels.back();
+  ImGui::PushTextWrapPos(-1.0f);  // the panel wraps text at its edge; in the table's columns that would wrap every name
+  if (ImGui::BeginTable("study", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+    for (const char* column : {"scheme", "coarsest", "finest", "order"}) ImGui::TableSetupColumn(column);
+    ImGui::TableHeadersRow();
+    for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextColored(schemeColor(s), "%s", schemeName(s).c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(studyError(coarse.error[s]).c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(studyError(fine.error[s]).c_str());
+      ImGui::TableNextColumn();
+      if (std::isfinite(study.order[s])) ImGui::Text("%.2f", study.order[s]);
+      else ImGui::TextDisabled("-");  // fewer than three levels above rounding
+    }
+    ImGui::EndTable();
+  }
+  ImGui::PopTextWrapPos();
+}
+
+// log RMS against log h over the levels above rounding; the axes' ends labelled.
+void studyPlot(const ddg::Study& study, float k) {
+  double hLo = INFINITY, hHi = -INFINITY, eLo = INFINITY, eHi = -INFINITY;
+  for (const auto& level : study.levels)
+    for (const auto& e : level.error)
+      if (ddg::aboveRounding(e))
+        hLo = std::min(hLo, level.meanEdge), hHi = std::max(hHi, level.meanEdge), eLo = std::min(eLo, e.rms), eHi = std::max(eHi, e.rms);
+  if (!(hHi > hLo) || !(eHi > eLo)) return;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x, h = 140.0f * k, margin = 4.0f * k;
+  dl->AddRect(p, ImVec2(p.x + w, p.y + h), ImGui::GetColorU32(ImGuiCol_Border));
+  auto at = [&](double edge, double rms) {
+    const double x = std::log(edge / hLo) / std::log(hHi / hLo), y = std::log(rms / eLo) / std::log(eHi / eLo);
+    return ImVec2(p.x + margin + float(x) * (w - 2 * margin), p.y + h - margin - float(y) * (h - 2 * margin));
+  };
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+    const ImU32 colour = ImGui::ColorConvertFloat4ToU32(schemeColor(s));
+    std::vector<ImVec2> line;
+    for (const auto& level : study.levels)
+      if (ddg::aboveRounding(level.error[s])) line.push_back(at(level.meanEdge, level.error[s].rms));
+    if (line.size() >= 2) dl->AddPolyline(line.data(), int(line.size()), colour, 0, 2.0f * k);
+    for (const ImVec2& q : line) dl->AddCircleFilled(q, 2.5f * k, colour);
+  }
+  ImGui::Dummy(ImVec2(w, h));
+  ImGui::TextDisabled("h %.3g to %.3g (log), RMS %.3g° to %.3g° (log)", hLo, hHi, eLo, eHi);
+}
+
+}  // namespace
+
+void studyTable(const ddg::Study& study, float k) {
+  ImGui::Text("%s, %s: %u to %u vertices", study.shape.c_str(), std::string(ddg::tessellationId(study.tessellation)).c_str(), study.levels.front().vertices,
+              study.levels.back().vertices);
+  studyRows(study);
+  studyPlot(study, k);
+}
+
+void cotanLabels(App& app) {
+  const lab::Scene* scene = app.editor.scene();
+  if (!scene || scene->kind != lab::SceneKind::CotanOneRing || app.drag.vertex < 0) return;
+  const Picker picker{app.doc(), app.view.camera, viewportOf(app.width, app.height, app.panelRight)};
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  for (const lab::EdgeWeight& w : lab::cotanWeightsAround(app.doc().mesh(), ddg::Index(app.drag.vertex))) {
+    const auto at = picker.project(w.midpoint);
+    if (!at) continue;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f", w.weight);
+    dl->AddText(ImVec2(at->x, at->y), IM_COL32(20, 20, 30, 255), text);
+  }
+}

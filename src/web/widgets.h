@@ -1,0 +1,25 @@
+#pragma once
+//! The panel's and the canvas's drawn pieces: the hover table, the colour bar, the study's table
+//! and plot, Exercise 2.4's weights.
+
+#include "imgui.h"
+#include "normals.h"
+#include "palette.h"
+#include "study.h"
+
+struct App;
+
+ImVec4 imColor(lab::Rgb c);
+inline ImVec4 schemeColor(std::size_t s) { return imColor(lab::kSchemeColors[s]); }
+//! The scheme's name, for the panel.
+std::string schemeName(std::size_t s);
+
+//! The hovered vertex's normals and the angles between them, as a tooltip.
+void hoverTooltip(App& app);
+//! The heatmap's colour bar with its range's ends and middle.
+void colorBar(float max);
+//! The study's table (each scheme's error at the coarsest and the finest level, and its order) and
+//! its log–log plot of every scheme's error against h.
+void studyTable(const ddg::Study& study, float uiPixels);
+//! Exercise 2.4's cotan weights at the midpoints of the dragged vertex's edges.
+void cotanLabels(App& app);

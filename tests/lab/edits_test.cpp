@@ -1,0 +1,192 @@
+// The lab's model natively: shapes opened, edits made and replayed, moves undone; each edit's
+// normals equal to the mesh's built anew.
+
+#include "edits.h"
+
+#include <gtest/gtest.h>
+
+#include "normals.h"
+
+namespace lab {
+namespace {
+
+// The document's normals and totals are those of its mesh built anew from its soup.
+void expectLikeABuildAnew(const Document& doc) {
+  const ddg::SurfaceMesh fresh{doc.mesh().soup()};
+  const auto full = ddg::allVertexNormals(fresh);
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+    EXPECT_EQ(doc.normals()[s].normal, full[s].normal) << ddg::schemeId(ddg::kSchemes[s]);
+    EXPECT_EQ(doc.normals()[s].defined, full[s].defined) << ddg::schemeId(ddg::kSchemes[s]);
+  }
+  const ddg::MeshTotals t = ddg::meshTotals(fresh);
+  EXPECT_NEAR(doc.totals().area, t.area, 1e-12 * t.area);
+  EXPECT_NEAR(doc.totals().volume, t.volume, 1e-12 * std::max(1.0, std::abs(t.volume)));
+}
+
+Editor opened(const std::string& id) {
+  Editor e;
+  Change change;
+  EXPECT_TRUE(e.open(id, change)) << e.messages.error;
+  EXPECT_TRUE(change.mesh);
+  return e;
+}
+
+TEST(Editor, OpensAShapeWithItsIdAndExactNormals) {
+  Editor e = opened("torus:8");
+  EXPECT_EQ(formatMeshId(e.document().id()), "torus:8:regular:1");
+  EXPECT_TRUE(e.document().exact());
+  EXPECT_EQ(e.messages.error, "");
+  expectLikeABuildAnew(e.document());
+}
+
+TEST(Editor, ANameOfNoMeshSaysSoAndKeepsTheMeshShown) {
+  Editor e = opened("icosphere:1");
+  Change change;
+  for (const char* id : {"blob:3", "scene:nope", "+++", "file:bunny.obj"}) {
+    EXPECT_FALSE(e.open(id, change)) << id;
+    EXPECT_EQ(e.messages.error.rfind(std::string("no mesh is called '") + id + "'", 0), 0u) << e.messages.error;
+    EXPECT_EQ(formatMeshId(e.document().id()), "icosphere:1:regular:1");
+  }
+  EXPECT_FALSE(change.any());
+}
+
+TEST(Editor, RandomFlipsChangeTheTrianglesAndTheIdAndMoveNoVertex) {
+  Editor e = opened("torus:12");
+  const auto positions = e.document().mesh().positions();
+  std::size_t flipped = 0;
+  const Change change = e.flipRandomEdges(3, 20, flipped);
+  EXPECT_GT(flipped, 0u);
+  EXPECT_TRUE(change.triangles);
+  EXPECT_FALSE(change.vertices.empty());
+  EXPECT_EQ(e.document().mesh().positions(), positions);
+  EXPECT_EQ(formatMeshId(e.document().id()), "torus:12:regular:1+flips:3:20");
+  expectLikeABuildAnew(e.document());
+  EXPECT_NE(e.moved.text.find("no vertex moved"), std::string::npos);
+  EXPECT_GT(e.moved.max[std::size_t(ddg::Scheme::EquallyWeighted)], 0.0);
+}
+
+TEST(Editor, AFlipOfNoEdgeOrNoFlipSaysWhyAndChangesNothing) {
+  Editor e = opened("torus:12");
+  std::size_t flipped = 0;
+  EXPECT_FALSE(e.flipRandomEdges(3, 0, flipped).any());
+  EXPECT_EQ(e.messages.error, "no edge to flip: the count is 0");
+  EXPECT_FALSE(e.flipEdge(0, 0).any());
+  EXPECT_NE(e.messages.error.find("edge 1-1 cannot flip"), std::string::npos);
+  Editor q = opened("cube:2:regular:1:quads");
+  EXPECT_FALSE(q.flipRandomEdges(1, 5, flipped).any());
+  EXPECT_EQ(q.messages.error, "edge flips need a triangle mesh");
+  EXPECT_EQ(formatMeshId(e.document().id()), "torus:12:regular:1");
+}
+
+TEST(Editor, ALinksEditsReplayToTheSameMeshAsMadeOneByOne) {
+  Editor e = opened("cylinder:10");
+  std::size_t flipped = 0;
+  ddg::RegionReport report;
+  e.flipRandomEdges(5, 8, flipped);
+  const auto& m = e.document().mesh();
+  const ddg::Index h = m.faceStart()[3];
+  e.flipEdge(m.tailVertex(h), m.tipVertex(h));
+  e.retriangulateRegion(7, 2, ddg::RegionTriangulation::Random, 9, report);
+  e.move(4, e.document().mesh().position(4) + Vec3(0.01, 0.02, -0.03));
+  const std::string id = formatMeshId(e.document().id());
+  Editor again = opened(id);
+  EXPECT_EQ(formatMeshId(again.document().id()), id);
+  EXPECT_EQ(again.messages.error, "");
+  EXPECT_EQ(again.document().mesh().faceVertices(), e.document().mesh().faceVertices());
+  EXPECT_EQ(again.document().mesh().positions(), e.document().mesh().positions());
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) EXPECT_EQ(again.document().normals()[s].normal, e.document().normals()[s].normal);
+  expectLikeABuildAnew(again.document());
+}
+
+TEST(Editor, AReplayStopsAtTheFirstEditThatDoesNotApplyAndSaysWhich) {
+  Editor e;
+  Change change;
+  ASSERT_TRUE(e.open("torus:8+flips:1:3+move:99999:0:0:0+flips:2:3", change));
+  EXPECT_EQ(formatMeshId(e.document().id()), "torus:8:regular:1+flips:1:3");
+  EXPECT_EQ(e.messages.error, "the link's edit 'move:99999:0:0:0' does not apply to this mesh");
+  e.messages.error.clear();  // an earlier error stands until it is dismissed or replaced
+  ASSERT_TRUE(e.open("torus:8+flips:1:3+garbage", change));
+  EXPECT_EQ(e.messages.error, "the link's edit 'garbage' does not apply to this mesh");
+}
+
+TEST(Editor, UndoTakesAMoveBackToTheSameIdAndNormals) {
+  Editor e = opened("icosphere:2");
+  const std::string id = formatMeshId(e.document().id());
+  const auto normals = e.document().normals();
+  const Vec3 p = e.document().mesh().position(10);
+  EXPECT_TRUE(e.move(10, p * 1.1).any());
+  EXPECT_NE(formatMeshId(e.document().id()), id);
+  Change change;
+  EXPECT_TRUE(e.undoMove(change));
+  EXPECT_EQ(change.moved, std::vector<Index>{10});
+  EXPECT_EQ(formatMeshId(e.document().id()), id);
+  EXPECT_EQ(e.document().mesh().position(10), p);
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) EXPECT_EQ(e.document().normals()[s].normal, normals[s].normal);
+  EXPECT_FALSE(e.undoMove(change));
+}
+
+TEST(Editor, ADragIsOneMoveInTheIdAndADragBackToWhereItWasIsNone) {
+  Editor e = opened("icosphere:2");
+  const Vec3 p = e.document().mesh().position(3);
+  ASSERT_TRUE(e.beginDrag(3));
+  for (int k = 1; k <= 5; ++k) e.dragTo(3, p * (1.0 + 0.01 * k));
+  e.endDrag();
+  EXPECT_EQ(e.document().id().edits.size(), 1u);
+  expectLikeABuildAnew(e.document());
+  ASSERT_TRUE(e.beginDrag(3));
+  e.dragTo(3, p * 1.2);
+  e.dragTo(3, p * 1.05);
+  e.endDrag();  // back where this drag started
+  EXPECT_EQ(e.document().id().edits.size(), 1u);
+  EXPECT_FALSE(e.dragTo(3, Vec3(NAN, 0, 0)).any());
+  EXPECT_NE(e.messages.error.find("non-finite"), std::string::npos) << e.messages.error;
+}
+
+TEST(Editor, AnOBJLoadsWithItsFingerprintAndABadOneSaysWhereAndKeepsTheMesh) {
+  Editor e = opened("icosphere:1");
+  const std::string quads = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nf 1 2 3 4\nf 2 5 6 3\n";
+  Change change;
+  bool released = false;
+  ASSERT_TRUE(e.loadObj(quads, "two quads.obj", false, [&] { released = true; }, change));
+  EXPECT_TRUE(released);
+  EXPECT_EQ(formatBase(e.document().id().base), formatBase(openedFileOf(quads, "two quads.obj")));
+  EXPECT_FALSE(e.loadObj("v 0 0 0\nf 1 2 3\n", "bad.obj", false, {}, change));
+  EXPECT_EQ(e.messages.error.rfind("bad.obj:2:", 0), 0u) << e.messages.error;
+  EXPECT_EQ(e.document().mesh().nFaces(), 2u);
+}
+
+TEST(Editor, ALinksFileIsWaitedForThenItsEditsReplayedOnThatFileAlone) {
+  Editor e = opened("icosphere:1");
+  const std::string grid = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nf 1 2 3\nf 1 3 4\nf 2 5 6\nf 2 6 3\n";
+  const std::string link = formatBase(openedFileOf(grid, "grid.obj")) + "+flip:1-3";
+  ASSERT_TRUE(e.await(link));
+  EXPECT_EQ(e.awaited->editCount, 1u);
+  Change change;
+  ASSERT_TRUE(e.loadObj(grid + "\n", "grid.obj", false, {}, change));  // other bytes: not replayed
+  EXPECT_NE(e.messages.warning.find("is not the file the link was made with"), std::string::npos);
+  ASSERT_TRUE(e.await(link));
+  ASSERT_TRUE(e.loadObj(grid, "grid.obj", false, {}, change));
+  EXPECT_EQ(formatMeshId(e.document().id()), link);
+  EXPECT_FALSE(e.awaited);
+  EXPECT_FALSE(e.await("obj:"));
+}
+
+TEST(Editor, AnotherTessellationOfTheSameVerticesKeepsTheViewAndReports) {
+  Editor e = opened("cylinder:12:regular:1");
+  const Change change = e.openProcedural(std::get<ProceduralBase>(parseMeshId("cylinder:12:alternating:1")->id.base));
+  EXPECT_TRUE(change.mesh);
+  EXPECT_FALSE(change.viewRadius);
+  EXPECT_EQ(e.moved.text.rfind("tessellation now alternating", 0), 0u);
+}
+
+TEST(Editor, AScenesIdOpensItAndAnyOtherMeshClosesIt) {
+  Editor e = opened("scene:polygon");
+  ASSERT_TRUE(e.scene());
+  EXPECT_EQ(e.scene()->kind, SceneKind::SignedAreas);
+  Change change;
+  e.open("torus:4", change);
+  EXPECT_FALSE(e.scene());
+}
+
+}  // namespace
+}  // namespace lab

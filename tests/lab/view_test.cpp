@@ -1,0 +1,107 @@
+// Links opened: every link of the corpus opens to the state the app showed for it before the lab
+// was split out of it (recorded in the browser: tools/record_links.mjs), and reopens to itself.
+
+#include "view.h"
+
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace lab {
+namespace {
+
+struct Opened {
+  Editor editor;
+  View view;
+  LinkOutcome outcome;
+  explicit Opened(const std::string& link) : outcome(openLink(link, editor, view)) {}
+  std::string cam() const {
+    const std::string h = formatLink(linkOf(editor, view));
+    const std::size_t at = h.find("cam=") + 4;
+    return h.substr(at, h.find('&', at) - at);
+  }
+};
+
+nlohmann::json stateOf(const Opened& o) {
+  const Document& d = o.editor.document();
+  const auto& a = o.editor.awaited;
+  return {{"link", ""},
+          {"mesh", formatMeshId(d.id())},
+          {"vertices", d.mesh().nVertices()},
+          {"faces", d.mesh().nFaces()},
+          {"error", o.editor.messages.error},
+          {"awaiting", a ? nlohmann::json{{"name", a->file.name}, {"edits", a->editCount}} : nlohmann::json(nullptr)},
+          {"scheme", std::string(ddg::schemeId(o.view.scheme))},
+          {"wireframe", o.view.wireframe},
+          {"flat", o.view.flat},
+          {"glyphs", o.view.glyphs},
+          {"heatmap", o.view.heatmap},
+          {"glyphMode", o.view.glyphMode() == GlyphMode::Off ? "0" : o.view.glyphMode() == GlyphMode::All ? "all" : "1"},
+          {"heatA", heatTargetId(o.view.heat.a)},
+          {"heatB", heatTargetId(o.view.heat.b)},
+          {"uiScale", double(o.view.uiScale)},
+          {"glyphLength", double(o.view.glyphLength)},
+          {"cam", o.cam()},
+          {"scene", o.editor.scene() ? nlohmann::json(o.editor.scene()->id) : nlohmann::json(nullptr)}};
+}
+
+TEST(View, EveryLinkOfTheCorpusOpensAsItDidAndReopensToItself) {
+  std::ifstream corpus(NL_LINK_CORPUS);
+  ASSERT_TRUE(corpus) << NL_LINK_CORPUS;
+  int links = 0;
+  for (std::string line; std::getline(corpus, line);) {
+    nlohmann::json expected = nlohmann::json::parse(line);
+    const std::string link = expected["link"];
+    const Opened opened(link);
+    nlohmann::json got = stateOf(opened);
+    got["link"] = link;
+    EXPECT_EQ(got, expected) << link;
+    // The address bar's link of what is shown opens to the same mesh and view.
+    const Opened again(formatLink(linkOf(opened.editor, opened.view)));
+    nlohmann::json reopened = stateOf(again);
+    reopened["link"] = link, reopened["error"] = got["error"];
+    if (got["awaiting"].is_null()) EXPECT_EQ(reopened, got) << link;
+    ++links;
+  }
+  EXPECT_GE(links, 80);
+}
+
+TEST(View, TheREADMEsLinksOpenWithoutAnError) {
+  std::ifstream readme(NL_README);
+  ASSERT_TRUE(readme) << NL_README;
+  int links = 0;
+  for (std::string line; std::getline(readme, line);)
+    for (std::size_t at = line.find("`#mesh="); at != std::string::npos; at = line.find("`#mesh=", at + 1)) {
+      const std::string link = line.substr(at + 1, line.find('`', at + 1) - at - 1);
+      const Opened o(link);
+      EXPECT_EQ(o.editor.messages.error, "") << link;
+      EXPECT_EQ(parseLink(formatLink(linkOf(o.editor, o.view))).link.mesh, parseLink(link).link.mesh) << link;
+      ++links;
+    }
+  EXPECT_GE(links, 3);
+}
+
+TEST(View, AShippedMeshIsToBeFetchedWithItsEditsAndTheDefaultShowsMeanwhile) {
+  const Opened o("#mesh=file:bunny.obj+flips:1:2&scheme=mean-curvature");
+  ASSERT_TRUE(o.outcome.fetch);
+  EXPECT_EQ(o.outcome.fetch->first, "bunny.obj");
+  EXPECT_EQ(o.outcome.fetch->second, "+flips:1:2");
+  EXPECT_EQ(formatMeshId(o.editor.document().id()), kDefaultMesh);
+  EXPECT_EQ(o.view.scheme, ddg::Scheme::MeanCurvature);
+}
+
+TEST(View, ALinkToTheMeshShownKeepsItAndItsEdits) {
+  Editor editor;
+  View view;
+  openLink("#mesh=torus:8+flips:1:3", editor, view);
+  const int shown = editor.meshesShown;
+  const LinkOutcome again = openLink("#mesh=torus:8:regular:1+flips:1:3&wire=0", editor, view);
+  EXPECT_EQ(editor.meshesShown, shown);
+  EXPECT_FALSE(again.change.any());
+  EXPECT_FALSE(view.wireframe);
+}
+
+}  // namespace
+}  // namespace lab
