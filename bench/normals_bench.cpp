@@ -11,8 +11,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -35,8 +35,9 @@
 namespace {
 
 const ddg::SurfaceMesh& mesh(int which) {
-  static const ddg::SurfaceMesh icosphere{ddg::icosphere(8)};                                                // 1,310,720 faces
-  static const ddg::SurfaceMesh torus{ddg::makeShape("torus", {512, ddg::Tessellation::Regular, 1}).soup};  // 2·512² triangles
+  static const ddg::SurfaceMesh icosphere{ddg::icosphere(8)};  // 1,310,720 faces
+  static const ddg::SurfaceMesh torus{
+      ddg::makeShape("torus", {512, ddg::Tessellation::Regular, 1}).soup};  // 2·512² triangles
   return which == 0 ? icosphere : torus;
 }
 
@@ -55,7 +56,7 @@ double msOf(F&& fn) {
 
 // A case to compare against, run between the iterations of the one measured (its time not counted).
 struct Reference {
-  const char* counter;          // reported as the measured case's median over the reference's
+  const char* counter;  // reported as the measured case's median over the reference's
   std::function<void()> run;
 };
 
@@ -78,7 +79,8 @@ void measure(benchmark::State& state, int which, F&& body, std::vector<Reference
     for (std::size_t k = 0; k < references.size(); ++k) referenceMs[k].push_back(msOf(references[k].run));
     state.ResumeTiming();
   }
-  for (std::size_t k = 0; k < references.size(); ++k) state.counters[references[k].counter] = ddg::medianOf(ms) / ddg::medianOf(referenceMs[k]);
+  for (std::size_t k = 0; k < references.size(); ++k)
+    state.counters[references[k].counter] = ddg::medianOf(ms) / ddg::medianOf(referenceMs[k]);
   state.counters["faces"] = double(m.nFaces());
 }
 
@@ -148,8 +150,9 @@ void FiveInOneCall(benchmark::State& state) {
   measure(
       state, int(state.range(0)),
       [&] {
-        ddg::vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, workspace, out,
-                               unsigned(state.range(1)));
+        ddg::vertexNormalsInto(
+            m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, workspace,
+            out, unsigned(state.range(1)));
         benchmark::DoNotOptimize(out[0].normal.data());
       },
       references);
@@ -162,8 +165,10 @@ void SixInOneCall(benchmark::State& state) {
   ddg::NormalsWorkspace workspace;
   std::array<ddg::VertexNormals, ddg::kSchemeCount> out;
   measure(state, int(state.range(0)), [&] {
-    ddg::vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed, S::GaussCurvature}, workspace,
-                           out, unsigned(state.range(1)));
+    ddg::vertexNormalsInto(m,
+                           {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed,
+                            S::GaussCurvature},
+                           workspace, out, unsigned(state.range(1)));
     benchmark::DoNotOptimize(out[5].normal.data());
   });
 }
@@ -189,9 +194,11 @@ const std::string& objText(int digits) {
       ddg::writeObj(out, mesh(0));
     } else {
       char line[96];
-      for (const ddg::Vec3& p : mesh(0).positions()) out.write(line, std::snprintf(line, sizeof line, "v %.6f %.6f %.6f\n", p.x, p.y, p.z));
+      for (const ddg::Vec3& p : mesh(0).positions())
+        out.write(line, std::snprintf(line, sizeof line, "v %.6f %.6f %.6f\n", p.x, p.y, p.z));
       const ddg::Index* fv = mesh(0).faceVertices().data();
-      for (ddg::Index f = 0; f < mesh(0).nFaces(); ++f) out << "f " << fv[3 * f] + 1 << ' ' << fv[3 * f + 1] + 1 << ' ' << fv[3 * f + 2] + 1 << '\n';
+      for (ddg::Index f = 0; f < mesh(0).nFaces(); ++f)
+        out << "f " << fv[3 * f] + 1 << ' ' << fv[3 * f + 1] + 1 << ' ' << fv[3 * f + 2] + 1 << '\n';
     }
     cache[digits] = out.str();
   }
@@ -225,7 +232,8 @@ void BuildAfterFlips(benchmark::State& state) {
     state.PauseTiming();
     ddg::PolygonSoup soup = flipped;
     state.ResumeTiming();
-    benchmark::DoNotOptimize((state.range(1) ? ddg::SurfaceMesh(std::move(soup), m) : ddg::SurfaceMesh(std::move(soup))).nEdges());
+    benchmark::DoNotOptimize(
+        (state.range(1) ? ddg::SurfaceMesh(std::move(soup), m) : ddg::SurfaceMesh(std::move(soup))).nEdges());
   }
 }
 
@@ -235,7 +243,8 @@ void CastRay(benchmark::State& state) {
   const ddg::TriangleBvh bvh(m);
   ddg::Random rng(3);
   for (auto _ : state) {
-    const ddg::Vec3 origin(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), 5.0), direction(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), -1.0);
+    const ddg::Vec3 origin(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0), 5.0),
+        direction(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), -1.0);
     benchmark::DoNotOptimize(bvh.cast(m, origin, direction).t);
   }
 }

@@ -9,6 +9,7 @@ set(NL_CORE_TESTS
   fingerprint_test.cpp
   geometry_test.cpp
   homework_test.cpp
+  json_test.cpp
   mesh_test.cpp
   normals_test.cpp
   obj_io_test.cpp
@@ -93,9 +94,9 @@ if(NOT EMSCRIPTEN)
 
   # The web app in headless Chromium (playwright-core from tests/e2e/node_modules, installed by
   # script/setup); screenshots land in build/e2e/ for people to look at.
-  add_test(NAME web_e2e COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/app.test.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e
+  add_test(NAME web_e2e COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
   # Again served as a static host without the isolation headers serves it: the one-thread build.
-  add_test(NAME web_e2e_plain COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/app.test.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e-plain --no-isolation
+  add_test(NAME web_e2e_plain COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e-plain --no-isolation
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
 endif()

@@ -44,7 +44,8 @@ TEST(Angle, AxesAndTheOrigin) {
 
 TEST(Angle, TinyAnglesKeepTheirRelativePrecision) {
   // Where acos would have lost half the digits: atan2(ε, 1) = ε (1 − ε²/3 + ε⁴/5 …).
-  for (double eps : {1e-3, 1e-8, 1e-12, 1e-200}) EXPECT_NEAR(angleOf(eps, 1.0) / eps, 1.0 - eps * eps / 3 + eps * eps * eps * eps / 5, 3e-16) << eps;
+  for (double eps : {1e-3, 1e-8, 1e-12, 1e-200})
+    EXPECT_NEAR(angleOf(eps, 1.0) / eps, 1.0 - eps * eps / 3 + eps * eps * eps * eps / 5, 3e-16) << eps;
   // and the straight angle from the other side: π − ε.
   EXPECT_NEAR(angleOf(1e-9, -1.0), std::numbers::pi - 1e-9, 5e-16);
 }

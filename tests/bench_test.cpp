@@ -26,7 +26,8 @@ TEST(Bench, ReportsEveryCaseAndLeavesTheMeshAndItsNormalsAsTheyWere) {
     EXPECT_EQ(normals[k].defined, before[k].defined) << schemeId(kSchemes[k]);
   }
   EXPECT_EQ(json.rfind("{\"vertices\":642,\"faces\":1280,\"threads\":1,\"ms\":{\"plain-loop\":", 0), 0u) << json;
-  for (const char* key : {"equally-weighted", "area-weighted", "angle-weighted", "mean-curvature", "sphere-inscribed", "all", "six", "local-update"})
+  for (const char* key : {"equally-weighted", "area-weighted", "angle-weighted", "mean-curvature", "sphere-inscribed",
+                          "all", "six", "local-update"})
     EXPECT_NE(json.find(std::string("\"") + key + "\":"), std::string::npos) << key << " in " << json;
   EXPECT_EQ(json.find("nan"), std::string::npos) << json;
   EXPECT_EQ(json.back(), '}');

@@ -63,7 +63,8 @@ TEST(Cli, NormalsPrintsOneCsvRowPerVertexWithFullPrecision) {
     unsigned index = 0;
     int defined = -1;
     Vec3 n;
-    ASSERT_EQ(std::sscanf(rows[v + 1].c_str(), "%u,%lf,%lf,%lf,%d", &index, &n.x, &n.y, &n.z, &defined), 5) << rows[v + 1];
+    ASSERT_EQ(std::sscanf(rows[v + 1].c_str(), "%u,%lf,%lf,%lf,%d", &index, &n.x, &n.y, &n.z, &defined), 5)
+        << rows[v + 1];
     EXPECT_EQ(index, v);
     EXPECT_EQ(defined, 1);
     EXPECT_EQ(n, expected.normal[v]);  // 17 significant digits read back to the same double
@@ -113,7 +114,8 @@ TEST(Cli, BadInputExitsOneWithOneLocatedLineAndNoOutputFile) {
   const std::string bad = tempPath("bad.obj"), out = tempPath("never.obj");
   std::ofstream(bad) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n";
   std::remove(out.c_str());
-  for (const std::string& args : {"normals " + bad + " --scheme area-weighted", "compare " + bad, "export " + bad + " --scheme area-weighted -o " + out}) {
+  for (const std::string& args : {"normals " + bad + " --scheme area-weighted", "compare " + bad,
+                                  "export " + bad + " --scheme area-weighted -o " + out}) {
     const CliRun r = run(args);
     EXPECT_EQ(r.status, 1) << args;
     EXPECT_EQ(r.err, "error: " + bad + ":4: face uses vertex 9, but there are only 3 vertices\n") << args;
@@ -129,9 +131,10 @@ TEST(Cli, BadInputExitsOneWithOneLocatedLineAndNoOutputFile) {
 }
 
 TEST(Cli, UsageErrorsExitTwoWithTheUsage) {
-  for (const std::string& args : {std::string(""), std::string("frobnicate x.obj"), std::string("normals x.obj"),
-                                  std::string("normals x.obj --scheme gouraud"), std::string("export x.obj --scheme area-weighted"),
-                                  std::string("compare"), std::string("compare a.obj b.obj"), std::string("compare x.obj --bogus")}) {
+  for (const std::string& args :
+       {std::string(""), std::string("frobnicate x.obj"), std::string("normals x.obj"),
+        std::string("normals x.obj --scheme gouraud"), std::string("export x.obj --scheme area-weighted"),
+        std::string("compare"), std::string("compare a.obj b.obj"), std::string("compare x.obj --bogus")}) {
     const CliRun r = run(args);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_NE(r.err.find("usage: normals-lab"), std::string::npos) << args;
@@ -155,7 +158,8 @@ TEST(Cli, BenchPrintsOneJsonObjectWithEveryMeasurement) {
   const CliRun r = run("bench " + writeMesh("bench.obj", SurfaceMesh{icosphere(2)}) + " --repeat 3");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.rfind("{\"vertices\":162,\"faces\":320,\"threads\":1,\"ms\":{", 0), 0u) << r.out;
-  for (const char* key : {"plain-loop", "equally-weighted", "area-weighted", "angle-weighted", "mean-curvature", "sphere-inscribed", "all", "six", "local-update"}) {
+  for (const char* key : {"plain-loop", "equally-weighted", "area-weighted", "angle-weighted", "mean-curvature",
+                          "sphere-inscribed", "all", "six", "local-update"}) {
     const auto at = r.out.find(std::string("\"") + key + "\":");
     ASSERT_NE(at, std::string::npos) << key;
     EXPECT_GT(std::atof(r.out.c_str() + at + std::strlen(key) + 3), 0.0) << key;
@@ -189,14 +193,16 @@ TEST(Cli, ShippedMeshesAreWhatTheGeneratorWrites) {
 }
 
 TEST(Cli, GenerateWritesAValidMeshWithExactNormalsAndDefaultsForEveryShape) {
-  for (const char* shape : {"uv-sphere", "icosphere", "ellipsoid", "torus", "cylinder", "saddle", "monkey-saddle", "bump", "plane", "cube", "schwarz-lantern"}) {
+  for (const char* shape : {"uv-sphere", "icosphere", "ellipsoid", "torus", "cylinder", "saddle", "monkey-saddle",
+                            "bump", "plane", "cube", "schwarz-lantern"}) {
     const std::string out = tempPath(std::string(shape) + ".obj");
     const CliRun r = run(std::string("generate ") + shape + " -o " + out);
     ASSERT_EQ(r.status, 0) << shape << ": " << r.err;
     EXPECT_GT(readObj(out).nFaces(), 0u) << shape;
   }
   ASSERT_EQ(run("generate cube -o " + tempPath("cube-default.obj")).status, 0);
-  EXPECT_EQ(lines(slurp(tempPath("cube-default.obj")))[1], "# normals-lab generate cube --resolution 2 --tessellation random-flips --seed 1; vn: the exact normals");
+  EXPECT_EQ(lines(slurp(tempPath("cube-default.obj")))[1],
+            "# normals-lab generate cube --resolution 2 --tessellation random-flips --seed 1; vn: the exact normals");
   EXPECT_EQ(run("generate klein-bottle -o x.obj").status, 2);
   EXPECT_EQ(run("generate icosphere --tessellation fans -o x.obj").status, 2);
   EXPECT_EQ(run("generate torus --resolution 0 -o x.obj").status, 2);
@@ -214,7 +220,9 @@ TEST(Cli, StudyPrintsAMarkdownTableOrCsvWithFittedOrders) {
   ASSERT_EQ(csv.status, 0) << csv.err;
   const auto crows = lines(csv.out);
   ASSERT_EQ(crows.size(), 1u + 3u + 1u);
-  EXPECT_EQ(crows[0], "resolution,vertices,h,equally-weighted,area-weighted,angle-weighted,mean-curvature,sphere-inscribed,gauss-curvature");
+  EXPECT_EQ(crows[0],
+            "resolution,vertices,h,equally-weighted,area-weighted,angle-weighted,mean-curvature,sphere-inscribed,gauss-"
+            "curvature");
   EXPECT_EQ(run("study klein-bottle").status, 2);
 }
 

@@ -23,9 +23,11 @@ std::string slurp(const std::filesystem::path& path) {
 // defined.
 void addBipyramid(PolygonSoup& soup, Index n) {
   const Index b = Index(soup.positions.size());
-  for (Index k = 0; k < n; ++k) soup.positions.push_back(Vec3(std::cos(2 * std::numbers::pi * k / n), std::sin(2 * std::numbers::pi * k / n), 0.0));
+  for (Index k = 0; k < n; ++k)
+    soup.positions.push_back(Vec3(std::cos(2 * std::numbers::pi * k / n), std::sin(2 * std::numbers::pi * k / n), 0.0));
   soup.positions.push_back(Vec3(0, 0, 1)), soup.positions.push_back(Vec3(0, 0, -1));
-  for (Index k = 0; k < n; ++k) soup.addFace({b + k, b + (k + 1) % n, b + n}), soup.addFace({b + (k + 1) % n, b + k, b + n + 1});
+  for (Index k = 0; k < n; ++k)
+    soup.addFace({b + k, b + (k + 1) % n, b + n}), soup.addFace({b + (k + 1) % n, b + k, b + n + 1});
 }
 
 // What reading `bytes` gives, as text; and no normal anywhere is NaN or of other than unit length.
@@ -41,11 +43,14 @@ std::string outcome(const std::string& bytes, const std::string& name) {
         const Vec3& n = all[s].normal[v];
         EXPECT_TRUE(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z)) << name << " vertex " << v;
         if (all[s].defined[v]) EXPECT_NEAR(std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z), 1.0, 1e-12) << name;
-        else EXPECT_EQ(n, Vec3(0.0)) << name;
+        else
+          EXPECT_EQ(n, Vec3(0.0)) << name;
       }
       // The per-vertex form gives the same answer, to the bit (a fuzzer finding).
-      for (Index v = 0; v < mesh.nVertices(); ++v) EXPECT_EQ(vertexNormal(mesh, v, kSchemes[s]), all[s].at(v)) << name << " vertex " << v;
-      if (const std::size_t u = all[s].countUndefined()) out << "undefined " << schemeId(kSchemes[s]) << " " << u << "\n";
+      for (Index v = 0; v < mesh.nVertices(); ++v)
+        EXPECT_EQ(vertexNormal(mesh, v, kSchemes[s]), all[s].at(v)) << name << " vertex " << v;
+      if (const std::size_t u = all[s].countUndefined())
+        out << "undefined " << schemeId(kSchemes[s]) << " " << u << "\n";
     }
     for (const auto& w : report.warnings) out << "warning: " << w << "\n";
     // The pass normalises four vertices at a time, each in its own lane (the lanes that need it again
@@ -58,20 +63,26 @@ std::string outcome(const std::string& bytes, const std::string& name) {
       const PolygonSoup own = mesh.soup();
       shifted.positions.insert(shifted.positions.end(), own.positions.begin(), own.positions.end());
       for (std::size_t f = 0; f + 1 < own.faceStart.size(); ++f) {
-        std::vector<Index> face(own.faceVertices.begin() + own.faceStart[f], own.faceVertices.begin() + own.faceStart[f + 1]);
+        std::vector<Index> face(own.faceVertices.begin() + own.faceStart[f],
+                                own.faceVertices.begin() + own.faceStart[f + 1]);
         for (Index& v : face) v += first;
         shifted.addFace(face);
       }
-      if (const Index after = (4 - shifted.positions.size() % 4) % 4) addBipyramid(shifted, after + 2);  // a multiple of four in all
+      if (const Index after = (4 - shifted.positions.size() % 4) % 4)
+        addBipyramid(shifted, after + 2);  // a multiple of four in all
       const SurfaceMesh m{shifted};
       const auto five = vertexNormalsOf(m, {kSchemes[0], kSchemes[1], kSchemes[2], kSchemes[3], kSchemes[4]});
       const auto six = allVertexNormals(m);
       for (std::size_t s = 0; s < kSchemeCount; ++s) {
         const auto one = vertexNormals(m, kSchemes[s]);
         for (Index v = 0; v < mesh.nVertices(); ++v) {
-          EXPECT_EQ(one.at(v + first), all[s].at(v)) << name << " alone, vertex " << v << " in lane " << (v + first) % 4 << ", " << schemeId(kSchemes[s]);
-          EXPECT_EQ(six[s].at(v + first), all[s].at(v)) << name << " vertex " << v << " in lane " << (v + first) % 4 << ", " << schemeId(kSchemes[s]);
-          if (s < 5) EXPECT_EQ(five[s].at(v + first), all[s].at(v)) << name << " the five, vertex " << v << " in lane " << (v + first) % 4 << ", " << schemeId(kSchemes[s]);
+          EXPECT_EQ(one.at(v + first), all[s].at(v))
+              << name << " alone, vertex " << v << " in lane " << (v + first) % 4 << ", " << schemeId(kSchemes[s]);
+          EXPECT_EQ(six[s].at(v + first), all[s].at(v))
+              << name << " vertex " << v << " in lane " << (v + first) % 4 << ", " << schemeId(kSchemes[s]);
+          if (s < 5)
+            EXPECT_EQ(five[s].at(v + first), all[s].at(v))
+                << name << " the five, vertex " << v << " in lane " << (v + first) % 4 << ", " << schemeId(kSchemes[s]);
         }
       }
     }
@@ -88,7 +99,8 @@ TEST(Corpus, EveryFileHasItsExactOutcome) {
     const std::string name = entry.path().filename().string();
     auto expect = entry.path();
     expect.replace_extension(".expect");
-    ASSERT_TRUE(std::filesystem::exists(expect)) << name << " has no .expect file; its outcome is:\n" << outcome(slurp(entry.path()), name);
+    ASSERT_TRUE(std::filesystem::exists(expect)) << name << " has no .expect file; its outcome is:\n"
+                                                 << outcome(slurp(entry.path()), name);
     EXPECT_EQ(outcome(slurp(entry.path()), name), slurp(expect)) << name;
     ++checked;
   }

@@ -28,7 +28,8 @@ TEST(Geometry, VectorAreaOfNonPlanarQuadIsItsProjectedAreaAndIndependentOfTransl
 }
 
 TEST(Geometry, SignedAreaFromAnyPointEqualsPolygonArea) {
-  const std::vector<Vec3> l = {Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 1, 0), Vec3(1, 1, 0), Vec3(1, 2, 0), Vec3(0, 2, 0)};  // an L, area 3
+  const std::vector<Vec3> l = {Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 1, 0),
+                               Vec3(1, 1, 0), Vec3(1, 2, 0), Vec3(0, 2, 0)};  // an L, area 3
   for (const Vec3& q : {Vec3(0.5, 0.5, 0), Vec3(1.5, 1.5, 0), Vec3(-7, 3, 0), Vec3(0.5, 0.5, 4)})
     EXPECT_NEAR(signedArea(l, q, Vec3(0, 0, 1)), 3.0, 1e-12);
 }
@@ -69,7 +70,8 @@ TEST(Geometry, CotanOppositeAHalfedge) {
 TEST(Geometry, TriangleAreaGradientIsHalfTheRotatedOppositeEdge) {
   Random rng(7);  // the same triangles on every platform (std's distributions differ between libstdc++ and libc++)
   for (int trial = 0; trial < 50; ++trial) {
-    const Vec3 p = test::uniformVector(rng, -1.0, 1.0), a = test::uniformVector(rng, -1.0, 1.0), b = test::uniformVector(rng, -1.0, 1.0);
+    const Vec3 p = test::uniformVector(rng, -1.0, 1.0), a = test::uniformVector(rng, -1.0, 1.0),
+               b = test::uniformVector(rng, -1.0, 1.0);
     const Vec3 g = triangleAreaGradient(p, a, b);
     // Perpendicular to the opposite edge, in the plane, pointing toward p, of length |ab| / 2.
     const Vec3 n = glm::normalize(glm::cross(a - p, b - p));
@@ -96,7 +98,8 @@ TEST(Geometry, TheTotalsAfterFlipsAreTheOldOnesLessTheChangedFacesOldAndPlusThei
   EXPECT_NEAR(total.area, totalArea(before), 1e-12);
   EXPECT_NEAR(total.volume, enclosedVolume(before), 1e-12);
   double halfedges = 0.0;
-  for (Index h = 0; h < before.nHalfedges(); ++h) halfedges += glm::length(before.position(before.tipVertex(h)) - before.position(before.tailVertex(h)));
+  for (Index h = 0; h < before.nHalfedges(); ++h)
+    halfedges += glm::length(before.position(before.tipVertex(h)) - before.position(before.tailVertex(h)));
   EXPECT_NEAR(total.halfedgeLength, halfedges, 1e-10);
   EXPECT_LT(glm::length(total.vectorArea), 1e-13);  // closed
   ASSERT_EQ(flipRandomEdges(s, 2, 80, &before), 80u);
@@ -124,7 +127,8 @@ TEST(Geometry, LocalAreaAndVolumeCarryAllOfTheChangeAndTheirFiniteDifferencesMat
     const Index v = Index(rng.next() % m.nVertices());
     const Vec3 p = m.position(v), q = p + test::uniformVector(rng, -0.05, 0.05);
     const double area = totalArea(m), volume = enclosedVolume(m);
-    const double dArea = areaAround(m, v, q) - areaAround(m, v, p), dVolume = volumeAround(m, v, q) - volumeAround(m, v, p);
+    const double dArea = areaAround(m, v, q) - areaAround(m, v, p),
+                 dVolume = volumeAround(m, v, q) - volumeAround(m, v, p);
     m.setPosition(v, q);
     EXPECT_NEAR(totalArea(m), area + dArea, 1e-13);
     EXPECT_NEAR(enclosedVolume(m), volume + dVolume, 1e-13);
@@ -151,20 +155,26 @@ TEST(Geometry, TheTriangleFrameIsThePolygonFrameToTheBit) {
   // zeros too (coordinates from {−1, −0, 0, 1, 2} make many), on random and axis-aligned triangles.
   Random rng(5);
   const double grid[] = {-1.0, -0.0, 0.0, 1.0, 2.0};
-  auto bits = [](const Vec3& v) { return std::array<bool, 3>{std::signbit(v.x), std::signbit(v.y), std::signbit(v.z)}; };
+  auto bits = [](const Vec3& v) {
+    return std::array<bool, 3>{std::signbit(v.x), std::signbit(v.y), std::signbit(v.z)};
+  };
   for (int trial = 0; trial < 4000; ++trial) {
     std::array<Vec3, 3> p;
     for (Vec3& q : p)
-      for (int k = 0; k < 3; ++k) q[k] = trial % 2 ? grid[rng.next() % 5] : rng.uniform(-1.0, 1.0) * std::pow(10.0, double(int(rng.next() % 40)) - 20.0);
+      for (int k = 0; k < 3; ++k)
+        q[k] = trial % 2 ? grid[rng.next() % 5]
+                         : rng.uniform(-1.0, 1.0) * std::pow(10.0, double(int(rng.next() % 40)) - 20.0);
     const FaceFrame t = triangleFrame(p[0], p[1], p[2]);
     const Vec3 sum = vectorArea(p);
     ASSERT_EQ(t.vectorArea, sum) << trial;
     ASSERT_EQ(bits(t.vectorArea), bits(sum)) << trial;
-    const double perimeter2 = (glm::dot(p[1] - p[0], p[1] - p[0]) + glm::dot(p[2] - p[1], p[2] - p[1])) + glm::dot(p[0] - p[2], p[0] - p[2]);
+    const double perimeter2 =
+        (glm::dot(p[1] - p[0], p[1] - p[0]) + glm::dot(p[2] - p[1], p[2] - p[1])) + glm::dot(p[0] - p[2], p[0] - p[2]);
     ASSERT_EQ(t.area, glm::length(sum)) << trial;
     ASSERT_EQ(t.degenerate, !(t.area > kDegenerateFaceRatio * perimeter2)) << trial;
     if (!t.degenerate) ASSERT_EQ(t.normal, sum / t.area) << trial;
-    else ASSERT_EQ(t.normal, Vec3(0.0)) << trial;
+    else
+      ASSERT_EQ(t.normal, Vec3(0.0)) << trial;
   }
 }
 

@@ -23,11 +23,13 @@ TEST(Homework, Ex2_1_SignedTriangleAreasSumToPolygonArea) {
     const int n = 3 + int(rng.next() % 10);
     std::vector<Vec3> polygon;
     for (int i = 0; i < n; ++i) {
-      const double t = 2 * std::numbers::pi * (i + 0.4 * rng.uniform(-1.0, 1.0)) / n, r = 1.0 + 0.5 * rng.uniform(-1.0, 1.0);
+      const double t = 2 * std::numbers::pi * (i + 0.4 * rng.uniform(-1.0, 1.0)) / n,
+                   r = 1.0 + 0.5 * rng.uniform(-1.0, 1.0);
       polygon.push_back(Vec3(r * std::cos(t), r * std::sin(t), 0));
     }
     double shoelace = 0.0;  // reference area by the 2-D shoelace formula
-    for (int i = 0; i < n; ++i) shoelace += polygon[i].x * polygon[(i + 1) % n].y - polygon[(i + 1) % n].x * polygon[i].y;
+    for (int i = 0; i < n; ++i)
+      shoelace += polygon[i].x * polygon[(i + 1) % n].y - polygon[(i + 1) % n].x * polygon[i].y;
     shoelace *= 0.5;
     const Vec3 q = Vec3(5.0, 5.0, 0.0) * test::uniformVector(rng, -1.0, 1.0);  // often outside the polygon
     EXPECT_NEAR(signedArea(polygon, q, Vec3(0, 0, 1)), shoelace, 1e-12);
@@ -69,7 +71,8 @@ TEST(Homework, Ex2_2_VectorAreaOfClosedSurfaceAndCircularBandIsZero) {
   PolygonSoup band;
   const int n = 32;
   for (int k = 0; k < 2; ++k)
-    for (int i = 0; i < n; ++i) band.positions.push_back(Vec3(std::cos(2 * std::numbers::pi * i / n), std::sin(2 * std::numbers::pi * i / n), k));
+    for (int i = 0; i < n; ++i)
+      band.positions.push_back(Vec3(std::cos(2 * std::numbers::pi * i / n), std::sin(2 * std::numbers::pi * i / n), k));
   for (int i = 0; i < n; ++i) band.addFace({Index(i), Index((i + 1) % n), Index(n + (i + 1) % n), Index(n + i)});
   const SurfaceMesh b{band};
   EXPECT_LT(glm::length(totalVectorArea(b)), 1e-13);
@@ -93,11 +96,13 @@ TEST(Homework, AreaGradientOfPolygonMeshesAndBoundariesMatchesFiniteDifferences)
   test::jitter(s, 0.08, 9);  // non-planar quads, curved boundary
   SurfaceMesh m{s};
   for (Index v = 0; v < m.nVertices(); ++v)
-    EXPECT_LT(test::relativeError(test::finiteDifferenceGradient(m, v, totalArea, 1e-6), areaGradient(m, v)), 1e-6) << "vertex " << v;
+    EXPECT_LT(test::relativeError(test::finiteDifferenceGradient(m, v, totalArea, 1e-6), areaGradient(m, v)), 1e-6)
+        << "vertex " << v;
   PolygonSoup t = gridPlane(4, 4, /*quads=*/false, Diagonals::Random, 4);
   test::jitter(t, 0.08, 10);
   SurfaceMesh tri{t};
-  for (Index v = 0; v < tri.nVertices(); ++v) EXPECT_LT(test::relativeError(areaGradientCotan(tri, v), areaGradient(tri, v)), 1e-11);
+  for (Index v = 0; v < tri.nVertices(); ++v)
+    EXPECT_LT(test::relativeError(areaGradientCotan(tri, v), areaGradient(tri, v)), 1e-11);
 }
 
 // Exercise 2.5: the cotan Laplacian of the position, Δf = ½ Σ (cot α + cot β)(p_j − p) = −∇A,

@@ -196,7 +196,8 @@ TEST(SurfaceMesh, BuiltLikeAnotherMeshAfterAnyEditItHasTheSameMeshOrTheSameError
     const int edits = 1 + int(rng.next() % 2);
     for (int k = 0; k < edits; ++k) {
       const Index f = Index(rng.next() % grid.nFaces());
-      for (Index j = 0; j < 3; ++j) soup.faceVertices[3 * f + j] = Index(rng.next() % (grid.positions.size() + 1));  // one past: out of range
+      for (Index j = 0; j < 3; ++j)
+        soup.faceVertices[3 * f + j] = Index(rng.next() % (grid.positions.size() + 1));  // one past: out of range
     }
     std::optional<SurfaceMesh> anew;
     std::optional<MeshError> anewError, likeError;
@@ -210,8 +211,9 @@ TEST(SurfaceMesh, BuiltLikeAnotherMeshAfterAnyEditItHasTheSameMeshOrTheSameError
       ASSERT_TRUE(anew) << "trial " << trial << ": built like the grid, but anew: " << anewError->what();
       EXPECT_EQ(test::connectivityDifference(fromLike, *anew), "");
       ++valid;
-      for (Index h = 0; h < like.nHalfedges(); ++h) boundaryPaired += like.isBoundary(h) && !fromLike.isBoundary(h) && like.face(h) == fromLike.face(h) &&
-                                                                     soup.faceVertices[h] == grid.faceVertices[h];
+      for (Index h = 0; h < like.nHalfedges(); ++h)
+        boundaryPaired += like.isBoundary(h) && !fromLike.isBoundary(h) && like.face(h) == fromLike.face(h) &&
+                          soup.faceVertices[h] == grid.faceVertices[h];
     } catch (const MeshError& e) {
       likeError = e;
     }
@@ -229,7 +231,8 @@ TEST(SurfaceMesh, BuiltLikeAnotherMeshAfterAnyEditItHasTheSameMeshOrTheSameError
   // each error a triangle in place of another can make.
   EXPECT_GT(valid, 100u);
   EXPECT_GT(boundaryPaired, 0u);
-  for (auto kind : {MeshError::Kind::IndexOutOfRange, MeshError::Kind::RepeatedVertex, MeshError::Kind::NonManifoldEdge, MeshError::Kind::InconsistentOrientation})
+  for (auto kind : {MeshError::Kind::IndexOutOfRange, MeshError::Kind::RepeatedVertex, MeshError::Kind::NonManifoldEdge,
+                    MeshError::Kind::InconsistentOrientation})
     EXPECT_GT(errors[std::size_t(kind)], 0u) << int(kind);
 }
 

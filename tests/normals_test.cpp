@@ -38,7 +38,7 @@ TEST(Normals, PerVertexFunctionsEqualTheWholeMeshPass) {
   const auto all = allVertexNormals(m);
   using Fn = std::optional<Vec3> (*)(const SurfaceMesh&, Index);
   const std::array<Fn, kSchemeCount> fns = {normalEquallyWeighted, normalAreaWeighted,    normalAngleWeighted,
-                                                  normalMeanCurvature,   normalSphereInscribed, normalGaussCurvature};
+                                            normalMeanCurvature,   normalSphereInscribed, normalGaussCurvature};
   for (std::size_t k = 0; k < kSchemeCount; ++k) {
     const VertexNormals one = vertexNormals(m, kSchemes[k]);
     for (Index v = 0; v < m.nVertices(); ++v) {
@@ -56,7 +56,8 @@ TEST(Normals, PerVertexFunctionsEqualTheWholeMeshPass) {
 
 // Max (1999): exact when the vertex and its neighbours lie on a sphere, however irregular the triangles.
 TEST(Normals, SphereInscribedIsExactOnInscribedMeshes) {
-  for (auto [r, c, seed] : {std::tuple{1.0, Vec3(0.0), 1}, std::tuple{0.7, Vec3(3, -2, 1), 2}, std::tuple{25.0, Vec3(-40, 7, 0.5), 3}}) {
+  for (auto [r, c, seed] :
+       {std::tuple{1.0, Vec3(0.0), 1}, std::tuple{0.7, Vec3(3, -2, 1), 2}, std::tuple{25.0, Vec3(-40, 7, 0.5), 3}}) {
     const SurfaceMesh m{test::irregularSphere(3, r, seed, c)};
     const VertexNormals n = vertexNormals(m, Scheme::SphereInscribed);
     const VertexNormals u = vertexNormals(m, Scheme::EquallyWeighted);
@@ -128,7 +129,8 @@ TEST(Normals, MeanCurvatureIsUndefinedOnTheInteriorOfAFlatGrid) {
     // Move vertices within the plane only: still flat, no longer regular.
     Random rng(3);  // the same grid on every platform (std's distributions differ between libstdc++ and libc++)
     for (Vec3& p : s.positions) {
-      const double dx = rng.uniform(-0.03, 0.03), dy = rng.uniform(-0.03, 0.03);  // in this order (call arguments are unsequenced)
+      const double dx = rng.uniform(-0.03, 0.03),
+                   dy = rng.uniform(-0.03, 0.03);  // in this order (call arguments are unsequenced)
       p += Vec3(dx, dy, 0);
     }
     const SurfaceMesh m{s};
@@ -209,8 +211,10 @@ TEST(Normals, LocalUpdatesAfterRandomMovesEqualAFullRecompute) {
     const auto full = allVertexNormals(m);
     for (std::size_t k = 0; k < kSchemeCount; ++k)
       for (Index v = 0; v < m.nVertices(); ++v) {
-        ASSERT_EQ(normals[k].defined[v], full[k].defined[v]) << which << " " << schemeId(kSchemes[k]) << " vertex " << v;
-        EXPECT_LT(glm::length(normals[k].normal[v] - full[k].normal[v]), 1e-14) << which << " " << schemeId(kSchemes[k]);
+        ASSERT_EQ(normals[k].defined[v], full[k].defined[v])
+            << which << " " << schemeId(kSchemes[k]) << " vertex " << v;
+        EXPECT_LT(glm::length(normals[k].normal[v] - full[k].normal[v]), 1e-14)
+            << which << " " << schemeId(kSchemes[k]);
       }
   }
 }
@@ -279,7 +283,8 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
     ws.streamNormalsAbove = run < 2 ? streamAbove : 0;
     const std::string how = std::to_string(threads) + (run < 2 ? " threads, " : " threads, streamed, ");
     // The five of the homework, then a subset without code of its own (computed with all schemes).
-    vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, threads);
+    vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed},
+                      ws, out, threads);
     ASSERT_EQ(ws.threads, threadsStarted(threads));  // the threads did start
     for (std::size_t k = 0; k < 5; ++k) {
       ASSERT_EQ(out[k].defined, reference[k].defined) << how << schemeId(kSchemes[k]);
@@ -292,7 +297,8 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
       ASSERT_EQ(pair[k].defined, reference[k].defined);
       ASSERT_EQ(pair[k].normal, reference[k].normal) << how << schemeId(kSchemes[k]);
     }
-    for (std::size_t k : {std::size_t(0), std::size_t(1), std::size_t(4)}) {  // one cheap scheme alone (area and sphere face by face in WebAssembly)
+    for (std::size_t k : {std::size_t(0), std::size_t(1),
+                          std::size_t(4)}) {  // one cheap scheme alone (area and sphere face by face in WebAssembly)
       std::array<VertexNormals, kSchemeCount> one;
       vertexNormalsInto(m, {kSchemes[k]}, ws, one, threads);
       ASSERT_EQ(one[k].normal, reference[k].normal) << how << schemeId(kSchemes[k]);
@@ -309,7 +315,8 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   EXPECT_EQ(std::count(ws.triangleSums.begin(), ws.triangleSums.end(), 0.0), std::ptrdiff_t(ws.triangleSums.size()));
   const SurfaceMesh mixed{shuffled};
   const auto mixedReference = allVertexNormals(mixed);
-  vertexNormalsInto(mixed, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 2);
+  vertexNormalsInto(
+      mixed, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 2);
   ASSERT_EQ(ws.threads, threadsStarted(2));
   for (std::size_t k = 0; k < 5; ++k) {
     ASSERT_EQ(out[k].defined, mixedReference[k].defined);
@@ -334,7 +341,8 @@ TEST(Normals, TwoThreadsOnATorusLookOnlyAtTheFacesOfTheirVertices) {
   NormalsWorkspace ws;
   std::array<VertexNormals, kSchemeCount> out;
   using S = Scheme;
-  vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 2);
+  vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed},
+                    ws, out, 2);
   ASSERT_EQ(ws.threads, threadsStarted(2));
   for (std::size_t k = 0; k < 5; ++k) ASSERT_EQ(out[k].normal, reference[k].normal) << schemeId(kSchemes[k]);
   if (ws.threads < 2) return;  // one thread looks at every face
@@ -364,7 +372,9 @@ TEST(Normals, AWorkspaceKeepsWhoOwnsWhichVerticesPerMeshNotPerSize) {
   std::array<VertexNormals, kSchemeCount> out;
   auto expectThePass = [&](const SurfaceMesh& mesh, const char* what) {
     const auto reference = allVertexNormals(mesh);
-    vertexNormalsInto(mesh, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 2);
+    vertexNormalsInto(mesh,
+                      {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws,
+                      out, 2);
     ASSERT_EQ(ws.threads, threadsStarted(2));
     for (std::size_t k = 0; k < 5; ++k) {
       ASSERT_EQ(out[k].defined, reference[k].defined) << what << ", " << schemeId(kSchemes[k]);
@@ -390,14 +400,17 @@ TEST(Normals, TheFiveInOneCallStayWithinTwiceTheMeshAndItsNormals) {
   for (unsigned threads : {1u, 2u}) {
     NormalsWorkspace ws;
     std::array<VertexNormals, kSchemeCount> out;
-    vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, threads);
+    vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed},
+                      ws, out, threads);
     ASSERT_EQ(ws.threads, threadsStarted(threads));
     std::size_t normals = 0;
-    const std::size_t held = ws.triangleSums.capacity() * sizeof(double) + ws.owner.capacity() + ws.faceNormals.capacity() * sizeof(Vec3);
+    const std::size_t held =
+        ws.triangleSums.capacity() * sizeof(double) + ws.owner.capacity() + ws.faceNormals.capacity() * sizeof(Vec3);
     for (std::size_t k = 0; k < 5; ++k) normals += out[k].normal.capacity() * sizeof(Vec3) + out[k].defined.capacity();
     const std::size_t mesh = m.positions().size() * sizeof(Vec3) + m.faceVertices().size() * sizeof(Index);
     EXPECT_GT(held, 0u);
-    EXPECT_LE(held + normals, 2 * (mesh + normals)) << threads << " threads: " << held << " bytes of sums, " << normals << " of normals, " << mesh << " of mesh";
+    EXPECT_LE(held + normals, 2 * (mesh + normals))
+        << threads << " threads: " << held << " bytes of sums, " << normals << " of normals, " << mesh << " of mesh";
   }
 }
 
@@ -449,7 +462,8 @@ TEST(Normals, AreaWeightingAloneTellsCancellationAndDegenerateFacesAsThePerVerte
   PolygonSoup s;
   for (double ratio : {1.3e-9, 0.8e-9}) {  // |Σ| / Σ A: above kCancellation (by less than √3), and below
     const Index p = Index(s.positions.size());
-    for (const Vec3& q : {R(0, 0, 0), R(1, 0, 0), R(0, 1, 0), R(1, 0, 2 * ratio)}) s.positions.push_back(q + Vec3(3.0 * p, 0, 0));
+    for (const Vec3& q : {R(0, 0, 0), R(1, 0, 0), R(0, 1, 0), R(1, 0, 2 * ratio)})
+      s.positions.push_back(q + Vec3(3.0 * p, 0, 0));
     s.addFace({p, p + 1, p + 2});
     s.addFace({p, p + 2, p + 3});
   }
@@ -461,7 +475,8 @@ TEST(Normals, AreaWeightingAloneTellsCancellationAndDegenerateFacesAsThePerVerte
   for (int k = -40; k <= 40; ++k) {
     const Index a = Index(s.positions.size());
     const double h = h0 * (1.0 + k * 2.5e-15), x = 2.0 * k;  // integer x and y = 0: the edges exact
-    for (const Vec3& q : {Vec3(x, 0, 5), Vec3(x + 1, 0, 5), Vec3(x + 0.5, h, 5), Vec3(x, -1, 6), Vec3(x - 1, -1, 5)}) s.positions.push_back(q);
+    for (const Vec3& q : {Vec3(x, 0, 5), Vec3(x + 1, 0, 5), Vec3(x + 0.5, h, 5), Vec3(x, -1, 6), Vec3(x - 1, -1, 5)})
+      s.positions.push_back(q);
     sliverFace.push_back(s.nFaces());
     s.addFace({a, a + 1, a + 2});
     s.addFace({a, a + 3, a + 4});
@@ -497,7 +512,8 @@ TEST(Normals, AreaWeightingAloneTellsNeedlesAtEverySizeAsThePerVertexFunctions) 
   std::vector<std::array<Vec3, 2>> frames;  // the needle's direction and its height's
   Random rng(11);  // the same needles on every platform (std's distributions differ between libstdc++ and libc++)
   for (int k = 0; k < 6; ++k) {
-    const Vec3 u = glm::normalize(test::uniformVector(rng, -1.0, 1.0)), w = glm::normalize(glm::cross(u, test::uniformVector(rng, -1.0, 1.0)));
+    const Vec3 u = glm::normalize(test::uniformVector(rng, -1.0, 1.0)),
+               w = glm::normalize(glm::cross(u, test::uniformVector(rng, -1.0, 1.0)));
     frames.push_back({u, w});
   }
   frames.push_back({Vec3(1, 0, 0), Vec3(0, 1, 0)});  // on the axes: the 1-norms are the lengths
@@ -525,7 +541,8 @@ TEST(Normals, AreaWeightingAloneTellsNeedlesAtEverySizeAsThePerVertexFunctions) 
   // Well-shaped triangles around the size where |A|² underflows (|A| near 1e-162), which then are
   // degenerate only because they are small. (Whether one is added cannot show in the normals: every
   // sum it could change is shorter than 1e-140, and the normalisation recomputes those exactly.)
-  for (double size = 1e-90; size < 1e-60; size *= 1.5) add(size * Vec3(1, 2, 3), size * Vec3(2, 2, 3), size * Vec3(1, 3, 4));
+  for (double size = 1e-90; size < 1e-60; size *= 1.5)
+    add(size * Vec3(1, 2, 3), size * Vec3(2, 2, 3), size * Vec3(1, 3, 4));
   const SurfaceMesh m{s};
   NormalsWorkspace ws;
   std::array<VertexNormals, kSchemeCount> alone;
@@ -535,7 +552,8 @@ TEST(Normals, AreaWeightingAloneTellsNeedlesAtEverySizeAsThePerVertexFunctions) 
   for (Index f = 0; f < m.nFaces(); ++f) degenerate += isDegenerateFace(m, f);
   EXPECT_GT(degenerate, m.nFaces() / 10);  // both kinds
   EXPECT_LT(degenerate, m.nFaces() / 2);
-  for (Index v = 0; v < m.nVertices(); ++v) ASSERT_EQ(area.at(v), normalAreaWeighted(m, v)) << "vertex " << v << " of face " << v / 3;
+  for (Index v = 0; v < m.nVertices(); ++v)
+    ASSERT_EQ(area.at(v), normalAreaWeighted(m, v)) << "vertex " << v << " of face " << v / 3;
 }
 
 // The Gauss-curvature normal is the gradient of the total mean curvature Σ ½ ℓ_e φ_e (Schläfli: the
@@ -555,7 +573,8 @@ TEST(Normals, GaussCurvatureNormalIsTheGradientOfTotalMeanCurvature) {
   for (Index v = 0; v < m.nVertices(); v += 9) {
     // Sum of the raw terms (not normalized) against finite differences of the total mean curvature.
     Vec3 raw(0.0);
-    for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c) raw += cornerTerms(m, *c)[std::size_t(Scheme::GaussCurvature)];
+    for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c)
+      raw += cornerTerms(m, *c)[std::size_t(Scheme::GaussCurvature)];
     const Vec3 fd = test::finiteDifferenceGradient(m, v, totalMeanCurvature, 1e-6);
     EXPECT_LT(test::relativeError(raw, fd), 1e-6) << "vertex " << v;
     EXPECT_GT(glm::dot(*normalGaussCurvature(m, v), m.position(v)), 0.0);  // outward on the convex sphere

@@ -56,7 +56,8 @@ TEST(ObjIo, ResolvesNegativeIndicesAndCrlfAndByteOrderMark) {
 }
 
 TEST(ObjIo, FacesInSeveralGroupsKeepFileOrder) {
-  const std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\ng first\nf 1 2 3\no second\nf 2 4 3\ng third\nf 1 3 4\n";
+  const std::string text =
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\ng first\nf 1 2 3\no second\nf 2 4 3\ng third\nf 1 3 4\n";
   const SurfaceMesh m = readObjFromBuffer(text, "t.obj");
   ASSERT_EQ(m.nFaces(), 3u);
   EXPECT_EQ(m.tailVertex(m.faceHalfedge(1)), 1u);
@@ -67,7 +68,9 @@ TEST(ObjIo, KeepsFacesOfMoreThan255Vertices) {
   // tinyobjloader counts face sizes in a byte; the reader must not wrap a 300-gon to 44 vertices.
   std::string text;
   const int n = 300;
-  for (int i = 0; i < n; ++i) text += "v " + std::to_string(std::cos(2 * M_PI * i / n)) + " " + std::to_string(std::sin(2 * M_PI * i / n)) + " 0\n";
+  for (int i = 0; i < n; ++i)
+    text +=
+        "v " + std::to_string(std::cos(2 * M_PI * i / n)) + " " + std::to_string(std::sin(2 * M_PI * i / n)) + " 0\n";
   text += "f";
   for (int i = 1; i <= n; ++i) text += " " + std::to_string(i);
   text += "\n";
@@ -82,18 +85,24 @@ TEST(ObjIo, ErrorsAreLocated) {
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\n"), "t.obj: the mesh has no faces");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n"), "t.obj:4: a face needs at least 3 vertices, this one has 2");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n"), "t.obj:4: vertex index 0 (OBJ indices start at 1)");
-  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 7\n"), "t.obj:5: face uses vertex 7, but there are only 3 vertices");
-  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n"), "t.obj:4: relative index -4 reaches before the first vertex (3 defined so far)");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 7\n"),
+            "t.obj:5: face uses vertex 7, but there are only 3 vertices");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n"),
+            "t.obj:4: relative index -4 reaches before the first vertex (3 defined so far)");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n"), "t.obj:2: vertex 2 has a non-finite coordinate (nan)");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 inf\nf 1 2 3\n"), "t.obj:3: vertex 3 has a non-finite coordinate (inf)");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 zero 0\n"), "t.obj:2: cannot read 'zero' as a coordinate");
   EXPECT_EQ(errorOf("v 0 0\n"), "t.obj:1: a vertex needs 3 coordinates, this one has 2");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2\n"), "t.obj:4: the face repeats vertex 2");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 1 4 3\n"),
-            "t.obj:6: this face and the face on line 5 run through edge 3-1 in the same direction (inconsistent orientation, or a duplicated face)");
+            "t.obj:6: this face and the face on line 5 run through edge 3-1 in the same direction (inconsistent "
+            "orientation, or a duplicated face)");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n"),
             "t.obj:8: edge 1-2 is shared by 3 faces (lines 6, 7, 8)");
-  EXPECT_EQ(errorOf(std::string("v 0 0 0\n\x7f" "ELF\x01\x01\0\0", 15)), "t.obj:2: binary data (a NUL byte): this is not an OBJ text file");
+  EXPECT_EQ(errorOf(std::string("v 0 0 0\n\x7f"
+                                "ELF\x01\x01\0\0",
+                                15)),
+            "t.obj:2: binary data (a NUL byte): this is not an OBJ text file");
 }
 
 TEST(ObjIo, MissingFileIsAnError) {
@@ -118,7 +127,8 @@ TEST(ObjIo, ADirectoryIsAnError) {
 
 TEST(ObjIo, MaterialLibraryIsAWarningNotAnError) {
   ObjReadReport report;
-  const SurfaceMesh m = readObjFromBuffer("mtllib absent.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj", &report);
+  const SurfaceMesh m =
+      readObjFromBuffer("mtllib absent.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj", &report);
   EXPECT_EQ(m.nFaces(), 1u);
   ASSERT_EQ(report.warnings.size(), 1u);
   EXPECT_EQ(report.warnings[0], "t.obj:1: material library 'absent.mtl' is not loaded (materials are not used)");
@@ -128,7 +138,8 @@ TEST(ObjIo, FacesDegenerateOnlyBecauseTheyAreSmallAreSaidToBe) {
   // A cube of triangles at 1e-100: every face's area squared underflows, none is thin.
   std::ostringstream tiny;
   const PolygonSoup cube = ddg::cube(1, false, Diagonals::Regular);
-  for (const Vec3& p : cube.positions) tiny << "v " << p.x * 1e-100 << ' ' << p.y * 1e-100 << ' ' << p.z * 1e-100 << '\n';
+  for (const Vec3& p : cube.positions)
+    tiny << "v " << p.x * 1e-100 << ' ' << p.y * 1e-100 << ' ' << p.z * 1e-100 << '\n';
   for (std::size_t f = 0; f < cube.nFaces(); ++f) {
     tiny << 'f';
     for (std::uint32_t k = cube.faceStart[f]; k < cube.faceStart[f + 1]; ++k) tiny << ' ' << cube.faceVertices[k] + 1;
@@ -138,16 +149,26 @@ TEST(ObjIo, FacesDegenerateOnlyBecauseTheyAreSmallAreSaidToBe) {
   const SurfaceMesh m = readObjFromBuffer(tiny.str(), "tiny.obj", &report);
   ASSERT_EQ(report.warnings.size(), 4u);
   const std::size_t firstFaceLine = cube.positions.size() + 1;
-  EXPECT_EQ(report.warnings[0].rfind("tiny.obj:" + std::to_string(firstFaceLine) + ": face 1 is degenerate only because it is small: the square of its area underflows (edges ", 0), 0u)
+  EXPECT_EQ(report.warnings[0].rfind(
+                "tiny.obj:" + std::to_string(firstFaceLine) +
+                    ": face 1 is degenerate only because it is small: the square of its area underflows (edges ",
+                0),
+            0u)
       << report.warnings[0];
-  EXPECT_NE(report.warnings[0].find("e-100 long at most; scaled up, it has a normal): it contributes to no normal"), std::string::npos) << report.warnings[0];
-  EXPECT_EQ(report.warnings[3], "tiny.obj: " + std::to_string(m.nFaces()) + " degenerate faces in all, " + std::to_string(m.nFaces()) +
+  EXPECT_NE(report.warnings[0].find("e-100 long at most; scaled up, it has a normal): it contributes to no normal"),
+            std::string::npos)
+      << report.warnings[0];
+  EXPECT_EQ(report.warnings[3], "tiny.obj: " + std::to_string(m.nFaces()) + " degenerate faces in all, " +
+                                    std::to_string(m.nFaces()) +
                                     " of them only because they are small (scale the mesh up)");
   // A thin face at the same size is degenerate at any size: said as before.
   ObjReadReport thinReport;
-  readObjFromBuffer("v 0 0 0\nv 1e-100 0 0\nv 0 1e-100 0\nv 1e-100 1e-112 0\nf 1 2 3\nf 1 4 2\n", "thin.obj", &thinReport);
+  readObjFromBuffer("v 0 0 0\nv 1e-100 0 0\nv 0 1e-100 0\nv 1e-100 1e-112 0\nf 1 2 3\nf 1 4 2\n", "thin.obj",
+                    &thinReport);
   ASSERT_EQ(thinReport.warnings.size(), 2u);
-  EXPECT_EQ(thinReport.warnings[1], "thin.obj:6: face 2 is degenerate (zero area, or too thin for a reliable normal): it contributes to no normal");
+  EXPECT_EQ(
+      thinReport.warnings[1],
+      "thin.obj:6: face 2 is degenerate (zero area, or too thin for a reliable normal): it contributes to no normal");
 }
 
 TEST(ObjIo, WriteThenReadGivesTheSameMeshAndNormalsToTheLastBit) {
@@ -195,8 +216,9 @@ TEST(ObjIo, ReadsAFileOfManyChunksAsOne) {
     ASSERT_EQ(back.faceVertices(), m.faceVertices());
     ASSERT_EQ(back.positions(), m.positions());
     const std::size_t lines = std::size_t(std::count(text.begin(), text.end(), '\n'));
-    EXPECT_EQ(errorOf(text + "f 1 2 99999999\n"),
-              "t.obj:" + std::to_string(lines + 1) + ": face uses vertex 99999999, but there are only " + std::to_string(m.nVertices()) + " vertices");
+    EXPECT_EQ(errorOf(text + "f 1 2 99999999\n"), "t.obj:" + std::to_string(lines + 1) +
+                                                      ": face uses vertex 99999999, but there are only " +
+                                                      std::to_string(m.nVertices()) + " vertices");
   }
 }
 

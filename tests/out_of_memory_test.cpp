@@ -50,7 +50,8 @@ TEST(OutOfMemory, AVertexMovesAllocatingNothingOnceItsNeighboursAreListed) {
     EXPECT_NEAR(hit.t, 2.0, 1e-9) << "a stale box";
     const auto full = allVertexNormals(m);
     for (std::size_t k = 0; k < kSchemeCount; ++k)
-      EXPECT_TRUE(normals[k].normal == full[k].normal && normals[k].defined == full[k].defined) << schemeId(kSchemes[k]) << (quads ? " quads" : " triangles");
+      EXPECT_TRUE(normals[k].normal == full[k].normal && normals[k].defined == full[k].defined)
+          << schemeId(kSchemes[k]) << (quads ? " quads" : " triangles");
   }
 }
 
@@ -103,7 +104,8 @@ TEST(OutOfMemory, EdgeSlotsShortOfMemoryAtAnyAllocationOfAnEditMoveNoSlot) {
       break;
     }
     ++failed;
-    for (Index h = 0; h < before.nHalfedges(); ++h) ASSERT_EQ(slots.slot(h), listed.slot(h)) << "allocation " << n << ", halfedge " << h;
+    for (Index h = 0; h < before.nHalfedges(); ++h)
+      ASSERT_EQ(slots.slot(h), listed.slot(h)) << "allocation " << n << ", halfedge " << h;
   }
   EXPECT_GE(failed, 3);  // its lists: the halfedges around the edit, the slots freed, the halfedges written
 }
@@ -127,10 +129,12 @@ TEST(OutOfMemory, TheBenchLeavesTheMeshAndItsNormalsAsTheyWere) {
         threw = true;
       }
       failAllocations(-1);
-      ASSERT_TRUE(m.positions() == positions) << "a vertex left moved, out of memory at allocation " << n << (quads ? " (quads)" : "");
+      ASSERT_TRUE(m.positions() == positions)
+          << "a vertex left moved, out of memory at allocation " << n << (quads ? " (quads)" : "");
       for (std::size_t k = 0; k < kSchemeCount; ++k)
         ASSERT_TRUE(normals[k].normal == reference[k].normal && normals[k].defined == reference[k].defined)
-            << schemeId(kSchemes[k]) << " normals changed, out of memory at allocation " << n << (quads ? " (quads)" : "");
+            << schemeId(kSchemes[k]) << " normals changed, out of memory at allocation " << n
+            << (quads ? " (quads)" : "");
       if (!threw) break;
       ++failed;
     }
@@ -154,14 +158,16 @@ TEST(OutOfMemory, APassCutShortOnThreeThreadsLeavesTheNextOneRight) {
     failAllocations(n, -1);
     bool threw = false;
     try {
-      vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 3);
+      vertexNormalsInto(
+          m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 3);
     } catch (const std::bad_alloc&) {
       threw = true;
     } catch (const std::system_error&) {  // a thread that could not start
       threw = true;
     }
     failAllocations(-1);
-    vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed}, ws, out, 3);
+    vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed},
+                      ws, out, 3);
     ASSERT_EQ(ws.threads, 3u);
     for (std::size_t k = 0; k < 5; ++k)
       ASSERT_TRUE(out[k].normal == reference[k].normal && out[k].defined == reference[k].defined)

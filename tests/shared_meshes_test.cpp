@@ -40,7 +40,8 @@ TEST_P(SharedMesh, LoadsAndEveryDefinedNormalIsFiniteAndUnit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Real, SharedMesh,
-                         ::testing::Values("bunny.obj", "fandisk.obj", "fandisk_quads.obj", "hole_capsule.obj", "chamfer-cube.obj", "suzanne.obj"),
+                         ::testing::Values("bunny.obj", "fandisk.obj", "fandisk_quads.obj", "hole_capsule.obj",
+                                           "chamfer-cube.obj", "suzanne.obj"),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& c : name)
@@ -54,7 +55,8 @@ TEST(SharedMeshes, SuzanneWarnsAboutItsMissingMaterialLibrary) {
   ObjReadReport report;
   const SurfaceMesh m = readObj(path, &report);
   ASSERT_EQ(report.warnings.size(), 1u);
-  EXPECT_NE(report.warnings[0].find("suzanne.obj:3: material library 'affe.mtl' not found"), std::string::npos) << report.warnings[0];
+  EXPECT_NE(report.warnings[0].find("suzanne.obj:3: material library 'affe.mtl' not found"), std::string::npos)
+      << report.warnings[0];
   EXPECT_EQ(m.nVertices(), 507u);
   EXPECT_EQ(m.nFaces(), 500u);
 }

@@ -16,7 +16,8 @@ TEST(Study, SphereInscribedIsExactOnInscribedMeshesAtEveryLevel) {
       const Study study = convergenceStudy(shape, t, 5);
       for (const StudyLevel& level : study.levels) {
         EXPECT_GT(level.error[std::size_t(Scheme::SphereInscribed)].count, 0u);
-        EXPECT_LT(rms(level, Scheme::SphereInscribed), kExactDegrees) << shape << " " << tessellationId(t) << " " << level.resolution;
+        EXPECT_LT(rms(level, Scheme::SphereInscribed), kExactDegrees)
+            << shape << " " << tessellationId(t) << " " << level.resolution;
         EXPECT_LT(level.error[std::size_t(Scheme::SphereInscribed)].max, kExactDegrees);
       }
     }
@@ -27,7 +28,8 @@ TEST(Study, AngleWeightedAtTheCubeIsExactForEveryTriangulation) {
   // of its faces' normals): angle weighting meets it whatever the triangulation; equal weighting not.
   for (Tessellation t : tessellationsOf("cube")) {
     const Study study = convergenceStudy("cube", t, 4);
-    for (const StudyLevel& level : study.levels) EXPECT_LT(level.error[std::size_t(Scheme::AngleWeighted)].max, 1e-9) << tessellationId(t);
+    for (const StudyLevel& level : study.levels)
+      EXPECT_LT(level.error[std::size_t(Scheme::AngleWeighted)].max, 1e-9) << tessellationId(t);
   }
   const Study flips = convergenceStudy("cube", Tessellation::RandomFlips, 4);
   EXPECT_GT(rms(flips.levels.back(), Scheme::EquallyWeighted), 1.0);
@@ -68,7 +70,8 @@ TEST(Study, CurvatureNormalsDoNotConvergePointwiseOnJitteredMeshes) {
   const Study study = convergenceStudy("ellipsoid", Tessellation::Jitter, 5);
   EXPECT_GT(rms(study.levels.back(), Scheme::MeanCurvature), rms(study.levels.front(), Scheme::MeanCurvature));
   EXPECT_GT(rms(study.levels.back(), Scheme::MeanCurvature), 10.0);
-  EXPECT_LT(rms(study.levels.back(), Scheme::EquallyWeighted), rms(study.levels.front(), Scheme::EquallyWeighted) / 5.0);
+  EXPECT_LT(rms(study.levels.back(), Scheme::EquallyWeighted),
+            rms(study.levels.front(), Scheme::EquallyWeighted) / 5.0);
 }
 
 }  // namespace

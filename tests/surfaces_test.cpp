@@ -22,7 +22,8 @@ TEST(Surfaces, EveryShapeAndTessellationBuildsAValidMeshWithUnitExactNormals) {
       for (Index v = 0; v < mesh.nVertices(); ++v) EXPECT_NEAR(glm::length(m.exact.normal[v]), 1.0, 1e-12);
       // Faces turn around the exact normal: each face normal within 60° of its first vertex's.
       for (Index f = 0; f < mesh.nFaces(); ++f)
-        EXPECT_LT(test::degrees(*faceNormal(mesh, f), m.exact.normal[mesh.tailVertex(mesh.faceHalfedge(f))]), 60.0) << "face " << f;
+        EXPECT_LT(test::degrees(*faceNormal(mesh, f), m.exact.normal[mesh.tailVertex(mesh.faceHalfedge(f))]), 60.0)
+            << "face " << f;
     }
 }
 
@@ -41,15 +42,17 @@ TEST(Surfaces, ClosedShapesEncloseTheirVolumeAndObeyGaussBonnet) {
     double volume, totalK;
   };
   const double pi = std::numbers::pi;
-  for (const Case& c : {Case{"uv-sphere", 4.0 / 3.0 * pi, 4 * pi}, Case{"ellipsoid", 4.0 / 3.0 * pi * 1.5 * 0.75, 4 * pi},
-                        Case{"torus", 2 * pi * pi * 1.0 * 0.4 * 0.4, 0.0}, Case{"icosphere", 4.0 / 3.0 * pi, 4 * pi}}) {
+  for (const Case& c :
+       {Case{"uv-sphere", 4.0 / 3.0 * pi, 4 * pi}, Case{"ellipsoid", 4.0 / 3.0 * pi * 1.5 * 0.75, 4 * pi},
+        Case{"torus", 2 * pi * pi * 1.0 * 0.4 * 0.4, 0.0}, Case{"icosphere", 4.0 / 3.0 * pi, 4 * pi}}) {
     const ShapeMesh m = makeShape(c.shape, {std::string_view(c.shape) == "icosphere" ? 5 : 128, std::nullopt, 1});
     const SurfaceMesh mesh{m.soup};
     EXPECT_NEAR(enclosedVolume(mesh) / c.volume, 1.0, 2e-3) << c.shape;
     double totalK = 0.0;
     for (Index v = 0; v < mesh.nVertices(); ++v) {
       double area = 0.0;
-      for (const Index* h = mesh.cornersBegin(v); h != mesh.cornersEnd(v); ++h) area += faceArea(mesh, mesh.face(*h)) / 3.0;
+      for (const Index* h = mesh.cornersBegin(v); h != mesh.cornersEnd(v); ++h)
+        area += faceArea(mesh, mesh.face(*h)) / 3.0;
       totalK += m.gaussCurvature[v] * area;
     }
     EXPECT_NEAR(totalK, c.totalK, 0.01 * 4 * pi) << c.shape;

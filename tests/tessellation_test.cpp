@@ -69,7 +69,8 @@ TEST(Tessellation, FlipsGivenTheMeshAlreadyBuiltAreTheFlipsOfTheSoupAlone) {
   // The app hands over the mesh it shows instead of having the soup's connectivity built again.
   PolygonSoup torus = makeShape("torus", {24, Tessellation::RandomFlips, 2}).soup;
   Random rng(3);
-  for (Vec3& p : torus.positions) p += Vec3(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01));  // not Delaunay everywhere
+  for (Vec3& p : torus.positions)
+    p += Vec3(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01));  // not Delaunay everywhere
   const SurfaceMesh mesh{torus};
   PolygonSoup alone = torus, given = torus;
   EXPECT_EQ(flipRandomEdges(alone, 11, 150), flipRandomEdges(given, 11, 150, &mesh));
@@ -83,7 +84,8 @@ TEST(Tessellation, FlipsGivenTheMeshAlreadyBuiltAreTheFlipsOfTheSoupAlone) {
   for (const RegionTriangulation how : {RegionTriangulation::Delaunay, RegionTriangulation::Random}) {
     alone = torus, given = torus;
     const std::vector<Index> region = faceRegion(mesh, 100, 3);
-    const RegionReport r = retriangulateRegion(alone, region, how, 5), q = retriangulateRegion(given, region, how, 5, &mesh);
+    const RegionReport r = retriangulateRegion(alone, region, how, 5),
+                       q = retriangulateRegion(given, region, how, 5, &mesh);
     EXPECT_EQ(r.flips, q.flips);
     EXPECT_GT(r.flips, 0u);
     EXPECT_EQ(alone.faceVertices, given.faceVertices);
@@ -93,14 +95,17 @@ TEST(Tessellation, FlipsGivenTheMeshAlreadyBuiltAreTheFlipsOfTheSoupAlone) {
   const SurfaceMesh quadMesh{quads};
   PolygonSoup qa = quads, qg = quads;
   const std::vector<Index> region = faceRegion(quadMesh, 14, 1);
-  EXPECT_EQ(retriangulateRegion(qa, region, RegionTriangulation::Random, 7).flips, retriangulateRegion(qg, region, RegionTriangulation::Random, 7, &quadMesh).flips);
+  EXPECT_EQ(retriangulateRegion(qa, region, RegionTriangulation::Random, 7).flips,
+            retriangulateRegion(qg, region, RegionTriangulation::Random, 7, &quadMesh).flips);
   EXPECT_EQ(qa.faceVertices, qg.faceVertices);
   EXPECT_EQ(qa.faceStart, qg.faceStart);
 }
 
 // The faces of a soup, as one fingerprint (their vertex lists and where each begins).
 std::uint64_t facesFingerprint(const PolygonSoup& s) {
-  auto bytes = [](const std::vector<Index>& v) { return std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(Index)); };
+  auto bytes = [](const std::vector<Index>& v) {
+    return std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(Index));
+  };
   return fingerprint(bytes(s.faceVertices)) ^ fingerprint(bytes(s.faceStart));
 }
 
@@ -113,7 +118,8 @@ TEST(Tessellation, ASeedFlipsTheEdgesItFlippedWhenLinksFirstRecordedIt) {
   EXPECT_EQ(flipRandomEdges(flipped, 7, 200), 200u);
   EXPECT_EQ(facesFingerprint(flipped), 0xc415e7408f5801b1ull);
   PolygonSoup region = torus;
-  const RegionReport report = retriangulateRegion(region, faceRegion(SurfaceMesh{torus}, 5, 3), RegionTriangulation::Random, 3);
+  const RegionReport report =
+      retriangulateRegion(region, faceRegion(SurfaceMesh{torus}, 5, 3), RegionTriangulation::Random, 3);
   EXPECT_EQ(report.flips, 60u);
   EXPECT_EQ(facesFingerprint(region), 0x9bbafe851e60dab0ull);
 }
@@ -127,7 +133,8 @@ namespace {
 // The faces' vertex lists, one vector per face.
 std::vector<std::vector<Index>> facesOf(const PolygonSoup& s) {
   std::vector<std::vector<Index>> faces;
-  for (Index f = 0; f < s.nFaces(); ++f) faces.emplace_back(s.faceVertices.begin() + s.faceStart[f], s.faceVertices.begin() + s.faceStart[f + 1]);
+  for (Index f = 0; f < s.nFaces(); ++f)
+    faces.emplace_back(s.faceVertices.begin() + s.faceStart[f], s.faceVertices.begin() + s.faceStart[f + 1]);
   return faces;
 }
 
@@ -152,7 +159,8 @@ TEST(Tessellation, DelaunayRetriangulationOfARegionLeavesEveryInteriorEdgeDelaun
   for (Index h = 0; h < after.nHalfedges(); ++h) {
     if (after.isBoundary(h) || !in[after.face(h)] || !in[after.face(after.twin(h))]) continue;
     const Vec3 &a = after.position(after.tailVertex(h)), &b = after.position(after.tipVertex(h));
-    const Vec3 &c = after.position(after.tailVertex(after.prev(h))), &d = after.position(after.tailVertex(after.prev(after.twin(h))));
+    const Vec3 &c = after.position(after.tailVertex(after.prev(h))),
+               &d = after.position(after.tailVertex(after.prev(after.twin(h))));
     EXPECT_LE(angleBetween(a - c, b - c) + angleBetween(a - d, b - d), std::numbers::pi + 1e-9);
     ++checked;
   }
@@ -232,7 +240,8 @@ TEST(Tessellation, AfterFlipsOnlyTheChangedFacesVerticesHaveOtherNormals) {
 
 // Applies the edit from `before` to `after` to the slots and the lines (rewritten where update says
 // alone); false where update declines.
-bool applyEdit(const SurfaceMesh& before, const SurfaceMesh& after, EdgeSlots& slots, std::vector<Index>& lines, std::size_t& rewritten) {
+bool applyEdit(const SurfaceMesh& before, const SurfaceMesh& after, EdgeSlots& slots, std::vector<Index>& lines,
+               std::size_t& rewritten) {
   const auto change = changedTriangles(before, after);
   EXPECT_TRUE(change.has_value());
   const auto written = slots.update(before, after, *change);
@@ -256,8 +265,11 @@ TEST(Tessellation, EdgeSlotsKeepALineListOfTheEdgesThroughFlipsAndRegions) {
     std::size_t rewritten = 0, faces = 0;
     for (int step = 1; step <= 40; ++step) {
       PolygonSoup edited = mesh.soup();
-      if (step % 10 == 0) retriangulateRegion(edited, faceRegion(mesh, Index(step), 1), RegionTriangulation::Random, std::uint64_t(step), &mesh);
-      else flipRandomEdges(edited, std::uint64_t(step), std::size_t(1 + step % 7), &mesh);
+      if (step % 10 == 0)
+        retriangulateRegion(edited, faceRegion(mesh, Index(step), 1), RegionTriangulation::Random, std::uint64_t(step),
+                            &mesh);
+      else
+        flipRandomEdges(edited, std::uint64_t(step), std::size_t(1 + step % 7), &mesh);
       SurfaceMesh next{edited, mesh};
       faces += changedTriangles(mesh, next)->faces.size();
       ASSERT_TRUE(applyEdit(mesh, next, slots, lines, rewritten)) << "step " << step;
@@ -300,7 +312,8 @@ TEST(Tessellation, EdgeSlotsFollowAnyEditOfTheTrianglesOrDecline) {
     }
     // An edge of an unchanged face that loses its twin in the edited face: found only through the
     // twins before the edit.
-    for (Index h = 0; h < mesh.nHalfedges(); ++h) unpaired += h / 3 != f && !mesh.isBoundary(h) && mesh.twin(h) / 3 == f && next->isBoundary(h);
+    for (Index h = 0; h < mesh.nHalfedges(); ++h)
+      unpaired += h / 3 != f && !mesh.isBoundary(h) && mesh.twin(h) / 3 == f && next->isBoundary(h);
     ASSERT_TRUE(applyEdit(mesh, *next, slots, lines, rewritten)) << "trial " << trial;
     mesh = std::move(*next);
     ASSERT_EQ(test::lineListDifference(mesh, slots, lines), "") << "trial " << trial;

@@ -5,8 +5,8 @@
 #include <functional>
 #include <numbers>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "geometry.h"
 #include "mesh.h"
@@ -40,7 +40,8 @@ inline PolygonSoup irregularSphere(int level, double r, std::uint64_t seed, cons
 }
 
 //! Central finite-difference gradient of f with respect to vertex v's position.
-inline Vec3 finiteDifferenceGradient(SurfaceMesh& mesh, Index v, const std::function<double(const SurfaceMesh&)>& f, double h) {
+inline Vec3 finiteDifferenceGradient(SurfaceMesh& mesh, Index v, const std::function<double(const SurfaceMesh&)>& f,
+                                     double h) {
   const Vec3 p = mesh.position(v);
   Vec3 g(0.0);
   for (int k = 0; k < 3; ++k) {

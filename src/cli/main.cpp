@@ -57,7 +57,8 @@ int integer(const std::string& option, const std::string& text, long long lo, lo
   char* end = nullptr;
   const long long v = std::strtoll(text.c_str(), &end, 10);
   if (text.empty() || *end != '\0' || v < lo || v > hi)
-    throw UsageError{option + " takes a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", not '" + text + "'"};
+    throw UsageError{option + " takes a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                     ", not '" + text + "'"};
   return int(v);
 }
 
@@ -106,8 +107,10 @@ Arguments parseArguments(int argc, char** argv) {
   }
   if (positional.empty()) throw UsageError{"no command"};
   a.command = positional[0];
-  const bool meshCommand = a.command == "normals" || a.command == "compare" || a.command == "export" || a.command == "bench";
-  if (!meshCommand && a.command != "generate" && a.command != "study") throw UsageError{"unknown command '" + a.command + "'"};
+  const bool meshCommand =
+      a.command == "normals" || a.command == "compare" || a.command == "export" || a.command == "bench";
+  if (!meshCommand && a.command != "generate" && a.command != "study")
+    throw UsageError{"unknown command '" + a.command + "'"};
   if (a.command == "study" && a.all) {
     if (positional.size() != 1) throw UsageError{"study --all takes no shape"};
   } else if (positional.size() != 2) {
@@ -115,10 +118,13 @@ Arguments parseArguments(int argc, char** argv) {
   } else {
     a.mesh = positional[1];
   }
-  if (!meshCommand && !a.all && ddg::tessellationsOf(a.mesh).empty()) throw UsageError{"unknown shape '" + a.mesh + "'"};
+  if (!meshCommand && !a.all && ddg::tessellationsOf(a.mesh).empty())
+    throw UsageError{"unknown shape '" + a.mesh + "'"};
   if ((a.command == "normals" || a.command == "export") && !a.scheme) throw UsageError{a.command + " needs --scheme"};
-  if ((a.command == "export" || a.command == "generate") && a.output.empty()) throw UsageError{a.command + " needs -o OUT.obj"};
-  if (a.command != "export" && a.command != "generate" && !a.output.empty()) throw UsageError{"-o goes with export and generate"};
+  if ((a.command == "export" || a.command == "generate") && a.output.empty())
+    throw UsageError{a.command + " needs -o OUT.obj"};
+  if (a.command != "export" && a.command != "generate" && !a.output.empty())
+    throw UsageError{"-o goes with export and generate"};
   if (a.command != "compare" && !a.against.empty()) throw UsageError{"--against goes with compare"};
   return a;
 }
@@ -154,16 +160,22 @@ void printComparison(const std::string& path, const ddg::SurfaceMesh& mesh) {
 }
 
 // Tessellation dependence: the same scheme on two triangulations of the same vertices.
-void printAgainst(const std::string& path, const ddg::SurfaceMesh& a, const std::string& otherPath, const ddg::SurfaceMesh& b) {
-  if (a.nVertices() != b.nVertices()) throw ddg::InputError(otherPath, 0, "has " + std::to_string(b.nVertices()) + " vertices, " + path + " has " + std::to_string(a.nVertices()));
+void printAgainst(const std::string& path, const ddg::SurfaceMesh& a, const std::string& otherPath,
+                  const ddg::SurfaceMesh& b) {
+  if (a.nVertices() != b.nVertices())
+    throw ddg::InputError(
+        otherPath, 0,
+        "has " + std::to_string(b.nVertices()) + " vertices, " + path + " has " + std::to_string(a.nVertices()));
   std::size_t moved = 0;
   for (ddg::Index v = 0; v < a.nVertices(); ++v) moved += a.position(v) != b.position(v);
   const auto na = ddg::allVertexNormals(a), nb = ddg::allVertexNormals(b);
-  std::printf("%s against %s: %u vertices (%zu at other positions), %u and %u faces\n\n", path.c_str(), otherPath.c_str(), a.nVertices(), moved, a.nFaces(), b.nFaces());
+  std::printf("%s against %s: %u vertices (%zu at other positions), %u and %u faces\n\n", path.c_str(),
+              otherPath.c_str(), a.nVertices(), moved, a.nFaces(), b.nFaces());
   std::printf("%-18s %10s %10s %10s %9s\n", "scheme", "mean deg", "p95 deg", "max deg", "compared");
   for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
     const ddg::AngleStatistics st = ddg::angleStatistics(ddg::anglesBetween(na[s], nb[s]));
-    std::printf("%-18s %10.4f %10.4f %10.4f %9zu\n", std::string(ddg::schemeId(ddg::kSchemes[s])).c_str(), st.mean, st.p95, st.max, st.count);
+    std::printf("%-18s %10.4f %10.4f %10.4f %9zu\n", std::string(ddg::schemeId(ddg::kSchemes[s])).c_str(), st.mean,
+                st.p95, st.max, st.count);
   }
 }
 
@@ -205,11 +217,13 @@ std::vector<std::string> schemeHeader(std::vector<std::string> first) {
 
 void printStudy(const ddg::Study& study, bool csv) {
   if (!csv)
-    std::printf("%s, tessellation %s: RMS angle (degrees) to the exact normal at interior vertices, and the fitted order\n\n",
-                study.shape.c_str(), std::string(ddg::tessellationId(study.tessellation)).c_str());
+    std::printf(
+        "%s, tessellation %s: RMS angle (degrees) to the exact normal at interior vertices, and the fitted order\n\n",
+        study.shape.c_str(), std::string(ddg::tessellationId(study.tessellation)).c_str());
   std::vector<std::vector<std::string>> rows = {schemeHeader({"resolution", "vertices", "h"})};
   for (const auto& level : study.levels) {
-    std::vector<std::string> row = {std::to_string(level.resolution), std::to_string(level.vertices), number(level.meanEdge)};
+    std::vector<std::string> row = {std::to_string(level.resolution), std::to_string(level.vertices),
+                                    number(level.meanEdge)};
     for (const auto& e : level.error) row.push_back(e.count ? number(e.rms) : "n/a");
     rows.push_back(row);
   }
@@ -221,18 +235,21 @@ void printStudy(const ddg::Study& study, bool csv) {
 
 void printAllStudies(bool csv) {
   if (!csv)
-    std::printf("RMS angle (degrees) to the exact normal at the finest of 5 levels, with the fitted order in parentheses;\n"
-                "n/a: no vertex to compare (mean/Gauss curvature where it vanishes) or exact (below 1e-9 degrees)\n\n");
+    std::printf(
+        "RMS angle (degrees) to the exact normal at the finest of 5 levels, with the fitted order in parentheses;\n"
+        "n/a: no vertex to compare (mean/Gauss curvature where it vanishes) or exact (below 1e-9 degrees)\n\n");
   std::vector<std::vector<std::string>> rows = {schemeHeader({"shape", "tessellation", "vertices"})};
   for (std::string_view shape : ddg::kShapeIds)
     for (ddg::Tessellation t : ddg::tessellationsOf(shape)) {
       const ddg::Study study = ddg::convergenceStudy(shape, t);
       const ddg::StudyLevel& finest = study.levels.back();
-      std::vector<std::string> row = {std::string(shape), std::string(ddg::tessellationId(t)), std::to_string(finest.vertices)};
+      std::vector<std::string> row = {std::string(shape), std::string(ddg::tessellationId(t)),
+                                      std::to_string(finest.vertices)};
       for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
         const auto& e = finest.error[s];
         if (csv) row.push_back(e.count ? number(e.rms) + " " + number(study.order[s]) : "n/a");
-        else row.push_back(e.count ? number(e.rms) + " (" + number(study.order[s]) + ")" : "n/a");
+        else
+          row.push_back(e.count ? number(e.rms) + " (" + number(study.order[s]) + ")" : "n/a");
       }
       rows.push_back(row);
     }
@@ -243,7 +260,8 @@ std::string generateCommandLine(const Arguments& a) {
   const ddg::Tessellation t = a.shape.tessellation.value_or(ddg::tessellationsOf(a.mesh).front());
   return "normals-lab generate " + a.mesh + " --resolution " +
          std::to_string(a.shape.resolution ? a.shape.resolution : ddg::defaultResolution(a.mesh)) + " --tessellation " +
-         std::string(ddg::tessellationId(t)) + " --seed " + std::to_string(a.shape.seed) + (a.shape.quads ? " --quads" : "");
+         std::string(ddg::tessellationId(t)) + " --seed " + std::to_string(a.shape.seed) +
+         (a.shape.quads ? " --quads" : "");
 }
 
 }  // namespace
@@ -264,8 +282,10 @@ int main(int argc, char** argv) {
     try {
       if (args.command == "study" && args.all) printAllStudies(args.csv);
       else if (args.command == "study")
-        printStudy(ddg::convergenceStudy(args.mesh, args.shape.tessellation.value_or(ddg::tessellationsOf(args.mesh).front()), args.levels, args.shape.seed),
-                   args.csv);
+        printStudy(
+            ddg::convergenceStudy(args.mesh, args.shape.tessellation.value_or(ddg::tessellationsOf(args.mesh).front()),
+                                  args.levels, args.shape.seed),
+            args.csv);
       else {
         const ddg::ShapeMesh shape = ddg::makeShape(args.mesh, args.shape);
         const ddg::SurfaceMesh mesh{shape.soup};
@@ -290,11 +310,11 @@ int main(int argc, char** argv) {
       ddg::NormalsWorkspace workspace;
       std::array<ddg::VertexNormals, ddg::kSchemeCount> normals;
       std::printf("%s\n", ddg::benchJson(mesh, unsigned(args.threads), args.repeat, workspace, normals).c_str());
-    }
-    else if (args.command == "compare" && !args.against.empty()) {
+    } else if (args.command == "compare" && !args.against.empty()) {
       const ddg::SurfaceMesh other = ddg::readObj(args.against, &report);
       printAgainst(args.mesh, mesh, args.against, other);
-    } else if (args.command == "compare") printComparison(args.mesh, mesh);
+    } else if (args.command == "compare")
+      printComparison(args.mesh, mesh);
     else {
       const ddg::VertexNormals normals = ddg::vertexNormals(mesh, *args.scheme);
       const std::string comment = "vertex normals: " + std::string(ddg::schemeId(*args.scheme)) + "; " +

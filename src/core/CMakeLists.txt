@@ -4,8 +4,11 @@ set(NL_CORE_SOURCES
   bench.cpp
   decimal.cpp
   geometry.cpp
+  json.cpp
   mesh.cpp
   normals.cpp
+  normals_kernel.cpp
+  normals_pass.cpp
   obj_io.cpp
   ray_cast.cpp
   shapes.cpp

@@ -12,7 +12,7 @@ namespace ddg {
 
 //! atan2(y, x) ∈ [0, π] for finite y ≥ 0 and x; 0 when both are zero.
 [[gnu::always_inline]] inline double angleOf(double y, double x) {  // inlined, so loops calling it vectorise
-  constexpr double kTanPiOver8 = 0.41421356237309503;  // √2 − 1
+  constexpr double kTanPiOver8 = 0.41421356237309503;               // √2 − 1
   constexpr double kPiOver4 = 0.78539816339744828, kPiOver4Low = 3.0616169978683830e-17;
   constexpr double kPiOver2 = 1.5707963267948966, kPiOver2Low = 6.1232339957367660e-17;
   constexpr double kPi = 3.1415926535897931, kPiLow = 1.2246467991473532e-16;
@@ -27,7 +27,8 @@ namespace ddg {
   // dependency chain of 7 operations instead of Horner's 18.
   const double s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
   const double q0 = -0.33333333333328441 + 0.19999999998855111 * s, q1 = -0.14285714180976467 + 0.11111106180455946 * s;
-  const double q2 = -0.090907730748084142 + 0.076899534963068575 * s, q3 = -0.066402339304294081 + 0.056883492268090106 * s;
+  const double q2 = -0.090907730748084142 + 0.076899534963068575 * s,
+               q3 = -0.066402339304294081 + 0.056883492268090106 * s;
   const double q4 = -0.043480522157164622 + 0.021135373157693246 * s;
   const double p = ((q0 + q1 * s2) + (q2 + q3 * s2) * s4) + q4 * s8;
   double r = z + z * (s * p);  // atan z; the leading coefficient 1 is exact

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <functional>
 #include <vector>
 
+#include "json.h"
 #include "plain_loop.h"
 #include "random.h"
 
@@ -17,7 +17,9 @@ double medianOf(std::vector<double> sample) {
 }
 
 namespace {
-double msSince(std::chrono::steady_clock::time_point t0) { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); }
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
 
 // Median wall time of each case over `repeat` rounds, after one warm-up call each.
 std::vector<double> interleavedMedianMs(int repeat, const std::vector<std::function<void()>>& cases) {
@@ -35,9 +37,11 @@ std::vector<double> interleavedMedianMs(int repeat, const std::vector<std::funct
 }
 }  // namespace
 
-std::string benchJson(SurfaceMesh& mesh, unsigned threads, int repeat, NormalsWorkspace& workspace, std::array<VertexNormals, kSchemeCount>& normals) {
+std::string benchJson(SurfaceMesh& mesh, unsigned threads, int repeat, NormalsWorkspace& workspace,
+                      std::array<VertexNormals, kSchemeCount>& normals) {
   using S = Scheme;
-  constexpr std::array<S, 5> five = {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed};
+  constexpr std::array<S, 5> five = {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature,
+                                     S::SphereInscribed};
   // Every scheme's normals exist before the local update, which recomputes them all.
   const auto six = {five[0], five[1], five[2], five[3], five[4], S::GaussCurvature};
   vertexNormalsInto(mesh, six, workspace, normals, threads);
@@ -79,17 +83,13 @@ std::string benchJson(SurfaceMesh& mesh, unsigned threads, int repeat, NormalsWo
     mesh.setPosition(v, was);
     recomputeNormalsAt(mesh, around, normals);
   }
-  std::string json = "{\"vertices\":" + std::to_string(mesh.nVertices()) + ",\"faces\":" + std::to_string(mesh.nFaces()) +
-                     ",\"threads\":" + std::to_string(threads) + ",\"ms\":{";
-  char field[96];
-  std::snprintf(field, sizeof field, "\"plain-loop\":%.3f", ms[0]);
-  json += field;
-  for (std::size_t k = 0; k < five.size(); ++k) {
-    std::snprintf(field, sizeof field, ",\"%s\":%.3f", std::string(schemeId(five[k])).c_str(), ms[1 + k]);
-    json += field;
-  }
-  std::snprintf(field, sizeof field, ",\"all\":%.3f,\"six\":%.3f,\"local-update\":%.4f}}", ms[ms.size() - 2], ms.back(), medianOf(local));
-  return json + field;
+  // The medians as measured (they read back to the same doubles), in the order of the cases.
+  JsonWriter json;
+  json.beginObject().field("vertices", mesh.nVertices()).field("faces", mesh.nFaces()).field("threads", threads);
+  json.key("ms").beginObject().field("plain-loop", ms[0]);
+  for (std::size_t k = 0; k < five.size(); ++k) json.field(schemeId(five[k]), ms[1 + k]);
+  json.field("all", ms[ms.size() - 2]).field("six", ms.back()).field("local-update", medianOf(local));
+  return json.endObject().endObject().text();
 }
 
 }  // namespace ddg

@@ -22,6 +22,7 @@ double medianOf(std::vector<double> sample);
 //! The local update moves random vertices (seeded) and puts each back: mesh and normals end as they
 //! began (every normal recomputed from the same positions, so the same bits), also when it throws
 //! std::bad_alloc (it allocates only before a vertex moves).
-std::string benchJson(SurfaceMesh& mesh, unsigned threads, int repeat, NormalsWorkspace& workspace, std::array<VertexNormals, kSchemeCount>& normals);
+std::string benchJson(SurfaceMesh& mesh, unsigned threads, int repeat, NormalsWorkspace& workspace,
+                      std::array<VertexNormals, kSchemeCount>& normals);
 
 }  // namespace ddg

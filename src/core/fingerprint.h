@@ -18,11 +18,14 @@ inline std::uint64_t fingerprint(std::string_view bytes) {
   std::size_t i = 0;
   for (; i + 8 <= bytes.size(); i += 8) {
     std::uint64_t word = 0;
-    for (int k = 0; k < 8; ++k) word |= std::uint64_t(std::uint8_t(bytes[i + std::size_t(k)])) << (8 * k);  // one load where bytes are little-endian
+    for (int k = 0; k < 8; ++k)
+      word |= std::uint64_t(std::uint8_t(bytes[i + std::size_t(k)]))
+              << (8 * k);  // one load where bytes are little-endian
     h = mix(h, word);
   }
   std::uint64_t tail = 0;
-  for (std::size_t k = 0; k < 8 && i + k < bytes.size(); ++k) tail |= std::uint64_t(std::uint8_t(bytes[i + k])) << (8 * k);
+  for (std::size_t k = 0; k < 8 && i + k < bytes.size(); ++k)
+    tail |= std::uint64_t(std::uint8_t(bytes[i + k])) << (8 * k);
   h = mix(h, tail);
   h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
   h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;

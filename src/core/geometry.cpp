@@ -79,7 +79,8 @@ std::optional<double> degenerateOnlyAtItsSize(const SurfaceMesh& mesh, Index f) 
   const double scale = std::ldexp(1.0, std::min(-std::ilogb(extent), 1000));
   if (frameOf<true>(mesh, f, scale).degenerate) return std::nullopt;
   double longest = 0.0;
-  for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) longest = std::max(longest, glm::length(edge(h) * scale));
+  for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h)
+    longest = std::max(longest, glm::length(edge(h) * scale));
   return longest / scale;
 }
 
@@ -182,7 +183,8 @@ double faceVolume(const SurfaceMesh& mesh, Index f, const Vec3& q) {
   const Index h0 = mesh.faceHalfedge(f);
   const Vec3 a = P[mesh.tailVertex(h0)] - q;
   double sum = 0.0;
-  for (Index k = 1; k + 1 < mesh.faceDegree(f); ++k) sum += glm::dot(a, glm::cross(P[mesh.tailVertex(h0 + k)] - q, P[mesh.tailVertex(h0 + k + 1)] - q));
+  for (Index k = 1; k + 1 < mesh.faceDegree(f); ++k)
+    sum += glm::dot(a, glm::cross(P[mesh.tailVertex(h0 + k)] - q, P[mesh.tailVertex(h0 + k + 1)] - q));
   return sum / 6.0;
 }
 
@@ -206,7 +208,8 @@ void forFacesAround(const SurfaceMesh& mesh, Index v, const Vec3& p, F&& fn) {
   for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) {
     const Index f = mesh.face(*c);
     polygon.clear();
-    for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) polygon.push_back(mesh.tailVertex(h) == v ? p : mesh.position(mesh.tailVertex(h)));
+    for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h)
+      polygon.push_back(mesh.tailVertex(h) == v ? p : mesh.position(mesh.tailVertex(h)));
     fn(polygon);
   }
 }
@@ -232,7 +235,8 @@ double areaAround(const SurfaceMesh& mesh, Index v, const Vec3& p) {
 double volumeAround(const SurfaceMesh& mesh, Index v, const Vec3& p) {
   double sum = 0.0;
   forFacesAround(mesh, v, p, [&](const std::vector<Vec3>& polygon) {
-    for (std::size_t k = 1; k + 1 < polygon.size(); ++k) sum += glm::dot(polygon[0], glm::cross(polygon[k], polygon[k + 1]));
+    for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+      sum += glm::dot(polygon[0], glm::cross(polygon[k], polygon[k + 1]));
   });
   return sum / 6.0;
 }
@@ -248,8 +252,10 @@ Vec3 volumeGradientFiniteDifference(const SurfaceMesh& mesh, Index v, double h) 
 void MeshTotals::add(const SurfaceMesh& mesh, Index f, double sign) {
   const Vec3 a = faceVectorArea(mesh, f);
   double perimeter = 0.0;
-  for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h) perimeter += glm::length(mesh.position(mesh.tipVertex(h)) - mesh.position(mesh.tailVertex(h)));
-  area += sign * glm::length(a), volume += sign * faceVolume(mesh, f), halfedgeLength += sign * perimeter, vectorArea += sign * a;
+  for (Index h = mesh.faceStart()[f]; h < mesh.faceStart()[f + 1]; ++h)
+    perimeter += glm::length(mesh.position(mesh.tipVertex(h)) - mesh.position(mesh.tailVertex(h)));
+  area += sign * glm::length(a), volume += sign * faceVolume(mesh, f), halfedgeLength += sign * perimeter,
+      vectorArea += sign * a;
 }
 
 MeshTotals meshTotals(const SurfaceMesh& mesh) {
@@ -261,7 +267,8 @@ MeshTotals meshTotals(const SurfaceMesh& mesh) {
 std::vector<Vec3> facePolygon(const SurfaceMesh& mesh, Index f) {
   std::vector<Vec3> polygon;
   polygon.reserve(mesh.faceDegree(f));
-  for (Index k = 0; k < mesh.faceDegree(f); ++k) polygon.push_back(mesh.position(mesh.tailVertex(mesh.faceHalfedge(f) + k)));
+  for (Index k = 0; k < mesh.faceDegree(f); ++k)
+    polygon.push_back(mesh.position(mesh.tailVertex(mesh.faceHalfedge(f) + k)));
   return polygon;
 }
 

@@ -54,7 +54,8 @@ inline FaceFrame frameOfVectorArea(const Vec3& vectorArea, double squaredPerimet
 inline FaceFrame triangleFrame(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, bc = c - b, ca = a - c;
   // From zero, as a polygon's sum is: a −0 becomes +0.
-  return frameOfVectorArea(0.5 * (Vec3(0.0) + glm::cross(ab, c - a)), (glm::dot(ab, ab) + glm::dot(bc, bc)) + glm::dot(ca, ca));
+  return frameOfVectorArea(0.5 * (Vec3(0.0) + glm::cross(ab, c - a)),
+                           (glm::dot(ab, ab) + glm::dot(bc, bc)) + glm::dot(ca, ca));
 }
 
 //! Signed area of a polygon measured from a point q: Σ ½ ((p_i − q) × (p_{i+1} − q)) · n, the

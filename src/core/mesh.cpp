@@ -11,7 +11,9 @@ namespace ddg {
 namespace {
 
 bool isFinite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
-bool isInRange(const Vec3& p) { return std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate && std::abs(p.z) <= kMaxCoordinate; }
+bool isInRange(const Vec3& p) {
+  return std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate && std::abs(p.z) <= kMaxCoordinate;
+}
 
 std::string str(std::initializer_list<std::string> parts) {
   std::string s;
@@ -42,14 +44,18 @@ void checkNoRepeatedVertex(const Index* begin, const Index* end, Index f) {
 }  // namespace
 
 SurfaceMesh::SurfaceMesh(PolygonSoup soup)
-    : positions_(std::move(soup.positions)), faceVertices_(std::move(soup.faceVertices)), faceStart_(std::move(soup.faceStart)) {
+    : positions_(std::move(soup.positions)),
+      faceVertices_(std::move(soup.faceVertices)),
+      faceStart_(std::move(soup.faceStart)) {
   checkFacesAndPositions();
   pairHalfedges();
   listCorners();
 }
 
 SurfaceMesh::SurfaceMesh(PolygonSoup soup, const SurfaceMesh& like)
-    : positions_(std::move(soup.positions)), faceVertices_(std::move(soup.faceVertices)), faceStart_(std::move(soup.faceStart)) {
+    : positions_(std::move(soup.positions)),
+      faceVertices_(std::move(soup.faceVertices)),
+      faceStart_(std::move(soup.faceStart)) {
   checkFacesAndPositions();
   if (pairHalfedgesLike(like)) return;
   pairHalfedges();  // the whole pairing, and its located errors
@@ -64,9 +70,11 @@ void SurfaceMesh::checkFacesAndPositions() {
   connectivityId_ = ++built;
   for (Index v = 0; v < nVertices(); ++v) {
     if (!isFinite(positions_[v]))
-      throw MeshError(MeshError::Kind::NonFiniteCoordinate, -1, v, str({"vertex ", num(v), " has a non-finite coordinate"}));
+      throw MeshError(MeshError::Kind::NonFiniteCoordinate, -1, v,
+                      str({"vertex ", num(v), " has a non-finite coordinate"}));
     if (!isInRange(positions_[v]))
-      throw MeshError(MeshError::Kind::CoordinateTooLarge, -1, v, str({"vertex ", num(v), " has a coordinate beyond ±1e75"}));
+      throw MeshError(MeshError::Kind::CoordinateTooLarge, -1, v,
+                      str({"vertex ", num(v), " has a coordinate beyond ±1e75"}));
   }
 }
 
@@ -79,12 +87,14 @@ void SurfaceMesh::pairHalfedges() {
     for (Index f = 0; f < nF; ++f) {
       const Index b = faceStart_[f], e = faceStart_[f + 1];
       if (e < b + 3)
-        throw MeshError(MeshError::Kind::FaceTooSmall, f, -1,
-                        str({"face ", num(f), " has ", num(std::int64_t(e) - b), " vertices; a face needs at least 3"}));
+        throw MeshError(
+            MeshError::Kind::FaceTooSmall, f, -1,
+            str({"face ", num(f), " has ", num(std::int64_t(e) - b), " vertices; a face needs at least 3"}));
       for (Index h = b; h < e; ++h) {
         if (faceVertices_[h] >= nV)
-          throw MeshError(MeshError::Kind::IndexOutOfRange, f, faceVertices_[h],
-                          str({"face ", num(f), " uses vertex ", num(faceVertices_[h]), " but there are ", num(nV), " vertices"}));
+          throw MeshError(
+              MeshError::Kind::IndexOutOfRange, f, faceVertices_[h],
+              str({"face ", num(f), " uses vertex ", num(faceVertices_[h]), " but there are ", num(nV), " vertices"}));
         halfedgeFace_[h] = f;
         tip[h] = faceVertices_[h + 1 < e ? h + 1 : b];
       }
@@ -115,18 +125,20 @@ void SurfaceMesh::pairHalfedges() {
         if (count > 2) {
           std::vector<std::int64_t> faces;
           for (auto f = it; f != run; ++f) faces.push_back(face(*f));
-          MeshError error(MeshError::Kind::NonManifoldEdge, face(it[2]), -1,
-                      str({"edge ", num(v), "-", num(hi(*it)), " is shared by ", num(count), " faces (faces ", num(face(it[0])), ", ", num(face(it[1])),
-                           ", ", num(face(it[2])), count > 3 ? ", ...)" : ")"}),
-                      faces, v, hi(*it));
+          MeshError error(
+              MeshError::Kind::NonManifoldEdge, face(it[2]), -1,
+              str({"edge ", num(v), "-", num(hi(*it)), " is shared by ", num(count), " faces (faces ", num(face(it[0])),
+                   ", ", num(face(it[1])), ", ", num(face(it[2])), count > 3 ? ", ...)" : ")"}),
+              faces, v, hi(*it));
           error.facesOnEdge = std::size_t(count);
           throw error;
         }
         if (count == 2) {
           if (tailVertex(it[0]) == tailVertex(it[1]))
             throw MeshError(MeshError::Kind::InconsistentOrientation, face(it[1]), -1,
-                            str({"faces ", num(face(it[0])), " and ", num(face(it[1])), " run through edge ", num(tailVertex(it[0])), "-",
-                                 num(tipVertex(it[0])), " in the same direction (inconsistent orientation, or a duplicated face)"}),
+                            str({"faces ", num(face(it[0])), " and ", num(face(it[1])), " run through edge ",
+                                 num(tailVertex(it[0])), "-", num(tipVertex(it[0])),
+                                 " in the same direction (inconsistent orientation, or a duplicated face)"}),
                             {face(it[0]), face(it[1])}, tailVertex(it[0]), tipVertex(it[0]));
           twin_[it[0]] = it[1];
           twin_[it[1]] = it[0];
@@ -155,7 +167,8 @@ void SurfaceMesh::listCornersLike(const SurfaceMesh& like, const std::vector<Ind
   std::vector<std::pair<Index, Index>> added, removed;
   added.reserve(3 * changed.size()), removed.reserve(3 * changed.size());
   for (Index f : changed)
-    for (Index h = 3 * f; h < 3 * f + 3; ++h) added.emplace_back(faceVertices_[h], h), removed.emplace_back(like.faceVertices_[h], h);
+    for (Index h = 3 * f; h < 3 * f + 3; ++h)
+      added.emplace_back(faceVertices_[h], h), removed.emplace_back(like.faceVertices_[h], h);
   std::sort(added.begin(), added.end()), std::sort(removed.begin(), removed.end());
   std::vector<Index> vertices;  // the vertices whose corners change, in order
   vertices.reserve(added.size() + removed.size());
@@ -171,7 +184,8 @@ void SurfaceMesh::listCornersLike(const SurfaceMesh& like, const std::vector<Ind
   Index v = 0;
   std::int64_t shift = 0;
   auto keepUpTo = [&](Index end) {
-    corners_.insert(corners_.end(), like.corners_.begin() + like.cornerStart_[v], like.corners_.begin() + like.cornerStart_[end]);
+    corners_.insert(corners_.end(), like.corners_.begin() + like.cornerStart_[v],
+                    like.corners_.begin() + like.cornerStart_[end]);
     for (; v < end; ++v) cornerStart_[v] = Index(like.cornerStart_[v] + shift);
   };
   std::size_t a = 0, r = 0;  // u's runs of added and removed
@@ -198,14 +212,18 @@ void SurfaceMesh::listCornersLike(const SurfaceMesh& like, const std::vector<Ind
 bool SurfaceMesh::pairHalfedgesLike(const SurfaceMesh& like) {
   // Triangles of like's number, on as many vertices: halfedge h is corner h % 3 of face h / 3 in both.
   const Index nF = nFaces(), nH = nHalfedges();
-  if (!like.isTriangleMesh() || like.nFaces() != nF || like.nVertices() != nVertices() || nH != 3 * nF || faceStart_ != like.faceStart_) return false;
+  if (!like.isTriangleMesh() || like.nFaces() != nF || like.nVertices() != nVertices() || nH != 3 * nF ||
+      faceStart_ != like.faceStart_)
+    return false;
   std::vector<Index> changed;  // the faces whose vertices differ, in order
   for (Index f = 0; f < nF; ++f) {
     const Index* v = faceVertices_.data() + 3 * std::size_t(f);
     const Index* w = like.faceVertices_.data() + 3 * std::size_t(f);
     if (v[0] != w[0] || v[1] != w[1] || v[2] != w[2]) {
       // An index out of range or a repeated vertex: the whole build says where.
-      if (v[0] >= nVertices() || v[1] >= nVertices() || v[2] >= nVertices() || v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) return false;
+      if (v[0] >= nVertices() || v[1] >= nVertices() || v[2] >= nVertices() || v[0] == v[1] || v[1] == v[2] ||
+          v[2] == v[0])
+        return false;
       changed.push_back(f);
     }
     if (changed.size() > nF / 8) return false;  // so many that the whole pairing is as quick
@@ -237,8 +255,12 @@ bool SurfaceMesh::pairHalfedgesLike(const SurfaceMesh& like) {
 }
 
 void SurfaceMesh::setPosition(Index v, const Vec3& p) {
-  if (!isFinite(p)) throw MeshError(MeshError::Kind::NonFiniteCoordinate, -1, v, str({"vertex ", num(v), " would get a non-finite coordinate"}));
-  if (!isInRange(p)) throw MeshError(MeshError::Kind::CoordinateTooLarge, -1, v, str({"vertex ", num(v), " would get a coordinate beyond ±1e75"}));
+  if (!isFinite(p))
+    throw MeshError(MeshError::Kind::NonFiniteCoordinate, -1, v,
+                    str({"vertex ", num(v), " would get a non-finite coordinate"}));
+  if (!isInRange(p))
+    throw MeshError(MeshError::Kind::CoordinateTooLarge, -1, v,
+                    str({"vertex ", num(v), " would get a coordinate beyond ±1e75"}));
   positions_[v] = p;
 }
 

@@ -33,9 +33,15 @@ public:
     NonFiniteCoordinate,
     CoordinateTooLarge
   };
-  MeshError(Kind kind_, std::int64_t face_, std::int64_t vertex_, const std::string& message, std::vector<std::int64_t> faces_ = {},
-            std::int64_t edgeFrom_ = -1, std::int64_t edgeTo_ = -1)
-      : std::runtime_error(message), kind(kind_), face(face_), vertex(vertex_), faces(std::move(faces_)), edgeFrom(edgeFrom_), edgeTo(edgeTo_) {}
+  MeshError(Kind kind_, std::int64_t face_, std::int64_t vertex_, const std::string& message,
+            std::vector<std::int64_t> faces_ = {}, std::int64_t edgeFrom_ = -1, std::int64_t edgeTo_ = -1)
+      : std::runtime_error(message),
+        kind(kind_),
+        face(face_),
+        vertex(vertex_),
+        faces(std::move(faces_)),
+        edgeFrom(edgeFrom_),
+        edgeTo(edgeTo_) {}
   Kind kind;
   std::int64_t face;                //!< offending face (0-based), or -1
   std::int64_t vertex;              //!< offending vertex (0-based), or -1
@@ -130,7 +136,9 @@ private:
   void checkFacesAndPositions();
   void pairHalfedges();  // every halfedge, with its twin or none
   void listCorners();
-  void listCornersLike(const SurfaceMesh& like, const std::vector<Index>& changed);  // like's lists, those at the changed triangles' vertices anew
+  void listCornersLike(
+      const SurfaceMesh& like,
+      const std::vector<Index>& changed);           // like's lists, those at the changed triangles' vertices anew
   bool pairHalfedgesLike(const SurfaceMesh& like);  // false: not in a few faces, or invalid there (nothing to keep)
   std::vector<Vec3> positions_;
   std::vector<Index> faceVertices_;
@@ -146,6 +154,7 @@ private:
 //! The halfedges of triangles `faces` (of triangle meshes, as many faces in each) with their twins
 //! in `a` and, where given, in `b`, sorted, each once: where an edit of those triangles can change
 //! the pairing.
-std::vector<Index> halfedgesOfAndAcross(const std::vector<Index>& faces, const SurfaceMesh& a, const SurfaceMesh* b = nullptr);
+std::vector<Index> halfedgesOfAndAcross(const std::vector<Index>& faces, const SurfaceMesh& a,
+                                        const SurfaceMesh* b = nullptr);
 
 }  // namespace ddg

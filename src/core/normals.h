@@ -29,11 +29,19 @@
 
 namespace ddg {
 
-enum class Scheme : std::uint8_t { EquallyWeighted, AreaWeighted, AngleWeighted, MeanCurvature, SphereInscribed, GaussCurvature };
+enum class Scheme : std::uint8_t {
+  EquallyWeighted,
+  AreaWeighted,
+  AngleWeighted,
+  MeanCurvature,
+  SphereInscribed,
+  GaussCurvature
+};
 inline constexpr std::size_t kSchemeCount = 6;
 //! The schemes in the homework's order, then the Gauss-curvature normal.
-inline constexpr std::array<Scheme, kSchemeCount> kSchemes = {Scheme::EquallyWeighted, Scheme::AreaWeighted,    Scheme::AngleWeighted,
-                                                              Scheme::MeanCurvature,   Scheme::SphereInscribed, Scheme::GaussCurvature};
+inline constexpr std::array<Scheme, kSchemeCount> kSchemes = {Scheme::EquallyWeighted, Scheme::AreaWeighted,
+                                                              Scheme::AngleWeighted,   Scheme::MeanCurvature,
+                                                              Scheme::SphereInscribed, Scheme::GaussCurvature};
 
 //! CLI id, e.g. "angle-weighted".
 std::string_view schemeId(Scheme s);
@@ -84,12 +92,12 @@ struct NormalsWorkspace {
     Index first = 0, last = 0;
     bool allMine = false;
   };
-  std::vector<std::vector<FaceSpan>> faceSpans;  //!< and the runs of faces each thread looks at
+  std::vector<std::vector<FaceSpan>> faceSpans;                   //!< and the runs of faces each thread looks at
   std::vector<std::vector<std::pair<Index, Index>>> vertexSpans;  //!< and the runs of vertices [first, last) it owns
-  std::uint64_t ownersOf = 0;        //!< the connectivityId owner and the spans were found for (0: none)
-  unsigned ownersThreads = 0;        //!< and for how many threads
-  unsigned threads = 0;              //!< how many threads the last triangle pass ran on
-  std::vector<Vec3> faceNormals;     //!< every face's unit normal (zero where degenerate), for the Gauss-curvature term
+  std::uint64_t ownersOf = 0;     //!< the connectivityId owner and the spans were found for (0: none)
+  unsigned ownersThreads = 0;     //!< and for how many threads
+  unsigned threads = 0;           //!< how many threads the last triangle pass ran on
+  std::vector<Vec3> faceNormals;  //!< every face's unit normal (zero where degenerate), for the Gauss-curvature term
   //! Above this many bytes of normals a pass writes them past the caches (non-temporal stores, x86-64
   //! with AVX2): their lines are then not read first, nor do they evict the sums still to be read.
   //! In-process A/B, streaming against not, 21 rounds: the five in one call (63-79 MB of normals)
@@ -111,9 +119,11 @@ void vertexNormalsInto(const SurfaceMesh& mesh, std::initializer_list<Scheme> sc
 std::vector<Index> verticesSharingAFace(const SurfaceMesh& mesh, Index v);
 //! Recomputes in place every scheme's normals of `vertices`, allocating nothing (so a caller that
 //! listed them first cannot run out of memory half way).
-void recomputeNormalsAt(const SurfaceMesh& mesh, const std::vector<Index>& vertices, std::array<VertexNormals, kSchemeCount>& normals);
+void recomputeNormalsAt(const SurfaceMesh& mesh, const std::vector<Index>& vertices,
+                        std::array<VertexNormals, kSchemeCount>& normals);
 //! After vertex v has moved: recomputes in place the normals of verticesSharingAFace(mesh, v) and
 //! returns them. Equal to a full recompute (tested).
-std::vector<Index> updateNormalsAround(const SurfaceMesh& mesh, Index v, std::array<VertexNormals, kSchemeCount>& normals);
+std::vector<Index> updateNormalsAround(const SurfaceMesh& mesh, Index v,
+                                       std::array<VertexNormals, kSchemeCount>& normals);
 
 }  // namespace ddg

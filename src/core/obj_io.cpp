@@ -67,16 +67,23 @@ double readCoordinate(std::string_view token, const std::string& name, std::size
     x = *fast;
   } else {
     char s[64];
-    if (token.size() >= sizeof s) throw InputError(name, line, "cannot read '" + std::string(token.substr(0, 40)) + "...' as a coordinate");
+    if (token.size() >= sizeof s)
+      throw InputError(name, line, "cannot read '" + std::string(token.substr(0, 40)) + "...' as a coordinate");
     std::memcpy(s, token.data(), token.size());
     s[token.size()] = '\0';
     char* end = nullptr;
     x = std::strtod(s, &end);
-    if (end == s || *end != '\0') throw InputError(name, line, "cannot read '" + std::string(token) + "' as a coordinate");
+    if (end == s || *end != '\0')
+      throw InputError(name, line, "cannot read '" + std::string(token) + "' as a coordinate");
   }
-  if (!std::isfinite(x)) throw InputError(name, line, "vertex " + std::to_string(vertex + 1) + " has a non-finite coordinate (" + std::string(token) + ")");
+  if (!std::isfinite(x))
+    throw InputError(
+        name, line,
+        "vertex " + std::to_string(vertex + 1) + " has a non-finite coordinate (" + std::string(token) + ")");
   if (std::abs(x) > kMaxCoordinate)
-    throw InputError(name, line, "vertex " + std::to_string(vertex + 1) + " has a coordinate beyond ±1e75 (" + std::string(token) + "): its products would overflow");
+    throw InputError(name, line,
+                     "vertex " + std::to_string(vertex + 1) + " has a coordinate beyond ±1e75 (" + std::string(token) +
+                         "): its products would overflow");
   return x;
 }
 
@@ -86,10 +93,13 @@ std::int64_t faceIndex(std::string_view token, const std::string& name, std::siz
   long long i = 0;
   // from_chars: no allocation, no locale, no errno (a million-face file has millions of indices).
   const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), i);
-  if (s.empty() || error != std::errc() || end != s.data() + s.size()) throw InputError(name, line, "cannot read '" + std::string(token) + "' as a vertex index");
+  if (s.empty() || error != std::errc() || end != s.data() + s.size())
+    throw InputError(name, line, "cannot read '" + std::string(token) + "' as a vertex index");
   if (i == 0) throw InputError(name, line, "vertex index 0 (OBJ indices start at 1)");
   if (i < 0 && -i > static_cast<long long>(verticesSoFar))
-    throw InputError(name, line, "relative index " + std::string(s) + " reaches before the first vertex (" + std::to_string(verticesSoFar) + " defined so far)");
+    throw InputError(name, line,
+                     "relative index " + std::string(s) + " reaches before the first vertex (" +
+                         std::to_string(verticesSoFar) + " defined so far)");
   if (i > 0x7fffffffLL) throw InputError(name, line, "vertex index " + std::string(s) + " is out of range");
   return i > 0 ? i : static_cast<long long>(verticesSoFar) + i + 1;
 }
@@ -99,7 +109,8 @@ std::int64_t faceIndex(std::string_view token, const std::string& name, std::siz
 // first runs code from a quick compile and switches to its optimised code only for calls made after
 // that is ready, so a read of a large file in one call would run unoptimised throughout (three
 // times slower in V8: node --cpu-prof of the first read of a 1M-face OBJ).
-[[gnu::noinline]] std::size_t indexSomeLines(std::string_view text, std::size_t pos, std::size_t stop, const std::string& name, LineIndex& index) {
+[[gnu::noinline]] std::size_t indexSomeLines(std::string_view text, std::size_t pos, std::size_t stop,
+                                             const std::string& name, LineIndex& index) {
   while (pos < text.size() && pos < stop) {
     // Lines end at \n, \r\n or a lone \r, as tinyobjloader reads them. One look at each character
     // finds the end and any NUL: the three are below '\016', which few characters of a text are.
@@ -121,7 +132,8 @@ std::int64_t faceIndex(std::string_view token, const std::string& name, std::siz
       const std::size_t vertex = index.vertexLine.size();
       Vec3 p(0.0);
       int n = 0;
-      for (std::string_view t = nextToken(rest); !t.empty() && n < 3; t = nextToken(rest), ++n) p[n] = readCoordinate(t, name, lineNumber, vertex);
+      for (std::string_view t = nextToken(rest); !t.empty() && n < 3; t = nextToken(rest), ++n)
+        p[n] = readCoordinate(t, name, lineNumber, vertex);
       if (n < 3) throw InputError(name, lineNumber, "a vertex needs 3 coordinates, this one has " + std::to_string(n));
       index.vertexLine.push_back(std::uint32_t(lineNumber));
       index.positions.push_back(p);
@@ -137,15 +149,20 @@ std::int64_t faceIndex(std::string_view token, const std::string& name, std::siz
       for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest), ++n) {
         if (used + 24 > sizeof buffer) index.faceText.append(buffer, used), used = 0;  // a long polygon
         buffer[used++] = ' ';
-        used = std::size_t(std::to_chars(buffer + used, buffer + sizeof buffer, faceIndex(t, name, lineNumber, index.vertexLine.size())).ptr - buffer);
+        used = std::size_t(std::to_chars(buffer + used, buffer + sizeof buffer,
+                                         faceIndex(t, name, lineNumber, index.vertexLine.size()))
+                               .ptr -
+                           buffer);
       }
-      if (n < 3) throw InputError(name, lineNumber, "a face needs at least 3 vertices, this one has " + std::to_string(n));
+      if (n < 3)
+        throw InputError(name, lineNumber, "a face needs at least 3 vertices, this one has " + std::to_string(n));
       buffer[used++] = '\n';
       index.faceText.append(buffer, used);
       index.faceLine.push_back(std::uint32_t(lineNumber));
       index.corners += std::size_t(n);
     } else if (keyword == "mtllib") {
-      for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest)) index.materialLibraries.emplace_back(lineNumber, std::string(t));
+      for (std::string_view t = nextToken(rest); !t.empty(); t = nextToken(rest))
+        index.materialLibraries.emplace_back(lineNumber, std::string(t));
     }
   }
   return pos;
@@ -168,7 +185,8 @@ LineIndex indexLines(std::string_view text, const std::string& name) {
 // for the first few by line, then how many there are in all. A face degenerate only because it is
 // small (its area's square underflows) is said to be so: the cure is to scale the mesh up, not to
 // mend the face.
-void reportDegenerateFaces(const SurfaceMesh& mesh, const LineIndex& index, const std::string& name, ObjReadReport& report) {
+void reportDegenerateFaces(const SurfaceMesh& mesh, const LineIndex& index, const std::string& name,
+                           ObjReadReport& report) {
   constexpr std::size_t kListed = 3;
   std::size_t count = 0, small = 0;
   for (Index f = 0; f < mesh.nFaces(); ++f) {
@@ -180,15 +198,19 @@ void reportDegenerateFaces(const SurfaceMesh& mesh, const LineIndex& index, cons
     if (longest) {
       char length[32];
       std::snprintf(length, sizeof length, "%.1e", *longest);
-      report.warnings.push_back(at + " is degenerate only because it is small: the square of its area underflows (edges " + length +
-                                " long at most; scaled up, it has a normal): it contributes to no normal");
+      report.warnings.push_back(at +
+                                " is degenerate only because it is small: the square of its area underflows (edges " +
+                                length + " long at most; scaled up, it has a normal): it contributes to no normal");
     } else {
-      report.warnings.push_back(at + " is degenerate (zero area, or too thin for a reliable normal): it contributes to no normal");
+      report.warnings.push_back(
+          at + " is degenerate (zero area, or too thin for a reliable normal): it contributes to no normal");
     }
   }
   if (count > kListed)
-    report.warnings.push_back(name + ": " + std::to_string(count) + " degenerate faces in all" +
-                              (small ? ", " + std::to_string(small) + " of them only because they are small (scale the mesh up)" : std::string()));
+    report.warnings.push_back(
+        name + ": " + std::to_string(count) + " degenerate faces in all" +
+        (small ? ", " + std::to_string(small) + " of them only because they are small (scale the mesh up)"
+               : std::string()));
 }
 
 std::string directoryOf(const std::string& path) {
@@ -196,16 +218,20 @@ std::string directoryOf(const std::string& path) {
   return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
 }
 
-SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::string* directory, ObjReadReport* report) {
-  if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xEF\xBB\xBF", 3) == 0) bytes.remove_prefix(3);  // UTF-8 byte order mark
+SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::string* directory,
+                  ObjReadReport* report) {
+  if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xEF\xBB\xBF", 3) == 0)
+    bytes.remove_prefix(3);  // UTF-8 byte order mark
   LineIndex index = indexLines(bytes, name);
 
   for (const auto& [line, library] : index.materialLibraries) {
     if (!report) break;
     if (!directory)
-      report->warnings.push_back(name + ":" + std::to_string(line) + ": material library '" + library + "' is not loaded (materials are not used)");
+      report->warnings.push_back(name + ":" + std::to_string(line) + ": material library '" + library +
+                                 "' is not loaded (materials are not used)");
     else if (!std::ifstream(*directory + library))
-      report->warnings.push_back(name + ":" + std::to_string(line) + ": material library '" + library + "' not found (materials are not used)");
+      report->warnings.push_back(name + ":" + std::to_string(line) + ": material library '" + library +
+                                 "' not found (materials are not used)");
   }
 
   // Nothing to parse further (ten million vertices and no face end here, before a second copy).
@@ -219,7 +245,8 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
   tinyobj::callback_t callback;
   callback.index_cb = [](void* data, tinyobj::index_t* corners, int n) {
     PolygonSoup& faces = *static_cast<PolygonSoup*>(data);
-    for (int k = 0; k < n; ++k) faces.faceVertices.push_back(Index(corners[k].vertex_index - 1));  // absolute, checked above
+    for (int k = 0; k < n; ++k)
+      faces.faceVertices.push_back(Index(corners[k].vertex_index - 1));  // absolute, checked above
     faces.faceStart.push_back(Index(faces.faceVertices.size()));
   };
   // tinyobjloader reads from a stream; a view over the face text avoids one more copy. It is given
@@ -244,7 +271,8 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
   }
 
   if (soup.nFaces() != index.faceLine.size())
-    throw InputError(name, 0, "read " + std::to_string(soup.nFaces()) + " faces, expected " + std::to_string(index.faceLine.size()));
+    throw InputError(
+        name, 0, "read " + std::to_string(soup.nFaces()) + " faces, expected " + std::to_string(index.faceLine.size()));
   soup.positions = std::move(index.positions);
   std::string().swap(index.faceText);  // read: its memory can hold the connectivity next
   try {
@@ -254,27 +282,33 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
   } catch (const MeshError& e) {
     std::size_t line = 0;
     if (e.face >= 0 && std::size_t(e.face) < index.faceLine.size()) line = index.faceLine[e.face];
-    else if (e.vertex >= 0 && std::size_t(e.vertex) < index.vertexLine.size()) line = index.vertexLine[e.vertex];
+    else if (e.vertex >= 0 && std::size_t(e.vertex) < index.vertexLine.size())
+      line = index.vertexLine[e.vertex];
     // Say it in the file's terms: OBJ (1-based) vertex indices, and faces by their lines.
     auto lineOf = [&](std::int64_t f) { return std::to_string(index.faceLine[std::size_t(f)]); };
     std::string message = e.what();
     switch (e.kind) {
       case MeshError::Kind::IndexOutOfRange:
-        message = "face uses vertex " + std::to_string(e.vertex + 1) + ", but there are only " + std::to_string(index.vertexLine.size()) + " vertices";
+        message = "face uses vertex " + std::to_string(e.vertex + 1) + ", but there are only " +
+                  std::to_string(index.vertexLine.size()) + " vertices";
         break;
-      case MeshError::Kind::RepeatedVertex: message = "the face repeats vertex " + std::to_string(e.vertex + 1); break;
+      case MeshError::Kind::RepeatedVertex:
+        message = "the face repeats vertex " + std::to_string(e.vertex + 1);
+        break;
       case MeshError::Kind::InconsistentOrientation:
-        message = "this face and the face on line " + lineOf(e.faces[0]) + " run through edge " + std::to_string(e.edgeFrom + 1) + "-" +
-                  std::to_string(e.edgeTo + 1) + " in the same direction (inconsistent orientation, or a duplicated face)";
+        message = "this face and the face on line " + lineOf(e.faces[0]) + " run through edge " +
+                  std::to_string(e.edgeFrom + 1) + "-" + std::to_string(e.edgeTo + 1) +
+                  " in the same direction (inconsistent orientation, or a duplicated face)";
         break;
       case MeshError::Kind::NonManifoldEdge: {
-        message = "edge " + std::to_string(e.edgeFrom + 1) + "-" + std::to_string(e.edgeTo + 1) + " is shared by " + std::to_string(e.facesOnEdge) +
-                  " faces (lines ";
+        message = "edge " + std::to_string(e.edgeFrom + 1) + "-" + std::to_string(e.edgeTo + 1) + " is shared by " +
+                  std::to_string(e.facesOnEdge) + " faces (lines ";
         for (std::size_t k = 0; k < e.faces.size() && k < 4; ++k) message += (k ? ", " : "") + lineOf(e.faces[k]);
         message += e.faces.size() > 4 ? ", ...)" : ")";
         break;
       }
-      default: break;
+      default:
+        break;
     }
     throw InputError(name, line, message);
   }
@@ -311,7 +345,9 @@ SurfaceMesh readObj(const std::string& path, ObjReadReport* report) {
   return parse(bytes, path, &directory, report);
 }
 
-SurfaceMesh readObjFromBuffer(std::string_view bytes, const std::string& name, ObjReadReport* report) { return parse(bytes, name, nullptr, report); }
+SurfaceMesh readObjFromBuffer(std::string_view bytes, const std::string& name, ObjReadReport* report) {
+  return parse(bytes, name, nullptr, report);
+}
 
 void writeObj(std::ostream& out, const SurfaceMesh& mesh, const VertexNormals* normals, std::string_view comment) {
   char buf[128];
@@ -339,7 +375,8 @@ void writeObj(std::ostream& out, const SurfaceMesh& mesh, const VertexNormals* n
   }
 }
 
-void writeObjFile(const std::string& path, const SurfaceMesh& mesh, const VertexNormals* normals, std::string_view comment) {
+void writeObjFile(const std::string& path, const SurfaceMesh& mesh, const VertexNormals* normals,
+                  std::string_view comment) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary);

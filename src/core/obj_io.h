@@ -34,8 +34,10 @@ SurfaceMesh readObjFromBuffer(std::string_view bytes, const std::string& name, O
 
 //! Writes the mesh as OBJ, with one `vn` per vertex (0 0 0 where the normal is undefined) when
 //! normals are given, and faces as `f v//vn`.
-void writeObj(std::ostream& out, const SurfaceMesh& mesh, const VertexNormals* normals = nullptr, std::string_view comment = {});
+void writeObj(std::ostream& out, const SurfaceMesh& mesh, const VertexNormals* normals = nullptr,
+              std::string_view comment = {});
 //! Writes to a file atomically (a temporary file renamed into place): never a partial file.
-void writeObjFile(const std::string& path, const SurfaceMesh& mesh, const VertexNormals* normals = nullptr, std::string_view comment = {});
+void writeObjFile(const std::string& path, const SurfaceMesh& mesh, const VertexNormals* normals = nullptr,
+                  std::string_view comment = {});
 
 }  // namespace ddg

@@ -27,7 +27,8 @@ template <class F>
 void forEachFanTriangle(const SurfaceMesh& mesh, const F& f) {
   for (Index face = 0; face < mesh.nFaces(); ++face) {
     const Index h0 = mesh.faceHalfedge(face);
-    for (Index k = 1; k + 1 < mesh.faceDegree(face); ++k) f(face, mesh.tailVertex(h0), mesh.tailVertex(h0 + k), mesh.tailVertex(h0 + k + 1));
+    for (Index k = 1; k + 1 < mesh.faceDegree(face); ++k)
+      f(face, mesh.tailVertex(h0), mesh.tailVertex(h0 + k), mesh.tailVertex(h0 + k + 1));
   }
 }
 
@@ -85,7 +86,9 @@ TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
     for (const Vec3& p : mesh.positions()) lo = glm::min(lo, p), hi = glm::max(hi, p);
     const Vec3 scale = 1023.0 / glm::max(hi - lo, Vec3(1e-300));  // 10 bits an axis: enough to order picking's boxes
     for (std::uint32_t i = 0; i < n; ++i) {
-      const Vec3 centroid = (mesh.position(corners_[3 * i]) + mesh.position(corners_[3 * i + 1]) + mesh.position(corners_[3 * i + 2])) / 3.0;
+      const Vec3 centroid =
+          (mesh.position(corners_[3 * i]) + mesh.position(corners_[3 * i + 1]) + mesh.position(corners_[3 * i + 2])) /
+          3.0;
       const Vec3 q = glm::clamp((centroid - lo) * scale, Vec3(0.0), Vec3(1023.0));
       keyed[i] = {mortonCode(std::uint32_t(q.x), std::uint32_t(q.y), std::uint32_t(q.z)), i};
     }
@@ -114,7 +117,8 @@ TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
     if (a != b) {
       const std::uint32_t bit = 1u << (31 - std::countl_zero(a ^ b));
       const auto* begin = keyed.data() + node.first;
-      half = std::uint32_t(std::partition_point(begin, begin + node.count, [&](const auto& k) { return (k.first & bit) == 0; }) - begin);
+      half = std::uint32_t(
+          std::partition_point(begin, begin + node.count, [&](const auto& k) { return (k.first & bit) == 0; }) - begin);
     }
     const std::uint32_t left = std::uint32_t(nodes_.size());
     nodes_.push_back(Node{Vec3(0.0), Vec3(0.0), node.first, half, 0, i});
@@ -149,13 +153,17 @@ bool TriangleBvh::refit(const SurfaceMesh& mesh) {
       if (t >= face_.size() || face_[t] != face) return false;
   if (t != face_.size()) return false;
   t = 0;
-  forEachFanTriangle(mesh, [&](Index, Index a, Index b, Index c) { corners_[3 * t] = a, corners_[3 * t + 1] = b, corners_[3 * t + 2] = c, ++t; });
+  forEachFanTriangle(mesh, [&](Index, Index a, Index b, Index c) {
+    corners_[3 * t] = a, corners_[3 * t + 1] = b, corners_[3 * t + 2] = c, ++t;
+  });
   fitBoxes(mesh);
   return true;
 }
 
 void TriangleBvh::growBox(const SurfaceMesh& mesh, Node& n, std::uint32_t triangle) const {
-  for (int j = 0; j < 3; ++j) n.lo = glm::min(n.lo, mesh.position(corners_[3 * triangle + j])), n.hi = glm::max(n.hi, mesh.position(corners_[3 * triangle + j]));
+  for (int j = 0; j < 3; ++j)
+    n.lo = glm::min(n.lo, mesh.position(corners_[3 * triangle + j])),
+    n.hi = glm::max(n.hi, mesh.position(corners_[3 * triangle + j]));
 }
 
 void TriangleBvh::fitLeaf(const SurfaceMesh& mesh, Node& n) const {
@@ -214,7 +222,8 @@ void TriangleBvh::refitTrianglesOf(const SurfaceMesh& mesh, Index f, bool takeCo
   for (auto t = first; t < face_.size() && face_[t] == f; ++t) {
     if (takeCorners) {
       const Index k = Index(t - first) + 1;
-      corners_[3 * t] = mesh.tailVertex(h0), corners_[3 * t + 1] = mesh.tailVertex(h0 + k), corners_[3 * t + 2] = mesh.tailVertex(h0 + k + 1);
+      corners_[3 * t] = mesh.tailVertex(h0), corners_[3 * t + 1] = mesh.tailVertex(h0 + k),
+                   corners_[3 * t + 2] = mesh.tailVertex(h0 + k + 1);
     }
     const std::uint32_t leaf = leafOf_[t];
     fitLeaf(mesh, nodes_[leaf]);
@@ -229,11 +238,13 @@ void TriangleBvh::refitAround(const SurfaceMesh& mesh, Index v) {
   // The leaves holding a triangle of a face around v: their boxes, then their ancestors' boxes. A
   // leaf met twice is refitted twice, which is cheaper than a list and allocates nothing (a drag
   // refits after its vertex has moved, when running out of memory would leave the boxes stale).
-  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) refitTrianglesOf(mesh, mesh.face(*c), false);
+  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c)
+    refitTrianglesOf(mesh, mesh.face(*c), false);
 }
 
 bool TriangleBvh::refitFaces(const SurfaceMesh& mesh, const std::vector<Index>& faces) {
-  if (!mesh.isTriangleMesh() || face_.size() != mesh.nFaces()) return false;  // one triangle a face, as in the hierarchy
+  if (!mesh.isTriangleMesh() || face_.size() != mesh.nFaces())
+    return false;  // one triangle a face, as in the hierarchy
   for (Index f : faces) refitTrianglesOf(mesh, f, true);
   return true;
 }

@@ -46,7 +46,7 @@ public:
 private:
   struct Node {
     Vec3 lo, hi;
-    std::uint32_t first = 0, count = 0;  // a leaf's triangles: order_[first, first + count); count 0: inner node
+    std::uint32_t first = 0, count = 0;    // a leaf's triangles: order_[first, first + count); count 0: inner node
     std::uint32_t left = 0, parent = ~0u;  // an inner node's children are left and left + 1
   };
   void growBox(const SurfaceMesh& mesh, Node& n, std::uint32_t triangle) const;  // to hold the triangle

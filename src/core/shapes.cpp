@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <map>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 
@@ -17,12 +17,14 @@ namespace ddg {
 PolygonSoup icosphere(int level, double radius) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   PolygonSoup s;
-  for (const Vec3& p : {Vec3(-1, t, 0), Vec3(1, t, 0), Vec3(-1, -t, 0), Vec3(1, -t, 0), Vec3(0, -1, t), Vec3(0, 1, t), Vec3(0, -1, -t),
-                        Vec3(0, 1, -t), Vec3(t, 0, -1), Vec3(t, 0, 1), Vec3(-t, 0, -1), Vec3(-t, 0, 1)})
+  for (const Vec3& p :
+       {Vec3(-1, t, 0), Vec3(1, t, 0), Vec3(-1, -t, 0), Vec3(1, -t, 0), Vec3(0, -1, t), Vec3(0, 1, t), Vec3(0, -1, -t),
+        Vec3(0, 1, -t), Vec3(t, 0, -1), Vec3(t, 0, 1), Vec3(-t, 0, -1), Vec3(-t, 0, 1)})
     s.positions.push_back(glm::normalize(p));
-  std::vector<std::array<Index, 3>> tris = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                                            {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                                            {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  std::vector<std::array<Index, 3>> tris = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                            {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                            {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                            {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
   for (int l = 0; l < level; ++l) {
     std::map<std::pair<Index, Index>, Index> midpoint;
     auto mid = [&](Index a, Index b) {
@@ -111,9 +113,12 @@ void addQuad(PolygonSoup& s, Index a, Index b, Index c, Index d, bool quads, boo
 
 bool diagonalAC(Diagonals d, int i, int j, Random& rng) {
   switch (d) {
-    case Diagonals::Regular: return true;
-    case Diagonals::Alternating: return (i + j) % 2 == 0;
-    case Diagonals::Random: return rng.coin();
+    case Diagonals::Regular:
+      return true;
+    case Diagonals::Alternating:
+      return (i + j) % 2 == 0;
+    case Diagonals::Random:
+      return rng.coin();
   }
   return true;
 }
@@ -126,13 +131,16 @@ PolygonSoup gridPlane(int nx, int ny, bool quads, Diagonals diagonals, std::uint
     for (int i = 0; i <= nx; ++i) s.positions.push_back(Vec3(double(i) / nx, double(j) / ny, 0.0));
   auto id = [&](int i, int j) { return Index(j * (nx + 1) + i); };
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) addQuad(s, id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1), quads, diagonalAC(diagonals, i, j, rng));
+    for (int i = 0; i < nx; ++i)
+      addQuad(s, id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1), quads, diagonalAC(diagonals, i, j, rng));
   return s;
 }
 
 PolygonSoup cube(int n, bool quads, Diagonals diagonals, std::uint64_t seed) {
   // The catalogue's cube (surfaces.h), which also knows its reference normals.
-  const Tessellation t = diagonals == Diagonals::Regular ? Tessellation::Regular : diagonals == Diagonals::Alternating ? Tessellation::Alternating : Tessellation::RandomFlips;
+  const Tessellation t = diagonals == Diagonals::Regular       ? Tessellation::Regular
+                         : diagonals == Diagonals::Alternating ? Tessellation::Alternating
+                                                               : Tessellation::RandomFlips;
   return makeShape("cube", {n, quads ? Tessellation::Regular : t, seed, quads}).soup;
 }
 

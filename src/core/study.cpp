@@ -14,7 +14,9 @@ namespace ddg {
 VertexAngles anglesToExact(const ShapeMesh& shape, const VertexNormals& normals, Scheme s) {
   const std::size_t n = normals.normal.size();
   VertexNormals target{shape.exact.normal, shape.exact.defined};
-  const std::vector<double>* curvature = s == Scheme::MeanCurvature ? &shape.meanCurvature : s == Scheme::GaussCurvature ? &shape.gaussCurvature : nullptr;
+  const std::vector<double>* curvature = s == Scheme::MeanCurvature    ? &shape.meanCurvature
+                                         : s == Scheme::GaussCurvature ? &shape.gaussCurvature
+                                                                       : nullptr;
   double largest = 0.0;
   if (curvature)
     for (double c : *curvature) largest = std::max(largest, std::abs(c));
@@ -23,7 +25,8 @@ VertexAngles anglesToExact(const ShapeMesh& shape, const VertexNormals& normals,
     if (!curvature) continue;
     const double c = (*curvature)[v];
     if (!(std::abs(c) >= kCurvatureFloor * largest) || c == 0.0) target.defined[v] = 0;
-    else if (c < 0.0) target.normal[v] = -target.normal[v];
+    else if (c < 0.0)
+      target.normal[v] = -target.normal[v];
   }
   return anglesBetween(normals, target);
 }
@@ -38,10 +41,12 @@ Study convergenceStudy(std::string_view shape, Tessellation t, int levels, std::
     const SurfaceMesh mesh{m.soup};
     StudyLevel level{options.resolution, mesh.nVertices(), mesh.nFaces(), 0.0, {}};
     double edges = 0.0;
-    for (Index h = 0; h < mesh.nHalfedges(); ++h) edges += glm::length(mesh.position(mesh.tipVertex(h)) - mesh.position(mesh.tailVertex(h)));
+    for (Index h = 0; h < mesh.nHalfedges(); ++h)
+      edges += glm::length(mesh.position(mesh.tipVertex(h)) - mesh.position(mesh.tailVertex(h)));
     level.meanEdge = edges / mesh.nHalfedges();
     const auto all = allVertexNormals(mesh);
-    for (std::size_t s = 0; s < kSchemeCount; ++s) level.error[s] = angleStatistics(anglesToExact(m, all[s], kSchemes[s]));
+    for (std::size_t s = 0; s < kSchemeCount; ++s)
+      level.error[s] = angleStatistics(anglesToExact(m, all[s], kSchemes[s]));
     study.levels.push_back(level);
   }
   for (std::size_t s = 0; s < kSchemeCount; ++s) {
@@ -53,7 +58,8 @@ Study convergenceStudy(std::string_view shape, Tessellation t, int levels, std::
       const double x = std::log(level.meanEdge), y = std::log(e.rms);
       sx += x, sy += y, sxx += x * x, sxy += x * y, ++count;
     }
-    study.order[s] = count >= 3 ? (count * sxy - sx * sy) / (count * sxx - sx * sx) : std::numeric_limits<double>::quiet_NaN();
+    study.order[s] =
+        count >= 3 ? (count * sxy - sx * sy) / (count * sxx - sx * sx) : std::numeric_limits<double>::quiet_NaN();
   }
   return study;
 }

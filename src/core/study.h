@@ -21,7 +21,7 @@ VertexAngles anglesToExact(const ShapeMesh& shape, const VertexNormals& normals,
 struct StudyLevel {
   int resolution = 0;
   Index vertices = 0, faces = 0;
-  double meanEdge = 0.0;                        //!< h
+  double meanEdge = 0.0;                            //!< h
   std::array<AngleStatistics, kSchemeCount> error;  //!< per scheme, against the exact normal
 };
 

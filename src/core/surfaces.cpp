@@ -19,7 +19,8 @@ namespace ddg {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr std::array<std::string_view, 6> kTessellationIds = {"regular", "alternating", "random-flips", "anisotropic", "fans", "jitter"};
+constexpr std::array<std::string_view, 6> kTessellationIds = {"regular",     "alternating", "random-flips",
+                                                              "anisotropic", "fans",        "jitter"};
 
 struct SurfacePoint {
   Vec3 p, n;
@@ -38,7 +39,8 @@ void addPoint(ShapeMesh& m, const SurfacePoint& x, bool boundary) {
 
 // Cuts the nu × nv cells of a grid into triangles; id(i, j) is vertex (i, j), and (i, j), (i+1, j),
 // (i+1, j+1), (i, j+1) run counter-clockwise seen from outside.
-void triangulateGrid(PolygonSoup& s, int nu, int nv, Tessellation t, bool quads, Random& rng, const std::function<Index(int, int)>& id) {
+void triangulateGrid(PolygonSoup& s, int nu, int nv, Tessellation t, bool quads, Random& rng,
+                     const std::function<Index(int, int)>& id) {
   auto quad = [&](int i, int j, bool alongAC) {
     const Index a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
     if (quads) {
@@ -76,8 +78,8 @@ void triangulateGrid(PolygonSoup& s, int nu, int nv, Tessellation t, bool quads,
 
 // A parameter grid of nu × nv cells over a map; periodic in u (closing the loop), optionally in v,
 // or with poles at v = 0 and v = 1 (spheres), the pole caps fanned.
-ShapeMesh meshSurface(const SurfaceMap& f, int nu, int nv, bool periodicU, bool periodicV, bool poles, Tessellation t, bool quads,
-                      std::uint64_t seed) {
+ShapeMesh meshSurface(const SurfaceMap& f, int nu, int nv, bool periodicU, bool periodicV, bool poles, Tessellation t,
+                      bool quads, std::uint64_t seed) {
   if (t == Tessellation::Anisotropic) nu *= 4, nv = std::max(poles ? 3 : 2, nv / 2);
   if (t == Tessellation::Fans) nu += nu % 2, nv += nv % 2;
   Random rng(seed);
@@ -134,7 +136,8 @@ SurfacePoint heightPoint(const HeightField& f, double u, double v) {
 }
 
 ShapeMesh heightField(const HeightField& f, int n, Tessellation t, bool quads, std::uint64_t seed) {
-  return meshSurface([&](double u, double v) { return heightPoint(f, u, v); }, n, n, false, false, false, t, quads, seed);
+  return meshSurface([&](double u, double v) { return heightPoint(f, u, v); }, n, n, false, false, false, t, quads,
+                     seed);
 }
 
 // The cube [−1, 1]³: six n × n face grids sharing their edge vertices.
@@ -181,7 +184,9 @@ ShapeMesh schwarzLantern(int n) {
   for (int j = 0; j <= rows; ++j)
     for (int i = 0; i < around; ++i) {
       const double phi = 2.0 * kPi * (i + 0.5 * j) / around;
-      addPoint(m, {Vec3(r * std::cos(phi), r * std::sin(phi), 2.0 * j / rows - 1.0), Vec3(std::cos(phi), std::sin(phi), 0.0), 0.5 / r, 0.0},
+      addPoint(m,
+               {Vec3(r * std::cos(phi), r * std::sin(phi), 2.0 * j / rows - 1.0),
+                Vec3(std::cos(phi), std::sin(phi), 0.0), 0.5 / r, 0.0},
                j == 0 || j == rows);
     }
   auto id = [&](int i, int j) { return Index(j * around + ((i % around) + around) % around); };
@@ -209,14 +214,14 @@ void checkOrientation(const ShapeMesh& m, std::string_view shape) {
   double agree = 0.0;
   for (Index f = 0; f < m.soup.nFaces(); ++f) {
     std::vector<Vec3> polygon;
-    for (Index k = m.soup.faceStart[f]; k < m.soup.faceStart[f + 1]; ++k) polygon.push_back(m.soup.positions[m.soup.faceVertices[k]]);
+    for (Index k = m.soup.faceStart[f]; k < m.soup.faceStart[f + 1]; ++k)
+      polygon.push_back(m.soup.positions[m.soup.faceVertices[k]]);
     agree += glm::dot(vectorArea(polygon), m.exact.normal[m.soup.faceVertices[m.soup.faceStart[f]]]);
   }
   if (!(agree > 0.0)) throw std::logic_error(std::string(shape) + ": faces are oriented against the exact normal");
 }
 
 }  // namespace
-
 
 std::string_view tessellationId(Tessellation t) { return kTessellationIds[std::size_t(t)]; }
 std::optional<Tessellation> tessellationFromId(std::string_view id) {
@@ -247,25 +252,33 @@ ShapeMesh makeShape(std::string_view shape, const ShapeOptions& options) {
   if (supported.empty()) throw std::invalid_argument("unknown shape '" + std::string(shape) + "'");
   const Tessellation t = options.tessellation.value_or(supported.front());
   if (std::find(supported.begin(), supported.end(), t) == supported.end())
-    throw std::invalid_argument("shape '" + std::string(shape) + "' has no tessellation '" + std::string(tessellationId(t)) + "'");
+    throw std::invalid_argument("shape '" + std::string(shape) + "' has no tessellation '" +
+                                std::string(tessellationId(t)) + "'");
   const int n = options.resolution > 0 ? options.resolution : defaultResolution(shape);
-  if (n > (shape == "icosphere" ? 9 : 4096)) throw std::invalid_argument("resolution " + std::to_string(n) + " is too large for " + std::string(shape));
+  if (n > (shape == "icosphere" ? 9 : 4096))
+    throw std::invalid_argument("resolution " + std::to_string(n) + " is too large for " + std::string(shape));
   const std::uint64_t seed = options.seed;
   const bool quads = options.quads;
-  if (quads && ((t != Tessellation::Regular && t != Tessellation::Jitter) || shape == "icosphere" || shape == "schwarz-lantern"))
-    throw std::invalid_argument("quads go with the regular and jitter tessellations of grid shapes, not " + std::string(shape) + " " +
-                                std::string(tessellationId(t)));
+  if (quads &&
+      ((t != Tessellation::Regular && t != Tessellation::Jitter) || shape == "icosphere" || shape == "schwarz-lantern"))
+    throw std::invalid_argument("quads go with the regular and jitter tessellations of grid shapes, not " +
+                                std::string(shape) + " " + std::string(tessellationId(t)));
   ShapeMesh m;
-  if (shape == "uv-sphere") m = meshSurface([](double u, double v) { return spherePoint(u, v, Vec3(1.0)); }, 2 * n, n, true, false, true, t, quads, seed);
+  if (shape == "uv-sphere")
+    m = meshSurface([](double u, double v) { return spherePoint(u, v, Vec3(1.0)); }, 2 * n, n, true, false, true, t,
+                    quads, seed);
   else if (shape == "ellipsoid")
-    m = meshSurface([](double u, double v) { return spherePoint(u, v, Vec3(1.5, 1.0, 0.75)); }, 2 * n, n, true, false, true, t, quads, seed);
-  else if (shape == "icosphere") m = icosphereMesh(n, t, seed);
+    m = meshSurface([](double u, double v) { return spherePoint(u, v, Vec3(1.5, 1.0, 0.75)); }, 2 * n, n, true, false,
+                    true, t, quads, seed);
+  else if (shape == "icosphere")
+    m = icosphereMesh(n, t, seed);
   else if (shape == "torus") {
     const double R = 1.0, r = 0.4;
     m = meshSurface(
         [=](double u, double v) {
           const double a = 2 * kPi * u, b = 2 * kPi * v, ring = R + r * std::cos(b);
-          return SurfacePoint{Vec3(ring * std::cos(a), ring * std::sin(a), r * std::sin(b)), Vec3(std::cos(b) * std::cos(a), std::cos(b) * std::sin(a), std::sin(b)),
+          return SurfacePoint{Vec3(ring * std::cos(a), ring * std::sin(a), r * std::sin(b)),
+                              Vec3(std::cos(b) * std::cos(a), std::cos(b) * std::sin(a), std::sin(b)),
                               (R + 2 * r * std::cos(b)) / (2 * r * ring), std::cos(b) / (r * ring)};
         },
         2 * n, n, true, true, false, t, quads, seed);
@@ -274,17 +287,27 @@ ShapeMesh makeShape(std::string_view shape, const ShapeOptions& options) {
     m = meshSurface(
         [=](double u, double v) {
           const double a = 2 * kPi * u;
-          return SurfacePoint{Vec3(r * std::cos(a), r * std::sin(a), 2 * v - 1), Vec3(std::cos(a), std::sin(a), 0), 0.5 / r, 0.0};
+          return SurfacePoint{Vec3(r * std::cos(a), r * std::sin(a), 2 * v - 1), Vec3(std::cos(a), std::sin(a), 0),
+                              0.5 / r, 0.0};
         },
         2 * n, n, true, false, false, t, quads, seed);
   } else if (shape == "saddle") {
     const double a = 0.5;
-    m = heightField([=](double x, double y) { return std::array<double, 6>{a * (x * x - y * y), 2 * a * x, -2 * a * y, 2 * a, 0.0, -2 * a}; }, n, t, quads, seed);
+    m = heightField(
+        [=](double x, double y) {
+          return std::array<double, 6>{a * (x * x - y * y), 2 * a * x, -2 * a * y, 2 * a, 0.0, -2 * a};
+        },
+        n, t, quads, seed);
   } else if (shape == "monkey-saddle") {
     const double a = 0.3;
     m = heightField(
         [=](double x, double y) {
-          return std::array<double, 6>{a * (x * x * x - 3 * x * y * y), 3 * a * (x * x - y * y), -6 * a * x * y, 6 * a * x, -6 * a * y, -6 * a * x};
+          return std::array<double, 6>{a * (x * x * x - 3 * x * y * y),
+                                       3 * a * (x * x - y * y),
+                                       -6 * a * x * y,
+                                       6 * a * x,
+                                       -6 * a * y,
+                                       -6 * a * x};
         },
         n, t, quads, seed);
   } else if (shape == "bump") {
@@ -292,7 +315,11 @@ ShapeMesh makeShape(std::string_view shape, const ShapeOptions& options) {
     m = heightField(
         [=](double x, double y) {
           const double f = h * std::exp(-(x * x + y * y) / s);
-          return std::array<double, 6>{f, -2 * x / s * f, -2 * y / s * f, (4 * x * x / (s * s) - 2 / s) * f, 4 * x * y / (s * s) * f,
+          return std::array<double, 6>{f,
+                                       -2 * x / s * f,
+                                       -2 * y / s * f,
+                                       (4 * x * x / (s * s) - 2 / s) * f,
+                                       4 * x * y / (s * s) * f,
                                        (4 * y * y / (s * s) - 2 / s) * f};
         },
         n, t, quads, seed);

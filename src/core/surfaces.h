@@ -22,20 +22,22 @@ enum class Tessellation : std::uint8_t {
   Fans,         //!< each 2 × 2 block of cells fanned from its centre: valence 8 beside valence 4
   Jitter,       //!< regular diagonals, vertices moved at random within the surface (in parameter space)
 };
-inline constexpr Tessellation kTessellations[] = {Tessellation::Regular,     Tessellation::Alternating, Tessellation::RandomFlips,
-                                                  Tessellation::Anisotropic, Tessellation::Fans,        Tessellation::Jitter};
+inline constexpr Tessellation kTessellations[] = {Tessellation::Regular,     Tessellation::Alternating,
+                                                  Tessellation::RandomFlips, Tessellation::Anisotropic,
+                                                  Tessellation::Fans,        Tessellation::Jitter};
 std::string_view tessellationId(Tessellation t);
 std::optional<Tessellation> tessellationFromId(std::string_view id);
 
 //! The shapes' CLI ids, in catalogue order.
-inline constexpr std::string_view kShapeIds[] = {"uv-sphere", "icosphere", "ellipsoid", "torus", "cylinder", "saddle",
-                                                 "monkey-saddle", "bump", "plane", "cube", "schwarz-lantern"};
+inline constexpr std::string_view kShapeIds[] = {"uv-sphere", "icosphere", "ellipsoid",      "torus",
+                                                 "cylinder",  "saddle",    "monkey-saddle",  "bump",
+                                                 "plane",     "cube",      "schwarz-lantern"};
 
 struct ShapeOptions {
-  int resolution = 0;                          //!< cells along the main direction (icosphere: subdivisions); 0 = the shape's default
-  std::optional<Tessellation> tessellation;    //!< nothing = the shape's default
-  std::uint64_t seed = 1;                      //!< for random-flips and jitter
-  bool quads = false;                          //!< keep the grid's quads (regular and jitter only; not icosphere, lantern)
+  int resolution = 0;  //!< cells along the main direction (icosphere: subdivisions); 0 = the shape's default
+  std::optional<Tessellation> tessellation;  //!< nothing = the shape's default
+  std::uint64_t seed = 1;                    //!< for random-flips and jitter
+  bool quads = false;  //!< keep the grid's quads (regular and jitter only; not icosphere, lantern)
 };
 
 //! A generated mesh with its exact geometry per vertex. `exact.defined` is 0 where no single normal

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <optional>
 #include <numbers>
+#include <optional>
 #include <unordered_set>
 #include <utility>
 
@@ -17,7 +17,8 @@ namespace {
 // edge yet (isEdge(c, d)): the triangles (a, b, c) and (b, a, d) become (a, d, c) and (b, c, d),
 // written into the soup in place (faces keep their size). Returns the two faces, or nothing.
 template <class IsEdge>
-std::optional<std::array<Index, 2>> flipInPlace(const SurfaceMesh& mesh, Index h, PolygonSoup& soup, const IsEdge& isEdge) {
+std::optional<std::array<Index, 2>> flipInPlace(const SurfaceMesh& mesh, Index h, PolygonSoup& soup,
+                                                const IsEdge& isEdge) {
   if (mesh.isBoundary(h)) return std::nullopt;
   const Index t = mesh.twin(h), f = mesh.face(h), g = mesh.face(t);
   if (mesh.faceDegree(f) != 3 || mesh.faceDegree(g) != 3) return std::nullopt;
@@ -56,7 +57,8 @@ namespace {
 // that flips nothing, or after `maxRounds` rounds. Face ids survive flips, so callers can track faces.
 // `first`, where given, is the soup's connectivity already built (the first round's).
 template <class Wants, class Order>
-std::size_t flipInRounds(PolygonSoup& soup, std::size_t maxFlips, int maxRounds, const Wants& wants, const Order& order, const SurfaceMesh* first = nullptr) {
+std::size_t flipInRounds(PolygonSoup& soup, std::size_t maxFlips, int maxRounds, const Wants& wants, const Order& order,
+                         const SurfaceMesh* first = nullptr) {
   std::size_t flipped = 0;
   for (int round = 0; round < maxRounds && flipped < maxFlips; ++round) {
     std::optional<SurfaceMesh> built;
@@ -65,7 +67,9 @@ std::size_t flipInRounds(PolygonSoup& soup, std::size_t maxFlips, int maxRounds,
     // raised the peak memory of ten flips on a million faces from 321 to 392 MB.)
     std::unordered_set<std::uint64_t> made, unmade;
     auto key = [](Index a, Index b) { return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b); };
-    auto isEdge = [&](Index c, Index d) { return made.count(key(c, d)) != 0 || (unmade.count(key(c, d)) == 0 && isEdgeOf(mesh, c, d)); };
+    auto isEdge = [&](Index c, Index d) {
+      return made.count(key(c, d)) != 0 || (unmade.count(key(c, d)) == 0 && isEdgeOf(mesh, c, d));
+    };
     std::vector<Index> candidates;
     candidates.reserve(mesh.nEdges());  // one allocation, not a growing array's copies
     for (Index h = 0; h < mesh.nHalfedges(); ++h)
@@ -93,7 +97,9 @@ std::size_t flipInRounds(PolygonSoup& soup, std::size_t maxFlips, int maxRounds,
 
 std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count, const SurfaceMesh* connectivity) {
   Random rng(seed);
-  return flipInRounds(soup, count, 64, [](const SurfaceMesh&, Index) { return true; }, [&](std::vector<Index>& c) { rng.shuffle(c); }, connectivity);
+  return flipInRounds(
+      soup, count, 64, [](const SurfaceMesh&, Index) { return true; }, [&](std::vector<Index>& c) { rng.shuffle(c); },
+      connectivity);
 }
 
 std::vector<Index> faceRegion(const SurfaceMesh& mesh, Index face, int rings) {
@@ -114,16 +120,20 @@ std::vector<Index> faceRegion(const SurfaceMesh& mesh, Index face, int rings) {
   return region;
 }
 
-RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how, std::uint64_t seed, const SurfaceMesh* connectivity) {
+RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how,
+                                 std::uint64_t seed, const SurfaceMesh* connectivity) {
   RegionReport report;
   // Polygons of the region become fans from their first corner; every triangle of the region is tracked.
   std::vector<std::uint8_t> inRegion(soup.nFaces(), 0);
   for (Index f : faces)
     if (f < soup.nFaces()) inRegion[f] = 1;
   std::vector<std::uint8_t> tracked;
-  const bool polygons = std::any_of(faces.begin(), faces.end(), [&](Index f) { return f < soup.nFaces() && soup.faceStart[f + 1] - soup.faceStart[f] != 3; });
+  const bool polygons = std::any_of(faces.begin(), faces.end(), [&](Index f) {
+    return f < soup.nFaces() && soup.faceStart[f + 1] - soup.faceStart[f] != 3;
+  });
   if (!polygons) {
-    tracked = std::move(inRegion);  // the region's triangles as they are: no copy of the soup (a million faces took most of a region's time)
+    tracked = std::move(inRegion);  // the region's triangles as they are: no copy of the soup (a million faces took
+                                    // most of a region's time)
   } else {
     connectivity = nullptr;  // the soup's faces change
     PolygonSoup out;
@@ -146,30 +156,37 @@ RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& fa
     }
     soup = std::move(out);
   }
-  auto inside = [&](const SurfaceMesh& mesh, Index h) { return tracked[mesh.face(h)] && tracked[mesh.face(mesh.twin(h))]; };
+  auto inside = [&](const SurfaceMesh& mesh, Index h) {
+    return tracked[mesh.face(h)] && tracked[mesh.face(mesh.twin(h))];
+  };
   if (how == RegionTriangulation::Delaunay) {
     // Lawson's flips: an edge whose opposite angles sum to more than π is not locally Delaunay.
     auto notDelaunay = [&](const SurfaceMesh& mesh, Index h) {
       if (!inside(mesh, h)) return false;
       const Vec3 &a = mesh.position(mesh.tailVertex(h)), &b = mesh.position(mesh.tipVertex(h));
-      const Vec3 &c = mesh.position(mesh.tailVertex(mesh.prev(h))), &d = mesh.position(mesh.tailVertex(mesh.prev(mesh.twin(h))));
+      const Vec3 &c = mesh.position(mesh.tailVertex(mesh.prev(h))),
+                 &d = mesh.position(mesh.tailVertex(mesh.prev(mesh.twin(h))));
       return angleBetween(a - c, b - c) + angleBetween(a - d, b - d) > std::numbers::pi + 1e-12;
     };
-    report.flips = flipInRounds(soup, ~std::size_t(0), 1000, notDelaunay, [](std::vector<Index>&) {}, connectivity);
+    report.flips = flipInRounds(
+        soup, ~std::size_t(0), 1000, notDelaunay, [](std::vector<Index>&) {}, connectivity);
   } else {
     // About half of the region's interior edges, in a seeded random order.
     std::optional<SurfaceMesh> built;
     const SurfaceMesh& mesh = connectivity ? *connectivity : built.emplace(soup);
     std::size_t interior = 0;
-    for (Index h = 0; h < mesh.nHalfedges(); ++h) interior += !mesh.isBoundary(h) && h < mesh.twin(h) && inside(mesh, h);
+    for (Index h = 0; h < mesh.nHalfedges(); ++h)
+      interior += !mesh.isBoundary(h) && h < mesh.twin(h) && inside(mesh, h);
     Random rng(seed);
-    report.flips = flipInRounds(soup, (interior + 1) / 2, 64, inside, [&](std::vector<Index>& c) { rng.shuffle(c); }, &mesh);
+    report.flips = flipInRounds(
+        soup, (interior + 1) / 2, 64, inside, [&](std::vector<Index>& c) { rng.shuffle(c); }, &mesh);
   }
   return report;
 }
 
 std::optional<TriangleChange> changedTriangles(const SurfaceMesh& before, const SurfaceMesh& after) {
-  if (!before.isTriangleMesh() || !after.isTriangleMesh() || before.nFaces() != after.nFaces() || before.positions() != after.positions())
+  if (!before.isTriangleMesh() || !after.isTriangleMesh() || before.nFaces() != after.nFaces() ||
+      before.positions() != after.positions())
     return std::nullopt;
   const Index* b = before.faceVertices().data();
   const Index* a = after.faceVertices().data();
@@ -177,7 +194,8 @@ std::optional<TriangleChange> changedTriangles(const SurfaceMesh& before, const 
   for (Index f = 0; f < after.nFaces(); ++f) {
     const std::size_t k = 3 * std::size_t(f);
     if (a[k] != b[k] || a[k + 1] != b[k + 1] || a[k + 2] != b[k + 2])
-      change.faces.push_back(f), change.vertices.insert(change.vertices.end(), {a[k], a[k + 1], a[k + 2], b[k], b[k + 1], b[k + 2]});
+      change.faces.push_back(f),
+          change.vertices.insert(change.vertices.end(), {a[k], a[k + 1], a[k + 2], b[k], b[k + 1], b[k + 2]});
   }
   std::sort(change.vertices.begin(), change.vertices.end());
   change.vertices.erase(std::unique(change.vertices.begin(), change.vertices.end()), change.vertices.end());
@@ -198,7 +216,8 @@ EdgeSlots::EdgeSlots(const SurfaceMesh& mesh) : slot_(mesh.nHalfedges(), kNone) 
     if (mesh.isEdgeRepresentative(h)) slot_[h] = next++;
 }
 
-std::optional<std::vector<Index>> EdgeSlots::update(const SurfaceMesh& before, const SurfaceMesh& after, const TriangleChange& change) {
+std::optional<std::vector<Index>> EdgeSlots::update(const SurfaceMesh& before, const SurfaceMesh& after,
+                                                    const TriangleChange& change) {
   if (before.nEdges() != after.nEdges() || after.nHalfedges() != slot_.size()) return std::nullopt;
   // A halfedge whose face is unchanged, and whose twin is in none of the changed faces before or
   // after, has the same twin in both (the unchanged face across), so it represents its edge in both
@@ -209,7 +228,8 @@ std::optional<std::vector<Index>> EdgeSlots::update(const SurfaceMesh& before, c
     if (slot_[h] != kNone) freed.push_back(slot_[h]);
     if (after.isEdgeRepresentative(h)) written.push_back(h);
   }
-  if (freed.size() != written.size()) return std::nullopt;  // as many edges, so as many representatives here: not reached
+  if (freed.size() != written.size())
+    return std::nullopt;  // as many edges, so as many representatives here: not reached
   // Nothing allocates from here on: an edit runs short of memory before any slot has moved.
   for (Index h : around) slot_[h] = kNone;
   std::sort(freed.begin(), freed.end());

@@ -17,7 +17,8 @@ namespace ddg {
 //! Here and below, `connectivity`, where given, is the soup's mesh as the caller has it already (its
 //! faces are the soup's): it is not built again (on a million faces most of one flip's time). The
 //! same flips either way.
-std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count, const SurfaceMesh* connectivity = nullptr);
+std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count,
+                            const SurfaceMesh* connectivity = nullptr);
 
 //! Flips the edge between vertices a and b by the same rule; false (and the soup untouched) when
 //! there is no such interior edge between two triangles, or when the other diagonal is an edge already.
@@ -37,8 +38,8 @@ struct RegionReport {
 //! Retriangulates a region of faces without moving a vertex: its polygons become fans of triangles
 //! (from each polygon's first corner), then edges with a region triangle on both sides are flipped.
 //! Faces outside the region keep their vertices and order; the region's triangles follow the split.
-RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how, std::uint64_t seed = 1,
-                                 const SurfaceMesh* connectivity = nullptr);
+RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how,
+                                 std::uint64_t seed = 1, const SurfaceMesh* connectivity = nullptr);
 
 //! Where two triangle meshes on the same vertices with as many faces differ, as after edge flips:
 //! the faces whose vertices differ, and those faces' vertices in both (sorted): where any scheme's
@@ -66,7 +67,8 @@ public:
   //! after)): the halfedges of `after` given a slot again, sorted, whose tails and tips are to be
   //! written there (every slot the edit can have changed is among theirs). None, and nothing
   //! changed, where the edges are not as many.
-  std::optional<std::vector<Index>> update(const SurfaceMesh& before, const SurfaceMesh& after, const TriangleChange& change);
+  std::optional<std::vector<Index>> update(const SurfaceMesh& before, const SurfaceMesh& after,
+                                           const TriangleChange& change);
 
 private:
   std::vector<Index> slot_;  // per halfedge

@@ -23,11 +23,13 @@ struct OrbitCamera {
     pitch = 0.35f;
   }
   glm::vec3 eye() const {
-    return target + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+    return target +
+           distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
   }
   glm::mat4 view() const { return glm::lookAt(eye(), target, glm::vec3(0, 1, 0)); }
   glm::mat4 projection(float aspect) const {
-    return glm::perspective(glm::radians(45.0f), aspect, std::max(distance - 4.0f * sceneRadius, distance * 0.01f), distance + 4.0f * sceneRadius);
+    return glm::perspective(glm::radians(45.0f), aspect, std::max(distance - 4.0f * sceneRadius, distance * 0.01f),
+                            distance + 4.0f * sceneRadius);
   }
   void orbit(float dx, float dy) {  // pixels
     yaw -= dx * 0.008f;

@@ -18,7 +18,9 @@ void Document::recomputeAll(const ddg::SurfaceMesh& mesh) {
   int calls = 0;
   double elapsed = 0.0;
   do {
-    ddg::vertexNormalsInto(mesh, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed, S::GaussCurvature},
+    ddg::vertexNormalsInto(mesh,
+                           {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed,
+                            S::GaussCurvature},
                            workspace_, normals_, threads_);
     elapsed = nowMs() - t0, ++calls;
   } while (elapsed < 1.0 && calls < 1000);
@@ -150,12 +152,15 @@ Change Document::moveVertex(Index v, const Vec3& p) {
   return change;
 }
 
-std::string Document::bench(unsigned threads, int repeat) { return ddg::benchJson(*mesh_, threads, repeat, workspace_, normals_); }
+std::string Document::bench(unsigned threads, int repeat) {
+  return ddg::benchJson(*mesh_, threads, repeat, workspace_, normals_);
+}
 
 Normals Document::normalsAt(const std::vector<Index>& vertices) const {
   Normals out;
   for (std::size_t s = 0; s < ddg::kSchemeCount; ++s)
-    for (Index v : vertices) out[s].normal.push_back(normals_[s].normal[v]), out[s].defined.push_back(normals_[s].defined[v]);
+    for (Index v : vertices)
+      out[s].normal.push_back(normals_[s].normal[v]), out[s].defined.push_back(normals_[s].defined[v]);
   return out;
 }
 

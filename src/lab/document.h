@@ -35,19 +35,20 @@ struct Change {
 
 //! How long the last operations took, in milliseconds (−1: none yet on this mesh).
 struct Timings {
-  double recomputeMs = 0.0;         //!< one full recompute of the six schemes
-  unsigned recomputeThreads = 1;    //!< on how many threads it ran
+  double recomputeMs = 0.0;       //!< one full recompute of the six schemes
+  unsigned recomputeThreads = 1;  //!< on how many threads it ran
   double setupMs = 0.0, bvhMs = 0.0;
   double moveMs = -1.0, localUpdateMs = -1.0;  //!< the last vertex move, and its normals
-  double editMs = -1.0;             //!< the last edit of the triangles: its normals
-  Index editVertices = 0;           //!< at how many vertices
+  double editMs = -1.0;                        //!< the last edit of the triangles: its normals
+  Index editVertices = 0;                      //!< at how many vertices
 };
 
 class Document {
 public:
   //! Called with the mesh about to be shown, its origin, and (after an edit of the triangles) the
   //! change: the last step that may fail (std::bad_alloc) before the document commits.
-  using Stage = std::function<void(const ddg::SurfaceMesh& next, const Vec3& origin, const ddg::TriangleChange* change)>;
+  using Stage =
+      std::function<void(const ddg::SurfaceMesh& next, const Vec3& origin, const ddg::TriangleChange* change)>;
 
   //! `threads`: the most the whole-mesh pass takes.
   explicit Document(unsigned threads = 1) : threads_(threads) {}

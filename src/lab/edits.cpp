@@ -30,20 +30,23 @@ Change Editor::shown(Change change, bool keepView) {
 bool Editor::open(std::string_view idText, Change& change) {
   std::string why;
   const auto parsed = parseMeshId(idText, &why);
-  const bool shapeOrScene = parsed && (std::holds_alternative<ProceduralBase>(parsed->id.base) || std::holds_alternative<SceneBase>(parsed->id.base));
+  const bool shapeOrScene = parsed && (std::holds_alternative<ProceduralBase>(parsed->id.base) ||
+                                       std::holds_alternative<SceneBase>(parsed->id.base));
   if (!shapeOrScene) {
     messages.error = "no mesh is called '" + std::string(idText) + "': " + (parsed ? knownMeshes() : why);
     return false;
   }
   if (const auto* scene = std::get_if<SceneBase>(&parsed->id.base)) change.merge(openScene(*findScene(scene->id)));
-  else change.merge(openProcedural(std::get<ProceduralBase>(parsed->id.base)));
+  else
+    change.merge(openProcedural(std::get<ProceduralBase>(parsed->id.base)));
   if (!change.shown()) return false;
   replay(parsed->id.edits, parsed->editTexts, parsed->badEdit, change);
   return true;
 }
 
 Change Editor::openScene(const Scene& scene) {
-  Change change = shown(doc_.show(ddg::SurfaceMesh{scene.build()}, MeshId{SceneBase{scene.id}, {}}, std::nullopt), false);
+  Change change =
+      shown(doc_.show(ddg::SurfaceMesh{scene.build()}, MeshId{SceneBase{scene.id}, {}}, std::nullopt), false);
   scene_ = &scene;
   return change;
 }
@@ -56,9 +59,12 @@ Change Editor::openProcedural(const ProceduralBase& base) {
     ddg::SurfaceMesh m{shape.soup};
     const bool sameVertices = !doc_.empty() && doc_.mesh().positions() == m.positions();
     const Normals before = sameVertices ? doc_.normals() : Normals{};
-    Change change = shown(doc_.show(std::move(m), MeshId{base, {}}, std::move(shape.exact), sameVertices), sameVertices);
+    Change change =
+        shown(doc_.show(std::move(m), MeshId{base, {}}, std::move(shape.exact), sameVertices), sameVertices);
     const std::string what = "tessellation now " + std::string(ddg::tessellationId(base.tessellation));
-    if (sameVertices && !messages.unlessOutOfMemory("to report how far the normals moved", [&] { report(before, what, nullptr); })) moved = {};
+    if (sameVertices &&
+        !messages.unlessOutOfMemory("to report how far the normals moved", [&] { report(before, what, nullptr); }))
+      moved = {};
     return change;
   } catch (const std::bad_alloc&) {
     messages.error = "not enough memory to make " + formatBase(base);
@@ -68,7 +74,8 @@ Change Editor::openProcedural(const ProceduralBase& base) {
   return {};
 }
 
-bool Editor::loadObj(std::string_view bytes, const std::string& name, bool shipped, const std::function<void()>& release, Change& change) {
+bool Editor::loadObj(std::string_view bytes, const std::string& name, bool shipped,
+                     const std::function<void()>& release, Change& change) {
   try {
     ddg::ObjReadReport read;
     const double t0 = nowMs();
@@ -83,11 +90,15 @@ bool Editor::loadObj(std::string_view bytes, const std::string& name, bool shipp
     for (const auto& w : read.warnings) messages.warning += "warning: " + w + "\n";
     if (!waited || shipped) return true;
     const auto& file = std::get<OpenedFileBase>(doc_.id().base);
-    const bool same = waited->file.fingerprint.empty() ? waited->file.name == name : file.fingerprint == waited->file.fingerprint;
-    if (same) messages.unlessOutOfMemory("to replay the link's edits", [&] { replay(waited->edits, waited->editTexts, waited->badEdit, change); });
+    const bool same =
+        waited->file.fingerprint.empty() ? waited->file.name == name : file.fingerprint == waited->file.fingerprint;
+    if (same)
+      messages.unlessOutOfMemory("to replay the link's edits",
+                                 [&] { replay(waited->edits, waited->editTexts, waited->badEdit, change); });
     else if (waited->editCount > 0)
-      messages.warning += name + " is not the file the link was made with (" + waited->file.name + (waited->file.name == name ? ", other contents" : "") +
-                          "): its " + std::to_string(waited->editCount) + " edits were not replayed\n";
+      messages.warning += name + " is not the file the link was made with (" + waited->file.name +
+                          (waited->file.name == name ? ", other contents" : "") + "): its " +
+                          std::to_string(waited->editCount) + " edits were not replayed\n";
     return true;
   } catch (const ddg::InputError& e) {
     messages.error = e.what();
@@ -105,13 +116,16 @@ bool Editor::await(std::string_view linkText) {
     messages.error = "the link's mesh '" + std::string(linkText) + "' names no file";
     return false;
   }
-  AwaitedFile file{std::string(linkText), std::get<OpenedFileBase>(parsed->id.base), parsed->id.edits, parsed->editTexts, parsed->badEdit, 0};
+  AwaitedFile file{std::string(linkText), std::get<OpenedFileBase>(parsed->id.base),
+                   parsed->id.edits,      parsed->editTexts,
+                   parsed->badEdit,       0};
   file.editCount = split(linkText, '+').size() - 1;
   awaited = std::move(file);
   return true;
 }
 
-std::optional<Editor::TriangleEdit> Editor::randomFlipsOf(const ddg::SurfaceMesh& mesh, std::uint64_t seed, std::size_t count, std::size_t& flipped) {
+std::optional<Editor::TriangleEdit> Editor::randomFlipsOf(const ddg::SurfaceMesh& mesh, std::uint64_t seed,
+                                                          std::size_t count, std::size_t& flipped) {
   if (!mesh.isTriangleMesh()) {
     messages.error = "edge flips need a triangle mesh";
     return std::nullopt;
@@ -125,7 +139,9 @@ std::optional<Editor::TriangleEdit> Editor::edgeFlipOf(const ddg::SurfaceMesh& m
   const std::string edge = std::to_string(a + 1) + "-" + std::to_string(b + 1);
   ddg::PolygonSoup soup = mesh.soup();
   if (a >= mesh.nVertices() || b >= mesh.nVertices() || !ddg::flipEdge(soup, Index(a), Index(b), &mesh)) {
-    messages.error = "edge " + edge + " cannot flip: it is on the boundary or beside a polygon, or the other diagonal is an edge already";
+    messages.error =
+        "edge " + edge +
+        " cannot flip: it is on the boundary or beside a polygon, or the other diagonal is an edge already";
     return std::nullopt;
   }
   messages.error.clear();
@@ -134,7 +150,8 @@ std::optional<Editor::TriangleEdit> Editor::edgeFlipOf(const ddg::SurfaceMesh& m
 
 // None where cutting the region's polygons would make an invalid mesh (a diagonal that is an edge
 // already, as where a triangle sits on a quad along two of its sides): refused, saying why.
-std::optional<Editor::TriangleEdit> Editor::regionOf(const ddg::SurfaceMesh& mesh, const RegionEdit& e, ddg::RegionReport& report) {
+std::optional<Editor::TriangleEdit> Editor::regionOf(const ddg::SurfaceMesh& mesh, const RegionEdit& e,
+                                                     ddg::RegionReport& report) {
   const std::vector<Index> region = ddg::faceRegion(mesh, Index(e.face), e.rings);
   ddg::PolygonSoup soup = mesh.soup();
   try {
@@ -146,8 +163,9 @@ std::optional<Editor::TriangleEdit> Editor::regionOf(const ddg::SurfaceMesh& mes
   messages.error.clear();
   const bool delaunay = e.how == ddg::RegionTriangulation::Delaunay;
   return TriangleEdit{std::move(soup),
-                      std::to_string(region.size()) + " faces around face " + std::to_string(e.face + 1) + " retriangulated (" +
-                          (delaunay ? "Delaunay" : "random") + "): " + counted(report.polygonsSplit, "polygon") + " split, " +
+                      std::to_string(region.size()) + " faces around face " + std::to_string(e.face + 1) +
+                          " retriangulated (" + (delaunay ? "Delaunay" : "random") +
+                          "): " + counted(report.polygonsSplit, "polygon") + " split, " +
                           counted(report.flips, "edge") + " flipped",
                       e};
 }
@@ -156,7 +174,8 @@ std::optional<Editor::TriangleEdit> Editor::regionOf(const ddg::SurfaceMesh& mes
 std::optional<Editor::TriangleEdit> Editor::triangleEditOf(const ddg::SurfaceMesh& mesh, const Edit& edit) {
   std::size_t flipped = 0;
   ddg::RegionReport report;
-  if (const auto* e = std::get_if<RandomFlipsEdit>(&edit)) return randomFlipsOf(mesh, e->seed, std::size_t(e->count), flipped);
+  if (const auto* e = std::get_if<RandomFlipsEdit>(&edit))
+    return randomFlipsOf(mesh, e->seed, std::size_t(e->count), flipped);
   // An edge between two triangles flips on a mesh of polygons too, as the edge tool flips it.
   if (const auto* e = std::get_if<FlipEdit>(&edit)) return edgeFlipOf(mesh, e->a, e->b);
   if (const auto* e = std::get_if<RegionEdit>(&edit); e && e->face < mesh.nFaces()) return regionOf(mesh, *e, report);
@@ -173,12 +192,14 @@ void Editor::report(const Normals& before, const std::string& what, const std::v
     const ddg::VertexNormals& now = doc_.normals()[s];
     auto st = ddg::angleStatistics(ddg::anglesBetween(before[s], changed ? after[s] : now));
     if (changed) {  // the mean over every vertex defined in both: the changed ones' and the others' (defined alike)
-      const std::size_t compared = now.normal.size() - now.countUndefined() - (after[s].normal.size() - after[s].countUndefined()) + st.count;
+      const std::size_t compared =
+          now.normal.size() - now.countUndefined() - (after[s].normal.size() - after[s].countUndefined()) + st.count;
       st.mean = compared ? st.mean * double(st.count) / double(compared) : 0.0;
     }
     moved.max[s] = st.max, moved.mean[s] = st.mean;
     char line[160];
-    std::snprintf(line, sizeof line, "%-17s mean %8.4f°  max %8.4f°\n", std::string(ddg::schemeName(ddg::kSchemes[s])).c_str(), st.mean, st.max);
+    std::snprintf(line, sizeof line, "%-17s mean %8.4f°  max %8.4f°\n",
+                  std::string(ddg::schemeName(ddg::kSchemes[s])).c_str(), st.mean, st.max);
     moved.text += line;
   }
 }
@@ -190,7 +211,8 @@ Change Editor::showRetriangulated(ddg::SurfaceMesh mesh, MeshId id, const std::s
   const bool local = triangles.has_value();
   Change change = shown(doc_.showEdited(std::move(mesh), std::move(id), std::move(triangles)), true);
   const std::vector<Index>* only = local ? &change.vertices : nullptr;
-  if (!messages.unlessOutOfMemory("to report how far the normals moved", [&] { report(before, what, only); })) moved = {};
+  if (!messages.unlessOutOfMemory("to report how far the normals moved", [&] { report(before, what, only); }))
+    moved = {};
   return change;
 }
 
@@ -225,7 +247,9 @@ Change Editor::flipRandomEdges(std::uint64_t seed, std::size_t count, std::size_
   messages.unlessOutOfMemory("to flip the edges", [&] {
     auto e = randomFlipsOf(doc_.mesh(), seed, count, flipped);
     if (e && flipped > 0) change = retriangulate(std::move(*e));
-    else if (e) messages.error = "no edge could flip: every interior edge's other diagonal is an edge already, or there is no interior edge";
+    else if (e)
+      messages.error =
+          "no edge could flip: every interior edge's other diagonal is an edge already, or there is no interior edge";
   });
   return change;
 }
@@ -235,21 +259,24 @@ Change Editor::flipEdge(Index a, Index b) {
   return e ? retriangulate(std::move(*e)) : Change{};
 }
 
-Change Editor::retriangulateRegion(Index face, int rings, ddg::RegionTriangulation how, std::uint64_t seed, ddg::RegionReport& report) {
+Change Editor::retriangulateRegion(Index face, int rings, ddg::RegionTriangulation how, std::uint64_t seed,
+                                   ddg::RegionReport& report) {
   auto e = regionOf(doc_.mesh(), RegionEdit{face, rings, how, seed}, report);
   return e ? retriangulate(std::move(*e)) : Change{};
 }
 
 // A run of edits of the triangles is made on a mesh of its own and shown once, at its end: showing
 // a mesh (its hierarchy, normals, buffers) was most of an edit's time on large meshes.
-bool Editor::replay(const std::vector<Edit>& edits, const std::vector<std::string>& texts, const std::optional<std::string>& badEdit, Change& change) {
+bool Editor::replay(const std::vector<Edit>& edits, const std::vector<std::string>& texts,
+                    const std::optional<std::string>& badEdit, Change& change) {
   std::optional<ddg::SurfaceMesh> edited;  // the run's triangles so far, not shown yet
   MeshId editedId;
   std::string what;
   int run = 0;
   auto show = [&] {  // false out of memory: the mesh shown stays as it was before the run
     const bool ok = !edited || messages.unlessOutOfMemory("to show the link's edits", [&] {
-      change.merge(showRetriangulated(std::move(*edited), editedId, run == 1 ? what : std::to_string(run) + " edits of the link replayed"));
+      change.merge(showRetriangulated(std::move(*edited), editedId,
+                                      run == 1 ? what : std::to_string(run) + " edits of the link replayed"));
     });
     edited.reset(), run = 0;
     return ok;

@@ -53,7 +53,8 @@ public:
   Change openScene(const Scene& scene);
   //! OBJ bytes: parsed, `release` called (the bytes may go), shown; a link's awaited file gets its
   //! edits replayed. False, with the located error in messages.error, where it does not load.
-  bool loadObj(std::string_view bytes, const std::string& name, bool shipped, const std::function<void()>& release, Change& change);
+  bool loadObj(std::string_view bytes, const std::string& name, bool shipped, const std::function<void()>& release,
+               Change& change);
   //! A link's file opened from disk: waited for (the mesh shown stays). False where it names no file.
   bool await(std::string_view linkText);
 
@@ -62,10 +63,12 @@ public:
   //! The edge of vertices a and b (0-based) flipped.
   Change flipEdge(Index a, Index b);
   //! The faces within `rings` rings of `face` retriangulated.
-  Change retriangulateRegion(Index face, int rings, ddg::RegionTriangulation how, std::uint64_t seed, ddg::RegionReport& report);
+  Change retriangulateRegion(Index face, int rings, ddg::RegionTriangulation how, std::uint64_t seed,
+                             ddg::RegionReport& report);
   //! A link's edits on the mesh shown; stops at the first that does not apply (said, as the link
   //! spells it: `texts`, or where none is given, as links write it). False then.
-  bool replay(const std::vector<Edit>& edits, const std::vector<std::string>& texts, const std::optional<std::string>& badEdit, Change& change);
+  bool replay(const std::vector<Edit>& edits, const std::vector<std::string>& texts,
+              const std::optional<std::string>& badEdit, Change& change);
 
   //! A drag: its start (the undo entry), its steps (not in the id), its end (recorded in the id).
   bool beginDrag(Index v);
@@ -83,7 +86,8 @@ private:
     std::string what;
     Edit edit;
   };
-  std::optional<TriangleEdit> randomFlipsOf(const ddg::SurfaceMesh& mesh, std::uint64_t seed, std::size_t count, std::size_t& flipped);
+  std::optional<TriangleEdit> randomFlipsOf(const ddg::SurfaceMesh& mesh, std::uint64_t seed, std::size_t count,
+                                            std::size_t& flipped);
   std::optional<TriangleEdit> edgeFlipOf(const ddg::SurfaceMesh& mesh, std::uint64_t a, std::uint64_t b);
   std::optional<TriangleEdit> regionOf(const ddg::SurfaceMesh& mesh, const RegionEdit& edit, ddg::RegionReport& report);
   std::optional<TriangleEdit> triangleEditOf(const ddg::SurfaceMesh& mesh, const Edit& edit);

@@ -27,7 +27,10 @@ const Scene kScenes[5] = {
     {SceneKind::VectorAreaBand, "band", "Exercise 2.2: a circular band has zero vector area",
      "A cylinder without caps: its two boundary circles run opposite ways, so the vector area is zero however the band "
      "is shaped. Drag vertices and watch it stay (near) zero.",
-     [] { return ddg::makeShape("cylinder", {8, ddg::Tessellation::Regular, 1}).soup; }, true},
+     [] {
+       return ddg::makeShape("cylinder", {8, ddg::Tessellation::Regular, 1}).soup;
+     },
+     true},
     {SceneKind::TriangleGradient, "triangle", "Exercise 2.3: the area gradient of a triangle",
      "Drag a corner: the gradient of the area with respect to it is 1/2 u-perp, the opposite edge turned a quarter "
      "toward the corner, half its length (the orange arrow). Moving the corner along the edge changes nothing.",
@@ -56,16 +59,19 @@ SignedAreas signedAreas(const ddg::SurfaceMesh& polygon, const Vec3& q) {
 }
 
 DragGradients dragGradients(const ddg::SurfaceMesh& m, Index v, double meanEdge) {
-  return {m.isTriangleMesh() ? ddg::areaGradientCotan(m, v) : ddg::areaGradient(m, v), ddg::areaGradientFiniteDifference(m, v, 1e-6 * meanEdge),
-          ddg::volumeGradient(m, v), ddg::volumeGradientFiniteDifference(m, v, 1e-6 * meanEdge)};
+  return {m.isTriangleMesh() ? ddg::areaGradientCotan(m, v) : ddg::areaGradient(m, v),
+          ddg::areaGradientFiniteDifference(m, v, 1e-6 * meanEdge), ddg::volumeGradient(m, v),
+          ddg::volumeGradientFiniteDifference(m, v, 1e-6 * meanEdge)};
 }
 
-std::vector<Segment> dragArrows(const ddg::SurfaceMesh& m, Index v, const DragGradients& g, double meanEdge, const std::optional<Vec3>& areaWeighted) {
+std::vector<Segment> dragArrows(const ddg::SurfaceMesh& m, Index v, const DragGradients& g, double meanEdge,
+                                const std::optional<Vec3>& areaWeighted) {
   std::vector<Segment> arrows;
   const Vec3 p = m.position(v);
   // One scale for the total and the faces' parts (the largest arrow two mean edges long).
   double longest = glm::length(g.area);
-  for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c) longest = std::max(longest, glm::length(ddg::cornerAreaGradient(m, *c)));
+  for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c)
+    longest = std::max(longest, glm::length(ddg::cornerAreaGradient(m, *c)));
   const double scale = 2.0 * meanEdge / std::max(longest, 1e-300);
   arrows.push_back({p, p + scale * g.area, kVermillion});
   for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c) {
@@ -77,7 +83,8 @@ std::vector<Segment> dragArrows(const ddg::SurfaceMesh& m, Index v, const DragGr
   return arrows;
 }
 
-std::vector<Segment> sceneOverlay(const Scene& scene, const ddg::SurfaceMesh& m, const Vec3& q, const ddg::MeshTotals& totals) {
+std::vector<Segment> sceneOverlay(const Scene& scene, const ddg::SurfaceMesh& m, const Vec3& q,
+                                  const ddg::MeshTotals& totals) {
   std::vector<Segment> out;
   if (scene.kind == SceneKind::SignedAreas) {
     const std::vector<Vec3> polygon = ddg::facePolygon(m, 0);
@@ -85,7 +92,8 @@ std::vector<Segment> sceneOverlay(const Scene& scene, const ddg::SurfaceMesh& m,
     for (std::size_t i = 0; i < polygon.size(); ++i) {
       const Vec3 &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
       const Rgb colour = glm::cross(a - q, b - q).z >= 0.0 ? kBlue : kVermillion;
-      for (const auto& [from, to] : {std::pair{q, a}, std::pair{a, b}, std::pair{b, q}}) out.push_back({from + lift, to + lift, colour});
+      for (const auto& [from, to] : {std::pair{q, a}, std::pair{a, b}, std::pair{b, q}})
+        out.push_back({from + lift, to + lift, colour});
     }
   }
   if (scene.kind == SceneKind::VectorAreaPatch || scene.kind == SceneKind::VectorAreaBand) {

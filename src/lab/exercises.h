@@ -20,11 +20,11 @@ enum class SceneKind { SignedAreas, VectorAreaPatch, VectorAreaBand, TriangleGra
 
 struct Scene {
   SceneKind kind;
-  const char* id;     //!< in links: scene:ID
+  const char* id;  //!< in links: scene:ID
   const char* title;
   const char* text;
   ddg::PolygonSoup (*build)();
-  bool dragTool;      //!< opened with the drag tool on
+  bool dragTool;  //!< opened with the drag tool on
 };
 extern const Scene kScenes[5];
 //! The scene with this id; none where there is no such scene.
@@ -54,7 +54,8 @@ std::vector<Segment> dragArrows(const ddg::SurfaceMesh& mesh, Index v, const Dra
                                 const std::optional<Vec3>& areaWeighted);
 
 //! What a scene draws: the signed triangles from q (2.1), the vector area from the centroid (2.2).
-std::vector<Segment> sceneOverlay(const Scene& scene, const ddg::SurfaceMesh& mesh, const Vec3& q, const ddg::MeshTotals& totals);
+std::vector<Segment> sceneOverlay(const Scene& scene, const ddg::SurfaceMesh& mesh, const Vec3& q,
+                                  const ddg::MeshTotals& totals);
 
 //! Exercise 2.4's weights cot α + cot β on the edges at v, with their midpoints.
 struct EdgeWeight {

@@ -12,8 +12,8 @@ namespace lab {
 
 struct Heatmap {
   HeatTarget a{ddg::Scheme::EquallyWeighted}, b{ddg::Scheme::AngleWeighted};
-  float max = 5.0f;         //!< the colour scale's top, in degrees
-  bool fitRange = true;     //!< the next update fits `max` to the 95th percentile (a new mesh or pair)
+  float max = 5.0f;      //!< the colour scale's top, in degrees
+  bool fitRange = true;  //!< the next update fits `max` to the 95th percentile (a new mesh or pair)
   ddg::AngleStatistics stats;
   std::vector<float> histogram;  //!< 32 bins from 0 to max
 

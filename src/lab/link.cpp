@@ -8,9 +8,13 @@
 
 namespace lab {
 
-std::string heatTargetId(HeatTarget t) { return t.scheme ? std::string(ddg::schemeId(*t.scheme)) : std::string("exact"); }
+std::string heatTargetId(HeatTarget t) {
+  return t.scheme ? std::string(ddg::schemeId(*t.scheme)) : std::string("exact");
+}
 
-float Range::clamped(double v, float otherwise) const { return std::isnan(v) ? otherwise : std::clamp(float(v), lo, hi); }
+float Range::clamped(double v, float otherwise) const {
+  return std::isnan(v) ? otherwise : std::clamp(float(v), lo, hi);
+}
 
 namespace {
 
@@ -37,18 +41,28 @@ void readField(const std::string& k, const std::string& v, ParsedLink& out) {
   if (k == "mesh") l.mesh = v;
   else if (k == "scheme") {
     if (auto s = ddg::schemeFromId(v)) l.scheme = s;
-  } else if (k == "wire") l.wireframe = v == "1";
-  else if (k == "flat") l.flat = v == "1";
-  else if (k == "glyphs") l.glyphs = v == "0" ? GlyphMode::Off : v == "all" ? GlyphMode::All : GlyphMode::Shown;
-  else if (k == "heat") l.heatmap = v == "1";
-  else if (k == "ha") l.heatA = heatTargetFromText(v, false);
-  else if (k == "hb") l.heatB = heatTargetFromText(v, true);
+  } else if (k == "wire")
+    l.wireframe = v == "1";
+  else if (k == "flat")
+    l.flat = v == "1";
+  else if (k == "glyphs")
+    l.glyphs = v == "0" ? GlyphMode::Off : v == "all" ? GlyphMode::All : GlyphMode::Shown;
+  else if (k == "heat")
+    l.heatmap = v == "1";
+  else if (k == "ha")
+    l.heatA = heatTargetFromText(v, false);
+  else if (k == "hb")
+    l.heatB = heatTargetFromText(v, true);
   else if (k == "cam") {
     l.camera = cameraFromText(v);
     std::erase_if(out.errors, [](const LinkError& e) { return e.field == "cam"; });
-    if (!l.camera) out.errors.push_back({"cam", v, "is not six finite numbers (yaw, pitch, distance, target x, y, z): the view stays as it was"});
-  } else if (k == "ui") l.uiScale = kUiScale.clamped(leadingNumber(v), kUiScale.standard);
-  else if (k == "glen") l.glyphLength = kGlyphLength.clamped(leadingNumber(v), kGlyphLength.standard);
+    if (!l.camera)
+      out.errors.push_back(
+          {"cam", v, "is not six finite numbers (yaw, pitch, distance, target x, y, z): the view stays as it was"});
+  } else if (k == "ui")
+    l.uiScale = kUiScale.clamped(leadingNumber(v), kUiScale.standard);
+  else if (k == "glen")
+    l.glyphLength = kGlyphLength.clamped(leadingNumber(v), kGlyphLength.standard);
 }
 
 std::string fixed(const char* format, double x) {
@@ -86,7 +100,8 @@ std::string formatLink(const Link& l) {
   if (l.heatB) field("hb", heatTargetId(*l.heatB));
   if (const auto& c = l.camera) {
     char cam[160];
-    std::snprintf(cam, sizeof cam, "%.3f,%.3f,%.4g,%.4g,%.4g,%.4g", c->yaw, c->pitch, c->distance, c->target[0], c->target[1], c->target[2]);
+    std::snprintf(cam, sizeof cam, "%.3f,%.3f,%.4g,%.4g,%.4g,%.4g", c->yaw, c->pitch, c->distance, c->target[0],
+                  c->target[1], c->target[2]);
     field("cam", cam);
   }
   if (l.uiScale && *l.uiScale != kUiScale.standard) field("ui", fixed("%.2f", *l.uiScale));

@@ -21,7 +21,8 @@ Overloaded(F...) -> Overloaded<F...>;
 // obj:FINGERPRINT:NAME (NAME percent-encoded), or obj:NAME in links from before fingerprints.
 OpenedFileBase openedFileFromText(const std::string& base) {
   const auto fields = split(base, ':');
-  const bool fingerprinted = fields.size() == 3 && fields[1].size() == 16 && fields[1].find_first_not_of("0123456789abcdef") == std::string::npos;
+  const bool fingerprinted = fields.size() == 3 && fields[1].size() == 16 &&
+                             fields[1].find_first_not_of("0123456789abcdef") == std::string::npos;
   if (fingerprinted) return {fields[1], percentDecoded(fields[2])};
   return {std::string(), base.substr(std::min<std::size_t>(4, base.size()))};
 }
@@ -70,11 +71,14 @@ std::optional<Edit> parseEdit(std::string_view text) {
   if (p.size() == 3 && p[0] == "flips") return RandomFlipsEdit{leadingUnsigned(p[1]), leadingUnsigned(p[2])};
   if (p.size() == 2 && p[0] == "flip") {
     const auto ab = split(p[1], '-');
-    if (ab.size() == 2 && leadingUnsigned(ab[0]) >= 1 && leadingUnsigned(ab[1]) >= 1) return FlipEdit{leadingUnsigned(ab[0]) - 1, leadingUnsigned(ab[1]) - 1};
+    if (ab.size() == 2 && leadingUnsigned(ab[0]) >= 1 && leadingUnsigned(ab[1]) >= 1)
+      return FlipEdit{leadingUnsigned(ab[0]) - 1, leadingUnsigned(ab[1]) - 1};
   }
   if (p.size() == 5 && p[0] == "region" && (p[3] == "delaunay" || p[3] == "random") && leadingUnsigned(p[1]) >= 1) {
     const auto how = p[3] == "delaunay" ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random;
-    return RegionEdit{leadingUnsigned(p[1]) - 1, int(std::min<unsigned long long>(leadingUnsigned(p[2]), kMaxRegionRings)), how, leadingUnsigned(p[4])};
+    return RegionEdit{leadingUnsigned(p[1]) - 1,
+                      int(std::min<unsigned long long>(leadingUnsigned(p[2]), kMaxRegionRings)), how,
+                      leadingUnsigned(p[4])};
   }
   return std::nullopt;
 }
@@ -105,12 +109,15 @@ std::optional<ParsedMeshId> parseMeshId(std::string_view text, std::string* why)
 
 std::string formatBase(const MeshBase& base) {
   return std::visit(Overloaded{[](const ProceduralBase& b) {
-                                 return b.shape + ":" + std::to_string(b.resolution) + ":" + std::string(ddg::tessellationId(b.tessellation)) + ":" +
+                                 return b.shape + ":" + std::to_string(b.resolution) + ":" +
+                                        std::string(ddg::tessellationId(b.tessellation)) + ":" +
                                         std::to_string(b.seed) + (b.quads ? ":quads" : "");
                                },
-                               [](const SceneBase& b) { return "scene:" + b.id; }, [](const ShippedBase& b) { return "file:" + b.name; },
+                               [](const SceneBase& b) { return "scene:" + b.id; },
+                               [](const ShippedBase& b) { return "file:" + b.name; },
                                [](const OpenedFileBase& b) {
-                                 return b.fingerprint.empty() ? "obj:" + b.name : "obj:" + b.fingerprint + ":" + percentEncoded(b.name);
+                                 return b.fingerprint.empty() ? "obj:" + b.name
+                                                              : "obj:" + b.fingerprint + ":" + percentEncoded(b.name);
                                }},
                     base);
 }
@@ -119,8 +126,8 @@ std::string formatEdit(const Edit& edit) {
   auto n = [](std::uint64_t x) { return std::to_string(x); };
   return std::visit(Overloaded{[&](const MoveEdit& e) {
                                  // 17 digits, the same bits read back; an exponent's '+' would end the edit.
-                                 std::string text = "move:" + n(e.vertex + 1) + ":" + exactNumber(e.position.x) + ":" + exactNumber(e.position.y) +
-                                                    ":" + exactNumber(e.position.z);
+                                 std::string text = "move:" + n(e.vertex + 1) + ":" + exactNumber(e.position.x) + ":" +
+                                                    exactNumber(e.position.y) + ":" + exactNumber(e.position.z);
                                  text.erase(std::remove(text.begin(), text.end(), '+'), text.end());
                                  return text;
                                },
@@ -128,7 +135,8 @@ std::string formatEdit(const Edit& edit) {
                                [&](const FlipEdit& e) { return "flip:" + n(e.a + 1) + "-" + n(e.b + 1); },
                                [&](const RegionEdit& e) {
                                  return "region:" + n(e.face + 1) + ":" + std::to_string(e.rings) + ":" +
-                                        (e.how == ddg::RegionTriangulation::Delaunay ? "delaunay" : "random") + ":" + n(e.seed);
+                                        (e.how == ddg::RegionTriangulation::Delaunay ? "delaunay" : "random") + ":" +
+                                        n(e.seed);
                                }},
                     edit);
 }
@@ -156,9 +164,10 @@ std::string meshLabel(const MeshId& id) {
                   {"region retriangulated", "regions retriangulated"},
                   {"vertex move", "vertex moves"}};
   for (const Edit& edit : id.edits) {
-    const std::size_t kind = std::visit(Overloaded{[](const RandomFlipsEdit&) { return 0; }, [](const FlipEdit&) { return 1; },
-                                                   [](const RegionEdit&) { return 2; }, [](const MoveEdit&) { return 3; }},
-                                        edit);
+    const std::size_t kind =
+        std::visit(Overloaded{[](const RandomFlipsEdit&) { return 0; }, [](const FlipEdit&) { return 1; },
+                              [](const RegionEdit&) { return 2; }, [](const MoveEdit&) { return 3; }},
+                   edit);
     ++kinds[kind].count;
   }
   const char* separator = ", edited: ";

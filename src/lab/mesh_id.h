@@ -9,9 +9,9 @@
 #include <variant>
 #include <vector>
 
+#include "mesh.h"
 #include "surfaces.h"
 #include "tessellation.h"
-#include "mesh.h"
 
 namespace lab {
 

@@ -14,7 +14,8 @@ namespace {
 void openLinksMesh(const std::string& v, Editor& editor, LinkOutcome& out) {
   const Document& doc = editor.document();
   if (!doc.empty() && v == formatMeshId(doc.id())) editor.awaited.reset();  // shown already
-  else if (v.rfind("obj:", 0) == 0) editor.await(v);
+  else if (v.rfind("obj:", 0) == 0)
+    editor.await(v);
   else if (v.rfind("file:", 0) == 0) {
     editor.awaited.reset();
     const std::size_t plus = std::min(v.find('+'), v.size());
@@ -29,7 +30,8 @@ void applyViewFields(const Link& l, View& view, LinkOutcome& out) {
   if (l.scheme && *l.scheme != view.scheme) view.scheme = *l.scheme, out.attributes = out.glyphs = true;
   if (l.wireframe) view.wireframe = *l.wireframe;
   if (l.flat) view.flat = *l.flat;
-  if (l.glyphs && *l.glyphs != view.glyphMode()) view.glyphs = *l.glyphs != GlyphMode::Off, view.allGlyphs = *l.glyphs == GlyphMode::All, out.glyphs = true;
+  if (l.glyphs && *l.glyphs != view.glyphMode())
+    view.glyphs = *l.glyphs != GlyphMode::Off, view.allGlyphs = *l.glyphs == GlyphMode::All, out.glyphs = true;
   if (l.heatmap && *l.heatmap != view.heatmap) view.heatmap = *l.heatmap, out.attributes = true;
   if (l.heatA && *l.heatA != view.heat.a) view.heat.a = *l.heatA, out.attributes = true;
   if (l.heatB && *l.heatB != view.heat.b) view.heat.b = *l.heatB, out.attributes = true;
@@ -56,7 +58,8 @@ LinkOutcome openLink(std::string_view hash, Editor& editor, View& view) {
     if (!editor.messages.error.empty()) editor.messages.error += '\n';
     editor.messages.error += describe(e);
   }
-  if (const auto& c = parsed.link.camera) view.camera.set(c->yaw, c->pitch, c->distance, glm::vec3(c->target[0], c->target[1], c->target[2]));
+  if (const auto& c = parsed.link.camera)
+    view.camera.set(c->yaw, c->pitch, c->distance, glm::vec3(c->target[0], c->target[1], c->target[2]));
   return out;
 }
 

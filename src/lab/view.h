@@ -30,7 +30,7 @@ struct View {
 
 //! What opening a link did beyond the document.
 struct LinkOutcome {
-  Change change;                     //!< what the link's mesh changed (the view already follows it)
+  Change change;                            //!< what the link's mesh changed (the view already follows it)
   bool attributes = false, glyphs = false;  //!< the vertices' colours, the glyphs: to draw anew
   //! A shipped mesh to fetch (meshes/NAME), then the edits ("+…") to replay on it.
   std::optional<std::pair<std::string, std::string>> fetch;

@@ -8,10 +8,14 @@
 
 const char* toolId(Tool t) {
   switch (t) {
-    case Tool::Drag: return "drag";
-    case Tool::Edge: return "edge";
-    case Tool::Region: return "region";
-    case Tool::Orbit: break;
+    case Tool::Drag:
+      return "drag";
+    case Tool::Edge:
+      return "edge";
+    case Tool::Region:
+      return "region";
+    case Tool::Orbit:
+      break;
   }
   return "orbit";
 }
@@ -37,9 +41,8 @@ void ShapeControls::show(const lab::ProceduralBase& b) {
 }
 
 App::App(unsigned threads, bool fine) : editor(threads), gpu(renderer), passThreads(threads), fineClock(fine) {
-  editor.document().onStage([this](const ddg::SurfaceMesh& next, const ddg::Vec3& origin, const ddg::TriangleChange* change) {
-    gpu.stage(doc(), next, origin, change);
-  });
+  editor.document().onStage([this](const ddg::SurfaceMesh& next, const ddg::Vec3& origin,
+                                   const ddg::TriangleChange* change) { gpu.stage(doc(), next, origin, change); });
 }
 
 void App::apply(const lab::Change& change) {
@@ -49,8 +52,7 @@ void App::apply(const lab::Change& change) {
   // that Generate starts from it; out of memory they keep what they showed (the mesh is whole).
   if (const auto* procedural = std::get_if<lab::ProceduralBase>(&doc().id().base); procedural && change.mesh) try {
       shape.show(*procedural);
-    } catch (const std::bad_alloc&) {
-    }
+    } catch (const std::bad_alloc&) {}
   gpu.apply(doc(), change, view);
   if (change.triangles) gpu.statisticsDirty = true;
   // A move's statistics over the whole mesh: live up to kLiveStatistics vertices (a few
@@ -75,7 +77,8 @@ bool App::openMeshId(const std::string& id) {
 
 bool App::runStudy() {
   const lab::ProceduralBase b = shape.base();
-  return studyJustRun = messages().unlessOutOfMemory("for the convergence study", [&] { study = ddg::convergenceStudy(b.shape, b.tessellation, 5, b.seed); });
+  return studyJustRun = messages().unlessOutOfMemory(
+             "for the convergence study", [&] { study = ddg::convergenceStudy(b.shape, b.tessellation, 5, b.seed); });
 }
 
 void App::applyLink(const std::string& hash) {

@@ -71,8 +71,8 @@ struct App {
 
   std::vector<std::string> shipped;  //!< file names under meshes/, handed over by the page
   int shippedChoice = 0;
-  std::optional<ddg::Study> study;   //!< the last convergence study the panel ran
-  bool studyJustRun = false;         //!< the panel then opens its section and scrolls to it
+  std::optional<ddg::Study> study;  //!< the last convergence study the panel ran
+  bool studyJustRun = false;        //!< the panel then opens its section and scrolls to it
   int regionRings = 2, regionMode = 0, flipSeed = 1;
   int hoverVertex = -1;
   float hoverWidth = 0.0f;  //!< the vertex's table, in canvas pixels (0: none shown)

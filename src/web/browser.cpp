@@ -16,7 +16,9 @@ unsigned passThreads() {
 #endif
 }
 
-bool fineClock() { return EM_ASM_INT({ return self.crossOriginIsolated ? 1 : 0; }) != 0; }
+bool fineClock() {
+  return EM_ASM_INT({ return self.crossOriginIsolated ? 1 : 0; }) != 0;
+}
 
 double nowMs() { return emscripten_get_now(); }
 
@@ -25,22 +27,42 @@ std::string locationHash() {
   return hash ? hash : "";
 }
 
-void replaceHash(const std::string& hash) { EM_ASM({ history.replaceState(null, "", UTF8ToString($0)); }, hash.c_str()); }
+void replaceHash(const std::string& hash) {
+  EM_ASM({ history.replaceState(null, "", UTF8ToString($0)); }, hash.c_str());
+}
 
 void copyLinkToClipboard() { EM_ASM(navigator.clipboard && navigator.clipboard.writeText(location.href);); }
 
 void openFilePicker() { EM_ASM(window.normalsLab && window.normalsLab.openFilePicker();); }
 
 void loadShipped(const std::string& name, const std::string& edits) {
-  EM_ASM(
-      {
-        const edits = UTF8ToString($1);
-        window.normalsLab && window.normalsLab.loadShipped(UTF8ToString($0)).then((error) => {
-          if (error === null && edits) Module.ccall('nl_replay_edits', 'number', ['string'], [edits]);
-        });
-      },
-      name.c_str(), edits.c_str());
+  // JavaScript, not C++:
+  // clang-format off
+  EM_ASM({
+    const edits = UTF8ToString($1);
+    window.normalsLab && window.normalsLab.loadShipped(UTF8ToString($0)).then((error) => {
+      if (error === null && edits) Module.ccall('nl_replay_edits', 'number', ['string'], [edits]);
+    });
+  }, name.c_str(), edits.c_str());
+  // clang-format on
 }
+
+namespace {
+using Notches = void (*)(double, double);
+// The callback is handed over as the event's user data (a function pointer as a pointer: WebAssembly's
+// are table indices), so that no state sits at namespace scope.
+EM_BOOL onWheel(int, const EmscriptenWheelEvent* e, void* notches) {
+  const double perNotch = e->deltaMode == DOM_DELTA_PIXEL ? 100.0 : e->deltaMode == DOM_DELTA_LINE ? 3.0 : 1.0;
+  reinterpret_cast<Notches>(notches)(-e->deltaX / perNotch, -e->deltaY / perNotch);
+  return EM_TRUE;
+}
+}  // namespace
+
+void onWheelNotches(void (*notches)(double x, double y)) {
+  emscripten_set_wheel_callback("#canvas", reinterpret_cast<void*>(notches), true, onWheel);
+}
+
+void runMainLoop(void (*frame)()) { emscripten_set_main_loop(frame, 0, true); }
 
 void reportReady() { EM_ASM(window.normalsLab && window.normalsLab._resolveReady();); }
 

@@ -20,6 +20,12 @@ void openFilePicker();
 void loadShipped(const std::string& name, const std::string& edits);
 void reportReady();  //!< resolves normalsLab.ready, once the first frame is drawn
 
+//! Calls `notches(x, y)` for each wheel event over the canvas, in notches, up and right positive
+//! (100 pixels or 3 lines a notch); the page does not scroll or zoom.
+void onWheelNotches(void (*notches)(double x, double y));
+//! Runs `frame` once per animation frame, for good (main returns into the browser).
+void runMainLoop(void (*frame)());
+
 struct CanvasSize {
   int width, height;  //!< device pixels
   float pixelRatio;

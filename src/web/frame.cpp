@@ -46,7 +46,8 @@ void updateOverlay(App& app) {
   if (app.drag.vertex >= 0) {
     const ddg::Index v = ddg::Index(app.drag.vertex);
     app.drag.gradients = lab::dragGradients(doc.mesh(), v, doc.meanEdge());
-    segments = lab::dragArrows(doc.mesh(), v, app.drag.gradients, doc.meanEdge(), doc.normals(ddg::Scheme::AreaWeighted).at(v));
+    segments = lab::dragArrows(doc.mesh(), v, app.drag.gradients, doc.meanEdge(),
+                               doc.normals(ddg::Scheme::AreaWeighted).at(v));
   }
   if (const lab::Scene* scene = app.editor.scene()) {
     const auto more = lab::sceneOverlay(*scene, doc.mesh(), app.drag.qPoint(), doc.totals());

@@ -24,9 +24,11 @@ void glyphOf(const lab::Document& doc, std::size_t s, Index v, float (&out)[kGly
 
 }  // namespace
 
-void GpuSync::stage(const lab::Document& doc, const ddg::SurfaceMesh& next, const ddg::Vec3& origin, const ddg::TriangleChange* change) {
+void GpuSync::stage(const lab::Document& doc, const ddg::SurfaceMesh& next, const ddg::Vec3& origin,
+                    const ddg::TriangleChange* change) {
   if (change) renderer_.setTriangles(doc.mesh(), next, *change);
-  else renderer_.setMesh(next, origin);
+  else
+    renderer_.setMesh(next, origin);
 }
 
 void GpuSync::apply(const lab::Document& doc, const lab::Change& change, const lab::View& view) {
@@ -45,7 +47,8 @@ void GpuSync::updateAttributesOf(const lab::Document& doc, const std::vector<Ind
   for (Index u : vertices) {
     bool defined = false;
     const float value = view.heat.valueAt(doc, u, defined);
-    renderer_.updateVertexAttributes(u, selected.normal[u], value, view.heatmap ? std::uint8_t(defined) : selected.defined[u]);
+    renderer_.updateVertexAttributes(u, selected.normal[u], value,
+                                     view.heatmap ? std::uint8_t(defined) : selected.defined[u]);
   }
 }
 
@@ -89,9 +92,12 @@ void GpuSync::uploadGlyphs(const lab::Document& doc, const lab::View& view) {
 }
 
 void GpuSync::sync(const lab::Document& doc, lab::View& view, lab::Messages& messages) {
-  if (meshDirty) messages.unlessOutOfMemory("to draw the mesh", [&] { renderer_.setMesh(doc.mesh(), doc.origin()), meshDirty = false; });
+  if (meshDirty)
+    messages.unlessOutOfMemory("to draw the mesh",
+                               [&] { renderer_.setMesh(doc.mesh(), doc.origin()), meshDirty = false; });
   if (attributesDirty) messages.unlessOutOfMemory("to colour the mesh", [&] { uploadAttributes(doc, view); });
-  else if (statisticsDirty) messages.unlessOutOfMemory("for the statistics", [&] { view.heat.update(doc), statisticsDirty = false; });
+  else if (statisticsDirty)
+    messages.unlessOutOfMemory("for the statistics", [&] { view.heat.update(doc), statisticsDirty = false; });
 }
 
 bool GpuSync::syncGlyphs(const lab::Document& doc, const lab::View& view, lab::Messages& messages) {

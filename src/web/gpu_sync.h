@@ -8,15 +8,16 @@
 #include "exercises.h"
 #include "heatmap.h"
 #include "link.h"
-#include "view.h"
 #include "messages.h"
 #include "renderer.h"
+#include "view.h"
 
 class GpuSync {
 public:
   explicit GpuSync(Renderer& renderer) : renderer_(renderer) {}
   //! The document's stage: the buffers of the mesh about to be shown (before it commits).
-  void stage(const lab::Document& doc, const ddg::SurfaceMesh& next, const ddg::Vec3& origin, const ddg::TriangleChange* change);
+  void stage(const lab::Document& doc, const ddg::SurfaceMesh& next, const ddg::Vec3& origin,
+             const ddg::TriangleChange* change);
   //! After a change: moved positions, and each changed vertex's attributes and glyphs in place (or
   //! all of them before the next draw).
   void apply(const lab::Document& doc, const lab::Change& change, const lab::View& view);

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "app.h"
+#include "browser.h"
 #include "imgui.h"
 #include "picking.h"
 
@@ -14,7 +15,9 @@ using ddg::Vec3;
 
 namespace {
 
-Picker pickerOf(const App& app) { return {app.doc(), app.view.camera, viewportOf(app.width, app.height, app.panelRight)}; }
+Picker pickerOf(const App& app) {
+  return {app.doc(), app.view.camera, viewportOf(app.width, app.height, app.panelRight)};
+}
 
 void toggle(App& app, Tool t) { app.tool = app.tool == t ? Tool::Orbit : t; }
 
@@ -22,7 +25,8 @@ void toggle(App& app, Tool t) { app.tool = app.tool == t ? Tool::Orbit : t; }
 // own keys come from the GLFW key callback's queue instead.
 void handleKeys(App& app) {
   for (const auto& [key, mods] : app.pointer.keyPresses) {
-    if (key >= GLFW_KEY_1 && key < GLFW_KEY_1 + int(ddg::kSchemeCount)) app.selectScheme(ddg::kSchemes[std::size_t(key - GLFW_KEY_1)]);
+    if (key >= GLFW_KEY_1 && key < GLFW_KEY_1 + int(ddg::kSchemeCount))
+      app.selectScheme(ddg::kSchemes[std::size_t(key - GLFW_KEY_1)]);
     if (key == GLFW_KEY_W) app.view.wireframe = !app.view.wireframe;
     if (key == GLFW_KEY_F) app.view.flat = !app.view.flat;
     if (key == GLFW_KEY_G) app.view.glyphs = !app.view.glyphs, app.gpu.glyphsDirty = true;
@@ -52,7 +56,8 @@ void retriangulateRegionAt(App& app, double mx, double my) {
   if (hit.face < 0) return;
   ddg::RegionReport report;
   const auto how = app.regionMode == 0 ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random;
-  app.apply(app.editor.retriangulateRegion(Index(hit.face), app.regionRings, how, std::uint64_t(app.flipSeed++), report));
+  app.apply(
+      app.editor.retriangulateRegion(Index(hit.face), app.regionRings, how, std::uint64_t(app.flipSeed++), report));
 }
 
 // The drag's step: in the view plane at the vertex's depth, or along its normal (the scheme shown,
@@ -92,7 +97,8 @@ void handleCamera(App& app, const ImGuiIO& io, const ImVec2& d, bool doubleClick
   const bool orbit = tool ? ImGui::IsMouseDown(1) || ImGui::IsMouseDown(0) : ImGui::IsMouseDown(0) && !io.KeyShift;
   const bool pan = !tool && (ImGui::IsMouseDown(1) || (ImGui::IsMouseDown(0) && io.KeyShift));
   if (!app.drag.dragging && pan) app.view.camera.pan(d.x, d.y, float(app.height));
-  else if (!app.drag.dragging && orbit) app.view.camera.orbit(d.x, d.y);
+  else if (!app.drag.dragging && orbit)
+    app.view.camera.orbit(d.x, d.y);
   if (io.MouseWheel != 0.0f) app.view.camera.zoom(io.MouseWheel);
   if (app.tool != Tool::Drag && doubleClicked) {
     const int v = pickerOf(app).vertexAt(app.pointer.lastClickX, app.pointer.lastClickY);
@@ -100,7 +106,38 @@ void handleCamera(App& app, const ImGuiIO& io, const ImVec2& d, bool doubleClick
   }
 }
 
+// A double-click within one slow frame still counts.
+void onMouseButton(GLFWwindow* window, int button, int action, int) {
+  if (button != GLFW_MOUSE_BUTTON_LEFT || action != GLFW_PRESS) return;
+  double x = 0, y = 0;
+  glfwGetCursorPos(window, &x, &y);
+  PointerQueue& p = static_cast<App*>(glfwGetWindowUserPointer(window))->pointer;
+  const double now = browser::nowMs();
+  if (now - p.lastClickTime < 400.0 && std::abs(x - p.lastClickX) < 6 && std::abs(y - p.lastClickY) < 6)
+    p.doubleClicked = true;
+  p.lastClickTime = now, p.lastClickX = x, p.lastClickY = y;
+}
+
+void onKey(GLFWwindow* window, int key, int, int action, int mods) {
+  if (action == GLFW_PRESS)
+    static_cast<App*>(glfwGetWindowUserPointer(window))->pointer.keyPresses.emplace_back(key, mods);
+}
+
+// The wheel in notches, up positive, as GLFW gives it natively.
+void onWheel(double x, double y) { ImGui::GetIO().MouseWheelH += float(x), ImGui::GetIO().MouseWheel += float(y); }
+
 }  // namespace
+
+void installInputCallbacks(App& app) {
+  glfwSetWindowUserPointer(app.window, &app);
+  glfwSetMouseButtonCallback(app.window, onMouseButton);
+  glfwSetKeyCallback(app.window, onKey);
+}
+
+void installWheel(App& app) {
+  glfwSetScrollCallback(app.window, nullptr);  // Emscripten's hands on the browser's raw delta
+  browser::onWheelNotches(onWheel);
+}
 
 bool undoMove(App& app) {
   lab::Change change;
@@ -124,9 +161,11 @@ void handleInput(App& app) {
   if (io.WantCaptureMouse && !app.drag.dragging && !app.drag.draggingQ) return;
   // A touch lands where the pointer was not: the frame of a press moves nothing.
   const ImVec2 d = ImGui::IsMouseClicked(0) || ImGui::IsMouseClicked(1) ? ImVec2(0.0f, 0.0f) : io.MouseDelta;
-  if (app.tool == Tool::Edge && ImGui::IsMouseClicked(0)) app.messages().unlessOutOfMemory("to flip the edge", [&] { flipEdgeAt(app, io.MousePos.x, io.MousePos.y); });
+  if (app.tool == Tool::Edge && ImGui::IsMouseClicked(0))
+    app.messages().unlessOutOfMemory("to flip the edge", [&] { flipEdgeAt(app, io.MousePos.x, io.MousePos.y); });
   if (app.tool == Tool::Region && ImGui::IsMouseClicked(0))
-    app.messages().unlessOutOfMemory("to retriangulate", [&] { retriangulateRegionAt(app, io.MousePos.x, io.MousePos.y); });
+    app.messages().unlessOutOfMemory("to retriangulate",
+                                     [&] { retriangulateRegionAt(app, io.MousePos.x, io.MousePos.y); });
   if (handleSceneQ(app, io)) return;
   if (app.tool == Tool::Drag && ImGui::IsMouseClicked(0)) {
     const int v = pickerOf(app).vertexAt(io.MousePos.x, io.MousePos.y);
@@ -134,7 +173,8 @@ void handleInput(App& app) {
   }
   if (app.drag.dragging && (d.x != 0.0f || d.y != 0.0f)) dragStep(app, d, io.KeyShift);
   handleCamera(app, io, d, doubleClicked);
-  if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && (io.MousePos.x != app.pointer.lastMouseX || io.MousePos.y != app.pointer.lastMouseY)) {
+  if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) &&
+      (io.MousePos.x != app.pointer.lastMouseX || io.MousePos.y != app.pointer.lastMouseY)) {
     app.pointer.lastMouseX = io.MousePos.x, app.pointer.lastMouseY = io.MousePos.y;
     app.hoverVertex = io.MousePos.x >= 0 ? pickerOf(app).vertexAt(io.MousePos.x, io.MousePos.y) : -1;
   }

@@ -8,3 +8,7 @@ struct App;
 void handleInput(App& app);
 //! The last move taken back (Ctrl+Z, the panel's undo); false where there was none.
 bool undoMove(App& app);
+//! The GLFW callbacks that queue clicks and keys for the next frame (installed before ImGui's).
+void installInputCallbacks(App& app);
+//! The wheel read from the browser in notches (after ImGui's GLFW callbacks are installed).
+void installWheel(App& app);

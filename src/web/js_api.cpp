@@ -46,7 +46,8 @@ extern "C" {
 EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(char* bytes, int length, const char* name, int shipped) {
   std::unique_ptr<char, void (*)(void*)> owned(bytes, std::free);
   lab::Change change;
-  const bool loaded = app->editor.loadObj(std::string_view(bytes, std::size_t(length)), name, shipped != 0, [&] { owned.reset(); }, change);
+  const bool loaded = app->editor.loadObj(
+      std::string_view(bytes, std::size_t(length)), name, shipped != 0, [&] { owned.reset(); }, change);
   app->apply(change);
   return loaded ? nullptr : text(app->messages().error);
 }
@@ -57,7 +58,8 @@ EMSCRIPTEN_KEEPALIVE const char* nl_bench(int repeat, int threads) {
   lab::Document& doc = app->editor.document();
   if (doc.empty()) return nullptr;
   try {
-    return text(doc.bench(std::clamp(unsigned(std::max(threads, 1)), 1u, app->passThreads), std::clamp(repeat, 1, 1000)));
+    return text(
+        doc.bench(std::clamp(unsigned(std::max(threads, 1)), 1u, app->passThreads), std::clamp(repeat, 1, 1000)));
   } catch (const std::bad_alloc&) {
     app->messages().error = "bench: not enough memory to time this mesh";
   }
@@ -73,7 +75,9 @@ EMSCRIPTEN_KEEPALIVE void nl_pinch(double spread) {
 EMSCRIPTEN_KEEPALIVE void nl_fail_allocation(int n) { ddg::failAllocations(n, 1); }
 
 //! Sets the glyphs' length, in mean edge lengths (clamped to the slider's range).
-EMSCRIPTEN_KEEPALIVE void nl_set_glyph_length(double edges) { app->view.glyphLength = lab::kGlyphLength.clamped(edges, app->view.glyphLength); }
+EMSCRIPTEN_KEEPALIVE void nl_set_glyph_length(double edges) {
+  app->view.glyphLength = lab::kGlyphLength.clamped(edges, app->view.glyphLength);
+}
 
 //! Selects a scheme by CLI id; returns 0 for an unknown id.
 EMSCRIPTEN_KEEPALIVE int nl_set_scheme(const char* id) {
@@ -173,7 +177,8 @@ EMSCRIPTEN_KEEPALIVE const double* nl_retriangulate_region(int face, int rings, 
   app->messages().unlessOutOfMemory("to retriangulate", [&] {
     const auto how = mode == 0 ? ddg::RegionTriangulation::Delaunay : ddg::RegionTriangulation::Random;
     ddg::RegionReport report;
-    app->apply(app->editor.retriangulateRegion(Index(face), std::clamp(rings, 0, lab::kMaxRegionRings), how, std::uint64_t(app->flipSeed++), report));
+    app->apply(app->editor.retriangulateRegion(Index(face), std::clamp(rings, 0, lab::kMaxRegionRings), how,
+                                               std::uint64_t(app->flipSeed++), report));
     split = double(report.polygonsSplit), flips = double(report.flips);
   });
   return numbers(split, flips);
@@ -182,7 +187,8 @@ EMSCRIPTEN_KEEPALIVE const double* nl_retriangulate_region(int face, int rings, 
 //! Canvas position (device pixels) of Exercise 2.1's q: [x, y, visible].
 EMSCRIPTEN_KEEPALIVE const double* nl_scene_q_screen() {
   const lab::Scene* scene = app->editor.scene();
-  const auto p = scene && scene->kind == lab::SceneKind::SignedAreas ? picker().project(app->drag.qPoint()) : std::nullopt;
+  const auto p =
+      scene && scene->kind == lab::SceneKind::SignedAreas ? picker().project(app->drag.qPoint()) : std::nullopt;
   return p ? numbers(p->x, p->y, 1.0) : numbers(0.0, 0.0, 0.0);
 }
 
@@ -190,7 +196,8 @@ EMSCRIPTEN_KEEPALIVE const double* nl_scene_q_screen() {
 //! study as JSON, or null out of memory.
 EMSCRIPTEN_KEEPALIVE const char* nl_study() {
   const char* out = nullptr;
-  if (app->runStudy()) app->messages().unlessOutOfMemory("for the convergence study", [&] { out = text(studyJson(*app->study)); });
+  if (app->runStudy())
+    app->messages().unlessOutOfMemory("for the convergence study", [&] { out = text(studyJson(*app->study)); });
   return out;
 }
 

@@ -22,19 +22,27 @@ namespace {
 std::string onceText(const App& app, double ms) {
   char text[32];
   if (app.fineClock && ms < 1.0) std::snprintf(text, sizeof text, "%.3f ms", ms);
-  else if (ms < 0.1) return "< 0.1 ms";
-  else std::snprintf(text, sizeof text, "%.1f ms", ms);
+  else if (ms < 0.1)
+    return "< 0.1 ms";
+  else
+    std::snprintf(text, sizeof text, "%.1f ms", ms);
   return text;
 }
 
 // What the last operations cost: a lecturer shows that a flip costs its few vertices, not the mesh.
 void performanceLine(const App& app) {
   const lab::Timings& t = app.doc().timings();
-  const std::string edit = t.editMs < 0.0 ? "" : "the last edit recomputed " + counted(t.editVertices, "vertex", "vertices") + ": " + onceText(app, t.editMs) + "; ";
-  const std::string move = t.moveMs < 0.0 ? "no vertex moved yet" : "a vertex move " + onceText(app, t.moveMs) + " (normals " + onceText(app, t.localUpdateMs) + ")";
+  const std::string edit = t.editMs < 0.0
+                               ? ""
+                               : "the last edit recomputed " + counted(t.editVertices, "vertex", "vertices") + ": " +
+                                     onceText(app, t.editMs) + "; ";
+  const std::string move =
+      t.moveMs < 0.0 ? "no vertex moved yet"
+                     : "a vertex move " + onceText(app, t.moveMs) + " (normals " + onceText(app, t.localUpdateMs) + ")";
   const std::string threads = t.recomputeThreads > 1 ? " on " + std::to_string(t.recomputeThreads) + " threads" : "";
-  ImGui::TextDisabled("six schemes: %.*f ms per recompute%s; %s%s; glyphs %s", t.recomputeMs < 1.0 ? 3 : 1, t.recomputeMs, threads.c_str(), edit.c_str(),
-                      move.c_str(), onceText(app, app.gpu.glyphMs).c_str());
+  ImGui::TextDisabled("six schemes: %.*f ms per recompute%s; %s%s; glyphs %s", t.recomputeMs < 1.0 ? 3 : 1,
+                      t.recomputeMs, threads.c_str(), edit.c_str(), move.c_str(),
+                      onceText(app, app.gpu.glyphMs).c_str());
 }
 
 void messageLines(App& app) {
@@ -48,8 +56,12 @@ void messageLines(App& app) {
   if (!m.warning.empty()) ImGui::TextWrapped("%s", m.warning.c_str());
   if (const auto& awaited = app.editor.awaited) {
     const std::size_t n = awaited->editCount;
-    ImGui::TextWrapped("This link is of %s, a file opened from disk: a link names it but cannot carry it. Open it here%s.", awaited->file.name.c_str(),
-                       n == 0 ? "" : n == 1 ? " and the link's edit is replayed on it" : (" and the link's " + std::to_string(n) + " edits are replayed on it").c_str());
+    ImGui::TextWrapped(
+        "This link is of %s, a file opened from disk: a link names it but cannot carry it. Open it here%s.",
+        awaited->file.name.c_str(),
+        n == 0   ? ""
+        : n == 1 ? " and the link's edit is replayed on it"
+                 : (" and the link's " + std::to_string(n) + " edits are replayed on it").c_str());
     if (ImGui::SmallButton("Open it...")) browser::openFilePicker();
     ImGui::SameLine();
     if (ImGui::SmallButton("dismiss##awaited")) app.editor.awaited.reset();
@@ -61,16 +73,20 @@ void shapeControls(App& app) {
   std::vector<std::string> names(std::begin(ddg::kShapeIds), std::end(ddg::kShapeIds));
   std::vector<const char*> items;
   for (const auto& n : names) items.push_back(n.c_str());
-  if (ImGui::Combo("shape", &s.kind, items.data(), int(items.size()))) s.tessellation = 0, s.resolution = ddg::defaultResolution(ddg::kShapeIds[std::size_t(s.kind)]);
+  if (ImGui::Combo("shape", &s.kind, items.data(), int(items.size())))
+    s.tessellation = 0, s.resolution = ddg::defaultResolution(ddg::kShapeIds[std::size_t(s.kind)]);
   const std::string_view kind = ddg::kShapeIds[std::size_t(s.kind)];
   const auto tessellations = ddg::tessellationsOf(kind);
   s.tessellation = std::min(s.tessellation, int(tessellations.size()) - 1);
-  if (ImGui::BeginCombo("tessellation", std::string(ddg::tessellationId(tessellations[std::size_t(s.tessellation)])).c_str())) {
+  if (ImGui::BeginCombo("tessellation",
+                        std::string(ddg::tessellationId(tessellations[std::size_t(s.tessellation)])).c_str())) {
     for (std::size_t t = 0; t < tessellations.size(); ++t)
-      if (ImGui::Selectable(std::string(ddg::tessellationId(tessellations[t])).c_str(), int(t) == s.tessellation)) s.tessellation = int(t);
+      if (ImGui::Selectable(std::string(ddg::tessellationId(tessellations[t])).c_str(), int(t) == s.tessellation))
+        s.tessellation = int(t);
     ImGui::EndCombo();
   }
-  ImGui::SliderInt(kind == "icosphere" ? "subdivisions" : "resolution", &s.resolution, 1, kind == "icosphere" ? 7 : 256, "%d", ImGuiSliderFlags_Logarithmic);
+  ImGui::SliderInt(kind == "icosphere" ? "subdivisions" : "resolution", &s.resolution, 1, kind == "icosphere" ? 7 : 256,
+                   "%d", ImGuiSliderFlags_Logarithmic);
   ImGui::InputInt("seed", &s.seed);
   ImGui::Checkbox("quads (regular, jitter)", &s.quads);
   if (ImGui::Button("Generate")) app.apply(app.editor.openProcedural(s.base()));
@@ -86,7 +102,8 @@ void meshSection(App& app) {
     // Narrow enough that its label and the Load button fit on the line at any UI scale.
     const ImGuiStyle& style = ImGui::GetStyle();
     const float load = ImGui::CalcTextSize("Load").x + 2 * style.FramePadding.x;
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("teaching set").x - style.ItemInnerSpacing.x - style.ItemSpacing.x - load);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("teaching set").x -
+                            style.ItemInnerSpacing.x - style.ItemSpacing.x - load);
     ImGui::Combo("teaching set", &app.shippedChoice, names.data(), int(names.size()));
     ImGui::SameLine();
     if (ImGui::Button("Load")) browser::loadShipped(app.shipped[std::size_t(app.shippedChoice)], "");
@@ -99,7 +116,8 @@ void meshSection(App& app) {
 void schemeList(App& app, float k) {
   for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
     // The swatch is the glyph legend: each scheme's glyphs are drawn in its colour.
-    ImGui::ColorButton(("##swatch" + std::to_string(s)).c_str(), schemeColor(s), ImGuiColorEditFlags_NoTooltip, ImVec2(ImGui::GetFrameHeight(), ImGui::GetFrameHeight()));
+    ImGui::ColorButton(("##swatch" + std::to_string(s)).c_str(), schemeColor(s), ImGuiColorEditFlags_NoTooltip,
+                       ImVec2(ImGui::GetFrameHeight(), ImGui::GetFrameHeight()));
     ImGui::SameLine();
     ImGui::PushStyleColor(ImGuiCol_CheckMark, schemeColor(s));
     const std::string label = std::to_string(s + 1) + "  " + schemeName(s);
@@ -108,7 +126,8 @@ void schemeList(App& app, float k) {
     ImGui::SameLine(270 * k);
     const std::size_t undefined = app.doc().normals()[s].countUndefined();
     if (undefined) ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%zu undefined", undefined);
-    else ImGui::TextDisabled("all defined");
+    else
+      ImGui::TextDisabled("all defined");
   }
 }
 
@@ -125,7 +144,8 @@ void normalsSection(App& app, float k) {
   if (ImGui::Checkbox("glyphs (G)", &app.view.glyphs)) app.gpu.glyphsDirty = true;
   ImGui::SameLine();
   if (ImGui::Checkbox("all schemes", &app.view.allGlyphs)) app.gpu.glyphsDirty = true;
-  ImGui::SliderFloat("glyph length", &app.view.glyphLength, lab::kGlyphLength.lo, lab::kGlyphLength.hi, "%.1f edges", ImGuiSliderFlags_Logarithmic);
+  ImGui::SliderFloat("glyph length", &app.view.glyphLength, lab::kGlyphLength.lo, lab::kGlyphLength.hi, "%.1f edges",
+                     ImGuiSliderFlags_Logarithmic);
   if (ImGui::SliderInt("every n-th vertex", &app.view.glyphStride, 1, 64)) app.gpu.glyphsDirty = true;
   ImGui::TextDisabled("magenta: undefined normal");
 }
@@ -139,7 +159,8 @@ bool heatTargetCombo(const char* label, lab::HeatTarget& target, bool exactToo) 
   for (const auto& n : names) items.push_back(n.c_str());
   int index = target.scheme ? int(*target.scheme) : int(ddg::kSchemeCount);
   if (!ImGui::Combo(label, &index, items.data(), int(items.size()))) return false;
-  target = index == int(ddg::kSchemeCount) ? lab::HeatTarget::exact() : lab::HeatTarget{ddg::kSchemes[std::size_t(index)]};
+  target =
+      index == int(ddg::kSchemeCount) ? lab::HeatTarget::exact() : lab::HeatTarget{ddg::kSchemes[std::size_t(index)]};
   return true;
 }
 
@@ -148,14 +169,18 @@ void heatmapSection(App& app) {
   lab::Heatmap& heat = app.view.heat;
   if (ImGui::Checkbox("show heatmap (H)", &app.view.heatmap)) app.gpu.attributesDirty = true;
   if (heatTargetCombo("scheme A", heat.a, false)) app.gpu.attributesDirty = heat.fitRange = true;
-  if (heatTargetCombo("scheme B", heat.b, app.doc().exact().has_value())) app.gpu.attributesDirty = heat.fitRange = true;
-  if (ImGui::SliderFloat("range max", &heat.max, 0.001f, 180.0f, "%.3f°", ImGuiSliderFlags_Logarithmic)) app.gpu.attributesDirty = true;
-  if (ImGui::SmallButton("fit to 95th percentile")) heat.max = float(std::max(heat.stats.p95, 1e-3)), app.gpu.attributesDirty = true;
+  if (heatTargetCombo("scheme B", heat.b, app.doc().exact().has_value()))
+    app.gpu.attributesDirty = heat.fitRange = true;
+  if (ImGui::SliderFloat("range max", &heat.max, 0.001f, 180.0f, "%.3f°", ImGuiSliderFlags_Logarithmic))
+    app.gpu.attributesDirty = true;
+  if (ImGui::SmallButton("fit to 95th percentile"))
+    heat.max = float(std::max(heat.stats.p95, 1e-3)), app.gpu.attributesDirty = true;
   colorBar(heat.max);
   ImGui::Text("mean %.4f°  rms %.4f°", heat.stats.mean, heat.stats.rms);
   ImGui::Text("p95 %.4f°  max %.4f°", heat.stats.p95, heat.stats.max);
   ImGui::Text("compared %zu vertices, %zu undefined", heat.stats.count, heat.stats.undefined);
-  ImGui::PlotHistogram("##histogram", heat.histogram.data(), int(heat.histogram.size()), 0, "vertices per bin", 0.0f, FLT_MAX, ImVec2(0, 60));
+  ImGui::PlotHistogram("##histogram", heat.histogram.data(), int(heat.histogram.size()), 0, "vertices per bin", 0.0f,
+                       FLT_MAX, ImVec2(0, 60));
 }
 
 void exercisesSection(App& app) {
@@ -183,7 +208,8 @@ void exercisesSection(App& app) {
 void dragReadout(const App& app) {
   const lab::DragGradients& g = app.drag.gradients;
   ImGui::Text("vertex %d", app.drag.vertex);
-  ImGui::Text("area gradient, %s: (% .6g, % .6g, % .6g)", app.doc().mesh().isTriangleMesh() ? "cotan" : "sum of 1/2 u-perp", g.area.x, g.area.y, g.area.z);
+  ImGui::Text("area gradient, %s: (% .6g, % .6g, % .6g)",
+              app.doc().mesh().isTriangleMesh() ? "cotan" : "sum of 1/2 u-perp", g.area.x, g.area.y, g.area.z);
   ImGui::Text("by finite differences:    (% .6g, % .6g, % .6g)", g.areaFD.x, g.areaFD.y, g.areaFD.z);
   ImGui::Text("  angle between %.3g°, length ratio %.9f", ddg::angleBetween(g.area, g.areaFD) * 180.0 / M_PI,
               glm::length(g.areaFD) / std::max(glm::length(g.area), 1e-300));
@@ -201,8 +227,7 @@ void dragSection(App& app) {
   if (ImGui::Button("undo (Ctrl+Z)")) undoMove(app);
   ImGui::SameLine();
   if (ImGui::Button("reset"))
-    while (undoMove(app)) {
-    }
+    while (undoMove(app)) {}
   ImGui::Checkbox("along its normal (N, or hold Shift)", &app.drag.alongNormal);
   ImGui::TextWrapped("%s", prose::kDragTool);
   ImGui::Text("area %.9g   volume %.9g", app.doc().totals().area, app.doc().totals().volume);
@@ -213,13 +238,17 @@ void tessellationSection(App& app) {
   if (!ImGui::CollapsingHeader("Tessellation lab")) return;
   ImGui::TextWrapped("%s", prose::kTessellationLab);
   bool edgeTool = app.tool == Tool::Edge, regionTool = app.tool == Tool::Region;
-  if (ImGui::Checkbox("edge tool (E): click an edge to flip it", &edgeTool)) app.tool = edgeTool ? Tool::Edge : Tool::Orbit;
+  if (ImGui::Checkbox("edge tool (E): click an edge to flip it", &edgeTool))
+    app.tool = edgeTool ? Tool::Edge : Tool::Orbit;
   std::size_t flipped = 0;
-  if (ImGui::Button("flip 10 random edges")) app.apply(app.editor.flipRandomEdges(std::uint64_t(app.flipSeed++), 10, flipped));
+  if (ImGui::Button("flip 10 random edges"))
+    app.apply(app.editor.flipRandomEdges(std::uint64_t(app.flipSeed++), 10, flipped));
   ImGui::SameLine();
   if (ImGui::Button("flip 10%"))
-    app.apply(app.editor.flipRandomEdges(std::uint64_t(app.flipSeed++), std::max<std::size_t>(app.doc().mesh().nEdges() / 10, 1), flipped));
-  if (ImGui::Checkbox("region tool (T): click a face to retriangulate around it", &regionTool)) app.tool = regionTool ? Tool::Region : Tool::Orbit;
+    app.apply(app.editor.flipRandomEdges(std::uint64_t(app.flipSeed++),
+                                         std::max<std::size_t>(app.doc().mesh().nEdges() / 10, 1), flipped));
+  if (ImGui::Checkbox("region tool (T): click a face to retriangulate around it", &regionTool))
+    app.tool = regionTool ? Tool::Region : Tool::Orbit;
   ImGui::SliderInt("rings around the face", &app.regionRings, 0, 8);
   ImGui::RadioButton("Delaunay", &app.regionMode, 0);
   ImGui::SameLine();
@@ -261,7 +290,8 @@ bool beginPanel(App& app, float k) {
   const bool startCollapsed = app.firstPanelFrame && 390 * app.pixelRatio > 0.5f * float(app.width);
   if (app.firstPanelFrame) ImGui::SetNextWindowCollapsed(startCollapsed), app.firstPanelFrame = false;
   const ImGuiWindow* last = panelWindow();
-  return ImGui::Begin((last ? last->Collapsed : startCollapsed) ? "Normals Lab: tap or click here to open###panel" : "Normals Lab###panel");
+  return ImGui::Begin((last ? last->Collapsed : startCollapsed) ? "Normals Lab: tap or click here to open###panel"
+                                                                : "Normals Lab###panel");
 }
 
 // For a finger, which has no wheel and finds the title's arrow a small target: dragging the panel's
@@ -272,9 +302,11 @@ void touchPanel(bool open) {
   if (open && ImGui::GetActiveID() == window->MoveId && !GImGui->MovingWindow && ImGui::IsMouseDragging(0, 0.0f))
     ImGui::SetScrollY(ImGui::GetScrollY() - io.MouseDelta.y);
   const ImRect title = window->TitleBarRect();
-  const float pastArrow = title.Min.x + 2.0f * ImGui::GetStyle().FramePadding.x + ImGui::GetFontSize();  // the arrow toggles by itself
-  if (ImGui::IsMouseReleased(0) && GImGui->HoveredWindow == window && title.Contains(io.MouseClickedPos[0]) && title.Contains(io.MousePos) &&
-      io.MouseClickedPos[0].x > pastArrow && io.MouseDragMaxDistanceSqr[0] < io.MouseDragThreshold * io.MouseDragThreshold)
+  const float pastArrow =
+      title.Min.x + 2.0f * ImGui::GetStyle().FramePadding.x + ImGui::GetFontSize();  // the arrow toggles by itself
+  if (ImGui::IsMouseReleased(0) && GImGui->HoveredWindow == window && title.Contains(io.MouseClickedPos[0]) &&
+      title.Contains(io.MousePos) && io.MouseClickedPos[0].x > pastArrow &&
+      io.MouseDragMaxDistanceSqr[0] < io.MouseDragThreshold * io.MouseDragThreshold)
     ImGui::SetWindowCollapsed(open);
 }
 
@@ -289,7 +321,8 @@ void drawPanel(App& app) {
   ImGui::PushTextWrapPos(0.0f);
   ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
   const auto& m = app.doc().mesh();
-  ImGui::Text("%s (%s, %s)", lab::meshLabel(app.doc().id()).c_str(), counted(m.nVertices(), "vertex", "vertices").c_str(), counted(m.nFaces(), "face").c_str());
+  ImGui::Text("%s (%s, %s)", lab::meshLabel(app.doc().id()).c_str(),
+              counted(m.nVertices(), "vertex", "vertices").c_str(), counted(m.nFaces(), "face").c_str());
   performanceLine(app);
   messageLines(app);
   meshSection(app);
@@ -300,7 +333,8 @@ void drawPanel(App& app) {
   tessellationSection(app);
   convergenceSection(app, k);
   viewSection(app);
-  app.panelRight = open ? ImGui::GetWindowPos().x + ImGui::GetWindowSize().x : 0.0f;  // collapsed, the view takes the width
+  app.panelRight =
+      open ? ImGui::GetWindowPos().x + ImGui::GetWindowSize().x : 0.0f;  // collapsed, the view takes the width
   ImGui::PopItemWidth();
   ImGui::PopTextWrapPos();
   ImGui::End();

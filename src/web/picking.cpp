@@ -32,19 +32,22 @@ Hit Picker::cast(const Ray& ray) const {
   const Vec3 at = ray.origin + r.t * ray.direction;
   double nearest = INFINITY;
   for (ddg::Index c : r.triangle)
-    if (const double dist = glm::length(doc.mesh().position(c) - at); dist < nearest) nearest = dist, hit.vertex = int(c);
+    if (const double dist = glm::length(doc.mesh().position(c) - at); dist < nearest)
+      nearest = dist, hit.vertex = int(c);
   return hit;
 }
 
 std::optional<glm::vec2> Picker::project(const Vec3& x) const {
   const glm::vec4 clip = viewProjection() * glm::vec4(glm::vec3(x - doc.origin()), 1.0f);
   if (clip.w <= 0.0f) return std::nullopt;
-  return glm::vec2(viewport.x0 + (clip.x / clip.w + 1.0f) * 0.5f * viewport.width, (1.0f - clip.y / clip.w) * 0.5f * viewport.height);
+  return glm::vec2(viewport.x0 + (clip.x / clip.w + 1.0f) * 0.5f * viewport.width,
+                   (1.0f - clip.y / clip.w) * 0.5f * viewport.height);
 }
 
 std::optional<glm::vec2> Picker::vertexOnScreen(ddg::Index v) const {
   const auto px = project(doc.mesh().position(v));
-  if (!px || px->x < viewport.x0 || px->x > viewport.x0 + viewport.width || px->y < 0.0f || px->y > viewport.height) return std::nullopt;
+  if (!px || px->x < viewport.x0 || px->x > viewport.x0 + viewport.width || px->y < 0.0f || px->y > viewport.height)
+    return std::nullopt;
   const Ray ray = rayThrough(px->x, px->y);
   const double distance = glm::length(doc.mesh().position(v) - ray.origin);
   if (cast(ray).t < distance - 1e-3 * camera.sceneRadius) return std::nullopt;  // something is in front

@@ -54,7 +54,8 @@ bool Renderer::init() {
   glGenVertexArrays(1, &wireVao_);
   GLuint buffers[5];
   glGenBuffers(5, buffers);
-  positionVbo_ = buffers[0], attributeVbo_ = buffers[1], triangleIbo_ = buffers[2], wireIbo_ = buffers[3], wireColorVbo_ = buffers[4];
+  positionVbo_ = buffers[0], attributeVbo_ = buffers[1], triangleIbo_ = buffers[2], wireIbo_ = buffers[3],
+  wireColorVbo_ = buffers[4];
   initLines(glyphs_);  // its attribute 1 is the direction, not a colour
   initLines(overlay_);
 
@@ -115,7 +116,9 @@ void Renderer::updateGlyph(std::size_t glyph, const float (&data)[kGlyphFloats])
   glBindBuffer(GL_ARRAY_BUFFER, glyphs_.vbo);
   glBufferSubData(GL_ARRAY_BUFFER, GLintptr(glyph * sizeof data), sizeof data, data);
 }
-void Renderer::setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) { setLines(overlay_, points, colors); }
+void Renderer::setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) {
+  setLines(overlay_, points, colors);
+}
 
 void Renderer::updateVertex(ddg::Index v, const glm::vec3& position) {
   glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
@@ -135,7 +138,8 @@ std::vector<GLuint> triangleIndices(const ddg::SurfaceMesh& mesh) {
   triangles.reserve(3 * (mesh.nHalfedges() - 2 * mesh.nFaces()));
   for (ddg::Index f = 0; f < mesh.nFaces(); ++f) {
     const ddg::Index h0 = mesh.faceHalfedge(f);
-    for (ddg::Index k = 1; k + 1 < mesh.faceDegree(f); ++k) triangles.insert(triangles.end(), {mesh.tailVertex(h0), mesh.tailVertex(h0 + k), mesh.tailVertex(h0 + k + 1)});
+    for (ddg::Index k = 1; k + 1 < mesh.faceDegree(f); ++k)
+      triangles.insert(triangles.end(), {mesh.tailVertex(h0), mesh.tailVertex(h0 + k), mesh.tailVertex(h0 + k + 1)});
   }
   return triangles;
 }
@@ -152,7 +156,8 @@ void Renderer::setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin) {
   glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(float)), positions.data(), GL_STATIC_DRAW);
   glBindVertexArray(meshVao_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(),
+               GL_STATIC_DRAW);
   setEdges(edges);
   edgeSlots_.reset();  // listed at the first edit, from the edges as uploaded here
   triangleIndexCount_ = GLsizei(triangles.size());
@@ -167,7 +172,8 @@ void Renderer::setEdges(const std::vector<GLuint>& edges) {
   ++edgeListUploads_;
 }
 
-void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMesh& mesh, const ddg::TriangleChange& change) {
+void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMesh& mesh,
+                            const ddg::TriangleChange& change) {
   // First what can run short, the slots moved last of it (update changes nothing unless it succeeds):
   // out of memory, nothing has changed.
   const bool many = change.faces.size() > mesh.nFaces() / 64;  // one upload, not a call a face
@@ -183,7 +189,8 @@ void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMe
   const std::vector<GLuint> edges = written ? std::vector<GLuint>{} : ddg::edgeEnds(mesh);
   glBindVertexArray(meshVao_);
   if (many) {
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(),
+                 GL_STATIC_DRAW);
   } else {
     for (ddg::Index f : change.faces) {
       const GLuint* t = mesh.faceVertices().data() + 3 * std::size_t(f);  // a triangle mesh: face f is triangle f
@@ -205,10 +212,13 @@ void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMe
   glBindVertexArray(0);
 }
 
-void Renderer::setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined) {
+void Renderer::setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values,
+                                   const std::vector<std::uint8_t>& defined) {
   std::vector<float> data;
   data.reserve(5 * vertexCount_);
-  for (std::size_t v = 0; v < vertexCount_; ++v) data.insert(data.end(), {float(normals[v].x), float(normals[v].y), float(normals[v].z), values[v], float(defined[v])});
+  for (std::size_t v = 0; v < vertexCount_; ++v)
+    data.insert(data.end(),
+                {float(normals[v].x), float(normals[v].y), float(normals[v].z), values[v], float(defined[v])});
   glBindBuffer(GL_ARRAY_BUFFER, attributeVbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
 }

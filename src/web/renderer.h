@@ -31,7 +31,8 @@ public:
   //! changed faces, and the wireframe's lines where its edges changed; out of memory, nothing has changed.
   void setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMesh& mesh, const ddg::TriangleChange& change);
   //! Per-vertex shading attributes: normal, heatmap value, defined (1) or not (0).
-  void setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values, const std::vector<std::uint8_t>& defined);
+  void setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values,
+                           const std::vector<std::uint8_t>& defined);
   //! Glyphs, kGlyphFloats each, in runs of one colour (a scheme's), drawn DrawSettings::glyphLength long.
   void setGlyphs(const std::vector<float>& glyphs, const std::vector<glm::vec3>& runColors);
   //! One glyph (as above) rewritten in place.
@@ -42,7 +43,8 @@ public:
   void updateVertex(ddg::Index v, const glm::vec3& position);
   void updateVertexAttributes(ddg::Index v, const ddg::Vec3& normal, float value, std::uint8_t defined);
   void draw(const glm::mat4& view, const glm::mat4& projection, const DrawSettings& s) const;
-  //! How many times the wireframe's edges have been uploaded whole (state(): an edit of few triangles writes its changed lines alone).
+  //! How many times the wireframe's edges have been uploaded whole (state(): an edit of few triangles writes its
+  //! changed lines alone).
   int edgeListUploads() const { return edgeListUploads_; }
 
 private:
@@ -56,9 +58,10 @@ private:
   };
   void initLines(Lines& l);
   void setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
-  Lines glyphs_, overlay_;               // glyphs_.count counts glyphs, overlay_.count line ends
-  std::vector<glm::vec3> glyphColors_;   // a run of glyphs_.count / size() glyphs each
-  std::optional<ddg::EdgeSlots> edgeSlots_;  // where the wireframe's index buffer holds each edge, once a mesh has been edited
+  Lines glyphs_, overlay_;              // glyphs_.count counts glyphs, overlay_.count line ends
+  std::vector<glm::vec3> glyphColors_;  // a run of glyphs_.count / size() glyphs each
+  std::optional<ddg::EdgeSlots>
+      edgeSlots_;  // where the wireframe's index buffer holds each edge, once a mesh has been edited
   GLsizei triangleIndexCount_ = 0, edgeIndexCount_ = 0;
   int edgeListUploads_ = 0;
   std::size_t vertexCount_ = 0;

@@ -2,113 +2,134 @@
 
 #include <cmath>
 
-#include <nlohmann/json.hpp>
-
 #include "app.h"
 #include "imgui.h"
 #include "imgui_internal.h"  // the panel's window: collapsed, scrolled
+#include "json.h"
 #include "panel.h"
 
-using Json = nlohmann::ordered_json;
+using ddg::JsonWriter;
 
 namespace {
 
 double finiteOr0(double x) { return std::isfinite(x) ? x : 0.0; }  // never NaN or an infinity in state()
-Json vec(const ddg::Vec3& v) { return Json::array({finiteOr0(v.x), finiteOr0(v.y), finiteOr0(v.z)}); }
-Json orNull(double ms) { return ms < 0.0 ? Json(nullptr) : Json(finiteOr0(ms)); }
-Json orNull(int i) { return i < 0 ? Json(nullptr) : Json(i); }
+void vec(JsonWriter& j, std::string_view k, const ddg::Vec3& v) {
+  j.key(k).beginArray().value(finiteOr0(v.x)).value(finiteOr0(v.y)).value(finiteOr0(v.z)).endArray();
+}
+void orNull(JsonWriter& j, std::string_view k, double ms) { ms < 0.0 ? j.key(k).null() : j.field(k, finiteOr0(ms)); }
+void orNull(JsonWriter& j, std::string_view k, int i) { i < 0 ? j.key(k).null() : j.field(k, i); }
 
+// {"scheme": value(s), ...} over every scheme.
 template <class F>
-Json perScheme(F&& value) {
-  Json out = Json::object();
-  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) out[std::string(ddg::schemeId(ddg::kSchemes[s]))] = value(s);
-  return out;
+void perScheme(JsonWriter& j, std::string_view k, F&& value) {
+  j.key(k).beginObject();
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) value(j.key(ddg::schemeId(ddg::kSchemes[s])), s);
+  j.endObject();
 }
 
-Json statsJson(const lab::Heatmap& heat) {
-  const ddg::AngleStatistics& s = heat.stats;
-  return {{"a", lab::heatTargetId(heat.a)}, {"b", lab::heatTargetId(heat.b)}, {"mean", finiteOr0(s.mean)}, {"rms", finiteOr0(s.rms)},
-          {"p95", finiteOr0(s.p95)},          {"max", finiteOr0(s.max)},           {"count", s.count},        {"undefined", s.undefined}};
-}
-
-void meshFields(const App& app, Json& j) {
+void meshFields(const App& app, JsonWriter& j) {
   const lab::Document& doc = app.doc();
-  j["mesh"] = doc.empty() ? std::string() : lab::formatMeshId(doc.id());
-  j["label"] = doc.empty() ? std::string() : lab::meshLabel(doc.id());
-  j["generate"] = lab::formatBase(app.shape.base());
-  j["vertices"] = doc.empty() ? 0 : doc.mesh().nVertices();
-  j["faces"] = doc.empty() ? 0 : doc.mesh().nFaces();
+  j.field("mesh", doc.empty() ? std::string() : lab::formatMeshId(doc.id()));
+  j.field("label", doc.empty() ? std::string() : lab::meshLabel(doc.id()));
+  j.field("generate", lab::formatBase(app.shape.base()));
+  j.field("vertices", doc.empty() ? 0u : doc.mesh().nVertices()).field("faces", doc.empty() ? 0u : doc.mesh().nFaces());
 }
 
-void viewFields(const App& app, Json& j) {
-  j["scheme"] = std::string(ddg::schemeId(app.view.scheme));
-  j["wireframe"] = app.view.wireframe, j["flat"] = app.view.flat, j["glyphs"] = app.view.glyphs, j["heatmap"] = app.view.heatmap;
-  j["hoverVertex"] = orNull(app.hoverVertex), j["hoverWidth"] = finiteOr0(app.hoverWidth);
-  j["stats"] = statsJson(app.view.heat);
-  j["undefined"] = app.doc().empty() ? 0 : app.doc().normals(app.view.scheme).countUndefined();
-  j["frame"] = app.frame;
-  j["error"] = app.editor.messages.error, j["warning"] = app.editor.messages.warning;
-  const auto& awaited = app.editor.awaited;
-  j["awaiting"] = awaited ? Json{{"name", awaited->file.name}, {"edits", awaited->editCount}} : Json(nullptr);
-  j["tool"] = toolId(app.tool), j["alongNormal"] = app.drag.alongNormal;
+void viewFields(const App& app, JsonWriter& j) {
+  const lab::View& v = app.view;
+  const ddg::AngleStatistics& s = v.heat.stats;
+  j.field("scheme", ddg::schemeId(v.scheme)).field("wireframe", v.wireframe).field("flat", v.flat);
+  j.field("glyphs", v.glyphs).field("heatmap", v.heatmap);
+  orNull(j, "hoverVertex", app.hoverVertex);
+  j.field("hoverWidth", finiteOr0(app.hoverWidth));
+  j.key("stats").beginObject().field("a", lab::heatTargetId(v.heat.a)).field("b", lab::heatTargetId(v.heat.b));
+  j.field("mean", finiteOr0(s.mean))
+      .field("rms", finiteOr0(s.rms))
+      .field("p95", finiteOr0(s.p95))
+      .field("max", finiteOr0(s.max));
+  j.field("count", s.count).field("undefined", s.undefined).endObject();
+  j.field("undefined", app.doc().empty() ? std::size_t(0) : app.doc().normals(v.scheme).countUndefined());
+  j.field("frame", app.frame).field("error", app.editor.messages.error).field("warning", app.editor.messages.warning);
+  if (const auto& a = app.editor.awaited)
+    j.key("awaiting").beginObject().field("name", a->file.name).field("edits", a->editCount).endObject();
+  else
+    j.key("awaiting").null();
+  j.field("tool", toolId(app.tool)).field("alongNormal", app.drag.alongNormal);
 }
 
-void dragFields(const App& app, Json& j) {
+void dragFields(const App& app, JsonWriter& j) {
   const ddg::MeshTotals& t = app.doc().totals();
-  j["area"] = finiteOr0(t.area), j["volume"] = finiteOr0(t.volume), j["dragVertex"] = orNull(app.drag.vertex);
-  j["areaGradient"] = vec(app.drag.gradients.area), j["areaGradientFD"] = vec(app.drag.gradients.areaFD), j["volumeGradient"] = vec(app.drag.gradients.volume);
+  j.field("area", finiteOr0(t.area)).field("volume", finiteOr0(t.volume));
+  orNull(j, "dragVertex", app.drag.vertex);
+  vec(j, "areaGradient", app.drag.gradients.area), vec(j, "areaGradientFD", app.drag.gradients.areaFD);
+  vec(j, "volumeGradient", app.drag.gradients.volume);
 }
 
-void panelFields(const App& app, Json& j) {
+void panelFields(const App& app, JsonWriter& j) {
   const ImGuiWindow* drawn = panelWindow();
   const ImGuiIO& io = ImGui::GetIO();
-  j["uiScale"] = finiteOr0(app.view.uiScale);
-  j["panelOpen"] = drawn && !drawn->Collapsed;
-  j["panelScroll"] = finiteOr0(drawn ? drawn->Scroll.y : 0.0);
-  j["fontPixels"] = finiteOr0(io.Fonts->Fonts.empty() ? 0.0 : io.Fonts->Fonts[0]->FontSize);
-  j["fontScale"] = finiteOr0(io.FontGlobalScale);
+  j.field("uiScale", finiteOr0(app.view.uiScale)).field("panelOpen", drawn && !drawn->Collapsed);
+  j.field("panelScroll", finiteOr0(drawn ? drawn->Scroll.y : 0.0));
+  j.field("fontPixels", finiteOr0(io.Fonts->Fonts.empty() ? 0.0 : io.Fonts->Fonts[0]->FontSize))
+      .field("fontScale", finiteOr0(io.FontGlobalScale));
 }
 
-void speedFields(const App& app, Json& j) {
+void speedFields(const App& app, JsonWriter& j) {
   const lab::Timings& t = app.doc().timings();
-  j["moved"] = perScheme([&](std::size_t s) { return finiteOr0(app.editor.moved.max[s]); });
-  j["movedMean"] = perScheme([&](std::size_t s) { return finiteOr0(app.editor.moved.mean[s]); });
-  j["recomputeMs"] = finiteOr0(t.recomputeMs), j["recomputeThreads"] = t.recomputeThreads, j["passThreads"] = app.passThreads, j["fineClock"] = app.fineClock;
-  j["glyphMs"] = finiteOr0(app.gpu.glyphMs), j["glyphLength"] = finiteOr0(app.view.glyphLength), j["glyphBuilds"] = app.gpu.glyphBuilds;
-  j["edgeListUploads"] = app.renderer.edgeListUploads(), j["meshesShown"] = app.editor.meshesShown;
-  j["parseMs"] = finiteOr0(app.editor.parseMs), j["setupMs"] = finiteOr0(t.setupMs), j["bvhMs"] = finiteOr0(t.bvhMs);
-  j["moveMs"] = orNull(t.moveMs), j["localUpdateMs"] = orNull(t.localUpdateMs), j["editMs"] = orNull(t.editMs), j["editVertices"] = t.editVertices;
+  perScheme(j, "moved", [&](JsonWriter& w, std::size_t s) { w.value(finiteOr0(app.editor.moved.max[s])); });
+  perScheme(j, "movedMean", [&](JsonWriter& w, std::size_t s) { w.value(finiteOr0(app.editor.moved.mean[s])); });
+  j.field("recomputeMs", finiteOr0(t.recomputeMs)).field("recomputeThreads", t.recomputeThreads);
+  j.field("passThreads", app.passThreads).field("fineClock", app.fineClock);
+  j.field("glyphMs", finiteOr0(app.gpu.glyphMs))
+      .field("glyphLength", finiteOr0(app.view.glyphLength))
+      .field("glyphBuilds", app.gpu.glyphBuilds);
+  j.field("edgeListUploads", app.renderer.edgeListUploads()).field("meshesShown", app.editor.meshesShown);
+  j.field("parseMs", finiteOr0(app.editor.parseMs))
+      .field("setupMs", finiteOr0(t.setupMs))
+      .field("bvhMs", finiteOr0(t.bvhMs));
+  orNull(j, "moveMs", t.moveMs), orNull(j, "localUpdateMs", t.localUpdateMs), orNull(j, "editMs", t.editMs);
+  j.field("editVertices", t.editVertices);
 }
 
-void sceneFields(const App& app, Json& j) {
+void sceneFields(const App& app, JsonWriter& j) {
   const lab::Scene* scene = app.editor.scene();
-  j["vectorArea"] = vec(app.doc().totals().vectorArea);
-  j["scene"] = scene ? Json(scene->id) : Json(nullptr);
+  vec(j, "vectorArea", app.doc().totals().vectorArea);
+  scene ? j.field("scene", scene->id) : j.key("scene").null();
   if (!scene || scene->kind != lab::SceneKind::SignedAreas) return;
   const lab::SignedAreas areas = lab::signedAreas(app.doc().mesh(), app.drag.qPoint());
-  j["sceneQ"] = Json::array({finiteOr0(app.drag.q[0]), finiteOr0(app.drag.q[1])});
-  j["signedAreaSum"] = finiteOr0(areas.sum), j["polygonArea"] = finiteOr0(areas.area);
+  j.key("sceneQ").beginArray().value(finiteOr0(app.drag.q[0])).value(finiteOr0(app.drag.q[1])).endArray();
+  j.field("signedAreaSum", finiteOr0(areas.sum)).field("polygonArea", finiteOr0(areas.area));
 }
 
 }  // namespace
 
 std::string stateJson(const App& app) {
-  Json j = Json::object();
+  JsonWriter j;
+  j.beginObject();
   meshFields(app, j);
   viewFields(app, j);
   dragFields(app, j);
   panelFields(app, j);
   speedFields(app, j);
   sceneFields(app, j);
-  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
+  return j.endObject().text();
 }
 
 std::string studyJson(const ddg::Study& study) {
-  Json levels = Json::array();
-  for (const auto& level : study.levels)
-    levels.push_back({{"resolution", level.resolution}, {"vertices", level.vertices}, {"faces", level.faces}, {"h", finiteOr0(level.meanEdge)},
-                      {"rms", perScheme([&](std::size_t s) { return level.error[s].count > 0 ? Json(finiteOr0(level.error[s].rms)) : Json(nullptr); })}});
-  const Json order = perScheme([&](std::size_t s) { return std::isfinite(study.order[s]) ? Json(study.order[s]) : Json(nullptr); });
-  return Json{{"shape", study.shape}, {"tessellation", std::string(ddg::tessellationId(study.tessellation))}, {"levels", levels}, {"order", order}}.dump(
-      -1, ' ', false, Json::error_handler_t::replace);
+  JsonWriter j;
+  j.beginObject()
+      .field("shape", study.shape)
+      .field("tessellation", ddg::tessellationId(study.tessellation))
+      .key("levels")
+      .beginArray();
+  for (const auto& level : study.levels) {
+    j.beginObject().field("resolution", level.resolution).field("vertices", level.vertices).field("faces", level.faces);
+    j.field("h", finiteOr0(level.meanEdge));
+    perScheme(j, "rms",
+              [&](JsonWriter& w, std::size_t s) { level.error[s].count > 0 ? w.value(level.error[s].rms) : w.null(); });
+    j.endObject();
+  }
+  j.endArray();
+  perScheme(j, "order", [&](JsonWriter& w, std::size_t s) { w.value(study.order[s]); });  // null where not finite
+  return j.endObject().text();
 }

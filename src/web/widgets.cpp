@@ -19,15 +19,19 @@ void hoverRow(const App& app, ddg::Index v, std::size_t a, bool compact) {
   ImGui::TextColored(schemeColor(a), "%zu %s", a + 1, schemeName(a).c_str());
   ImGui::TableNextColumn();
   const auto na = app.doc().normals()[a].at(v);
-  auto rounded = [](double x) { return std::abs(x) < 5e-5 ? 0.0 : x; };  // not "-0.0000" for a component that rounds to zero
+  auto rounded = [](double x) {
+    return std::abs(x) < 5e-5 ? 0.0 : x;
+  };  // not "-0.0000" for a component that rounds to zero
   if (na) ImGui::Text("% .4f % .4f % .4f", rounded(na->x), rounded(na->y), rounded(na->z));
-  else ImGui::TextDisabled("undefined");
+  else
+    ImGui::TextDisabled("undefined");
   for (std::size_t b = 0; b < ddg::kSchemeCount; ++b) {
     if (compact && ddg::kSchemes[b] != app.view.scheme) continue;
     ImGui::TableNextColumn();
     const auto nb = app.doc().normals()[b].at(v);
     if (na && nb && a != b) ImGui::Text("%.3f", ddg::angleBetween(*na, *nb) * 180.0 / M_PI);
-    else ImGui::TextDisabled("-");
+    else
+      ImGui::TextDisabled("-");
   }
 }
 
@@ -39,15 +43,18 @@ void hoverTooltip(App& app) {
   const ddg::Index v = ddg::Index(app.hoverVertex);
   const auto& m = app.doc().mesh();
   ImGui::BeginTooltip();
-  ImGui::Text("vertex %u  (%s%s)", v, lab::counted(m.vertexDegree(v), "face").c_str(), m.isBoundaryVertex(v) ? ", boundary" : "");
+  ImGui::Text("vertex %u  (%s%s)", v, lab::counted(m.vertexDegree(v), "face").c_str(),
+              m.isBoundaryVertex(v) ? ", boundary" : "");
   // Every pair's angle where the table fits (about 600 CSS pixels); on a narrower screen (a phone)
   // only the angle to the scheme shown.
   const bool compact = float(app.width) < 620.0f * app.uiPixels();
-  if (ImGui::BeginTable("hover", compact ? 3 : 2 + int(ddg::kSchemeCount), ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+  if (ImGui::BeginTable("hover", compact ? 3 : 2 + int(ddg::kSchemeCount),
+                        ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
     ImGui::TableSetupColumn("scheme");
     ImGui::TableSetupColumn("normal");
     for (std::size_t s = 0; s < ddg::kSchemeCount; ++s)
-      if (!compact || ddg::kSchemes[s] == app.view.scheme) ImGui::TableSetupColumn((std::string(compact ? "deg to " : "deg ") + char('1' + s)).c_str());
+      if (!compact || ddg::kSchemes[s] == app.view.scheme)
+        ImGui::TableSetupColumn((std::string(compact ? "deg to " : "deg ") + char('1' + s)).c_str());
     ImGui::TableHeadersRow();
     for (std::size_t a = 0; a < ddg::kSchemeCount; ++a) hoverRow(app, v, a, compact);
     ImGui::EndTable();
@@ -62,7 +69,8 @@ void colorBar(float max) {
   const float w = ImGui::GetContentRegionAvail().x, h = ImGui::GetFrameHeight();
   const int n = 64;
   for (int i = 0; i < n; ++i)
-    dl->AddRectFilled(ImVec2(p.x + w * i / n, p.y), ImVec2(p.x + w * (i + 1) / n + 1, p.y + h), ImGui::ColorConvertFloat4ToU32(imColor(lab::viridis((i + 0.5f) / n))));
+    dl->AddRectFilled(ImVec2(p.x + w * i / n, p.y), ImVec2(p.x + w * (i + 1) / n + 1, p.y + h),
+                      ImGui::ColorConvertFloat4ToU32(imColor(lab::viridis((i + 0.5f) / n))));
   ImGui::Dummy(ImVec2(w, h));
   char mid[32], end[32];  // labels at the left end, the middle and the right end of the bar
   std::snprintf(mid, sizeof mid, "%.3g°", max * 0.5);
@@ -104,7 +112,8 @@ void studyRows(const ddg::Study& study) {
       ImGui::TextUnformatted(studyError(fine.error[s]).c_str());
       ImGui::TableNextColumn();
       if (std::isfinite(study.order[s])) ImGui::Text("%.2f", study.order[s]);
-      else ImGui::TextDisabled("-");  // fewer than three levels above rounding
+      else
+        ImGui::TextDisabled("-");  // fewer than three levels above rounding
     }
     ImGui::EndTable();
   }
@@ -117,7 +126,8 @@ void studyPlot(const ddg::Study& study, float k) {
   for (const auto& level : study.levels)
     for (const auto& e : level.error)
       if (ddg::aboveRounding(e))
-        hLo = std::min(hLo, level.meanEdge), hHi = std::max(hHi, level.meanEdge), eLo = std::min(eLo, e.rms), eHi = std::max(eHi, e.rms);
+        hLo = std::min(hLo, level.meanEdge), hHi = std::max(hHi, level.meanEdge), eLo = std::min(eLo, e.rms),
+        eHi = std::max(eHi, e.rms);
   if (!(hHi > hLo) || !(eHi > eLo)) return;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 p = ImGui::GetCursorScreenPos();
@@ -142,7 +152,8 @@ void studyPlot(const ddg::Study& study, float k) {
 }  // namespace
 
 void studyTable(const ddg::Study& study, float k) {
-  ImGui::Text("%s, %s: %u to %u vertices", study.shape.c_str(), std::string(ddg::tessellationId(study.tessellation)).c_str(), study.levels.front().vertices,
+  ImGui::Text("%s, %s: %u to %u vertices", study.shape.c_str(),
+              std::string(ddg::tessellationId(study.tessellation)).c_str(), study.levels.front().vertices,
               study.levels.back().vertices);
   studyRows(study);
   studyPlot(study, k);

@@ -94,7 +94,8 @@ TEST(Editor, ALinksEditsReplayToTheSameMeshAsMadeOneByOne) {
   EXPECT_EQ(again.messages.error, "");
   EXPECT_EQ(again.document().mesh().faceVertices(), e.document().mesh().faceVertices());
   EXPECT_EQ(again.document().mesh().positions(), e.document().mesh().positions());
-  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) EXPECT_EQ(again.document().normals()[s].normal, e.document().normals()[s].normal);
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s)
+    EXPECT_EQ(again.document().normals()[s].normal, e.document().normals()[s].normal);
   expectLikeABuildAnew(again.document());
 }
 
@@ -147,7 +148,8 @@ TEST(Editor, AnOBJLoadsWithItsFingerprintAndABadOneSaysWhereAndKeepsTheMesh) {
   const std::string quads = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nf 1 2 3 4\nf 2 5 6 3\n";
   Change change;
   bool released = false;
-  ASSERT_TRUE(e.loadObj(quads, "two quads.obj", false, [&] { released = true; }, change));
+  ASSERT_TRUE(e.loadObj(
+      quads, "two quads.obj", false, [&] { released = true; }, change));
   EXPECT_TRUE(released);
   EXPECT_EQ(formatBase(e.document().id().base), formatBase(openedFileOf(quads, "two quads.obj")));
   EXPECT_FALSE(e.loadObj("v 0 0 0\nf 1 2 3\n", "bad.obj", false, {}, change));

@@ -26,8 +26,10 @@ Link fullLink() {
 TEST(Link, EveryFieldRoundTrips) {
   const Link l = fullLink();
   const std::string text = formatLink(l);
-  EXPECT_EQ(text, "#mesh=cube:2:random-flips:1+flips:3:4&scheme=sphere-inscribed&wire=0&flat=1&glyphs=all&heat=1&ha=area-weighted&hb=exact"
-                  "&cam=0.500,-0.250,3.5,0.125,-1,2&ui=1.50&glen=2.50");
+  EXPECT_EQ(text,
+            "#mesh=cube:2:random-flips:1+flips:3:4&scheme=sphere-inscribed&wire=0&flat=1&glyphs=all&heat=1&ha=area-"
+            "weighted&hb=exact"
+            "&cam=0.500,-0.250,3.5,0.125,-1,2&ui=1.50&glen=2.50");
   const ParsedLink parsed = parseLink(text);
   EXPECT_TRUE(parsed.errors.empty());
   EXPECT_EQ(parsed.link, l);
@@ -47,29 +49,35 @@ TEST(Link, AHeatmapPairWrittenAsIndicesReadsAsBefore) {
   EXPECT_EQ(p.link.heatB, HeatTarget::exact());
   EXPECT_EQ(parseLink("ha=99&hb=-4").link.heatA, (HeatTarget{ddg::Scheme::GaussCurvature}));  // clamped
   EXPECT_EQ(parseLink("ha=99&hb=-4").link.heatB, (HeatTarget{ddg::Scheme::EquallyWeighted}));
-  EXPECT_EQ(parseLink("ha=exact").link.heatA, (HeatTarget{ddg::Scheme::EquallyWeighted}));  // only B compares with the exact normal
+  EXPECT_EQ(parseLink("ha=exact").link.heatA,
+            (HeatTarget{ddg::Scheme::EquallyWeighted}));  // only B compares with the exact normal
 }
 
 TEST(Link, AViewThatIsNotSixFiniteNumbersIsAnErrorNamingIt) {
-  for (const char* cam : {"1e99,0,1e99,0,0,0", "nan,0,1,0,0,0", "1,2,3", "1,2,3,4,5,6,7", "a,b,c,d,e,f", "1,2,3,4,5,inf", ""}) {
+  for (const char* cam :
+       {"1e99,0,1e99,0,0,0", "nan,0,1,0,0,0", "1,2,3", "1,2,3,4,5,6,7", "a,b,c,d,e,f", "1,2,3,4,5,inf", ""}) {
     const ParsedLink p = parseLink(std::string("#mesh=torus&cam=") + cam);
     ASSERT_EQ(p.errors.size(), 1u) << cam;
     EXPECT_FALSE(p.link.camera) << cam;
     EXPECT_EQ(p.link.mesh, "torus");
-    EXPECT_NE(describe(p.errors[0]).find(std::string("'cam=") + cam + "' is not six finite numbers"), std::string::npos) << describe(p.errors[0]);
+    EXPECT_NE(describe(p.errors[0]).find(std::string("'cam=") + cam + "' is not six finite numbers"), std::string::npos)
+        << describe(p.errors[0]);
   }
   EXPECT_TRUE(parseLink("cam=1e99,0,1,0,0,0&cam=1,0,1,0,0,0").errors.empty());  // the last one counts
 }
 
 TEST(Link, HostileNumbersNeverGiveNaNOrInfinity) {
   ddg::Random rng(11);
-  const char* numbers[] = {"nan", "-nan", "inf", "-inf", "1e999", "-1e999", "99999999999999999999", "abc", "", "0x10", "-0"};
+  const char* numbers[] = {"nan", "-nan", "inf",  "-inf", "1e999", "-1e999", "99999999999999999999",
+                           "abc", "",     "0x10", "-0"};
   for (int i = 0; i < 2000; ++i) {
     auto n = [&] { return std::string(numbers[std::size_t(rng.uniform(0, std::size(numbers)))]); };
-    const ParsedLink p = parseLink("#ui=" + n() + "&glen=" + n() + "&ha=" + n() + "&hb=" + n() + "&cam=" + n() + "," + n() + ",1,0,0,0");
+    const ParsedLink p =
+        parseLink("#ui=" + n() + "&glen=" + n() + "&ha=" + n() + "&hb=" + n() + "&cam=" + n() + "," + n() + ",1,0,0,0");
     ASSERT_TRUE(p.link.uiScale && p.link.glyphLength);
     EXPECT_TRUE(std::isfinite(*p.link.uiScale) && *p.link.uiScale >= kUiScale.lo && *p.link.uiScale <= kUiScale.hi);
-    EXPECT_TRUE(std::isfinite(*p.link.glyphLength) && *p.link.glyphLength >= kGlyphLength.lo && *p.link.glyphLength <= kGlyphLength.hi);
+    EXPECT_TRUE(std::isfinite(*p.link.glyphLength) && *p.link.glyphLength >= kGlyphLength.lo &&
+                *p.link.glyphLength <= kGlyphLength.hi);
     const std::string again = formatLink(p.link);
     EXPECT_EQ(again.find("nan"), std::string::npos) << again;
     EXPECT_EQ(again.find("inf"), std::string::npos) << again;

@@ -18,13 +18,15 @@ TEST(MeshId, AProceduralIdReadsWithItsDefaultsMadeExplicit) {
   EXPECT_EQ(base.seed, 1u);
   EXPECT_EQ(formatMeshId(parsed->id), "torus:" + std::to_string(base.resolution) + ":regular:1");
   EXPECT_EQ(formatMeshId(parseMeshId("cube:2:random-flips:7:quads")->id), "cube:2:random-flips:7:quads");
-  EXPECT_EQ(formatMeshId(parseMeshId("cube:2:nonsense:abc")->id), "cube:2:" + std::string(ddg::tessellationId(ddg::tessellationsOf("cube").front())) + ":0");
+  EXPECT_EQ(formatMeshId(parseMeshId("cube:2:nonsense:abc")->id),
+            "cube:2:" + std::string(ddg::tessellationId(ddg::tessellationsOf("cube").front())) + ":0");
 }
 
 TEST(MeshId, EveryKindOfBaseAndEditRoundTrips) {
-  for (const char* text : {"icosphere:3:regular:1+flips:5:4+flip:3-9+region:12:2:delaunay:4+move:7:0.25:-1.4999999999999999e-07:3",
-                           "scene:polygon", "scene:one-ring+move:1:0:0:0.5", "file:bunny.obj+flips:1:1",
-                           "obj:0123456789abcdef:my%20mesh%2Bv2.obj+flip:1-2", "obj:old-style.obj"}) {
+  for (const char* text :
+       {"icosphere:3:regular:1+flips:5:4+flip:3-9+region:12:2:delaunay:4+move:7:0.25:-1.4999999999999999e-07:3",
+        "scene:polygon", "scene:one-ring+move:1:0:0:0.5", "file:bunny.obj+flips:1:1",
+        "obj:0123456789abcdef:my%20mesh%2Bv2.obj+flip:1-2", "obj:old-style.obj"}) {
     const auto parsed = parseMeshId(text);
     ASSERT_TRUE(parsed) << text;
     EXPECT_FALSE(parsed->badEdit) << text;
@@ -39,7 +41,8 @@ TEST(MeshId, EveryKindOfBaseAndEditRoundTrips) {
 TEST(MeshId, AMoveKeepsItsCoordinatesToTheBit) {
   ddg::Random rng(7);
   for (int i = 0; i < 1000; ++i) {
-    const Vec3 p(rng.uniform(-1e6, 1e6), rng.uniform(-1e-9, 1e-9), std::ldexp(rng.uniform(-1, 1), int(rng.uniform(-300, 300))));
+    const Vec3 p(rng.uniform(-1e6, 1e6), rng.uniform(-1e-9, 1e-9),
+                 std::ldexp(rng.uniform(-1, 1), int(rng.uniform(-300, 300))));
     const std::string text = formatEdit(MoveEdit{41, p});
     EXPECT_EQ(text.find('+'), std::string::npos) << text;  // a '+' would end the edit
     const auto edit = parseEdit(text);
@@ -53,7 +56,8 @@ TEST(MeshId, TheFirstPartThatIsNoEditIsKeptAndTheEditsBeforeIt) {
   ASSERT_TRUE(parsed);
   EXPECT_EQ(parsed->id.edits.size(), 1u);
   EXPECT_EQ(parsed->badEdit, "");
-  for (const char* bad : {"flip:0-3", "flip:3", "move:0:1:2:3", "move:1:2:3", "region:1:2:spiral:3", "region:0:1:random:1", "flips:1", "swap:1:2"})
+  for (const char* bad : {"flip:0-3", "flip:3", "move:0:1:2:3", "move:1:2:3", "region:1:2:spiral:3",
+                          "region:0:1:random:1", "flips:1", "swap:1:2"})
     EXPECT_FALSE(parseEdit(bad)) << bad;
   EXPECT_EQ(std::get<RegionEdit>(*parseEdit("region:3:999:random:1")).rings, kMaxRegionRings);
 }
@@ -76,7 +80,8 @@ TEST(MeshId, TheLabelNamesTheBaseAndCountsTheEditsByKind) {
   EXPECT_EQ(meshLabel(parseMeshId("cube:2:regular:1")->id), "cube:2:regular:1");
   EXPECT_EQ(meshLabel(parseMeshId("cube:2:regular:1+move:1:0:0:0+flips:1:2+move:2:0:0:0+flip:1-2")->id),
             "cube:2:regular:1, edited: 1 run of random flips, 1 edge flip, 2 vertex moves");
-  EXPECT_EQ(meshLabel(parseMeshId("obj:0123456789abcdef:a%26b.obj+region:1:1:random:1")->id), "a&b.obj, edited: 1 region retriangulated");
+  EXPECT_EQ(meshLabel(parseMeshId("obj:0123456789abcdef:a%26b.obj+region:1:1:random:1")->id),
+            "a&b.obj, edited: 1 region retriangulated");
 }
 
 TEST(MeshId, AnOpenedFileIsNamedByItsBytesAndName) {

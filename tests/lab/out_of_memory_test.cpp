@@ -13,7 +13,8 @@ namespace {
 
 // Runs `edit` on a fresh editor made by `make` with its n-th allocation failing, for n = 0, 1, …
 // until one run fails none; after each, the document is whole. Returns how many runs ran short.
-int failEachAllocation(const std::function<void(Editor&)>& make, const std::function<void(Editor&)>& edit, const char* what) {
+int failEachAllocation(const std::function<void(Editor&)>& make, const std::function<void(Editor&)>& edit,
+                       const char* what) {
   for (int n = 0; n < 100000; ++n) {
     Editor e;
     make(e);
@@ -28,7 +29,8 @@ int failEachAllocation(const std::function<void(Editor&)>& make, const std::func
     }
     ddg::failAllocations(-1);
     const std::string difference = test::documentDifference(e.document());
-    EXPECT_EQ(difference, "") << what << ", allocation " << n << ", from " << before << " to " << formatMeshId(e.document().id());
+    EXPECT_EQ(difference, "") << what << ", allocation " << n << ", from " << before << " to "
+                              << formatMeshId(e.document().id());
     if (!difference.empty()) return n;
     if (!threw && e.messages.error.find("not enough memory") == std::string::npos) return n;  // ran through
   }
@@ -54,10 +56,17 @@ TEST(LabOutOfMemory, OpeningAShapeWithEditsLeavesAWholeDocument) {
 TEST(LabOutOfMemory, FlipsRegionsMovesAndUndoLeaveAWholeDocument) {
   auto torus = [](Editor& e) { open(e, "torus:8"); };
   std::size_t flipped = 0;
-  EXPECT_GT(failEachAllocation(torus, [&](Editor& e) { e.flipRandomEdges(3, 12, flipped); }, "flips"), 20);
+  EXPECT_GT(failEachAllocation(
+                torus, [&](Editor& e) { e.flipRandomEdges(3, 12, flipped); }, "flips"),
+            20);
   ddg::RegionReport report;
-  EXPECT_GT(failEachAllocation(torus, [&](Editor& e) { e.retriangulateRegion(4, 2, ddg::RegionTriangulation::Delaunay, 1, report); }, "region"), 20);
-  EXPECT_GT(failEachAllocation(torus, [](Editor& e) { e.move(11, Vec3(0.3, 0.2, 0.1)); }, "move"), 2);
+  EXPECT_GT(failEachAllocation(
+                torus, [&](Editor& e) { e.retriangulateRegion(4, 2, ddg::RegionTriangulation::Delaunay, 1, report); },
+                "region"),
+            20);
+  EXPECT_GT(failEachAllocation(
+                torus, [](Editor& e) { e.move(11, Vec3(0.3, 0.2, 0.1)); }, "move"),
+            2);
   EXPECT_GT(failEachAllocation([](Editor& e) { open(e, "torus:8+move:11:0.3:0.2:0.1"); },
                                [](Editor& e) {
                                  e.move(12, Vec3(0.1, 0.2, 0.3));

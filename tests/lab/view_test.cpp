@@ -38,7 +38,9 @@ nlohmann::json stateOf(const Opened& o) {
           {"flat", o.view.flat},
           {"glyphs", o.view.glyphs},
           {"heatmap", o.view.heatmap},
-          {"glyphMode", o.view.glyphMode() == GlyphMode::Off ? "0" : o.view.glyphMode() == GlyphMode::All ? "all" : "1"},
+          {"glyphMode", o.view.glyphMode() == GlyphMode::Off   ? "0"
+                        : o.view.glyphMode() == GlyphMode::All ? "all"
+                                                               : "1"},
           {"heatA", heatTargetId(o.view.heat.a)},
           {"heatB", heatTargetId(o.view.heat.b)},
           {"uiScale", double(o.view.uiScale)},

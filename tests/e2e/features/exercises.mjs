@@ -1,0 +1,84 @@
+// The exercises and the study: the scenes, Exercise 2.1's q on the canvas, the convergence study.
+import assert from 'node:assert/strict';
+
+export default async function ({ page, state, frames, shot, check }) {
+  await check('the exercise scenes open from a link, and the patch keeps its vector area while its interior moves', async () => {
+    for (const scene of ['polygon', 'patch', 'band', 'triangle', 'one-ring'])
+      assert.ok(await page.evaluate((id) => window.normalsLab.loadShape('scene:' + id), scene), scene);
+    assert.equal((await state()).scene, 'one-ring');
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:band')));
+    assert.ok(Math.hypot(...(await state()).vectorArea) < 1e-12);
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:patch')));
+    const s0 = await state();
+    await page.mouse.move(900, 400);
+    if (s0.tool !== 'drag') await page.keyboard.press('d');
+    await page.waitForFunction(() => window.normalsLab.state().tool === 'drag');
+    // Grab the apex (the last vertex, an interior one) and pull it.
+    const apex = s0.vertices - 1;
+    const at = await page.evaluate((v) => window.normalsLab.vertexScreenPosition(v), apex);
+    assert.ok(at, 'the apex is not visible');
+    await page.mouse.move(at.x, at.y);
+    await frames(1);
+    await page.mouse.down();
+    await frames(1);
+    await page.mouse.move(at.x + 15, at.y + 20, { steps: 3 });
+    await frames(1);
+    await page.mouse.up();
+    await frames(2);
+    const s1 = await state();
+    assert.equal(s1.dragVertex, apex);
+    assert.ok(Math.abs(s1.area - s0.area) > 1e-4, 'the area did not change');
+    for (let k = 0; k < 3; ++k) assert.ok(Math.abs(s1.vectorArea[k] - s0.vectorArea[k]) < 1e-12, `vector area ${s0.vectorArea} → ${s1.vectorArea}`);
+    await shot('exercise-patch');
+    await page.keyboard.press('d');
+  });
+
+  await check('Exercise 2.1: q dragged on the canvas, even outside the polygon, keeps the signed areas summing to its area', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:polygon')));
+    await frames(2);
+    const s0 = await state();
+    assert.equal(s0.tool, 'orbit');
+    assert.ok(Math.abs(s0.polygonArea - 3) < 1e-12, `polygon area ${s0.polygonArea}`);  // the L of the scene: 2·1 + 1·1
+    const at = await page.evaluate(() => window.normalsLab.sceneQScreenPosition());
+    assert.ok(at, 'q is not on the canvas');
+    const camera = () => page.evaluate(() => location.hash.match(/cam=[^&]*/)[0]);
+    const cam0 = await camera();
+    await page.mouse.move(at.x, at.y);
+    await frames(1);
+    await page.mouse.down();
+    await frames(1);
+    await page.mouse.move(at.x + 420, at.y, { steps: 6 });
+    await frames(1);
+    await page.mouse.up();
+    await frames(2);
+    const s1 = await state();
+    const moved = Math.hypot(s1.sceneQ[0] - s0.sceneQ[0], s1.sceneQ[1] - s0.sceneQ[1]);
+    assert.ok(moved > 0.5, `q moved by ${moved}: ${JSON.stringify(s0.sceneQ)} → ${JSON.stringify(s1.sceneQ)}`);
+    const outside = s1.sceneQ[0] > 2 || s1.sceneQ[1] < 0 || (s1.sceneQ[0] > 1 && s1.sceneQ[1] > 1);
+    assert.ok(outside, `q ${JSON.stringify(s1.sceneQ)} is still inside the polygon`);
+    assert.ok(Math.abs(s1.signedAreaSum - s1.polygonArea) < 1e-9, `sum ${s1.signedAreaSum} vs area ${s1.polygonArea}`);
+    assert.equal(await camera(), cam0);  // grabbing q does not orbit
+    await shot('exercise-polygon');
+  });
+
+  await check('the convergence study of the panel\'s shape: equal weighting first order on a random-flip cylinder, angle weighting exact; second order on a regular torus', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cylinder:8:random-flips:1')));
+    const flips = await page.evaluate(() => window.normalsLab.study());
+    assert.deepEqual([flips.shape, flips.tessellation, flips.levels.length], ['cylinder', 'random-flips', 5]);
+    for (let l = 1; l < flips.levels.length; l++) {
+      const [a, b] = [flips.levels[l - 1], flips.levels[l]];
+      assert.equal(b.resolution, 2 * a.resolution, 'the resolution doubles');
+      assert.ok(b.h < a.h && b.vertices > a.vertices, `level ${l} is not finer`);
+    }
+    const equally = flips.order['equally-weighted'];
+    assert.ok(equally > 0.5 && equally < 1.5, `equally weighted order ${equally}, not first`);
+    assert.ok(flips.levels.every((level) => level.rms['angle-weighted'] < 1e-9), 'angle weighting is not exact on the cylinder');
+    assert.equal(flips.order['angle-weighted'], null, 'no order where every level is exact');
+    await shot('convergence-study');
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('torus:8:regular:1')));
+    const regular = await page.evaluate(() => window.normalsLab.study());
+    assert.deepEqual([regular.shape, regular.tessellation], ['torus', 'regular']);
+    for (const s of ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature'])
+      assert.ok(regular.order[s] > 1.5, `${s}: order ${regular.order[s]} on the regular torus`);
+  });
+}

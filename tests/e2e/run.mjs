@@ -1,0 +1,112 @@
+// The web app's browser test in headless Chromium (Debian's), driven by playwright-core: every
+// feature file of features/ in turn, on one page (each leaves it as the next expects), then no
+// console errors. Usage: node run.mjs SITE_DIR SCREENSHOT_DIR [--no-isolation]
+import { chromium } from 'playwright-core';
+import fs from 'node:fs';
+import path from 'node:path';
+import os from 'node:os';
+import assert from 'node:assert/strict';
+import { serveSite } from './site_server.mjs';
+
+const [site, shots, option] = process.argv.slice(2);
+const isolated = option !== '--no-isolation';
+fs.mkdirSync(shots, { recursive: true });
+// Served as script/server serves it (cross-origin isolated: the pthreads build), or with
+// --no-isolation as a static host without those headers serves it (the one-thread build). A second
+// server serves the other way (otherUrl), for the check that compares the two builds, and a third
+// sends the headers with the page alone (pageOnlyUrl), which leaves the pthreads build no worker.
+const server = await serveSite(site, { isolation: isolated }), otherServer = await serveSite(site, { isolation: !isolated });
+const pageOnlyServer = await serveSite(site, { isolation: 'page' });
+const url = server.url, otherUrl = otherServer.url, pageOnlyUrl = pageOnlyServer.url;
+
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking',
+         '--disable-component-update', '--disable-sync', '--no-first-run'],
+});
+// The schemes as the CLI names them, in the order of the app's keys 1-6.
+const kSchemes = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed', 'gauss-curvature'];
+// The angle between two vectors in degrees, atan2(|a × b|, a · b) as the core measures it.
+const degreesBetween = (a, b) =>
+  Math.atan2(Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]), a.reduce((sum, x, k) => sum + x * b[k], 0)) * 180 / Math.PI;
+let passed = 0, failed = 0;
+const consoleErrors = [];
+async function check(name, fn) {
+  const t0 = Date.now(), took = () => `(${((Date.now() - t0) / 1000).toFixed(1)} s)`;
+  try { await fn(); passed++; console.log(`ok   ${name} ${took()}`); }
+  catch (e) { failed++; console.log(`FAIL ${name} ${took()}\n     ${e.message.split('\n').join('\n     ')}`); }
+}
+
+// Opens the app at `address` in page p and waits for it to be ready; returns its state() and
+// frames(n), which waits for the app to draw n further frames (SwiftShader is slow: it waits on state).
+async function openApp(p, address) {
+  await p.goto(address);
+  await p.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
+  // The first frame, within a minute: an app that aborts before it never draws one, and the check fails rather than waits.
+  await p.evaluate(() => Promise.race([window.normalsLab.ready, new Promise((_, reject) => setTimeout(() => reject(new Error('no first frame within 60 s')), 60000))]));
+  const state = () => p.evaluate(() => window.normalsLab.state());
+  const frames = async (n) => { const f = (await state()).frame; await p.waitForFunction((t) => window.normalsLab.state().frame >= t, f + n, { timeout: 60000 }); };
+  return { state, frames };
+}
+
+const features = ['view', 'links', 'files', 'out_of_memory', 'inspect', 'edits', 'edit_links', 'exercises', 'devices', 'threads'];
+const started = Date.now();
+try {
+  const page = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+  // The one expected error: the 404 of the deliberately missing teaching mesh below.
+  page.on('console', (m) => { if (m.type() === 'error' && !m.location().url.endsWith('/meshes/no-such.obj')) consoleErrors.push(m.text()); });
+  page.on('pageerror', (e) => consoleErrors.push(String(e)));
+  const { state, frames } = await openApp(page, url);
+  const shot = async (name) => { await frames(2); return page.screenshot({ path: path.join(shots, name + '.png') }); };
+  // Canvas pixels read back through a 2-D canvas, for counting colours.
+  // Only the part right of the panel (x ≥ 400), so that the panel's own colours do not count.
+  const pixels = (png) => page.evaluate(async (b64) => {
+    const img = new Image(); img.src = 'data:image/png;base64,' + b64; await img.decode();
+    const c = document.createElement('canvas'); c.width = img.width; c.height = img.height;
+    const g = c.getContext('2d'); g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let background = 0, magenta = 0; const colours = new Set();
+    for (let i = 0; i < d.length; i += 4) {
+      if ((i / 4) % c.width < 400) continue;
+      if (d[i] === 245 && d[i + 1] === 245 && d[i + 2] === 247) background++;
+      if (d[i] > 200 && d[i + 1] < 120 && d[i + 2] > 200) magenta++;
+      colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+    }
+    return { total: (d.length / 4) * (1 - 400 / c.width), background, magenta, colours: colours.size };
+  }, png.toString('base64'));
+  const differ = (a, b) => Buffer.compare(a, b) !== 0;
+  // Two schemes' normals of every vertex of the mesh a page shows, as text to compare to the bit.
+  const normalsOf = (p) => p.evaluate(() => {
+    const L = window.normalsLab;
+    return JSON.stringify(Array.from({ length: L.state().vertices }, (_, i) => ['equally-weighted', 'mean-curvature'].map((id) => L.vertexNormal(i, id))));
+  });
+
+  // Picks a tessellation-lab tool by its key and clicks the surface near the middle of the free view;
+  // resolves once the mesh has been retriangulated.
+  const retriangulateWith = async (key, tool) => {
+    await page.mouse.move(900, 400);
+    await page.keyboard.press(key);
+    await page.waitForFunction((t) => window.normalsLab.state().tool === t, tool);
+    await page.mouse.move(745, 375);
+    await frames(1);
+    await page.mouse.down();
+    await frames(1);
+    await page.mouse.up();
+    await page.waitForFunction((t) => new RegExp(`\\+${t === 'edge' ? 'flip' : 'region'}:[^+]*$`).test(window.normalsLab.state().mesh), tool, { timeout: 30000 });
+  };
+
+  const context = { page, state, frames, shot, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
+                    kSchemes, degreesBetween, openApp, check, retriangulateWith };
+  for (const feature of features) {
+    const t0 = Date.now();
+    await (await import(`./features/${feature}.mjs`)).default(context);
+    console.log(`     ${feature}: ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+  }
+  await check('no console errors', async () => { assert.deepEqual(consoleErrors, []); });
+} finally {
+  await browser.close();
+  server.close(), otherServer.close(), pageOnlyServer.close();
+}
+console.log(`browser test: ${((Date.now() - started) / 1000).toFixed(0)} s`);
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed ? 1 : 0);
