@@ -201,7 +201,12 @@
     },
     // Moves vertex i to p = [x, y, z] as a step of a drag does (undoable): true when it moved.
     moveVertex: (i, p) => Module._nl_move_vertex(i, p[0], p[1], p[2]) === 1,
-    flipEdges: (seed, count) => Module._nl_flip_edges(seed, count),
+    // Flips keeping the surface ('preserve-geometry': only edges between coplanar triangles of a convex
+    // quad) or of any edge ('any': the surface changes too); returns how many flipped.
+    flipEdges: (seed, count, mode = 'preserve-geometry') => {
+      if (mode !== 'preserve-geometry' && mode !== 'any') throw new Error(`flipEdges: mode '${mode}' is neither 'preserve-geometry' nor 'any'`);
+      return Module._nl_flip_edges(seed, count, mode === 'any' ? 1 : 0);
+    },
     // Retriangulates the faces within `rings` rings of face `face` (0-based), 'delaunay' or 'random',
     // no vertex moving: {polygonsSplit, flips}, or null for a face that does not exist.
     retriangulateRegion: (face, rings = 2, mode = 'delaunay') => {

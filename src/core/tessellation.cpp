@@ -102,6 +102,27 @@ std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t c
       connectivity);
 }
 
+bool flipKeepsSurface(const SurfaceMesh& mesh, Index h) {
+  if (mesh.isBoundary(h)) return false;
+  const Index f = mesh.face(h), g = mesh.face(mesh.twin(h));
+  if (mesh.faceDegree(f) != 3 || mesh.faceDegree(g) != 3) return false;
+  const FaceFrame nf = faceFrame(mesh, f), ng = faceFrame(mesh, g);
+  if (nf.degenerate || ng.degenerate || angleBetween(nf.normal, ng.normal) > kCoplanarRadians) return false;
+  const Vec3 &a = mesh.position(mesh.tailVertex(h)), &b = mesh.position(mesh.tipVertex(h));
+  const Vec3 &c = mesh.position(mesh.tailVertex(mesh.prev(h))),
+             &d = mesh.position(mesh.tailVertex(mesh.prev(mesh.twin(h))));
+  for (const FaceFrame& t : {triangleFrame(a, d, c), triangleFrame(b, c, d)})
+    if (t.degenerate || !(glm::dot(t.normal, nf.normal) > 0.0)) return false;
+  return true;
+}
+
+std::size_t flipRandomEdgesKeepingSurface(PolygonSoup& soup, std::uint64_t seed, std::size_t count,
+                                          const SurfaceMesh* connectivity) {
+  Random rng(seed);
+  return flipInRounds(
+      soup, count, 64, flipKeepsSurface, [&](std::vector<Index>& c) { rng.shuffle(c); }, connectivity);
+}
+
 std::vector<Index> faceRegion(const SurfaceMesh& mesh, Index face, int rings) {
   std::vector<std::uint8_t> in(mesh.nFaces(), 0), seen(mesh.nVertices(), 0);
   std::vector<Index> region{face};

@@ -20,6 +20,15 @@ namespace ddg {
 std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count,
                             const SurfaceMesh* connectivity = nullptr);
 
+//! Whether flipping interior edge h keeps the surface as it is: its two faces are triangles in one
+//! plane (unit normals within kCoplanarRadians) whose quad is strictly convex (both new triangles
+//! face the same way and are not degenerate). Only the cut of that flat quad changes.
+inline constexpr double kCoplanarRadians = 1e-12;
+bool flipKeepsSurface(const SurfaceMesh& mesh, Index h);
+//! flipRandomEdges limited to the edges whose flip keeps the surface (flipKeepsSurface).
+std::size_t flipRandomEdgesKeepingSurface(PolygonSoup& soup, std::uint64_t seed, std::size_t count,
+                                          const SurfaceMesh* connectivity = nullptr);
+
 //! Flips the edge between vertices a and b by the same rule; false (and the soup untouched) when
 //! there is no such interior edge between two triangles, or when the other diagonal is an edge already.
 bool flipEdge(PolygonSoup& soup, Index a, Index b, const SurfaceMesh* connectivity = nullptr);

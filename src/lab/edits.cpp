@@ -62,8 +62,8 @@ Change Editor::openProcedural(const ProceduralBase& base) {
     Change change =
         shown(doc_.show(std::move(m), MeshId{base, {}}, std::move(shape.exact), sameVertices), sameVertices);
     const std::string what = "tessellation now " + std::string(ddg::tessellationId(base.tessellation));
-    if (sameVertices &&
-        !messages.unlessOutOfMemory("to report how far the normals moved", [&] { report(before, what, nullptr); }))
+    if (sameVertices && !messages.unlessOutOfMemory("to report how far the normals moved",
+                                                    [&] { report(before, what, nullptr, false); }))
       moved = {};
     return change;
   } catch (const std::bad_alloc&) {
@@ -124,15 +124,18 @@ bool Editor::await(std::string_view linkText) {
   return true;
 }
 
-std::optional<Editor::TriangleEdit> Editor::randomFlipsOf(const ddg::SurfaceMesh& mesh, std::uint64_t seed,
-                                                          std::size_t count, std::size_t& flipped) {
+std::optional<Editor::TriangleEdit> Editor::randomFlipsOf(const ddg::SurfaceMesh& mesh, const RandomFlipsEdit& e,
+                                                          std::size_t& flipped) {
   if (!mesh.isTriangleMesh()) {
     messages.error = "edge flips need a triangle mesh";
     return std::nullopt;
   }
   ddg::PolygonSoup soup = mesh.soup();
-  flipped = ddg::flipRandomEdges(soup, seed, count, &mesh);
-  return TriangleEdit{std::move(soup), counted(flipped, "edge") + " flipped", RandomFlipsEdit{seed, count}};
+  const std::size_t count = std::size_t(e.count);
+  flipped = e.keepSurface ? ddg::flipRandomEdgesKeepingSurface(soup, e.seed, count, &mesh)
+                          : ddg::flipRandomEdges(soup, e.seed, count, &mesh);
+  const std::string what = counted(flipped, "edge") + " flipped" + (e.keepSurface ? ", the surface kept" : "");
+  return TriangleEdit{std::move(soup), what, e, e.keepSurface};
 }
 
 std::optional<Editor::TriangleEdit> Editor::edgeFlipOf(const ddg::SurfaceMesh& mesh, std::uint64_t a, std::uint64_t b) {
@@ -174,8 +177,7 @@ std::optional<Editor::TriangleEdit> Editor::regionOf(const ddg::SurfaceMesh& mes
 std::optional<Editor::TriangleEdit> Editor::triangleEditOf(const ddg::SurfaceMesh& mesh, const Edit& edit) {
   std::size_t flipped = 0;
   ddg::RegionReport report;
-  if (const auto* e = std::get_if<RandomFlipsEdit>(&edit))
-    return randomFlipsOf(mesh, e->seed, std::size_t(e->count), flipped);
+  if (const auto* e = std::get_if<RandomFlipsEdit>(&edit)) return randomFlipsOf(mesh, *e, flipped);
   // An edge between two triangles flips on a mesh of polygons too, as the edge tool flips it.
   if (const auto* e = std::get_if<FlipEdit>(&edit)) return edgeFlipOf(mesh, e->a, e->b);
   if (const auto* e = std::get_if<RegionEdit>(&edit); e && e->face < mesh.nFaces()) return regionOf(mesh, *e, report);
@@ -185,7 +187,8 @@ std::optional<Editor::TriangleEdit> Editor::triangleEditOf(const ddg::SurfaceMes
 // How far each scheme's normals moved from `before` to the mesh shown (same vertices, other
 // triangles). Where `changed` lists the only vertices whose normals can have moved, `before` holds
 // theirs alone, and every other vertex counts as not moved (the same bits: an angle of exactly 0).
-void Editor::report(const Normals& before, const std::string& what, const std::vector<Index>* changed) {
+void Editor::report(const Normals& before, const std::string& what, const std::vector<Index>* changed,
+                    bool surfaceKept) {
   moved.text = what + ", no vertex moved; each scheme's normals moved by:\n";
   const Normals after = changed ? doc_.normalsAt(*changed) : Normals{};
   for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
@@ -202,16 +205,32 @@ void Editor::report(const Normals& before, const std::string& what, const std::v
                   std::string(ddg::schemeName(ddg::kSchemes[s])).c_str(), st.mean, st.max);
     moved.text += line;
   }
+  std::string moving, still;  // the schemes that moved, and those that did not (below 1e-9°)
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+    std::string& list = moved.max[s] < 1e-9 ? still : moving;
+    if (!list.empty()) list += ", ";
+    list += ddg::schemeName(ddg::kSchemes[s]);
+  }
+  moved.text += "moved: " + (moving.empty() ? std::string("none") : moving) +
+                "; not moved: " + (still.empty() ? std::string("none") : still) + "\n";
+  if (surfaceKept)
+    moved.text +=
+        "The surface is the same, only the cut of its flat quads changed: angle weighting, mean curvature and "
+        "Gauss curvature depend on the flat pieces (a planar quad's tip angles and area gradient are the same "
+        "for either diagonal; a flat edge has no dihedral angle). Equal and area weighting count the triangles; "
+        "sphere-inscribed weighting moves too, except where a quad's four corners lie on one circle (its terms "
+        "then sum the same for either diagonal).\n";
 }
 
 // After edge flips only the changed faces' vertices: their normals recomputed, and compared.
-Change Editor::showRetriangulated(ddg::SurfaceMesh mesh, MeshId id, const std::string& what) {
+Change Editor::showRetriangulated(ddg::SurfaceMesh mesh, MeshId id, const std::string& what, bool surfaceKept) {
   auto triangles = ddg::changedTriangles(doc_.mesh(), mesh);
   const Normals before = triangles ? doc_.normalsAt(triangles->vertices) : doc_.normals();
   const bool local = triangles.has_value();
   Change change = shown(doc_.showEdited(std::move(mesh), std::move(id), std::move(triangles)), true);
   const std::vector<Index>* only = local ? &change.vertices : nullptr;
-  if (!messages.unlessOutOfMemory("to report how far the normals moved", [&] { report(before, what, only); }))
+  if (!messages.unlessOutOfMemory("to report how far the normals moved",
+                                  [&] { report(before, what, only, surfaceKept); }))
     moved = {};
   return change;
 }
@@ -233,10 +252,10 @@ Change Editor::retriangulate(TriangleEdit e) {
   if (!mesh) return {};
   MeshId id = doc_.id();
   id.edits.push_back(e.edit);
-  return showRetriangulated(std::move(*mesh), std::move(id), e.what);
+  return showRetriangulated(std::move(*mesh), std::move(id), e.what, e.surfaceKept);
 }
 
-Change Editor::flipRandomEdges(std::uint64_t seed, std::size_t count, std::size_t& flipped) {
+Change Editor::flipRandomEdges(std::uint64_t seed, std::size_t count, std::size_t& flipped, FlipMode mode) {
   flipped = 0;
   Change change;
   if (doc_.empty()) return change;
@@ -244,9 +263,15 @@ Change Editor::flipRandomEdges(std::uint64_t seed, std::size_t count, std::size_
     messages.error = "no edge to flip: the count is 0";
     return change;
   }
+  const bool keep = mode == FlipMode::KeepSurface;
   messages.unlessOutOfMemory("to flip the edges", [&] {
-    auto e = randomFlipsOf(doc_.mesh(), seed, count, flipped);
+    auto e = randomFlipsOf(doc_.mesh(), RandomFlipsEdit{seed, count, keep}, flipped);
     if (e && flipped > 0) change = retriangulate(std::move(*e));
+    else if (e && keep)
+      messages.error =
+          "no edge can flip keeping the surface: no two neighbouring triangles of this mesh lie in one plane as a "
+          "convex quad (the regular cylinder, torus, plane and cube have such edges; flips of any edge change the "
+          "surface too)";
     else if (e)
       messages.error =
           "no edge could flip: every interior edge's other diagonal is an edge already, or there is no interior edge";
@@ -259,9 +284,16 @@ Change Editor::flipEdge(Index a, Index b) {
   return e ? retriangulate(std::move(*e)) : Change{};
 }
 
+// A region that changes nothing (Delaunay already, no polygon to split) adds no edit to the id.
 Change Editor::retriangulateRegion(Index face, int rings, ddg::RegionTriangulation how, std::uint64_t seed,
                                    ddg::RegionReport& report) {
   auto e = regionOf(doc_.mesh(), RegionEdit{face, rings, how, seed}, report);
+  if (e && report.polygonsSplit == 0 && report.flips == 0) {
+    messages.error =
+        "the faces around face " + std::to_string(face + 1) + " stay as they are: " +
+        (how == ddg::RegionTriangulation::Delaunay ? "they are Delaunay already" : "no edge of them could flip");
+    return {};
+  }
   return e ? retriangulate(std::move(*e)) : Change{};
 }
 
@@ -273,12 +305,13 @@ bool Editor::replay(const std::vector<Edit>& edits, const std::vector<std::strin
   MeshId editedId;
   std::string what;
   int run = 0;
+  bool kept = true;  // every edit of the run kept the surface
   auto show = [&] {  // false out of memory: the mesh shown stays as it was before the run
     const bool ok = !edited || messages.unlessOutOfMemory("to show the link's edits", [&] {
       change.merge(showRetriangulated(std::move(*edited), editedId,
-                                      run == 1 ? what : std::to_string(run) + " edits of the link replayed"));
+                                      run == 1 ? what : std::to_string(run) + " edits of the link replayed", kept));
     });
-    edited.reset(), run = 0;
+    edited.reset(), run = 0, kept = true;
     return ok;
   };
   auto stop = [&](const std::string& text) {
@@ -303,7 +336,7 @@ bool Editor::replay(const std::vector<Edit>& edits, const std::vector<std::strin
         auto next = e ? built(*e, mesh) : std::nullopt;
         if (!next) return;
         if (!edited) editedId = doc_.id();
-        editedId.edits.push_back(e->edit), what = std::move(e->what);
+        editedId.edits.push_back(e->edit), what = std::move(e->what), kept = kept && e->surfaceKept;
         edited = std::move(*next), ++run, applied = true;
       });
     }

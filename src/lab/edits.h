@@ -23,6 +23,10 @@ struct MovedReport {
   std::array<double, ddg::kSchemeCount> max{}, mean{};
 };
 
+//! Which edges random flips take: any interior edge (the surface changes too), or only those between
+//! two coplanar triangles of a convex quad (ddg::flipKeepsSurface: only the cut changes).
+enum class FlipMode { KeepSurface, AnyEdge };
+
 //! A link's file opened from disk, waited for until the user opens it.
 struct AwaitedFile {
   std::string linkText;  //!< the link's mesh field, kept in the address bar meanwhile
@@ -58,8 +62,10 @@ public:
   //! A link's file opened from disk: waited for (the mesh shown stays). False where it names no file.
   bool await(std::string_view linkText);
 
-  //! `count` random edges flipped (seeded); how many flipped into `flipped`.
-  Change flipRandomEdges(std::uint64_t seed, std::size_t count, std::size_t& flipped);
+  //! `count` random edges flipped (seeded), any edge or only those whose flip keeps the surface;
+  //! how many flipped into `flipped`.
+  Change flipRandomEdges(std::uint64_t seed, std::size_t count, std::size_t& flipped,
+                         FlipMode mode = FlipMode::AnyEdge);
   //! The edge of vertices a and b (0-based) flipped.
   Change flipEdge(Index a, Index b);
   //! The faces within `rings` rings of `face` retriangulated.
@@ -85,17 +91,18 @@ private:
     ddg::PolygonSoup soup;
     std::string what;
     Edit edit;
+    bool surfaceKept = false;  //!< only the cut of flat quads changed
   };
-  std::optional<TriangleEdit> randomFlipsOf(const ddg::SurfaceMesh& mesh, std::uint64_t seed, std::size_t count,
+  std::optional<TriangleEdit> randomFlipsOf(const ddg::SurfaceMesh& mesh, const RandomFlipsEdit& e,
                                             std::size_t& flipped);
   std::optional<TriangleEdit> edgeFlipOf(const ddg::SurfaceMesh& mesh, std::uint64_t a, std::uint64_t b);
   std::optional<TriangleEdit> regionOf(const ddg::SurfaceMesh& mesh, const RegionEdit& edit, ddg::RegionReport& report);
   std::optional<TriangleEdit> triangleEditOf(const ddg::SurfaceMesh& mesh, const Edit& edit);
   std::optional<ddg::SurfaceMesh> built(TriangleEdit& e, const ddg::SurfaceMesh& like);
   Change shown(Change change, bool keepView);
-  Change showRetriangulated(ddg::SurfaceMesh mesh, MeshId id, const std::string& what);
+  Change showRetriangulated(ddg::SurfaceMesh mesh, MeshId id, const std::string& what, bool surfaceKept);
   Change retriangulate(TriangleEdit e);
-  void report(const Normals& before, const std::string& what, const std::vector<Index>* changed);
+  void report(const Normals& before, const std::string& what, const std::vector<Index>* changed, bool surfaceKept);
   Change moveTo(Index v, const Vec3& p);
   void recordLastMove();
 

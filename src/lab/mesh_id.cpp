@@ -68,7 +68,8 @@ std::optional<Edit> parseEdit(std::string_view text) {
   if (p.empty()) return std::nullopt;
   if (p.size() == 5 && p[0] == "move" && leadingUnsigned(p[1]) >= 1)
     return MoveEdit{leadingUnsigned(p[1]) - 1, Vec3(leadingNumber(p[2]), leadingNumber(p[3]), leadingNumber(p[4]))};
-  if (p.size() == 3 && p[0] == "flips") return RandomFlipsEdit{leadingUnsigned(p[1]), leadingUnsigned(p[2])};
+  if (p.size() == 3 && (p[0] == "flips" || p[0] == "pflips"))
+    return RandomFlipsEdit{leadingUnsigned(p[1]), leadingUnsigned(p[2]), p[0] == "pflips"};
   if (p.size() == 2 && p[0] == "flip") {
     const auto ab = split(p[1], '-');
     if (ab.size() == 2 && leadingUnsigned(ab[0]) >= 1 && leadingUnsigned(ab[1]) >= 1)
@@ -131,7 +132,9 @@ std::string formatEdit(const Edit& edit) {
                                  text.erase(std::remove(text.begin(), text.end(), '+'), text.end());
                                  return text;
                                },
-                               [&](const RandomFlipsEdit& e) { return "flips:" + n(e.seed) + ":" + n(e.count); },
+                               [&](const RandomFlipsEdit& e) {
+                                 return (e.keepSurface ? "pflips:" : "flips:") + n(e.seed) + ":" + n(e.count);
+                               },
                                [&](const FlipEdit& e) { return "flip:" + n(e.a + 1) + "-" + n(e.b + 1); },
                                [&](const RegionEdit& e) {
                                  return "region:" + n(e.face + 1) + ":" + std::to_string(e.rings) + ":" +

@@ -51,9 +51,11 @@ struct MoveEdit {
   Vec3 position{0.0};
   bool operator==(const MoveEdit&) const = default;
 };
-//! flips:SEED:COUNT: COUNT random edges flipped, drawn from SEED.
+//! flips:SEED:COUNT: COUNT random edges flipped, drawn from SEED; pflips:SEED:COUNT: only edges
+//! whose flip keeps the surface (ddg::flipKeepsSurface).
 struct RandomFlipsEdit {
   std::uint64_t seed = 0, count = 0;
+  bool keepSurface = false;
   bool operator==(const RandomFlipsEdit&) const = default;
 };
 //! flip:A-B: the edge of vertices A and B (0-based here, 1-based in the text) flipped.

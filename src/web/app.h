@@ -74,6 +74,7 @@ struct App {
   std::optional<ddg::Study> study;  //!< the last convergence study the panel ran
   bool studyJustRun = false;        //!< the panel then opens its section and scrolls to it
   int regionRings = 2, regionMode = 0, flipSeed = 1;
+  lab::FlipMode flipMode = lab::FlipMode::KeepSurface;  //!< the random flips' buttons
   int hoverVertex = -1;
   float hoverWidth = 0.0f;  //!< the vertex's table, in canvas pixels (0: none shown)
 

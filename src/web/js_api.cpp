@@ -162,10 +162,13 @@ EMSCRIPTEN_KEEPALIVE int nl_move_vertex(int i, double x, double y, double z) {
   return change.any() ? 1 : 0;
 }
 
-//! Flips up to `count` random edges (seeded), no vertex moving; returns how many were flipped.
-EMSCRIPTEN_KEEPALIVE int nl_flip_edges(int seed, int count) {
+//! Flips up to `count` random edges (seeded), no vertex moving: only those whose flip keeps the surface
+//! (mode 0) or any (mode 1); returns how many were flipped.
+EMSCRIPTEN_KEEPALIVE int nl_flip_edges(int seed, int count, int mode) {
   std::size_t flipped = 0;
-  app->apply(app->editor.flipRandomEdges(std::uint64_t(std::max(seed, 0)), std::size_t(std::max(count, 0)), flipped));
+  const auto how = mode == 1 ? lab::FlipMode::AnyEdge : lab::FlipMode::KeepSurface;
+  app->apply(
+      app->editor.flipRandomEdges(std::uint64_t(std::max(seed, 0)), std::size_t(std::max(count, 0)), flipped, how));
   return int(flipped);
 }
 

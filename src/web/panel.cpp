@@ -207,7 +207,7 @@ void exercisesSection(App& app) {
 
 void dragReadout(const App& app) {
   const lab::DragGradients& g = app.drag.gradients;
-  ImGui::Text("vertex %d", app.drag.vertex);
+  ImGui::Text("vertex %d (numbered from 1, as the OBJ file and the link number it)", app.drag.vertex + 1);
   ImGui::Text("area gradient, %s: (% .6g, % .6g, % .6g)",
               app.doc().mesh().isTriangleMesh() ? "cotan" : "sum of 1/2 u-perp", g.area.x, g.area.y, g.area.z);
   ImGui::Text("by finite differences:    (% .6g, % .6g, % .6g)", g.areaFD.x, g.areaFD.y, g.areaFD.z);
@@ -240,13 +240,19 @@ void tessellationSection(App& app) {
   bool edgeTool = app.tool == Tool::Edge, regionTool = app.tool == Tool::Region;
   if (ImGui::Checkbox("edge tool (E): click an edge to flip it", &edgeTool))
     app.tool = edgeTool ? Tool::Edge : Tool::Orbit;
+  int mode = app.flipMode == lab::FlipMode::KeepSurface ? 0 : 1;
+  ImGui::RadioButton("keep the surface", &mode, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("any edge (the surface changes)", &mode, 1);
+  app.flipMode = mode == 0 ? lab::FlipMode::KeepSurface : lab::FlipMode::AnyEdge;
   std::size_t flipped = 0;
   if (ImGui::Button("flip 10 random edges"))
-    app.apply(app.editor.flipRandomEdges(std::uint64_t(app.flipSeed++), 10, flipped));
+    app.apply(app.editor.flipRandomEdges(std::uint64_t(app.flipSeed++), 10, flipped, app.flipMode));
   ImGui::SameLine();
   if (ImGui::Button("flip 10%"))
     app.apply(app.editor.flipRandomEdges(std::uint64_t(app.flipSeed++),
-                                         std::max<std::size_t>(app.doc().mesh().nEdges() / 10, 1), flipped));
+                                         std::max<std::size_t>(app.doc().mesh().nEdges() / 10, 1), flipped,
+                                         app.flipMode));
   if (ImGui::Checkbox("region tool (T): click a face to retriangulate around it", &regionTool))
     app.tool = regionTool ? Tool::Region : Tool::Orbit;
   ImGui::SliderInt("rings around the face", &app.regionRings, 0, 8);

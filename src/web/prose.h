@@ -10,7 +10,8 @@ namespace prose {
 inline const char* const kSchemeNotes[ddg::kSchemeCount] = {
     "sum of N_f: every face counts the same, however small, so the normal changes when the faces "
     "around p are cut differently.",
-    "sum of A_f N_f, the vector area (1/3 of it is the volume gradient): large faces count more. "
+    "sum of A_f N_f, the vector area (at an interior vertex of a closed triangle mesh, 1/3 of it is the volume "
+    "gradient): large faces count more. "
     "At a vertex inside the surface it depends only on the ring of neighbours, not on where p is.",
     "sum of theta_f N_f, theta_f the tip angle at p: unchanged however the faces around p are cut "
     "into flat pieces.",
@@ -18,8 +19,8 @@ inline const char* const kSchemeNotes[ddg::kSchemeCount] = {
     "inward on concave ones, undefined where the surface is flat.",
     "sum of (e_j × e_j+1) / (|e_j|² |e_j+1|²), e_j = p_j - p (Max 1999): exact when p and its "
     "neighbours lie on a sphere.",
-    "sum of -½ phi_e ê over the edges e at p, phi_e the signed dihedral angle: the gradient of the "
-    "total mean curvature, outward where the Gauss curvature is positive (beyond the homework).",
+    "sum of -½ phi_e ê over the edges e at p, phi_e the signed dihedral angle: away from the boundary, the "
+    "gradient of the total mean curvature, outward where the Gauss curvature is positive (beyond the homework).",
 };
 
 inline const char* const kDragTool =
@@ -27,12 +28,15 @@ inline const char* const kDragTool =
     "shown (with mean curvature shown: along the area gradient); the right button orbits. The gradient of the total "
     "area A with respect to the vertex is the sum over its faces of 1/2 u-perp, each "
     "face's opposite edge turned a quarter toward the vertex (orange arrows, one per face); on triangles it is the "
-    "cotan formula 1/2 sum (cot a + cot b)(p - p_j). Moving the vertex along it grows the area fastest. The volume "
-    "gradient 1/3 sum A_f N_f (blue) is parallel to the area-weighted normal (green).";
+    "cotan formula 1/2 sum (cot a + cot b)(p - p_j). Moving the vertex along it grows the area fastest. At an "
+    "interior vertex of a closed triangle mesh the volume gradient 1/3 sum A_f N_f (blue) is parallel to the "
+    "area-weighted normal (green); on polygons and at the boundary the two differ, and the panel shows by how much.";
 
 inline const char* const kTessellationLab =
     "Flip edges of the triangulation without moving any vertex - at random, or by clicking one with the "
-    "edge tool - or pick another tessellation of a shape above, and see which schemes' normals move.";
+    "edge tool - or pick another tessellation of a shape above, and see which schemes' normals move. Flips that "
+    "keep the surface take only edges between two triangles in one plane (a convex quad): the surface stays, "
+    "only its cut changes. Flips of any edge bend the surface too.";
 
 inline const char* const kConvergence =
     "The shape above with its tessellation, in triangles, refined five times (the resolution doubling from "

@@ -43,7 +43,7 @@ void hoverTooltip(App& app) {
   const ddg::Index v = ddg::Index(app.hoverVertex);
   const auto& m = app.doc().mesh();
   ImGui::BeginTooltip();
-  ImGui::Text("vertex %u  (%s%s)", v, lab::counted(m.vertexDegree(v), "face").c_str(),
+  ImGui::Text("vertex %u  (%s%s)", v + 1, lab::counted(m.vertexDegree(v), "face").c_str(),
               m.isBoundaryVertex(v) ? ", boundary" : "");
   // Every pair's angle where the table fits (about 600 CSS pixels); on a narrower screen (a phone)
   // only the angle to the scheme shown.

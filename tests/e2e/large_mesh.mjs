@@ -70,7 +70,7 @@ try {
   // normals' recompute, at how many vertices, and whether the wireframe's edges were uploaded whole).
   const flips = [];
   for (const count of [1, 1, 1, 10, 10, 10]) {
-    const ms = await page.evaluate(([seed, c]) => { const t0 = performance.now(); const n = window.normalsLab.flipEdges(seed, c); return [performance.now() - t0, n]; },
+    const ms = await page.evaluate(([seed, c]) => { const t0 = performance.now(); const n = window.normalsLab.flipEdges(seed, c, 'any'); return [performance.now() - t0, n]; },
                                    [flips.length + 1, count]);
     const s = await state();
     flips.push({ count, flipped: ms[1], ms: ms[0], setupMs: s.setupMs, bvhMs: s.bvhMs, normalsMs: s.editMs, normalsAt: s.editVertices, edgeListUploads: s.edgeListUploads });

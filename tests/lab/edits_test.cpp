@@ -192,3 +192,77 @@ TEST(Editor, AScenesIdOpensItAndAnyOtherMeshClosesIt) {
 
 }  // namespace
 }  // namespace lab
+
+namespace lab {
+namespace {
+
+// The tessellation-dependence lesson as it is: flips that keep the surface (only the cut of flat
+// quads changes) leave angle weighting, mean curvature and Gauss curvature where they were, and move
+// the schemes that count triangles.
+TEST(Editor, FlipsThatKeepTheSurfaceMoveOnlyTheSchemesThatCountTriangles) {
+  auto max = [](const Editor& e, ddg::Scheme s) { return e.moved.max[std::size_t(s)]; };
+  for (const char* shape : {"cylinder:16:regular:1", "torus:16:regular:1", "cube:3:regular:1", "plane:8:regular:1"}) {
+    Editor e = opened(shape);
+    const auto positions = e.document().mesh().positions();
+    std::size_t flipped = 0;
+    const Change change = e.flipRandomEdges(1, 10, flipped, FlipMode::KeepSurface);
+    EXPECT_EQ(flipped, 10u) << shape;
+    EXPECT_TRUE(change.triangles) << shape;
+    EXPECT_EQ(formatMeshId(e.document().id()), std::string(shape) + "+pflips:1:10");
+    EXPECT_EQ(e.document().mesh().positions(), positions) << shape;
+    for (ddg::Scheme s : {ddg::Scheme::AngleWeighted, ddg::Scheme::MeanCurvature, ddg::Scheme::GaussCurvature})
+      EXPECT_LT(max(e, s), 1e-9) << shape << " " << ddg::schemeId(s);
+    if (std::string(shape).rfind("plane", 0) == 0) continue;  // in a plane no normal can move
+    EXPECT_GT(max(e, ddg::Scheme::EquallyWeighted), 0.1) << shape;
+    if (std::string(shape).rfind("cube", 0) != 0) EXPECT_GT(max(e, ddg::Scheme::AreaWeighted), 0.01) << shape;
+    // Max's terms of a quad whose corners lie on one circle sum the same for either diagonal (inverted
+    // about p, the other three corners fall on a line): the torus's flat quads are isosceles
+    // trapezoids; on the cylinder and the cube, flips also pair triangles of neighbouring flat quads.
+    if (std::string(shape).rfind("torus", 0) == 0) EXPECT_LT(max(e, ddg::Scheme::SphereInscribed), 1e-9);
+    else
+      EXPECT_GT(max(e, ddg::Scheme::SphereInscribed), 0.01) << shape;
+    EXPECT_NE(e.moved.text.find("The surface is the same"), std::string::npos) << e.moved.text;
+    expectLikeABuildAnew(e.document());
+  }
+}
+
+TEST(Editor, AMeshWithNoFlatQuadSaysWhereFlipsKeepTheSurface) {
+  Editor e = opened("icosphere:2");
+  std::size_t flipped = 0;
+  EXPECT_FALSE(e.flipRandomEdges(1, 10, flipped, FlipMode::KeepSurface).any());
+  EXPECT_EQ(flipped, 0u);
+  EXPECT_NE(e.messages.error.find("no edge can flip keeping the surface"), std::string::npos) << e.messages.error;
+  EXPECT_NE(e.messages.error.find("cylinder"), std::string::npos);
+  EXPECT_EQ(formatMeshId(e.document().id()), "icosphere:2:regular:1");
+  EXPECT_GT(e.flipRandomEdges(1, 10, flipped, FlipMode::AnyEdge).any(), 0);  // any edge: the surface changes
+}
+
+TEST(Editor, ALinksFlipsThatKeepTheSurfaceReplayToTheSameTriangles) {
+  Editor e = opened("torus:12");
+  std::size_t flipped = 0;
+  e.flipRandomEdges(4, 15, flipped, FlipMode::KeepSurface);
+  e.flipRandomEdges(5, 3, flipped, FlipMode::AnyEdge);
+  const std::string id = formatMeshId(e.document().id());
+  EXPECT_EQ(id, "torus:12:regular:1+pflips:4:15+flips:5:3");
+  Editor again = opened(id);
+  EXPECT_EQ(again.document().mesh().faceVertices(), e.document().mesh().faceVertices());
+}
+
+}  // namespace
+}  // namespace lab
+
+namespace lab {
+namespace {
+
+TEST(Editor, ARegionThatChangesNothingAddsNoEditAndSaysSo) {
+  Editor e = opened("plane:6:regular:1");
+  ddg::RegionReport report;
+  // A regular grid's right triangles: every edge is Delaunay (its opposite angles sum to π at most).
+  EXPECT_FALSE(e.retriangulateRegion(10, 2, ddg::RegionTriangulation::Delaunay, 1, report).any());
+  EXPECT_EQ(formatMeshId(e.document().id()), "plane:6:regular:1");
+  EXPECT_NE(e.messages.error.find("Delaunay already"), std::string::npos) << e.messages.error;
+  EXPECT_TRUE(e.retriangulateRegion(10, 2, ddg::RegionTriangulation::Random, 1, report).any());
+}
+
+}  // namespace
+}  // namespace lab

@@ -102,7 +102,8 @@ struct Soak {
         break;
       }
       case 3:
-        editor.flipRandomEdges(rng.next(), below(20), flipped);
+        editor.flipRandomEdges(rng.next(), below(20), flipped,
+                               below(2) ? lab::FlipMode::KeepSurface : lab::FlipMode::AnyEdge);
         break;
       case 4: {
         const auto& m = doc().mesh();

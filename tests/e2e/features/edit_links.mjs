@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 export default async function ({ page, state, frames, differ, normalsOf, browser, check, retriangulateWith }) {
   await check('a link replays the edits of the mesh it shows: random flips, a clicked edge, a region', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
-    assert.ok(await page.evaluate(() => window.normalsLab.flipEdges(5, 30)) > 0, 'no edge flipped');
+    assert.ok(await page.evaluate(() => window.normalsLab.flipEdges(5, 30, 'any')) > 0, 'no edge flipped');
     await retriangulateWith('e', 'edge');
     await page.keyboard.press('e');
     assert.ok((await page.evaluate(() => window.normalsLab.retriangulateRegion(40, 2, 'random'))).flips > 0, 'no flip in the region');
@@ -57,7 +57,7 @@ export default async function ({ page, state, frames, differ, normalsOf, browser
     };
     const name = 'my scan+1 #2&.obj';
     assert.equal(await page.evaluate(([t, n]) => window.normalsLab.loadObj(t, n), [grid(0.3), name]), null);
-    assert.ok(await page.evaluate(() => window.normalsLab.flipEdges(3, 12)) > 0, 'no edge flipped');
+    assert.ok(await page.evaluate(() => window.normalsLab.flipEdges(3, 12, 'any')) > 0, 'no edge flipped');
     const moved = await page.evaluate(() => { const p = window.normalsLab.vertexPosition(24); return [p[0] + 0.25, p[1] - 0.125, p[2] + 0.5]; });
     assert.ok(await page.evaluate((p) => window.normalsLab.moveVertex(24, p), moved));
     await frames(1);

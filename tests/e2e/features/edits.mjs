@@ -5,11 +5,11 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
   await check('a seeded edge flip changes equally-weighted normals and moves no vertex; the report and the area and volume follow', async () => {
     // Flips that flip nothing leave the mesh and its link as they were, and say so.
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:triangle')));
-    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(3, 10)), 0);
+    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(3, 10, 'any')), 0);
     assert.equal((await state()).mesh, 'scene:triangle');
     assert.match((await state()).error, /no edge could flip/);
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
-    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(3, 0)), 0);
+    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(3, 0, 'any')), 0);
     assert.equal((await state()).mesh, 'icosphere:2:regular:1');
     // A vertex that does not exist has no position.
     assert.deepEqual(await page.evaluate(() => [-1, window.normalsLab.state().vertices].map((v) => window.normalsLab.vertexPosition(v))), [null, null]);
@@ -18,7 +18,7 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
       for (let v = 0; v < window.normalsLab.state().vertices; ++v) out.push([window.normalsLab.vertexPosition(v), window.normalsLab.vertexNormal(v, 'equally-weighted')]);
       return out;
     });
-    const flipped = await page.evaluate(() => window.normalsLab.flipEdges(7, 20));
+    const flipped = await page.evaluate(() => window.normalsLab.flipEdges(7, 20, 'any'));
     assert.ok(flipped > 0 && flipped <= 20, `flipped ${flipped}`);
     const after = await page.evaluate(() => {
       const out = [];
@@ -37,7 +37,7 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
     const all = () => page.evaluate((ids) => ids.map((id) => Array.from({ length: window.normalsLab.state().vertices }, (_, v) => window.normalsLab.vertexNormal(v, id))), kSchemes);
     const faces = () => page.evaluate(() => Array.from({ length: window.normalsLab.state().faces }, (_, f) => window.normalsLab.faceVertices(f)));
     const n0 = await all(), s0 = await state(), f0 = await faces();
-    assert.ok((await page.evaluate(() => window.normalsLab.flipEdges(8, 5))) > 0);
+    assert.ok((await page.evaluate(() => window.normalsLab.flipEdges(8, 5, 'any'))) > 0);
     const n1 = await all(), s = await state(), f1 = await faces();
     // The performance line's edit: the vertices of the faces that changed, recomputed alone.
     const touched = new Set(f1.flatMap((f, k) => (f.join() === f0[k].join() ? [] : [...f, ...f0[k]])));
@@ -74,6 +74,19 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
     assert.deepEqual([(await state()).editMs, (await state()).editVertices], [null, 0]);  // another mesh: no edit of it yet
   });
 
+  await check('flips keep the surface by default: angle weighting, mean and Gauss curvature stay, equal weighting moves; an icosphere has no such edge', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cylinder:16:regular:1')));
+    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(1, 10)), 10);
+    const s = await state();
+    assert.equal(s.mesh, 'cylinder:16:regular:1+pflips:1:10');
+    for (const id of ['angle-weighted', 'mean-curvature', 'gauss-curvature']) assert.ok(s.moved[id] < 1e-9, `${id} moved ${s.moved[id]}°`);
+    assert.ok(s.moved['equally-weighted'] > 0.1, JSON.stringify(s.moved));
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
+    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(1, 10)), 0);
+    assert.deepEqual([(await state()).mesh, /no edge can flip keeping the surface/.test((await state()).error)], ['icosphere:2:regular:1', true]);
+    assert.match(await page.evaluate(() => { try { window.normalsLab.flipEdges(1, 10, 'some'); } catch (e) { return e.message; } }), /mode 'some' is neither/);
+  });
+
   await check('after edge flips the mesh, its heatmap, glyphs and wireframe are drawn as the same mesh loaded anew draws them, and the statistics follow', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:4:jitter:3')));
     await page.mouse.move(1095, 745);  // over no vertex: no table
@@ -86,8 +99,8 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
     const before = await view(), stats0 = (await state()).stats;
     // Two edits of few faces: written in place, the wireframe's lines too (no edge list uploaded).
     const uploads = (await state()).edgeListUploads;
-    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(9, 40)), 40);
-    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(10, 30)), 30);
+    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(9, 40, 'any')), 40);
+    assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(10, 30, 'any')), 30);
     assert.equal((await state()).edgeListUploads, uploads, 'an edit uploaded every edge');
     const flipped = await view(), stats1 = (await state()).stats;
     // The flipped mesh as an OBJ (coordinates round-trip exactly), loaded: a whole upload of everything.

@@ -52,7 +52,7 @@ export default async function ({ page, state, frames, kSchemes, check }) {
     const before = await state();
     assert.equal(before.mesh, torus);
     // Few faces flipped: the wireframe's changed lines rewritten alone.
-    const rounds = await failEachAllocation('L.flipEdges(3, 5);', ['equally-weighted', 'angle-weighted', 'gauss-curvature']);
+    const rounds = await failEachAllocation("L.flipEdges(3, 5, 'any');", ['equally-weighted', 'angle-weighted', 'gauss-curvature']);
     const last = rounds.pop();
     assert.deepEqual([last.mesh, last.error], [torus + '+flips:3:5', '']);
     let reportsLost = 0;
