@@ -65,7 +65,6 @@ public:
   double meanEdge() const { return meanEdge_; }
   const MeshId& id() const { return id_; }
   const Timings& timings() const { return timings_; }
-  unsigned threads() const { return threads_; }
   //! `normals-lab bench`'s JSON for the mesh shown, on up to `threads`; the mesh and its normals end
   //! as they began.
   std::string bench(unsigned threads, int repeat);

@@ -84,7 +84,6 @@ public:
   Change move(Index v, const Vec3& p);
   //! The last move taken back; false where there is none or it could not be.
   bool undoMove(Change& change);
-  bool canUndo() const { return !undo_.empty(); }
 
 private:
   struct TriangleEdit {

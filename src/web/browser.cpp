@@ -20,8 +20,6 @@ bool fineClock() {
   return EM_ASM_INT({ return self.crossOriginIsolated ? 1 : 0; }) != 0;
 }
 
-double nowMs() { return emscripten_get_now(); }
-
 std::string locationHash() {
   const char* hash = emscripten_run_script_string("location.hash");
   return hash ? hash : "";

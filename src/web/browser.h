@@ -10,7 +10,6 @@ namespace browser {
 unsigned passThreads();
 //! Whether the page's clock resolves microseconds (cross-origin isolated); else tenths of a ms.
 bool fineClock();
-double nowMs();
 
 std::string locationHash();
 void replaceHash(const std::string& hash);  //!< without a history entry or a hashchange event

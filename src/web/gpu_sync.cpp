@@ -2,7 +2,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "browser.h"
+#include "clock.h"
 #include "palette.h"
 
 using ddg::Index;
@@ -73,7 +73,7 @@ void GpuSync::uploadAttributes(const lab::Document& doc, lab::View& view) {
 }
 
 void GpuSync::uploadGlyphs(const lab::Document& doc, const lab::View& view) {
-  const double t0 = browser::nowMs();
+  const double t0 = lab::nowMs();
   glyphData_.clear();
   float glyph[kGlyphFloats];
   std::vector<glm::vec3> colors;
@@ -88,7 +88,7 @@ void GpuSync::uploadGlyphs(const lab::Document& doc, const lab::View& view) {
   renderer_.setGlyphs(glyphData_, colors);
   ++glyphBuilds;
   glyphsDirty = false;
-  glyphMs = browser::nowMs() - t0;
+  glyphMs = lab::nowMs() - t0;
 }
 
 void GpuSync::sync(const lab::Document& doc, lab::View& view, lab::Messages& messages) {

@@ -7,6 +7,7 @@
 
 #include "app.h"
 #include "browser.h"
+#include "clock.h"
 #include "imgui.h"
 #include "picking.h"
 
@@ -112,7 +113,7 @@ void onMouseButton(GLFWwindow* window, int button, int action, int) {
   double x = 0, y = 0;
   glfwGetCursorPos(window, &x, &y);
   PointerQueue& p = static_cast<App*>(glfwGetWindowUserPointer(window))->pointer;
-  const double now = browser::nowMs();
+  const double now = lab::nowMs();
   if (now - p.lastClickTime < 400.0 && std::abs(x - p.lastClickX) < 6 && std::abs(y - p.lastClickY) < 6)
     p.doubleClicked = true;
   p.lastClickTime = now, p.lastClickX = x, p.lastClickY = y;
