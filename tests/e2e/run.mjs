@@ -49,7 +49,22 @@ async function openApp(p, address) {
   return { state, frames };
 }
 
-const features = ['view', 'links', 'files', 'out_of_memory', 'inspect', 'edits', 'edit_links', 'exercises', 'devices', 'threads'];
+// Pastes `hash` over page p's address as a person would and resolves once the app has drawn two
+// frames after handling the hashchange (a listener added after the app's runs after it): under load a
+// frame can come between the assignment and the event, so counting frames from the assignment races.
+async function pasteLink(p, hash) {
+  const frame = await p.evaluate((h) => new Promise((resolve) => {
+    if (location.hash === h) throw new Error(`the address already shows ${h}: no hashchange would come`);
+    window.addEventListener('hashchange', () => resolve(window.normalsLab.state().frame), { once: true });
+    location.hash = h;
+  }), hash);
+  await p.waitForFunction((t) => window.normalsLab.state().frame >= t + 2, frame, { timeout: 60000 });
+  return p.evaluate(() => window.normalsLab.state());
+}
+
+// E2E_FEATURES=links,edits runs those alone, for a person at work on them (ctest runs them all).
+const allFeatures = ['view', 'links', 'files', 'out_of_memory', 'inspect', 'edits', 'edit_links', 'exercises', 'devices', 'threads'];
+const features = process.env.E2E_FEATURES ? process.env.E2E_FEATURES.split(',') : allFeatures;
 const started = Date.now();
 try {
   const page = await browser.newPage({ viewport: { width: 1100, height: 750 } });
@@ -96,7 +111,7 @@ try {
   };
 
   const context = { page, state, frames, shot, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
-                    kSchemes, degreesBetween, openApp, check, retriangulateWith };
+                    kSchemes, degreesBetween, openApp, pasteLink, check, retriangulateWith };
   for (const feature of features) {
     const t0 = Date.now();
     await (await import(`./features/${feature}.mjs`)).default(context);

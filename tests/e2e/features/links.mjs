@@ -2,7 +2,7 @@
 import assert from 'node:assert/strict';
 import path from 'node:path';
 
-export default async function ({ page, state, frames, pixels, browser, url, shots, consoleErrors, openApp, check }) {
+export default async function ({ page, state, frames, pixels, browser, url, shots, consoleErrors, openApp, pasteLink, check }) {
   await check('a shared link opens exactly that view', async () => {
     const link = await page.evaluate(() => location.href);
     const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
@@ -31,12 +31,7 @@ export default async function ({ page, state, frames, pixels, browser, url, shot
     await opened.frames(1);
     assert.ok((await opened.state()).error.includes("'cam=1e99,0,1e99,0,0,0' is not six finite numbers"), (await opened.state()).error);
     assert.equal(await camOf(), ownView);
-    const pasted = async (hash) => {
-      const frame = (await opened.state()).frame;
-      await other.evaluate((h) => { location.hash = h; }, hash);
-      await other.waitForFunction((t) => window.normalsLab.state().frame >= t + 2, frame, { timeout: 60000 });
-      return opened.state();
-    };
+    const pasted = (hash) => pasteLink(other, hash);
     for (const cam of ['nan,nan,nan,nan,nan,nan', 'a,b,c,d,e,f', '0.2,0.3,4']) {
       const s = await pasted('#mesh=cube:2:random-flips:1&cam=' + cam);
       assert.equal(s.mesh, 'cube:2:random-flips:1', cam);
@@ -86,7 +81,7 @@ export default async function ({ page, state, frames, pixels, browser, url, shot
   await check('6 links of random, hostile parts pasted over the page: the app goes on drawing, and neither the address bar nor state() holds a NaN or an infinity', async () => {
     const p = await browser.newPage({ viewport: { width: 800, height: 600 } });
     p.on('pageerror', (e) => consoleErrors.push(String(e)));  // not the console's 404s: some links name teaching-set files that are not there
-    const { state } = await openApp(p, url);
+    await openApp(p, url);
     let seed = 20261220;  // a seeded generator: the same links every run
     const pick = (a) => { seed = (seed * 1103515245 + 12345) % 2147483648; return a[Math.floor((seed / 2147483648) * a.length)]; };
     const numbers = ['0', '1', '-1', '3', '1e99', 'nan', 'inf', '-inf', '', 'abc', '99999999999999999999', '0.5', '-0', '1e-320', '4294967296'];
@@ -96,9 +91,7 @@ export default async function ({ page, state, frames, pixels, browser, url, shot
                              `scene:${pick(['polygon', 'band', 'x'])}`, `file:${pick(['bump-regular.obj', 'x.obj', ''])}`]) + `+${edit()}+${edit()}`;
     for (let i = 0; i < 6; ++i) {  // about a second each under SwiftShader
       const link = `#mesh=${mesh()}&scheme=${pick(['angle-weighted', 'x'])}&ha=${n()}&hb=${n()}&cam=${[n(), n(), n(), n(), n(), n()].join(',')}&ui=${n()}&glen=${n()}`;
-      const frame = (await state()).frame;
-      await p.evaluate((h) => { location.hash = h; }, link);
-      await p.waitForFunction((t) => window.normalsLab.state().frame >= t + 2, frame, { timeout: 60000 });
+      await pasteLink(p, link);
       const [hash, json] = await p.evaluate(() => [location.hash, JSON.stringify(window.normalsLab.state())]);
       assert.doesNotMatch(hash, /nan|inf/i, link);
       assert.doesNotMatch(json.replace(/"(error|warning)":"[^"]*"/g, ''), /NaN|Infinity|\bnan\b|\binf\b/, link);
