@@ -201,6 +201,10 @@
     },
     // Moves vertex i to p = [x, y, z] as a step of a drag does (undoable): true when it moved.
     moveVertex: (i, p) => Module._nl_move_vertex(i, p[0], p[1], p[2]) === 1,
+    // The last edit of any kind (a move, one flipEdges call, a clicked edge, a region) taken back, as
+    // Ctrl+Z does, and made again, as Ctrl+Shift+Z does: true where there was one.
+    undo: () => Module._nl_undo() === 1,
+    redo: () => Module._nl_redo() === 1,
     // Flips keeping the surface ('preserve-geometry': only edges between coplanar triangles of a convex
     // quad) or of any edge ('any': the surface changes too); returns how many flipped.
     flipEdges: (seed, count, mode = 'preserve-geometry') => {

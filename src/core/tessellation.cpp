@@ -93,13 +93,63 @@ std::size_t flipInRounds(PolygonSoup& soup, std::size_t maxFlips, int maxRounds,
   return flipped;
 }
 
+// Whether the flip of interior edge h makes no faulty triangle against `sound` (none: every flip is).
+bool flipIsSound(const SurfaceMesh& mesh, Index h, const VertexNormals* sound) {
+  if (!sound || mesh.faceDegree(mesh.face(h)) != 3 || mesh.faceDegree(mesh.face(mesh.twin(h))) != 3) return true;
+  const Index a = mesh.tailVertex(h), b = mesh.tipVertex(h);
+  const Index c = mesh.tailVertex(mesh.prev(h)), d = mesh.tailVertex(mesh.prev(mesh.twin(h)));
+  return !triangleFault(mesh, {a, d, c}, *sound) && !triangleFault(mesh, {b, c, d}, *sound);  // flipInPlace's two
+}
+
 }  // namespace
 
-std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count, const SurfaceMesh* connectivity) {
+std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count, const SurfaceMesh* connectivity,
+                            const VertexNormals* sound) {
   Random rng(seed);
+  auto wants = [&](const SurfaceMesh& mesh, Index h) { return flipIsSound(mesh, h, sound); };
   return flipInRounds(
-      soup, count, 64, [](const SurfaceMesh&, Index) { return true; }, [&](std::vector<Index>& c) { rng.shuffle(c); },
-      connectivity);
+      soup, count, 64, wants, [&](std::vector<Index>& c) { rng.shuffle(c); }, connectivity);
+}
+
+std::optional<TriangleFault> triangleFault(const SurfaceMesh& mesh, const std::array<Index, 3>& corners,
+                                           const VertexNormals& before) {
+  const FaceFrame frame =
+      triangleFrame(mesh.position(corners[0]), mesh.position(corners[1]), mesh.position(corners[2]));
+  if (frame.degenerate) return TriangleFault{corners, true};
+  for (Index v : corners) {
+    const std::optional<Vec3> n = before.at(v);
+    if (n && glm::dot(frame.normal, *n) < 0.0)
+      return TriangleFault{corners, false, v, angleBetween(frame.normal, *n) * 180.0 / std::numbers::pi};
+  }
+  return std::nullopt;
+}
+
+std::optional<TriangleFault> firstFaultOfEdit(const SurfaceMesh& before, const SurfaceMesh& after,
+                                              const VertexNormals& angleWeightedBefore) {
+  auto sorted = [](std::array<Index, 3> t) { return std::sort(t.begin(), t.end()), t; };
+  struct Hash {
+    std::size_t operator()(const std::array<Index, 3>& t) const {
+      return std::size_t((std::uint64_t(t[0]) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(t[1]) << 21) ^
+                         (std::uint64_t(t[2]) << 42) ^ t[2]);
+    }
+  };
+  auto corners = [](const SurfaceMesh& m, Index f) {
+    const Index* v = m.faceVertices().data() + m.faceStart()[f];
+    return std::array<Index, 3>{v[0], v[1], v[2]};
+  };
+  std::vector<Index> made;  // the faces of `after` that may be new
+  if (const auto change = changedTriangles(before, after)) {
+    made = change->faces;
+  } else {
+    std::unordered_set<std::array<Index, 3>, Hash> had;  // the triangles before, by their sorted corners
+    for (Index f = 0; f < before.nFaces(); ++f)
+      if (before.faceDegree(f) == 3) had.insert(sorted(corners(before, f)));
+    for (Index f = 0; f < after.nFaces(); ++f)
+      if (after.faceDegree(f) == 3 && !had.count(sorted(corners(after, f)))) made.push_back(f);
+  }
+  for (Index f : made)
+    if (auto fault = triangleFault(after, corners(after, f), angleWeightedBefore)) return fault;
+  return std::nullopt;
 }
 
 bool flipKeepsSurface(const SurfaceMesh& mesh, Index h) {
@@ -142,7 +192,7 @@ std::vector<Index> faceRegion(const SurfaceMesh& mesh, Index face, int rings) {
 }
 
 RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how,
-                                 std::uint64_t seed, const SurfaceMesh* connectivity) {
+                                 std::uint64_t seed, const SurfaceMesh* connectivity, const VertexNormals* sound) {
   RegionReport report;
   // Polygons of the region become fans from their first corner; every triangle of the region is tracked.
   std::vector<std::uint8_t> inRegion(soup.nFaces(), 0);
@@ -180,10 +230,11 @@ RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& fa
   auto inside = [&](const SurfaceMesh& mesh, Index h) {
     return tracked[mesh.face(h)] && tracked[mesh.face(mesh.twin(h))];
   };
+  auto soundInside = [&](const SurfaceMesh& mesh, Index h) { return inside(mesh, h) && flipIsSound(mesh, h, sound); };
   if (how == RegionTriangulation::Delaunay) {
     // Lawson's flips: an edge whose opposite angles sum to more than π is not locally Delaunay.
     auto notDelaunay = [&](const SurfaceMesh& mesh, Index h) {
-      if (!inside(mesh, h)) return false;
+      if (!soundInside(mesh, h)) return false;
       const Vec3 &a = mesh.position(mesh.tailVertex(h)), &b = mesh.position(mesh.tipVertex(h));
       const Vec3 &c = mesh.position(mesh.tailVertex(mesh.prev(h))),
                  &d = mesh.position(mesh.tailVertex(mesh.prev(mesh.twin(h))));
@@ -200,7 +251,7 @@ RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& fa
       interior += !mesh.isBoundary(h) && h < mesh.twin(h) && inside(mesh, h);
     Random rng(seed);
     report.flips = flipInRounds(
-        soup, (interior + 1) / 2, 64, inside, [&](std::vector<Index>& c) { rng.shuffle(c); }, &mesh);
+        soup, (interior + 1) / 2, 64, soundInside, [&](std::vector<Index>& c) { rng.shuffle(c); }, &mesh);
   }
   return report;
 }

@@ -1,11 +1,13 @@
 #pragma once
 //! Changing a triangulation without moving a vertex: the lever of every tessellation-dependence demo.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
 
 #include "mesh.h"
+#include "normals.h"
 
 namespace ddg {
 
@@ -17,8 +19,28 @@ namespace ddg {
 //! Here and below, `connectivity`, where given, is the soup's mesh as the caller has it already (its
 //! faces are the soup's): it is not built again (on a million faces most of one flip's time). The
 //! same flips either way.
+//! Where `sound` is given (the angle-weighted normals before the flips), only flips that make no
+//! faulty triangle (triangleFault) are taken; where no flip would, the same flips as without it.
 std::size_t flipRandomEdges(PolygonSoup& soup, std::uint64_t seed, std::size_t count,
-                            const SurfaceMesh* connectivity = nullptr);
+                            const SurfaceMesh* connectivity = nullptr, const VertexNormals* sound = nullptr);
+
+//! What is wrong with a triangle an edit would make: degenerate (kDegenerateFaceRatio, as the OBJ
+//! reader judges faces), or folded (its normal more than 90° from the normal one of its corners had
+//! before the edit).
+struct TriangleFault {
+  std::array<Index, 3> corners{};
+  bool degenerate = false;
+  Index vertex = 0;     //!< folded: the corner whose normal it turned from
+  double degrees = 0.0;  //!< folded: by how much
+};
+//! The fault of triangle `corners` on `mesh`'s positions against `before` (the angle-weighted
+//! normals before the edit; a corner whose normal is undefined does not count); none if sound.
+std::optional<TriangleFault> triangleFault(const SurfaceMesh& mesh, const std::array<Index, 3>& corners,
+                                           const VertexNormals& before);
+//! The first fault among the triangles of `after` that `before` does not have (the same vertices):
+//! what an edit of the triangles made. None where they are all sound.
+std::optional<TriangleFault> firstFaultOfEdit(const SurfaceMesh& before, const SurfaceMesh& after,
+                                              const VertexNormals& angleWeightedBefore);
 
 //! Whether flipping interior edge h keeps the surface as it is: its two faces are triangles in one
 //! plane (unit normals within kCoplanarRadians) whose quad is strictly convex (both new triangles
@@ -47,8 +69,11 @@ struct RegionReport {
 //! Retriangulates a region of faces without moving a vertex: its polygons become fans of triangles
 //! (from each polygon's first corner), then edges with a region triangle on both sides are flipped.
 //! Faces outside the region keep their vertices and order; the region's triangles follow the split.
+//! Where `sound` is given (the angle-weighted normals before), no flip that would make a faulty
+//! triangle (triangleFault) is taken; where none would, the same flips as without it.
 RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how,
-                                 std::uint64_t seed = 1, const SurfaceMesh* connectivity = nullptr);
+                                 std::uint64_t seed = 1, const SurfaceMesh* connectivity = nullptr,
+                                 const VertexNormals* sound = nullptr);
 
 //! Where two triangle meshes on the same vertices with as many faces differ, as after edge flips:
 //! the faces whose vertices differ, and those faces' vertices in both (sorted): where any scheme's

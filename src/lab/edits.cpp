@@ -1,6 +1,8 @@
 #include "edits.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <type_traits>
 
 #include "analysis.h"
 #include "clock.h"
@@ -16,11 +18,14 @@ std::string knownMeshes() {
   return why;
 }
 
-// What every mesh shown resets: the scene, the moves to undo, a file waited for; and, where the view
+static_assert(std::is_nothrow_move_assignable_v<HistoryStep> && std::is_nothrow_move_constructible_v<HistoryStep>,
+              "steps are remembered into room made before the edit");
+
+// What every mesh shown anew resets: the scene, the history, a file waited for; and, where the view
 // is not kept, the last report of how far the normals moved.
 Change Editor::shown(Change change, bool keepView) {
   scene_ = nullptr;
-  undo_.clear();
+  undo_.clear(), redo_.clear(), move_.reset();
   awaited.reset();
   ++meshesShown;
   if (!keepView) moved = {};
@@ -132,8 +137,10 @@ std::optional<Editor::TriangleEdit> Editor::randomFlipsOf(const ddg::SurfaceMesh
   }
   ddg::PolygonSoup soup = mesh.soup();
   const std::size_t count = std::size_t(e.count);
+  // Any edge but one whose flip would make a degenerate or folded triangle (a flat quad's never does).
+  std::optional<ddg::VertexNormals> computed;
   flipped = e.keepSurface ? ddg::flipRandomEdgesKeepingSurface(soup, e.seed, count, &mesh)
-                          : ddg::flipRandomEdges(soup, e.seed, count, &mesh);
+                          : ddg::flipRandomEdges(soup, e.seed, count, &mesh, &angleWeightedOf(mesh, computed));
   const std::string what = counted(flipped, "edge") + " flipped" + (e.keepSurface ? ", the surface kept" : "");
   return TriangleEdit{std::move(soup), what, e, e.keepSurface};
 }
@@ -157,8 +164,9 @@ std::optional<Editor::TriangleEdit> Editor::regionOf(const ddg::SurfaceMesh& mes
                                                      ddg::RegionReport& report) {
   const std::vector<Index> region = ddg::faceRegion(mesh, Index(e.face), e.rings);
   ddg::PolygonSoup soup = mesh.soup();
+  std::optional<ddg::VertexNormals> computed;
   try {
-    report = ddg::retriangulateRegion(soup, region, e.how, e.seed, &mesh);
+    report = ddg::retriangulateRegion(soup, region, e.how, e.seed, &mesh, &angleWeightedOf(mesh, computed));
   } catch (const ddg::MeshError& error) {
     messages.error = "the edit '" + formatEdit(e) + "' is refused: it would make " + error.what();
     return std::nullopt;
@@ -222,12 +230,34 @@ void Editor::report(const Normals& before, const std::string& what, const std::v
         "then sum the same for either diagonal).\n";
 }
 
-// After edge flips only the changed faces' vertices: their normals recomputed, and compared.
-Change Editor::showRetriangulated(ddg::SurfaceMesh mesh, MeshId id, const std::string& what, bool surfaceKept) {
+namespace {
+// The faces `step` changes, as they are in `was`: those listed (`changed`), or (none) all.
+void keepFacesBefore(HistoryStep& step, const ddg::SurfaceMesh& was, const std::vector<Index>* changed) {
+  if (!changed) {
+    step.corners = was.faceVertices(), step.faceStart = was.faceStart();
+    return;
+  }
+  step.faces = *changed;
+  step.corners.reserve(3 * step.faces.size());
+  for (Index f : step.faces)
+    for (Index k = was.faceStart()[f]; k < was.faceStart()[f + 1]; ++k) step.corners.push_back(was.faceVertices()[k]);
+}
+}  // namespace
+
+// After edge flips only the changed faces' vertices: their normals recomputed, and compared. Where
+// `step` is given, the faces before go into it and it into the history (room made before the edit).
+Change Editor::showRetriangulated(ddg::SurfaceMesh mesh, MeshId id, const std::string& what, bool surfaceKept,
+                                  HistoryStep* step) {
   auto triangles = ddg::changedTriangles(doc_.mesh(), mesh);
   const Normals before = triangles ? doc_.normalsAt(triangles->vertices) : doc_.normals();
   const bool local = triangles.has_value();
-  Change change = shown(doc_.showEdited(std::move(mesh), std::move(id), std::move(triangles)), true);
+  if (step) {
+    keepFacesBefore(*step, doc_.mesh(), triangles ? &triangles->faces : nullptr);
+    undo_.reserve(undo_.size() + 1);
+  }
+  Change change = doc_.showEdited(std::move(mesh), std::move(id), std::move(triangles));
+  scene_ = nullptr, awaited.reset(), ++meshesShown;
+  if (step) remember(std::move(*step));
   const std::vector<Index>* only = local ? &change.vertices : nullptr;
   if (!messages.unlessOutOfMemory("to report how far the normals moved",
                                   [&] { report(before, what, only, surfaceKept); }))
@@ -235,24 +265,57 @@ Change Editor::showRetriangulated(ddg::SurfaceMesh mesh, MeshId id, const std::s
   return change;
 }
 
-// The edited triangles' mesh, built from `like`'s pairing where few faces changed. None where the
-// edit would make an invalid mesh (a region's polygon cut along a diagonal that is an edge already):
-// refused, saying why.
-std::optional<ddg::SurfaceMesh> Editor::built(TriangleEdit& e, const ddg::SurfaceMesh& like) {
-  try {
-    return ddg::SurfaceMesh(std::move(e.soup), like);
-  } catch (const ddg::MeshError& error) {
-    messages.error = "the edit '" + formatEdit(e.edit) + "' is refused: it would make " + error.what();
-    return std::nullopt;
-  }
+const ddg::VertexNormals& Editor::angleWeightedOf(const ddg::SurfaceMesh& mesh,
+                                                  std::optional<ddg::VertexNormals>& computed) const {
+  if (!doc_.empty() && &mesh == &doc_.mesh()) return doc_.normals(ddg::Scheme::AngleWeighted);
+  return computed.emplace(ddg::vertexNormals(mesh, ddg::Scheme::AngleWeighted));
 }
 
-Change Editor::retriangulate(TriangleEdit e) {
+namespace {
+std::string faultText(const ddg::TriangleFault& fault) {
+  const auto& c = fault.corners;
+  const std::string triangle = "the triangle of vertices " + std::to_string(c[0] + 1) + ", " +
+                               std::to_string(c[1] + 1) + " and " + std::to_string(c[2] + 1);
+  if (fault.degenerate)
+    return "it would make " + triangle + " degenerate (its area at most 1e-10 of its perimeter squared: its corners on a line)";
+  char degrees[32];
+  std::snprintf(degrees, sizeof degrees, "%.1f°", fault.degrees);
+  return "it would fold " + triangle + " over: its normal " + degrees + " from vertex " +
+         std::to_string(fault.vertex + 1) + "'s angle-weighted normal before the edit";
+}
+}  // namespace
+
+// The edited triangles' mesh, built from `like`'s pairing where few faces changed. None where the
+// edit would make an invalid mesh (a region's polygon cut along a diagonal that is an edge already),
+// or a degenerate or folded triangle: refused, saying why.
+std::optional<ddg::SurfaceMesh> Editor::built(TriangleEdit& e, const ddg::SurfaceMesh& like) {
+  const std::string refused = "the edit '" + formatEdit(e.edit) + "' is refused: ";
+  std::optional<ddg::SurfaceMesh> mesh;
+  try {
+    mesh.emplace(std::move(e.soup), like);
+  } catch (const ddg::MeshError& error) {
+    messages.error = refused + "it would make " + error.what();
+    return std::nullopt;
+  }
+  std::optional<ddg::VertexNormals> computed;
+  if (const auto fault = ddg::firstFaultOfEdit(like, *mesh, angleWeightedOf(like, computed))) {
+    messages.error = refused + faultText(*fault);
+    return std::nullopt;
+  }
+  return mesh;
+}
+
+// An edit of the triangles shown, remembered for undo; a new one (not a redo) ends what there was to redo.
+Change Editor::retriangulate(TriangleEdit e, bool redoing) {
   auto mesh = built(e, doc_.mesh());
   if (!mesh) return {};
   MeshId id = doc_.id();
   id.edits.push_back(e.edit);
-  return showRetriangulated(std::move(*mesh), std::move(id), e.what, e.surfaceKept);
+  HistoryStep step;
+  step.edit = e.edit, step.sceneBefore = scene_, step.what = e.what, step.surfaceKept = e.surfaceKept;
+  Change change = showRetriangulated(std::move(*mesh), std::move(id), e.what, e.surfaceKept, &step);
+  if (change.shown() && !redoing) redo_.clear();
+  return change;
 }
 
 Change Editor::flipRandomEdges(std::uint64_t seed, std::size_t count, std::size_t& flipped, FlipMode mode) {
@@ -302,16 +365,20 @@ Change Editor::retriangulateRegion(Index face, int rings, ddg::RegionTriangulati
 bool Editor::replay(const std::vector<Edit>& edits, const std::vector<std::string>& texts,
                     const std::optional<std::string>& badEdit, Change& change) {
   std::optional<ddg::SurfaceMesh> edited;  // the run's triangles so far, not shown yet
+  std::vector<HistoryStep> steps;          // theirs, for undo once shown
   MeshId editedId;
   std::string what;
   int run = 0;
   bool kept = true;  // every edit of the run kept the surface
   auto show = [&] {  // false out of memory: the mesh shown stays as it was before the run
     const bool ok = !edited || messages.unlessOutOfMemory("to show the link's edits", [&] {
+      undo_.reserve(undo_.size() + steps.size());
       change.merge(showRetriangulated(std::move(*edited), editedId,
                                       run == 1 ? what : std::to_string(run) + " edits of the link replayed", kept));
+      for (auto& step : steps) remember(std::move(step));
+      redo_.clear();
     });
-    edited.reset(), run = 0, kept = true;
+    edited.reset(), steps.clear(), run = 0, kept = true;
     return ok;
   };
   auto stop = [&](const std::string& text) {
@@ -335,6 +402,12 @@ bool Editor::replay(const std::vector<Edit>& edits, const std::vector<std::strin
         auto e = triangleEditOf(mesh, edit);
         auto next = e ? built(*e, mesh) : std::nullopt;
         if (!next) return;
+        HistoryStep step;
+        step.edit = e->edit, step.sceneBefore = edited ? nullptr : scene_, step.what = e->what;
+        step.surfaceKept = e->surfaceKept;
+        const auto triangles = ddg::changedTriangles(mesh, *next);
+        keepFacesBefore(step, mesh, triangles ? &triangles->faces : nullptr);
+        steps.push_back(std::move(step));
         if (!edited) editedId = doc_.id();
         editedId.edits.push_back(e->edit), what = std::move(e->what), kept = kept && e->surfaceKept;
         edited = std::move(*next), ++run, applied = true;
@@ -346,14 +419,19 @@ bool Editor::replay(const std::vector<Edit>& edits, const std::vector<std::strin
   return show();
 }
 
-// A move's room in the undo list and in the id is made before the vertex moves: once it has moved,
+// A move's room in the history and in the id is made before the vertex moves: once it has moved,
 // recording it allocates nothing, and the id always reopens to the mesh.
-bool Editor::beginDrag(Index v) {
-  return messages.unlessOutOfMemory("to drag the vertex", [&] {
+bool Editor::beginMove(Index v) {
+  return messages.unlessOutOfMemory("to move the vertex", [&] {
     doc_.id().edits.reserve(doc_.id().edits.size() + 1);
-    undo_.emplace_back(v, doc_.mesh().position(v));
+    undo_.reserve(undo_.size() + 1);
+    const Vec3 at = doc_.mesh().position(v);
+    move_.emplace();
+    move_->edit = MoveEdit{v, at}, move_->from = at;
   });
 }
+
+bool Editor::beginDrag(Index v) { return beginMove(v); }
 
 Change Editor::moveTo(Index v, const Vec3& p) {
   try {
@@ -370,40 +448,108 @@ Change Editor::dragTo(Index v, const Vec3& p) { return moveTo(v, p); }
 
 void Editor::endDrag() { recordLastMove(); }
 
-// The last entry of the undo list has moved to where its vertex is now: the id records it, or the
-// entry goes where the vertex did not move.
+// The move begun has ended where its vertex is now: the id and the history record it, unless the
+// vertex is where it was.
 void Editor::recordLastMove() {
-  if (undo_.empty()) return;
-  const auto [v, was] = undo_.back();
-  if (doc_.mesh().position(v) == was) return undo_.pop_back();
-  doc_.id().edits.push_back(MoveEdit{v, doc_.mesh().position(v)});  // into the room beginDrag made
+  if (!move_) return;
+  const Index v = Index(std::get<MoveEdit>(move_->edit).vertex);
+  const Vec3 now = doc_.mesh().position(v);
+  if (now != move_->from) {
+    move_->edit = MoveEdit{v, now};
+    doc_.id().edits.push_back(move_->edit);  // into the room beginMove made
+    remember(std::move(*move_));
+    redo_.clear();
+  }
+  move_.reset();
 }
 
 Change Editor::move(Index v, const Vec3& p) {
-  if (!messages.unlessOutOfMemory("to move the vertex", [&] {
-        doc_.id().edits.reserve(doc_.id().edits.size() + 1);
-        undo_.emplace_back(v, doc_.mesh().position(v));
-      }))
-    return {};
+  if (!beginMove(v)) return {};
   Change change = moveTo(v, p);
   if (!change.any()) {
-    undo_.pop_back();
+    move_.reset();
     return change;
   }
   recordLastMove();
   return change;
 }
 
-bool Editor::undoMove(Change& change) {
-  if (undo_.empty()) return false;
-  const auto [v, p] = undo_.back();
-  Change step = moveTo(v, p);
-  if (!step.any()) return false;
+// Into the room made before the edit (the oldest step goes beyond kHistorySteps).
+void Editor::remember(HistoryStep&& step) noexcept {
+  if (undo_.size() >= kHistorySteps) undo_.erase(undo_.begin());
+  undo_.push_back(std::move(step));
+}
+
+// The triangles before `step` (the last edit) on the vertices as they are, the id without its last edit.
+Change Editor::undoTriangles(const HistoryStep& step) {
+  const ddg::SurfaceMesh& now = doc_.mesh();
+  ddg::PolygonSoup soup;
+  if (step.faceStart.empty()) {
+    soup = now.soup();
+    for (std::size_t i = 0; i < step.faces.size(); ++i)
+      std::copy_n(step.corners.begin() + std::ptrdiff_t(3 * i), 3,
+                  soup.faceVertices.begin() + soup.faceStart[step.faces[i]]);
+  } else {
+    soup.positions = now.positions(), soup.faceVertices = step.corners, soup.faceStart = step.faceStart;
+  }
+  MeshId id = doc_.id();
+  id.edits.pop_back();
+  Change change = showRetriangulated(ddg::SurfaceMesh(std::move(soup), now), std::move(id), step.what + ", undone",
+                                     step.surfaceKept);
+  scene_ = step.sceneBefore;
+  return change;
+}
+
+bool Editor::undo(Change& change) {
+  if (undo_.empty() || doc_.empty() || move_) return false;  // not in the middle of a drag
+  const HistoryStep& step = undo_.back();
+  Change undone;
+  if (!messages.unlessOutOfMemory("to undo the edit", [&] {
+        redo_.reserve(redo_.size() + 1);
+        if (const auto* m = std::get_if<MoveEdit>(&step.edit)) {
+          undone = moveTo(Index(m->vertex), step.from);
+          if (undone.any()) doc_.id().edits.pop_back();
+        } else {
+          undone = undoTriangles(step);
+        }
+      }) ||
+      !undone.any())
+    return false;
+  redo_.push_back(std::move(undo_.back()));  // into the room made
   undo_.pop_back();
-  change.merge(std::move(step));
-  auto& edits = doc_.id().edits;
-  if (!edits.empty())
-    if (const auto* last = std::get_if<MoveEdit>(&edits.back()); last && last->vertex == v) edits.pop_back();
+  change.merge(std::move(undone));
+  return true;
+}
+
+// A move again, or the edit of the triangles made again on the triangles it was made on (the same
+// result: every edit is a function of the mesh it applies to).
+Change Editor::redoStep(const HistoryStep& step) {
+  if (const auto* m = std::get_if<MoveEdit>(&step.edit)) {
+    if (!beginMove(Index(m->vertex))) return {};
+    Change change = moveTo(Index(m->vertex), m->position);
+    if (!change.any()) move_.reset();
+    else {
+      const Index v = Index(m->vertex);
+      move_->edit = MoveEdit{v, doc_.mesh().position(v)};
+      doc_.id().edits.push_back(move_->edit);
+      remember(std::move(*move_)), move_.reset();
+    }
+    return change;
+  }
+  auto e = triangleEditOf(doc_.mesh(), step.edit);
+  if (!e) return {};
+  Change change = retriangulate(std::move(*e), true);
+  if (change.shown()) scene_ = nullptr;
+  return change;
+}
+
+bool Editor::redo(Change& change) {
+  if (redo_.empty() || doc_.empty() || move_) return false;
+  Change redone;
+  if (!messages.unlessOutOfMemory("to redo the edit", [&] { redone = redoStep(redo_.back()); }) || !redone.any())
+    return false;
+  redo_.pop_back();
+  change.merge(std::move(redone));
   return true;
 }
 

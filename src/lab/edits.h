@@ -1,7 +1,7 @@
 #pragma once
 //! The lab's model: the document shown and what is done to it (shapes and scenes opened, files
-//! loaded, edge flips, regions retriangulated, vertices moved and moves undone, a link's edits
-//! replayed), with the messages the panel shows. Each call returns what changed.
+//! loaded, edge flips, regions retriangulated, vertices moved, edits undone and redone, a link's
+//! edits replayed), with the messages the panel shows. Each call returns what changed.
 
 #include <array>
 #include <cstdint>
@@ -35,6 +35,19 @@ struct AwaitedFile {
   std::vector<std::string> editTexts;
   std::optional<std::string> badEdit;
   std::size_t editCount = 0;  //!< the link's edits, the one that is none among them
+};
+
+//! One edit as undo takes it back and redo makes it again: a vertex moved, or the triangles edited.
+//! The id before it is the id after without its last edit, which is this one.
+struct HistoryStep {
+  Edit edit;  //!< as the id records it
+  const Scene* sceneBefore = nullptr;
+  Vec3 from{0.0};  //!< a move: where the vertex was
+  //! An edit of the triangles: the faces it changed and their corners before, or (where the face
+  //! count changed: polygons split) every face before, as faceVertices and faceStart.
+  std::vector<Index> faces, corners, faceStart;
+  std::string what;
+  bool surfaceKept = false;
 };
 
 class Editor {
@@ -76,14 +89,23 @@ public:
   bool replay(const std::vector<Edit>& edits, const std::vector<std::string>& texts,
               const std::optional<std::string>& badEdit, Change& change);
 
-  //! A drag: its start (the undo entry), its steps (not in the id), its end (recorded in the id).
+  //! A drag: its start (the undo step), its steps (not in the id), its end (recorded in the id).
   bool beginDrag(Index v);
   Change dragTo(Index v, const Vec3& p);
   void endDrag();
   //! One recorded, undoable move.
   Change move(Index v, const Vec3& p);
-  //! The last move taken back; false where there is none or it could not be.
-  bool undoMove(Change& change);
+
+  //! The last edit of any kind (a move or a drag, one flipRandomEdges, one flipped edge, one region)
+  //! taken back, the id as it was before it; false where there is none or it could not be (said).
+  //! A new edit ends what there was to redo; a mesh shown anew starts afresh, a link's edits then
+  //! being its first steps.
+  bool undo(Change& change);
+  //! The last edit undone made again; false where there is none or it could not be.
+  bool redo(Change& change);
+  std::size_t undoSteps() const { return undo_.size(); }
+  std::size_t redoSteps() const { return redo_.size(); }
+  static constexpr std::size_t kHistorySteps = 256;  //!< the oldest go beyond
 
 private:
   struct TriangleEdit {
@@ -98,16 +120,24 @@ private:
   std::optional<TriangleEdit> regionOf(const ddg::SurfaceMesh& mesh, const RegionEdit& edit, ddg::RegionReport& report);
   std::optional<TriangleEdit> triangleEditOf(const ddg::SurfaceMesh& mesh, const Edit& edit);
   std::optional<ddg::SurfaceMesh> built(TriangleEdit& e, const ddg::SurfaceMesh& like);
+  const ddg::VertexNormals& angleWeightedOf(const ddg::SurfaceMesh& mesh,
+                                            std::optional<ddg::VertexNormals>& computed) const;
   Change shown(Change change, bool keepView);
-  Change showRetriangulated(ddg::SurfaceMesh mesh, MeshId id, const std::string& what, bool surfaceKept);
-  Change retriangulate(TriangleEdit e);
+  Change showRetriangulated(ddg::SurfaceMesh mesh, MeshId id, const std::string& what, bool surfaceKept,
+                            HistoryStep* step = nullptr);
+  Change retriangulate(TriangleEdit e, bool redoing = false);
   void report(const Normals& before, const std::string& what, const std::vector<Index>* changed, bool surfaceKept);
   Change moveTo(Index v, const Vec3& p);
+  bool beginMove(Index v);
   void recordLastMove();
+  void remember(HistoryStep&& step) noexcept;
+  Change undoTriangles(const HistoryStep& step);
+  Change redoStep(const HistoryStep& step);
 
   Document doc_;
   const Scene* scene_ = nullptr;
-  std::vector<std::pair<Index, Vec3>> undo_;  // (vertex, where it was before the move)
+  std::vector<HistoryStep> undo_, redo_;
+  std::optional<HistoryStep> move_;  // the move begun, recorded where its vertex moved
 };
 
 //! The meshes there are, as the panel names them where a link names none of them.

@@ -37,7 +37,9 @@ void handleKeys(App& app) {
     if (key == GLFW_KEY_N) app.drag.alongNormal = !app.drag.alongNormal;
     if (key == GLFW_KEY_E) toggle(app, Tool::Edge);
     if (key == GLFW_KEY_T) toggle(app, Tool::Region);
-    if (key == GLFW_KEY_Z && (mods & (GLFW_MOD_CONTROL | GLFW_MOD_SUPER))) undoMove(app);
+    const bool command = mods & (GLFW_MOD_CONTROL | GLFW_MOD_SUPER);
+    if (command && key == GLFW_KEY_Z) (mods & GLFW_MOD_SHIFT) ? redo(app) : undo(app);
+    if (command && key == GLFW_KEY_Y) redo(app);
   }
 }
 
@@ -140,11 +142,19 @@ void installWheel(App& app) {
   browser::onWheelNotches(onWheel);
 }
 
-bool undoMove(App& app) {
+bool undo(App& app) {
   lab::Change change;
-  if (!app.editor.undoMove(change)) return false;
+  if (!app.editor.undo(change)) return false;
   app.apply(change);
   app.gpu.statisticsDirty = true;  // over the whole mesh
+  return true;
+}
+
+bool redo(App& app) {
+  lab::Change change;
+  if (!app.editor.redo(change)) return false;
+  app.apply(change);
+  app.gpu.statisticsDirty = true;
   return true;
 }
 

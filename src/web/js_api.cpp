@@ -162,6 +162,11 @@ EMSCRIPTEN_KEEPALIVE int nl_move_vertex(int i, double x, double y, double z) {
   return change.any() ? 1 : 0;
 }
 
+//! The last edit of any kind undone (1), or none to undo (0).
+EMSCRIPTEN_KEEPALIVE int nl_undo() { return undo(*app) ? 1 : 0; }
+//! The last edit undone made again (1), or none to redo (0).
+EMSCRIPTEN_KEEPALIVE int nl_redo() { return redo(*app) ? 1 : 0; }
+
 //! Flips up to `count` random edges (seeded), no vertex moving: only those whose flip keeps the surface
 //! (mode 0) or any (mode 1); returns how many were flipped.
 EMSCRIPTEN_KEEPALIVE int nl_flip_edges(int seed, int count, int mode) {

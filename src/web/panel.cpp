@@ -219,15 +219,26 @@ void dragReadout(const App& app) {
     ImGui::Text("  vs the area-weighted normal: %.3g°", ddg::angleBetween(g.volume, *n) * 180.0 / M_PI);
 }
 
+// Undo and redo of every edit (moves, flips, regions), and undo of them all.
+void historyButtons(App& app) {
+  ImGui::BeginDisabled(app.editor.undoSteps() == 0);
+  if (ImGui::Button("undo (Ctrl+Z)")) undo(app);
+  ImGui::SameLine();
+  if (ImGui::Button("undo all"))
+    while (undo(app)) {}
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(app.editor.redoSteps() == 0);
+  if (ImGui::Button("redo (Ctrl+Shift+Z)")) redo(app);
+  ImGui::EndDisabled();
+}
+
 void dragSection(App& app) {
   if (!ImGui::CollapsingHeader("Drag a vertex: the area gradient", ImGuiTreeNodeFlags_DefaultOpen)) return;
   bool dragTool = app.tool == Tool::Drag;
   if (ImGui::Checkbox("drag tool (D)", &dragTool)) app.tool = dragTool ? Tool::Drag : Tool::Orbit;
   ImGui::SameLine();
-  if (ImGui::Button("undo (Ctrl+Z)")) undoMove(app);
-  ImGui::SameLine();
-  if (ImGui::Button("reset"))
-    while (undoMove(app)) {}
+  historyButtons(app);
   ImGui::Checkbox("along its normal (N, or hold Shift)", &app.drag.alongNormal);
   ImGui::TextWrapped("%s", prose::kDragTool);
   ImGui::Text("area %.9g   volume %.9g", app.doc().totals().area, app.doc().totals().volume);
@@ -260,6 +271,7 @@ void tessellationSection(App& app) {
   ImGui::SameLine();
   ImGui::RadioButton("random flips", &app.regionMode, 1);
   ImGui::TextDisabled("%s", prose::kRegionNote);
+  historyButtons(app);
   if (!app.editor.moved.text.empty()) ImGui::TextUnformatted(app.editor.moved.text.c_str());
 }
 

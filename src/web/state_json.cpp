@@ -61,6 +61,7 @@ void dragFields(const App& app, JsonWriter& j) {
   const ddg::MeshTotals& t = app.doc().totals();
   j.field("area", finiteOr0(t.area)).field("volume", finiteOr0(t.volume));
   orNull(j, "dragVertex", app.drag.vertex);
+  j.field("undoSteps", app.editor.undoSteps()).field("redoSteps", app.editor.redoSteps());
   vec(j, "areaGradient", app.drag.gradients.area), vec(j, "areaGradientFD", app.drag.gradients.areaFD);
   vec(j, "volumeGradient", app.drag.gradients.volume);
 }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "normals.h"
 
 namespace lab {
@@ -110,7 +112,7 @@ TEST(Editor, AReplayStopsAtTheFirstEditThatDoesNotApplyAndSaysWhich) {
   EXPECT_EQ(e.messages.error, "the link's edit 'garbage' does not apply to this mesh");
 }
 
-TEST(Editor, UndoTakesAMoveBackToTheSameIdAndNormals) {
+TEST(Editor, UndoTakesAMoveBackToTheSameIdAndNormalsAndRedoMakesItAgain) {
   Editor e = opened("icosphere:2");
   const std::string id = formatMeshId(e.document().id());
   const auto normals = e.document().normals();
@@ -118,12 +120,16 @@ TEST(Editor, UndoTakesAMoveBackToTheSameIdAndNormals) {
   EXPECT_TRUE(e.move(10, p * 1.1).any());
   EXPECT_NE(formatMeshId(e.document().id()), id);
   Change change;
-  EXPECT_TRUE(e.undoMove(change));
+  EXPECT_TRUE(e.undo(change));
   EXPECT_EQ(change.moved, std::vector<Index>{10});
   EXPECT_EQ(formatMeshId(e.document().id()), id);
   EXPECT_EQ(e.document().mesh().position(10), p);
   for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) EXPECT_EQ(e.document().normals()[s].normal, normals[s].normal);
-  EXPECT_FALSE(e.undoMove(change));
+  EXPECT_FALSE(e.undo(change));
+  EXPECT_TRUE(e.redo(change));
+  EXPECT_EQ(e.document().mesh().position(10), p * 1.1);
+  EXPECT_EQ(formatMeshId(e.document().id()), id + "+" + formatEdit(MoveEdit{10, p * 1.1}));
+  EXPECT_FALSE(e.redo(change));
 }
 
 TEST(Editor, ADragIsOneMoveInTheIdAndADragBackToWhereItWasIsNone) {
@@ -262,6 +268,163 @@ TEST(Editor, ARegionThatChangesNothingAddsNoEditAndSaysSo) {
   EXPECT_EQ(formatMeshId(e.document().id()), "plane:6:regular:1");
   EXPECT_NE(e.messages.error.find("Delaunay already"), std::string::npos) << e.messages.error;
   EXPECT_TRUE(e.retriangulateRegion(10, 2, ddg::RegionTriangulation::Random, 1, report).any());
+}
+
+}  // namespace
+}  // namespace lab
+
+namespace lab {
+namespace {
+
+// What undo must bring back: the id's text, the triangles and the positions.
+struct Snapshot {
+  std::string id;
+  std::vector<Index> faceVertices, faceStart;
+  std::vector<Vec3> positions;
+  explicit Snapshot(const Editor& e)
+      : id(formatMeshId(e.document().id())),
+        faceVertices(e.document().mesh().faceVertices()),
+        faceStart(e.document().mesh().faceStart()),
+        positions(e.document().mesh().positions()) {}
+  void expectShownBy(const Editor& e, const std::string& step) const {
+    EXPECT_EQ(formatMeshId(e.document().id()), id) << step;
+    EXPECT_EQ(e.document().mesh().faceVertices(), faceVertices) << step;
+    EXPECT_EQ(e.document().mesh().faceStart(), faceStart) << step;
+    EXPECT_EQ(e.document().mesh().positions(), positions) << step;
+    expectLikeABuildAnew(e.document());
+  }
+};
+
+// One edit of any kind is one step back and one step forward, to the identical id and mesh.
+TEST(Editor, UndoAndRedoWalkEveryKindOfEditToTheIdenticalMesh) {
+  Editor e = opened("cylinder:10:regular:1");
+  std::vector<Snapshot> states{Snapshot(e)};
+  std::size_t flipped = 0;
+  ddg::RegionReport report;
+  const std::vector<std::function<void()>> edits = {
+      [&] { e.flipRandomEdges(5, 8, flipped, FlipMode::AnyEdge); },
+      [&] { e.flipRandomEdges(2, 6, flipped, FlipMode::KeepSurface); },
+      [&] {
+        const auto& m = e.document().mesh();
+        e.flipEdge(m.tailVertex(m.faceStart()[3]), m.tipVertex(m.faceStart()[3]));
+      },
+      [&] { e.retriangulateRegion(7, 2, ddg::RegionTriangulation::Random, 9, report); },
+      [&] { e.move(4, e.document().mesh().position(4) + Vec3(0.01, 0.02, -0.03)); },
+      [&] {
+        ASSERT_TRUE(e.beginDrag(6));
+        e.dragTo(6, e.document().mesh().position(6) * 1.05);
+        e.endDrag();
+      }};
+  for (const auto& edit : edits) {
+    edit();
+    states.emplace_back(e);
+    EXPECT_NE(states.back().id, states[states.size() - 2].id) << e.messages.error;
+  }
+  EXPECT_EQ(e.undoSteps(), edits.size());
+  Change change;
+  for (std::size_t k = edits.size(); k-- > 0;) {
+    ASSERT_TRUE(e.undo(change)) << k << ": " << e.messages.error;
+    states[k].expectShownBy(e, "undone to " + std::to_string(k));
+  }
+  EXPECT_FALSE(e.undo(change));
+  for (std::size_t k = 1; k <= edits.size(); ++k) {
+    ASSERT_TRUE(e.redo(change)) << k << ": " << e.messages.error;
+    states[k].expectShownBy(e, "redone to " + std::to_string(k));
+  }
+  EXPECT_FALSE(e.redo(change));
+  // A new edit after an undo ends what there was to redo.
+  ASSERT_TRUE(e.undo(change));
+  e.flipRandomEdges(11, 3, flipped, FlipMode::AnyEdge);
+  EXPECT_EQ(e.redoSteps(), 0u);
+  EXPECT_FALSE(e.redo(change));
+}
+
+TEST(Editor, UndoOfARegionThatSplitPolygonsBringsThePolygonsBack) {
+  Editor e = opened("cube:2:regular:1:quads");
+  const Snapshot quads(e);
+  ddg::RegionReport report;
+  ASSERT_TRUE(e.retriangulateRegion(0, 1, ddg::RegionTriangulation::Delaunay, 1, report).any()) << e.messages.error;
+  EXPECT_GT(report.polygonsSplit, 0u);
+  const Snapshot split(e);
+  Change change;
+  ASSERT_TRUE(e.undo(change));
+  quads.expectShownBy(e, "undone");
+  ASSERT_TRUE(e.redo(change));
+  split.expectShownBy(e, "redone");
+}
+
+TEST(Editor, AScenesEditUndoneShowsTheSceneAgain) {
+  Editor e = opened("scene:band");
+  ASSERT_TRUE(e.scene());
+  std::size_t flipped = 0;
+  if (!e.flipRandomEdges(1, 2, flipped, FlipMode::AnyEdge).any()) GTEST_SKIP() << e.messages.error;
+  EXPECT_FALSE(e.scene());
+  Change change;
+  ASSERT_TRUE(e.undo(change));
+  EXPECT_TRUE(e.scene());
+}
+
+TEST(Editor, ALinksEditsAreStepsToUndoBackToItsShape) {
+  Editor e = opened("torus:8+flips:1:3+move:3:0.1:0.2:0.3+flip:3-4");
+  EXPECT_EQ(e.document().id().edits.size(), 3u);
+  EXPECT_EQ(e.undoSteps(), 3u);
+  Change change;
+  while (e.undo(change)) {}
+  Snapshot(opened("torus:8")).expectShownBy(e, "every edit of the link undone");
+  while (e.redo(change)) {}
+  Snapshot(opened("torus:8+flips:1:3+move:3:0.1:0.2:0.3+flip:3-4")).expectShownBy(e, "and redone");
+}
+
+// Two triangles of a flat quad (a, d, b, c) whose flip of edge ab would make (a, d, c) with c, d as given.
+Editor quadOf(const char* c, const char* d) {
+  Editor e;
+  Change change;
+  const std::string obj = std::string("v 0 0 0\nv 4 0 0\nv ") + c + "\nv " + d + "\nf 1 2 3\nf 2 1 4\n";
+  EXPECT_TRUE(e.loadObj(obj, "quad.obj", false, {}, change)) << e.messages.error;
+  return e;
+}
+
+TEST(Editor, AFlipThatWouldFoldOrDegenerateATriangleIsRefusedSayingWhy) {
+  Editor folding = quadOf("-1 1 0", "-1 -1 0");  // the other diagonal lies outside the quad
+  EXPECT_FALSE(folding.flipEdge(0, 1).any());
+  EXPECT_NE(folding.messages.error.find("is refused: it would fold the triangle of vertices 1, 4 and 3 over: its "
+                                        "normal 180.0° from vertex 1's"),
+            std::string::npos)
+      << folding.messages.error;
+  EXPECT_EQ(folding.document().id().edits.size(), 0u);
+  EXPECT_EQ(folding.undoSteps(), 0u);
+  Editor collinear = quadOf("-1 1 0", "1 -1 0");  // vertex 1 on the other diagonal
+  EXPECT_FALSE(collinear.flipEdge(0, 1).any());
+  EXPECT_NE(collinear.messages.error.find("it would make the triangle of vertices 1, 4 and 3 degenerate"),
+            std::string::npos)
+      << collinear.messages.error;
+  // Random flips of any edge pass such an edge by: here it is the only one, so none flips.
+  std::size_t flipped = 0;
+  EXPECT_FALSE(folding.flipRandomEdges(1, 1, flipped, FlipMode::AnyEdge).any());
+  EXPECT_EQ(flipped, 0u);
+  Editor convex = quadOf("1 1 0", "2 -1 0");
+  EXPECT_TRUE(convex.flipEdge(0, 1).any()) << convex.messages.error;
+}
+
+// Random flips of any edge on a cube's corners could flip an edge whose quad's diagonal passes
+// through a vertex: a triangle of three collinear corners. They pass such edges by.
+TEST(Editor, RandomFlipsOfAnyEdgeMakeNoFaultyTriangle) {
+  int faultyUnchecked = 0;  // seeds whose flips, unchecked, make a faulty triangle
+  for (std::uint64_t seed = 1; seed <= 15; ++seed) {
+    Editor e = opened("cube:3:regular:1");
+    const ddg::SurfaceMesh before = e.document().mesh();
+    const ddg::VertexNormals angle = e.document().normals(ddg::Scheme::AngleWeighted);
+    ddg::PolygonSoup unchecked = before.soup();
+    ddg::flipRandomEdges(unchecked, seed, 10, &before);
+    const bool uncheckedFaults = ddg::firstFaultOfEdit(before, ddg::SurfaceMesh(unchecked), angle).has_value();
+    faultyUnchecked += uncheckedFaults;
+    std::size_t flipped = 0;
+    e.flipRandomEdges(seed, 10, flipped, FlipMode::AnyEdge);
+    EXPECT_EQ(flipped, 10u) << seed;
+    EXPECT_FALSE(ddg::firstFaultOfEdit(before, e.document().mesh(), angle)) << seed;
+    if (!uncheckedFaults) EXPECT_EQ(e.document().mesh().faceVertices(), ddg::SurfaceMesh(unchecked).faceVertices());
+  }
+  EXPECT_GT(faultyUnchecked, 0);
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ TEST(LabOutOfMemory, OpeningAShapeWithEditsLeavesAWholeDocument) {
   EXPECT_GT(runs, 50);
 }
 
-TEST(LabOutOfMemory, FlipsRegionsMovesAndUndoLeaveAWholeDocument) {
+TEST(LabOutOfMemory, FlipsRegionsMovesUndoAndRedoLeaveAWholeDocument) {
   auto torus = [](Editor& e) { open(e, "torus:8"); };
   std::size_t flipped = 0;
   EXPECT_GT(failEachAllocation(
@@ -71,10 +71,20 @@ TEST(LabOutOfMemory, FlipsRegionsMovesAndUndoLeaveAWholeDocument) {
                                [](Editor& e) {
                                  e.move(12, Vec3(0.1, 0.2, 0.3));
                                  Change change;
-                                 e.undoMove(change);
+                                 e.undo(change);
+                                 e.redo(change);
                                },
-                               "undo"),
+                               "undo a move"),
             2);
+  EXPECT_GT(failEachAllocation(torus,
+                               [&](Editor& e) {
+                                 e.flipRandomEdges(3, 12, flipped);
+                                 Change change;
+                                 e.undo(change);
+                                 e.redo(change);
+                               },
+                               "undo a flip"),
+            20);
 }
 
 TEST(LabOutOfMemory, LoadingAFileLeavesAWholeDocument) {

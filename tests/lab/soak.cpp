@@ -1,5 +1,5 @@
 // A model-based soak of the lab: seeded random actions on an editor (shapes and scenes opened,
-// hostile OBJ texts, random links, vertex drags and moves, edge flips, regions, undo, schemes and
+// hostile OBJ texts, random links, vertex drags and moves, edge flips, regions, undo and redo, schemes and
 // heatmaps), checking after each that the document is whole (document_checks.h). Under ASan and
 // UBSan in ctest; for a person, any seed and a duration:
 //   lab_soak [--actions N] [--seconds S] [--seed K] [--trace 1]  (--trace: each action and link as it runs)
@@ -131,7 +131,7 @@ struct Soak {
         break;
       }
       case 8:
-        editor.undoMove(change);
+        undoRedo();
         break;
       case 9:
         view.scheme = ddg::kSchemes[below(ddg::kSchemeCount)];
@@ -149,8 +149,29 @@ struct Soak {
     view.heat.update(doc());
   }
 
+  // An undo, and half the time a redo at once, which must bring back the identical id and mesh (or
+  // a redo alone, of what an earlier undo left).
+  void undoRedo() {
+    Change change;
+    if (below(4) == 0) {
+      editor.redo(change);
+      return;
+    }
+    const std::string id = lab::formatMeshId(doc().id());
+    const auto faces = doc().mesh().faceVertices();
+    const auto positions = doc().mesh().positions();
+    if (!editor.undo(change) || below(2)) return;
+    if (!editor.redo(change)) finding = "an edit undone could not be redone: " + editor.messages.error;
+    else if (lab::formatMeshId(doc().id()) != id || doc().mesh().faceVertices() != faces ||
+             doc().mesh().positions() != positions)
+      finding = "undo then redo did not bring back " + id + ": " + lab::formatMeshId(doc().id());
+  }
+
+  std::string finding;  // of the last action itself
+
   // The document is whole; every 25th action its id reopens to it too (a replay of its edits).
   std::string check() {
+    if (!finding.empty()) return finding;
     std::string d = action % 25 == 0 ? lab::test::documentDifference(doc()) : lab::test::normalsDifference(doc());
     const std::string link = lab::formatLink(lab::linkOf(editor, view));
     if (d.empty() && (link.find("nan") != std::string::npos || link.find("inf") != std::string::npos))

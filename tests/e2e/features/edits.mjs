@@ -134,6 +134,10 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
     assert.equal(after.faces, faces);
     assert.ok(Object.values(after.moved).some((deg) => deg > 0), JSON.stringify(after.moved));
     await shot('edge-flip');
+    // The console's undo and redo: the clicked edge back to the identical mesh, and flipped again.
+    assert.deepEqual(await page.evaluate(() => [window.normalsLab.undo(), window.normalsLab.state().mesh, window.normalsLab.undo()]),
+                     [true, 'icosphere:2:regular:1', false]);
+    assert.deepEqual(await page.evaluate(() => [window.normalsLab.redo(), window.normalsLab.state().mesh]), [true, after.mesh]);
     await page.keyboard.press('e');
     await page.waitForFunction(() => window.normalsLab.state().tool === 'orbit');
     assert.ok(before);
@@ -152,6 +156,13 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
     assert.deepEqual(p1, p0);
     assert.ok(s1.moved['equally-weighted'] > 0.1, JSON.stringify(s1.moved));  // splitting quads tilts equal weights
     await shot('region');
+    // One edit, one step: Ctrl+Z takes the region back to the identical mesh, Ctrl+Shift+Z makes it again.
+    await page.keyboard.press('Control+z');
+    await page.waitForFunction((m) => window.normalsLab.state().mesh === m, s0.mesh);
+    assert.deepEqual([(await state()).faces, (await state()).redoSteps, await positions()], [s0.faces, 1, p0]);
+    await page.keyboard.press('Control+Shift+z');
+    await page.waitForFunction((m) => window.normalsLab.state().mesh === m, s1.mesh);
+    assert.deepEqual([(await state()).faces, (await state()).redoSteps], [s1.faces, 0]);
     await page.keyboard.press('t');
     await page.waitForFunction(() => window.normalsLab.state().tool === 'orbit');
     // The same through the API, Delaunay on a triangle mesh; a face that does not exist is refused.

@@ -102,17 +102,19 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
     assert.ok(j >= 0, 'no visible vertex near the middle');
     const atJ = await page.evaluate((v) => window.normalsLab.vertexScreenPosition(v), j);
     const pJ = await page.evaluate((v) => window.normalsLab.vertexPosition(v), j);
-    const dragUp = async (scheme) => {
+    const dragUp = async (scheme, withShift) => {
       await page.keyboard.press(String(kSchemes.indexOf(scheme) + 1));
       await page.waitForFunction((id) => window.normalsLab.state().scheme === id, scheme);
       const [n0, nAngle] = await page.evaluate(([v, id]) => [window.normalsLab.vertexNormal(v, id), window.normalsLab.vertexNormal(v, 'angle-weighted')], [j, scheme]);
       await page.mouse.move(atJ.x, atJ.y);
       await frames(1);
+      if (withShift) await page.keyboard.down('Shift');
       await page.mouse.down();
       await frames(2);
       await page.mouse.move(atJ.x + 5, atJ.y - 6, { steps: 3 });
       await frames(1);
       await page.mouse.up();
+      if (withShift) await page.keyboard.up('Shift');  // before Ctrl+Z: Ctrl+Shift+Z redoes
       await frames(2);
       assert.equal((await state()).dragVertex, j);
       const d = (await page.evaluate((v) => window.normalsLab.vertexPosition(v), j)).map((x, k) => x - pJ[k]);
@@ -123,9 +125,7 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
       await page.waitForFunction(([v, p]) => window.normalsLab.vertexPosition(v).every((x, k) => x === p[k]), [j, pJ]);
       return grew;
     };
-    await page.keyboard.down('Shift');
-    await dragUp('area-weighted');
-    await page.keyboard.up('Shift');
+    await dragUp('area-weighted', true);
     await page.keyboard.press('n');
     await page.waitForFunction(() => window.normalsLab.state().alongNormal);
     assert.ok((await dragUp('mean-curvature')) > 0, 'the area did not grow along the area gradient');
