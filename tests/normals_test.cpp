@@ -264,6 +264,35 @@ PolygonSoup renumbered(const PolygonSoup& s, std::uint64_t seed, Index isolated,
   return out;
 }
 
+// The pass on `threads` threads of the five, of a subset without code of its own (computed with
+// all schemes), and of each cheap scheme alone: to the bit the reference's.
+void expectThePassesAnswer(const SurfaceMesh& m, const std::array<VertexNormals, kSchemeCount>& reference,
+                           NormalsWorkspace& ws, unsigned threads, const std::string& how) {
+  using S = Scheme;
+  std::array<VertexNormals, kSchemeCount> out;
+  // The five of the homework, then a subset without code of its own (computed with all schemes).
+  vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed},
+                    ws, out, threads);
+  ASSERT_EQ(ws.threads, threadsStarted(threads));  // the threads did start
+  for (std::size_t k = 0; k < 5; ++k) {
+    ASSERT_EQ(out[k].defined, reference[k].defined) << how << schemeId(kSchemes[k]);
+    ASSERT_EQ(out[k].normal, reference[k].normal) << how << schemeId(kSchemes[k]);
+  }
+  std::array<VertexNormals, kSchemeCount> pair;
+  vertexNormalsInto(m, {S::AngleWeighted, S::GaussCurvature}, ws, pair, threads);
+  EXPECT_TRUE(pair[0].normal.empty());  // not asked, not written
+  for (std::size_t k : {std::size_t(2), std::size_t(5)}) {
+    ASSERT_EQ(pair[k].defined, reference[k].defined);
+    ASSERT_EQ(pair[k].normal, reference[k].normal) << how << schemeId(kSchemes[k]);
+  }
+  for (std::size_t k : {std::size_t(0), std::size_t(1),
+                        std::size_t(4)}) {  // one cheap scheme alone (area and sphere face by face in WebAssembly)
+    std::array<VertexNormals, kSchemeCount> one;
+    vertexNormalsInto(m, {kSchemes[k]}, ws, one, threads);
+    ASSERT_EQ(one[k].normal, reference[k].normal) << how << schemeId(kSchemes[k]);
+  }
+}
+
 TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
   // Large enough (81,920 faces) for the pass to start two threads (32,768 faces each at least);
   // jittered so that the vertices' sums differ in every digit. Faces with corners of both threads'
@@ -282,27 +311,7 @@ TEST(Normals, ThreadsAndSchemeSubsetsGiveThePassesAnswerToTheBit) {
     const unsigned threads = 1 + run % 2;
     ws.streamNormalsAbove = run < 2 ? streamAbove : 0;
     const std::string how = std::to_string(threads) + (run < 2 ? " threads, " : " threads, streamed, ");
-    // The five of the homework, then a subset without code of its own (computed with all schemes).
-    vertexNormalsInto(m, {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature, S::SphereInscribed},
-                      ws, out, threads);
-    ASSERT_EQ(ws.threads, threadsStarted(threads));  // the threads did start
-    for (std::size_t k = 0; k < 5; ++k) {
-      ASSERT_EQ(out[k].defined, reference[k].defined) << how << schemeId(kSchemes[k]);
-      ASSERT_EQ(out[k].normal, reference[k].normal) << how << schemeId(kSchemes[k]);
-    }
-    std::array<VertexNormals, kSchemeCount> pair;
-    vertexNormalsInto(m, {S::AngleWeighted, S::GaussCurvature}, ws, pair, threads);
-    EXPECT_TRUE(pair[0].normal.empty());  // not asked, not written
-    for (std::size_t k : {std::size_t(2), std::size_t(5)}) {
-      ASSERT_EQ(pair[k].defined, reference[k].defined);
-      ASSERT_EQ(pair[k].normal, reference[k].normal) << how << schemeId(kSchemes[k]);
-    }
-    for (std::size_t k : {std::size_t(0), std::size_t(1),
-                          std::size_t(4)}) {  // one cheap scheme alone (area and sphere face by face in WebAssembly)
-      std::array<VertexNormals, kSchemeCount> one;
-      vertexNormalsInto(m, {kSchemes[k]}, ws, one, threads);
-      ASSERT_EQ(one[k].normal, reference[k].normal) << how << schemeId(kSchemes[k]);
-    }
+    expectThePassesAnswer(m, reference, ws, threads, how);
   }
   ws.streamNormalsAbove = streamAbove;
   // Vertices numbered at random, and two isolated ones: most faces now have corners of both threads'

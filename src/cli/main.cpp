@@ -62,49 +62,50 @@ int integer(const std::string& option, const std::string& text, long long lo, lo
   return int(v);
 }
 
-Arguments parseArguments(int argc, char** argv) {
-  Arguments a;
-  std::vector<std::string> positional;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError{arg + " needs a value"};
-      return argv[++i];
-    };
-    if (arg == "--scheme") {
-      const std::string id = value();
-      a.scheme = ddg::schemeFromId(id);
-      if (!a.scheme) throw UsageError{"unknown scheme '" + id + "'"};
-    } else if (arg == "-o" || arg == "--output") {
-      a.output = value();
-    } else if (arg == "--resolution") {
-      a.shape.resolution = integer(arg, value(), 1, 4096);
-    } else if (arg == "--seed") {
-      a.shape.seed = std::uint64_t(integer(arg, value(), 0, 2147483647));
-    } else if (arg == "--threads") {
-      a.threads = integer(arg, value(), 1, 64);
-    } else if (arg == "--repeat") {
-      a.repeat = integer(arg, value(), 1, 1000);
-    } else if (arg == "--levels") {
-      a.levels = integer(arg, value(), 2, 8);
-    } else if (arg == "--tessellation") {
-      const std::string id = value();
-      a.shape.tessellation = ddg::tessellationFromId(id);
-      if (!a.shape.tessellation) throw UsageError{"unknown tessellation '" + id + "'"};
-    } else if (arg == "--against") {
-      a.against = value();
-    } else if (arg == "--csv") {
-      a.csv = true;
-    } else if (arg == "--quads") {
-      a.shape.quads = true;
-    } else if (arg == "--all") {
-      a.all = true;
-    } else if (arg.size() > 1 && arg[0] == '-') {
-      throw UsageError{"unknown option '" + arg + "'"};
-    } else {
-      positional.push_back(arg);
-    }
+// One option (argv[i], its value argv[i + 1] where it takes one) into `a`; false where it is none.
+bool parseOption(int argc, char** argv, int& i, Arguments& a) {
+  const std::string arg = argv[i];
+  auto value = [&]() -> std::string {
+    if (i + 1 >= argc) throw UsageError{arg + " needs a value"};
+    return argv[++i];
+  };
+  if (arg == "--scheme") {
+    const std::string id = value();
+    a.scheme = ddg::schemeFromId(id);
+    if (!a.scheme) throw UsageError{"unknown scheme '" + id + "'"};
+  } else if (arg == "--tessellation") {
+    const std::string id = value();
+    a.shape.tessellation = ddg::tessellationFromId(id);
+    if (!a.shape.tessellation) throw UsageError{"unknown tessellation '" + id + "'"};
+  } else if (arg == "-o" || arg == "--output") {
+    a.output = value();
+  } else if (arg == "--against") {
+    a.against = value();
+  } else if (arg == "--resolution") {
+    a.shape.resolution = integer(arg, value(), 1, 4096);
+  } else if (arg == "--seed") {
+    a.shape.seed = std::uint64_t(integer(arg, value(), 0, 2147483647));
+  } else if (arg == "--threads") {
+    a.threads = integer(arg, value(), 1, 64);
+  } else if (arg == "--repeat") {
+    a.repeat = integer(arg, value(), 1, 1000);
+  } else if (arg == "--levels") {
+    a.levels = integer(arg, value(), 2, 8);
+  } else if (arg == "--csv") {
+    a.csv = true;
+  } else if (arg == "--quads") {
+    a.shape.quads = true;
+  } else if (arg == "--all") {
+    a.all = true;
+  } else {
+    return false;
   }
+  return true;
+}
+
+// The command and its mesh or shape from the words that are no option, and the options checked
+// against the command.
+void checkCommand(const std::vector<std::string>& positional, Arguments& a) {
   if (positional.empty()) throw UsageError{"no command"};
   a.command = positional[0];
   const bool meshCommand =
@@ -126,6 +127,18 @@ Arguments parseArguments(int argc, char** argv) {
   if (a.command != "export" && a.command != "generate" && !a.output.empty())
     throw UsageError{"-o goes with export and generate"};
   if (a.command != "compare" && !a.against.empty()) throw UsageError{"--against goes with compare"};
+}
+
+Arguments parseArguments(int argc, char** argv) {
+  Arguments a;
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i) {
+    if (parseOption(argc, argv, i, a)) continue;
+    const std::string arg = argv[i];
+    if (arg.size() > 1 && arg[0] == '-') throw UsageError{"unknown option '" + arg + "'"};
+    positional.push_back(arg);
+  }
+  checkCommand(positional, a);
   return a;
 }
 
@@ -264,43 +277,33 @@ std::string generateCommandLine(const Arguments& a) {
          (a.shape.quads ? " --quads" : "");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  Arguments args;
+// study and generate, which read no mesh: the exit code.
+int runShapeCommand(const Arguments& args) {
   try {
-    if (argc == 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "help") == 0)) {
-      std::fputs(kUsage, stdout);
-      return 0;
+    if (args.command == "study" && args.all) printAllStudies(args.csv);
+    else if (args.command == "study")
+      printStudy(
+          ddg::convergenceStudy(args.mesh, args.shape.tessellation.value_or(ddg::tessellationsOf(args.mesh).front()),
+                                args.levels, args.shape.seed),
+          args.csv);
+    else {
+      const ddg::ShapeMesh shape = ddg::makeShape(args.mesh, args.shape);
+      const ddg::SurfaceMesh mesh{shape.soup};
+      ddg::writeObjFile(args.output, mesh, &shape.exact, generateCommandLine(args) + "; vn: the exact normals");
     }
-    args = parseArguments(argc, argv);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "normals-lab: %s\n%s", e.message.c_str(), kUsage);
+    std::fflush(stdout);
+    return 0;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "normals-lab: %s\n%s", e.what(), kUsage);
     return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
   }
-  if (args.command == "study" || args.command == "generate") {
-    try {
-      if (args.command == "study" && args.all) printAllStudies(args.csv);
-      else if (args.command == "study")
-        printStudy(
-            ddg::convergenceStudy(args.mesh, args.shape.tessellation.value_or(ddg::tessellationsOf(args.mesh).front()),
-                                  args.levels, args.shape.seed),
-            args.csv);
-      else {
-        const ddg::ShapeMesh shape = ddg::makeShape(args.mesh, args.shape);
-        const ddg::SurfaceMesh mesh{shape.soup};
-        ddg::writeObjFile(args.output, mesh, &shape.exact, generateCommandLine(args) + "; vn: the exact normals");
-      }
-      std::fflush(stdout);
-      return 0;
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "normals-lab: %s\n%s", e.what(), kUsage);
-      return 2;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      return 1;
-    }
-  }
+}
+
+// The commands on a mesh read from its file: the exit code.
+int runMeshCommand(const Arguments& args) {
   try {
     ddg::ObjReadReport report;
     ddg::SurfaceMesh mesh = ddg::readObj(args.mesh, &report);
@@ -334,4 +337,21 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s: %s\n", args.mesh.c_str(), e.what());
   }
   return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Arguments args;
+  try {
+    if (argc == 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "help") == 0)) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    args = parseArguments(argc, argv);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "normals-lab: %s\n%s", e.message.c_str(), kUsage);
+    return 2;
+  }
+  return args.command == "study" || args.command == "generate" ? runShapeCommand(args) : runMeshCommand(args);
 }

@@ -1,7 +1,7 @@
 #pragma once
 //! Reading decimal numbers of up to 19 significant digits exactly without strtod: the OBJ reader's
-//! fast path. WebAssembly's strtod (musl, with software long doubles) reads 2 million numbers in
-//! about 3 s in node here, twenty times glibc's time.
+//! fast path: WebAssembly's strtod (musl, with software long doubles) is many times slower than
+//! glibc's (docs/obj.md).
 
 #include <optional>
 #include <string_view>

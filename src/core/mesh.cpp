@@ -78,74 +78,85 @@ void SurfaceMesh::checkFacesAndPositions() {
   }
 }
 
-void SurfaceMesh::pairHalfedges() {
+// Every face checked (at least three vertices, each one that exists, none repeated), each halfedge's
+// face set; returns each halfedge's tip vertex, read many times by the pairing (one pass here, not a
+// face lookup each time).
+std::vector<Index> SurfaceMesh::checkFacesAndListTips() {
   const Index nV = nVertices(), nF = nFaces();
+  std::vector<Index> tip(faceVertices_.size());
+  for (Index f = 0; f < nF; ++f) {
+    const Index b = faceStart_[f], e = faceStart_[f + 1];
+    if (e < b + 3)
+      throw MeshError(MeshError::Kind::FaceTooSmall, f, -1,
+                      str({"face ", num(f), " has ", num(std::int64_t(e) - b), " vertices; a face needs at least 3"}));
+    for (Index h = b; h < e; ++h) {
+      if (faceVertices_[h] >= nV)
+        throw MeshError(
+            MeshError::Kind::IndexOutOfRange, f, faceVertices_[h],
+            str({"face ", num(f), " uses vertex ", num(faceVertices_[h]), " but there are ", num(nV), " vertices"}));
+      halfedgeFace_[h] = f;
+      tip[h] = faceVertices_[h + 1 < e ? h + 1 : b];
+    }
+    checkNoRepeatedVertex(faceVertices_.data() + b, faceVertices_.data() + e, f);
+  }
+  return tip;
+}
+
+// The `count` halfedges `run` of edge v-hi: one (a boundary edge), or two of opposite directions
+// made twins; more is a non-manifold edge, two of one direction an inconsistent orientation.
+void SurfaceMesh::pairEdgeRun(Index v, Index hi, const Index* run, std::ptrdiff_t count) {
+  if (count > 2) {
+    std::vector<std::int64_t> faces;
+    for (std::ptrdiff_t k = 0; k < count; ++k) faces.push_back(face(run[k]));
+    MeshError error(
+        MeshError::Kind::NonManifoldEdge, face(run[2]), -1,
+        str({"edge ", num(v), "-", num(hi), " is shared by ", num(count), " faces (faces ", num(face(run[0])), ", ",
+             num(face(run[1])), ", ", num(face(run[2])), count > 3 ? ", ...)" : ")"}),
+        faces, v, hi);
+    error.facesOnEdge = std::size_t(count);
+    throw error;
+  }
+  if (count == 2) {
+    if (tailVertex(run[0]) == tailVertex(run[1]))
+      throw MeshError(
+          MeshError::Kind::InconsistentOrientation, face(run[1]), -1,
+          str({"faces ", num(face(run[0])), " and ", num(face(run[1])), " run through edge ", num(tailVertex(run[0])),
+               "-", num(tipVertex(run[0])), " in the same direction (inconsistent orientation, or a duplicated face)"}),
+          {face(run[0]), face(run[1])}, tailVertex(run[0]), tipVertex(run[0]));
+    twin_[run[0]] = run[1];
+    twin_[run[1]] = run[0];
+  }
+  ++nEdges_;
+}
+
+// Pairs halfedges into edges: buckets every halfedge by its smaller endpoint (counting sort, linear
+// time), then sorts each small bucket by the larger endpoint. The scratch arrays end before the
+// corner lists are made, which can reuse their memory.
+void SurfaceMesh::pairHalfedges() {
+  const Index nV = nVertices();
   const Index nH = Index(faceVertices_.size());
   halfedgeFace_.resize(nH);
-  {  // the pairing's scratch arrays end before the corner lists are made, which can reuse their memory
-    std::vector<Index> tip(nH);  // tipVertex(h), read many times below: one pass here, not a face lookup each time
-    for (Index f = 0; f < nF; ++f) {
-      const Index b = faceStart_[f], e = faceStart_[f + 1];
-      if (e < b + 3)
-        throw MeshError(
-            MeshError::Kind::FaceTooSmall, f, -1,
-            str({"face ", num(f), " has ", num(std::int64_t(e) - b), " vertices; a face needs at least 3"}));
-      for (Index h = b; h < e; ++h) {
-        if (faceVertices_[h] >= nV)
-          throw MeshError(
-              MeshError::Kind::IndexOutOfRange, f, faceVertices_[h],
-              str({"face ", num(f), " uses vertex ", num(faceVertices_[h]), " but there are ", num(nV), " vertices"}));
-        halfedgeFace_[h] = f;
-        tip[h] = faceVertices_[h + 1 < e ? h + 1 : b];
-      }
-      checkNoRepeatedVertex(faceVertices_.data() + b, faceVertices_.data() + e, f);
-    }
-
-    // Pair halfedges into edges: bucket every halfedge by its smaller endpoint (counting sort, linear
-    // time), then sort each small bucket by the larger endpoint.
-    std::vector<Index> bucketStart(std::size_t(nV) + 1, 0);
-    auto lo = [&](Index h) { return std::min(faceVertices_[h], tip[h]); };
-    auto hi = [&](Index h) { return std::max(faceVertices_[h], tip[h]); };
-    for (Index h = 0; h < nH; ++h) ++bucketStart[lo(h) + 1];
-    std::partial_sum(bucketStart.begin(), bucketStart.end(), bucketStart.begin());
-    std::vector<Index> bucket(nH);
-    {
-      std::vector<Index> fill(bucketStart.begin(), bucketStart.end() - 1);
-      for (Index h = 0; h < nH; ++h) bucket[fill[lo(h)]++] = h;
-    }
-    twin_.assign(nH, kNone);
-    nEdges_ = 0;
-    for (Index v = 0; v < nV; ++v) {
-      auto b = bucket.begin() + bucketStart[v], e = bucket.begin() + bucketStart[v + 1];
-      std::sort(b, e, [&](Index x, Index y) { return hi(x) != hi(y) ? hi(x) < hi(y) : x < y; });
-      for (auto it = b; it != e;) {
-        auto run = it;
-        while (run != e && hi(*run) == hi(*it)) ++run;
-        const auto count = run - it;
-        if (count > 2) {
-          std::vector<std::int64_t> faces;
-          for (auto f = it; f != run; ++f) faces.push_back(face(*f));
-          MeshError error(
-              MeshError::Kind::NonManifoldEdge, face(it[2]), -1,
-              str({"edge ", num(v), "-", num(hi(*it)), " is shared by ", num(count), " faces (faces ", num(face(it[0])),
-                   ", ", num(face(it[1])), ", ", num(face(it[2])), count > 3 ? ", ...)" : ")"}),
-              faces, v, hi(*it));
-          error.facesOnEdge = std::size_t(count);
-          throw error;
-        }
-        if (count == 2) {
-          if (tailVertex(it[0]) == tailVertex(it[1]))
-            throw MeshError(MeshError::Kind::InconsistentOrientation, face(it[1]), -1,
-                            str({"faces ", num(face(it[0])), " and ", num(face(it[1])), " run through edge ",
-                                 num(tailVertex(it[0])), "-", num(tipVertex(it[0])),
-                                 " in the same direction (inconsistent orientation, or a duplicated face)"}),
-                            {face(it[0]), face(it[1])}, tailVertex(it[0]), tipVertex(it[0]));
-          twin_[it[0]] = it[1];
-          twin_[it[1]] = it[0];
-        }
-        ++nEdges_;
-        it = run;
-      }
+  const std::vector<Index> tip = checkFacesAndListTips();
+  std::vector<Index> bucketStart(std::size_t(nV) + 1, 0);
+  auto lo = [&](Index h) { return std::min(faceVertices_[h], tip[h]); };
+  auto hi = [&](Index h) { return std::max(faceVertices_[h], tip[h]); };
+  for (Index h = 0; h < nH; ++h) ++bucketStart[lo(h) + 1];
+  std::partial_sum(bucketStart.begin(), bucketStart.end(), bucketStart.begin());
+  std::vector<Index> bucket(nH);
+  {
+    std::vector<Index> fill(bucketStart.begin(), bucketStart.end() - 1);
+    for (Index h = 0; h < nH; ++h) bucket[fill[lo(h)]++] = h;
+  }
+  twin_.assign(nH, kNone);
+  nEdges_ = 0;
+  for (Index v = 0; v < nV; ++v) {
+    auto b = bucket.begin() + bucketStart[v], e = bucket.begin() + bucketStart[v + 1];
+    std::sort(b, e, [&](Index x, Index y) { return hi(x) != hi(y) ? hi(x) < hi(y) : x < y; });
+    for (auto it = b; it != e;) {
+      auto run = it;
+      while (run != e && hi(*run) == hi(*it)) ++run;
+      pairEdgeRun(v, hi(*it), &*it, run - it);
+      it = run;
     }
   }
 }

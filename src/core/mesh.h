@@ -134,7 +134,9 @@ public:
 
 private:
   void checkFacesAndPositions();
-  void pairHalfedges();  // every halfedge, with its twin or none
+  void pairHalfedges();                        // every halfedge, with its twin or none
+  std::vector<Index> checkFacesAndListTips();  // each halfedge's face, and its tip vertex
+  void pairEdgeRun(Index v, Index hi, const Index* run, std::ptrdiff_t count);  // the halfedges of edge v-hi
   void listCorners();
   void listCornersLike(
       const SurfaceMesh& like,

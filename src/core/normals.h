@@ -100,10 +100,7 @@ struct NormalsWorkspace {
   std::vector<Vec3> faceNormals;  //!< every face's unit normal (zero where degenerate), for the Gauss-curvature term
   //! Above this many bytes of normals a pass writes them past the caches (non-temporal stores, x86-64
   //! with AVX2): their lines are then not read first, nor do they evict the sums still to be read.
-  //! In-process A/B, streaming against not, 21 rounds: the five in one call (63-79 MB of normals)
-  //! 0.88-0.90x on the 1.3M-face icosphere and the 1M-face torus, one thread and two, and
-  //! 0.95-0.97x in runs where the machine was slower (its plain loop 9.5 ms, not 6.2); a single
-  //! scheme (13-16 MB) 1.02-1.03x, so not there.
+  //! Above 32 MB it pays; a single scheme's normals are below (docs/speed.md).
   std::size_t streamNormalsAbove = std::size_t(32) << 20;
 };
 //! The same pass into `out`, reusing `out`'s and the workspace's memory, on up to `threads` threads

@@ -244,60 +244,75 @@ constexpr double kDegenerateRatio2 = kDegenerateFaceRatio * kDegenerateFaceRatio
   return !(std::sqrt(area2) > kDegenerateFaceRatio * edges2);
 }
 
-// Scatters the corner terms of the faces of `share` into `sums`, in face order.
+// Vertex v's sums.
+template <unsigned Mask>
+[[gnu::always_inline]] inline double* sumsOf(double* sums, const CornerShare& share, Index v) {
+  return sums + std::size_t(kStride<Mask>) * share.slot(v);
+}
+
+// Area weighting face by face in four-double vectors, (x, y, z, 0), its fourth lane a bound of Σ A_f
+// (kLengthBound), the edges' squares out of line (faster than scalars with them inline: docs/speed.md).
+// `share` is a copy in registers: through a reference, every corner reloads it (the sums' stores
+// might change it).
 template <unsigned Mask, bool FourLanes>
-[[gnu::always_inline]] inline void scatterTrianglesIn(const SurfaceMesh& mesh, const CornerShare& given, double* sums,
-                                                      const Vec3* faceNormals) {
-  const CornerShare share =
-      given;  // a copy in registers: through the reference, every corner reloads it (the sums' stores might change it)
+[[gnu::always_inline]] inline void scatterBoundedArea(const SurfaceMesh& mesh, const CornerShare share, double* sums) {
+  const Index* fv = mesh.faceVertices().data();
+  const Vec3* P = mesh.positions().data();
+  for (Index f = share.fBegin; f < share.fEnd; ++f) {
+    const Index* v = fv + 3 * std::size_t(f);
+    if (!share.touches(v)) continue;
+    const Vec3 &a = P[v[0]], &b = P[v[1]], &c = P[v[2]];
+    const Quad qa = {a.x, a.y, a.z, 0.0}, qb = {b.x, b.y, b.z, 0.0}, qc = {c.x, c.y, c.z, 0.0};
+    const Quad ab = qb - qa, ac = qc - qa;
+    // ½ ab × ac as glm::cross computes it (so as triangleFaceTerms does), lane by lane: the same
+    // products and differences.
+    const Quad vectorArea =
+        0.5 * (__builtin_shufflevector(ab, ab, 1, 2, 0, 3) * __builtin_shufflevector(ac, ac, 2, 0, 1, 3) -
+               __builtin_shufflevector(ac, ac, 1, 2, 0, 3) * __builtin_shufflevector(ab, ab, 2, 0, 1, 3));
+    const Bits noSign = {INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX};
+    const Quad absArea = Quad(Bits(vectorArea) & noSign), absAb = Quad(Bits(ab) & noSign),
+               absAc = Quad(Bits(ac) & noSign);
+    const double bound = (absArea[0] + absArea[1]) + absArea[2];
+    const Quad extents = absAb > absAc ? absAb : absAc;
+    const double m = std::max({extents[0], extents[1], extents[2]});
+    bool degenerate = false;
+    if (!clearlyNotDegenerate(bound, m)) [[unlikely]]
+      degenerate = degenerateTriangle(a, b, c, Vec3(vectorArea[0], vectorArea[1], vectorArea[2]));
+    const Quad term = {vectorArea[0], vectorArea[1], vectorArea[2], bound};
+    FaceTerms terms;
+    terms.area = degenerate ? Quad{} : term;  // zeros added, as the blocks add them (a sum of −0 becomes +0)
+    for (int corner = 0; corner < 3; ++corner)
+      addCorner<Mask, FourLanes>(terms, corner, sumsOf<Mask>(sums, share, v[corner]));
+  }
+}
+
+// Face by face: the block's face code on lane 0 (kFaceByFace).
+template <unsigned Mask, bool FourLanes>
+[[gnu::always_inline]] inline void scatterFaceByFace(const SurfaceMesh& mesh, const CornerShare share, double* sums) {
+  TriangleBlock B{};
+  TermBlock T;
+  const Index* fv = mesh.faceVertices().data();
+  const Vec3* P = mesh.positions().data();
+  for (Index f = share.fBegin; f < share.fEnd; ++f) {
+    const Index* v = fv + 3 * std::size_t(f);
+    if (!share.touches(v)) continue;
+    loadTriangle(B, 0, P[v[0]], P[v[1]], P[v[2]]);
+    triangleFaceTerms<Mask>(B, T, 0);
+    FaceTerms terms;
+    faceTermsOf<Mask>(T, 0, terms);
+    for (int corner = 0; corner < 3; ++corner)
+      addCorner<Mask, FourLanes>(terms, corner, sumsOf<Mask>(sums, share, v[corner]));
+  }
+}
+
+// In blocks of kBlock faces: the face code across the block's lanes, then each face's corners added.
+template <unsigned Mask, bool FourLanes>
+[[gnu::always_inline]] inline void scatterBlocks(const SurfaceMesh& mesh, const CornerShare share, double* sums,
+                                                 const Vec3* faceNormals) {
   TriangleBlock B{};  // zeros: a last, partial first block computes its unused lanes on degenerate triangles
   TermBlock T;
   const Index* fv = mesh.faceVertices().data();
   const Vec3* P = mesh.positions().data();
-  auto at = [&](Index v) { return sums + std::size_t(kStride<Mask>) * share.slot(v); };
-  if constexpr (kLengthBound<Mask> && FourLanes) {
-    for (Index f = share.fBegin; f < share.fEnd; ++f) {
-      const Index* v = fv + 3 * std::size_t(f);
-      if (!share.touches(v)) continue;
-      const Vec3 &a = P[v[0]], &b = P[v[1]], &c = P[v[2]];
-      // Face by face in four-double vectors: (x, y, z, 0), the edges' squares out of line (faster than
-      // scalars with the squares inline: docs/speed.md).
-      const Quad qa = {a.x, a.y, a.z, 0.0}, qb = {b.x, b.y, b.z, 0.0}, qc = {c.x, c.y, c.z, 0.0};
-      const Quad ab = qb - qa, ac = qc - qa;
-      // ½ ab × ac as glm::cross computes it (so as triangleFaceTerms does), lane by lane: the same
-      // products and differences.
-      const Quad vectorArea =
-          0.5 * (__builtin_shufflevector(ab, ab, 1, 2, 0, 3) * __builtin_shufflevector(ac, ac, 2, 0, 1, 3) -
-                 __builtin_shufflevector(ac, ac, 1, 2, 0, 3) * __builtin_shufflevector(ab, ab, 2, 0, 1, 3));
-      const Bits noSign = {INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX};
-      const Quad absArea = Quad(Bits(vectorArea) & noSign), absAb = Quad(Bits(ab) & noSign),
-                 absAc = Quad(Bits(ac) & noSign);
-      const double bound = (absArea[0] + absArea[1]) + absArea[2];
-      const Quad extents = absAb > absAc ? absAb : absAc;
-      const double m = std::max({extents[0], extents[1], extents[2]});
-      bool degenerate = false;
-      if (!clearlyNotDegenerate(bound, m)) [[unlikely]]
-        degenerate = degenerateTriangle(a, b, c, Vec3(vectorArea[0], vectorArea[1], vectorArea[2]));
-      const Quad term = {vectorArea[0], vectorArea[1], vectorArea[2], bound};
-      FaceTerms terms;
-      terms.area = degenerate ? Quad{} : term;  // zeros added, as the blocks add them (a sum of −0 becomes +0)
-      for (int corner = 0; corner < 3; ++corner) addCorner<Mask, FourLanes>(terms, corner, at(v[corner]));
-    }
-    return;
-  }
-  if constexpr (kFaceByFace<Mask>) {
-    // Face by face: the block's face code on lane 0.
-    for (Index f = share.fBegin; f < share.fEnd; ++f) {
-      const Index* v = fv + 3 * std::size_t(f);
-      if (!share.touches(v)) continue;
-      loadTriangle(B, 0, P[v[0]], P[v[1]], P[v[2]]);
-      triangleFaceTerms<Mask>(B, T, 0);
-      FaceTerms terms;
-      faceTermsOf<Mask>(T, 0, terms);
-      for (int corner = 0; corner < 3; ++corner) addCorner<Mask, FourLanes>(terms, corner, at(v[corner]));
-    }
-    return;
-  }
   Index face[kBlock];
   for (Index f = share.fBegin; f < share.fEnd;) {
     int n = 0;
@@ -314,9 +329,20 @@ template <unsigned Mask, bool FourLanes>
       FaceTerms terms;
       faceTermsOf<Mask>(T, k, terms);
       for (int corner = 0; corner < 3; ++corner)
-        addCorner<Mask, FourLanes>(terms, corner, at(fv[3 * std::size_t(face[k]) + corner]));
+        addCorner<Mask, FourLanes>(terms, corner, sumsOf<Mask>(sums, share, fv[3 * std::size_t(face[k]) + corner]));
     }
   }
+}
+
+// Scatters the corner terms of the faces of `share` into `sums`, in face order.
+template <unsigned Mask, bool FourLanes>
+[[gnu::always_inline]] inline void scatterTrianglesIn(const SurfaceMesh& mesh, const CornerShare& share, double* sums,
+                                                      const Vec3* faceNormals) {
+  if constexpr (kLengthBound<Mask> && FourLanes) return scatterBoundedArea<Mask, FourLanes>(mesh, share, sums);
+  else if constexpr (kFaceByFace<Mask>)
+    return scatterFaceByFace<Mask, FourLanes>(mesh, share, sums);
+  else
+    return scatterBlocks<Mask, FourLanes>(mesh, share, sums, faceNormals);
 }
 
 // The same, with the code for four-double vectors or for two (`fourLanes`, fourLanesPay below; only
@@ -347,7 +373,7 @@ template <unsigned Mask>
 #if defined(__x86_64__) && !defined(__clang__)
 // Clears the sums t of four vertices (each vertex's `stride` doubles after the last's) for one scheme:
 // four vector stores, where std::fill_n over the four vertices' sums became `rep stos`, whose start
-// took 4-6% of the normalisation's samples (perf).
+// was slow (docs/speed.md, "Measured choices in the code").
 [[gnu::always_inline]] inline void clearFour(double* t, std::size_t stride) {
   const Quad zero = {};
   for (std::size_t i = 0; i < 4; ++i) std::memcpy(t + i * stride, &zero, sizeof zero);
@@ -494,7 +520,7 @@ namespace {
 #define NL_TARGET_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]
 // Whether the clone that runs has AVX2 or AVX-512, four-double vectors: normalising four vertices at
 // a time pays there, and area weighting alone face by face, not in the baseline's two-double
-// vectors (four vertices at a time 1.2-1.4x slower; area weighting face by face 1.4-1.7x slower).
+// vectors, where both are slower (docs/speed.md, "Measured choices in the code").
 bool fourLanesPay() { return __builtin_cpu_supports("avx2") && !twoLanesAsked(); }
 #else
 #define NL_TARGET_CLONES

@@ -78,113 +78,131 @@ void onThreads(unsigned count, const F& f) {
     if (e) std::rethrow_exception(e);
 }
 
-// The whole-mesh pass for the schemes in `mask`.
-void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threads, NormalsWorkspace& ws,
-                          std::array<VertexNormals, kSchemeCount>& out) {
-  const Index nV = mesh.nVertices();
-  // The other schemes' arrays are left as they are: clearing them would mean zeroing them on the
-  // next call that asks for them, which costs as much as a scheme.
-  for (std::size_t s = 0; s < kSchemeCount; ++s)
-    if (mask & bit(s)) out[s].normal.resize(nV), out[s].defined.resize(nV);
-  if (!mesh.isTriangleMesh()) return polygonNormalsInto(mesh, mask, ws, out);
+// How many threads the triangle pass takes of the `threads` asked for: below 32,768 faces per thread
+// starting one costs more than it saves.
+unsigned passThreads(const SurfaceMesh& mesh, unsigned threads) {
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
   threads = 1;  // a WASM build without pthreads has no second thread to start
 #elif defined(__EMSCRIPTEN_PTHREADS__)
   threads =
       std::min(threads, unsigned(NL_WASM_THREADS));  // the workers that start with the module (src/core/CMakeLists.txt)
 #endif
-  // Below ~32k faces per thread starting one costs more than it saves.
-  threads = std::clamp<unsigned>(std::min<unsigned>(threads, mesh.nFaces() / 32768), 1u, 64u);
-  // Every run of kOwnerRun vertices belongs to the thread whose share of the faces holds the run's
-  // first face; each thread adds, in face order, the corners of its own vertices only, over the faces
-  // from its vertices' first to their last (faces with corners of two threads' vertices are computed
-  // by both: few, where faces and vertices are numbered alike, as meshes are). So every vertex's sum
-  // is added in the order the per-vertex functions add it (the same bits on any number of threads),
-  // into one array. The Gauss-curvature term reads the normals of both faces at every edge: computed
-  // once here.
-  const Index nF = mesh.nFaces();
+  return std::clamp<unsigned>(std::min<unsigned>(threads, mesh.nFaces() / 32768), 1u, 64u);
+}
+
+// The workspace's per-vertex sums, `stride` doubles a vertex and a sink slot per thread, all zero and
+// starting on a cache line: a vertex's sums are 32-byte vectors, and where the array starts 16 bytes
+// past a line (as large allocations do), every other one would straddle two lines. All zero between
+// calls (normalizeSums clears what it reads, the sinks are cleared, growing adds zeros): no zeroing
+// pass unless a pass was cut short (an exception starting a thread).
+double* zeroedSums(NormalsWorkspace& ws, std::size_t stride, Index nV, unsigned threads) {
+  if (!ws.sumsZero) std::fill(ws.triangleSums.begin(), ws.triangleSums.end(), 0.0);
+  ws.sumsZero = false;
+  ws.triangleSums.resize(stride * (std::size_t(nV) + threads) + 7);
+  return ws.triangleSums.data() + (-(reinterpret_cast<std::uintptr_t>(ws.triangleSums.data()) / sizeof(double)) & 7);
+}
+
+// The faces each thread looks at, as found by each part of the vertices: [part p · threads + thread u].
+using Windows = std::vector<std::pair<Index, Index>>;
+
+// Thread t's part of what comes before the sums: its share of the faces' unit normals (for the
+// Gauss-curvature term, which reads both faces' at every edge), and, where the owners are not known
+// for this mesh, the owner of each run of vertices in its share of the runs and the faces each owner
+// looks at for them.
+void prepareShare(const SurfaceMesh& mesh, unsigned t, unsigned threads, bool faceNormals, bool ownersKnown,
+                  NormalsWorkspace& ws, Windows& window) {
+  const Index nV = mesh.nVertices(), nF = mesh.nFaces();
+  if (faceNormals)
+    for (Index f = shareStart(nF, t, threads); f < shareStart(nF, t + 1, threads); ++f) {
+      const Index* v = mesh.faceVertices().data() + 3 * std::size_t(f);
+      ws.faceNormals[f] = triangleFrame(mesh.position(v[0]), mesh.position(v[1]), mesh.position(v[2])).normal;
+    }
+  if (ownersKnown) return;
+  const Index runs = (nV + kOwnerRun - 1) / kOwnerRun;
+  for (Index r = shareStart(runs, t, threads); r < shareStart(runs, t + 1, threads); ++r) {
+    // The run's first and last face (corners are listed in face order; a triangle's are 3f, 3f+1, 3f+2).
+    Index first = nF, last = 0;
+    for (Index v = r * kOwnerRun; v < std::min(nV, (r + 1) * kOwnerRun); ++v)
+      if (mesh.cornersBegin(v) != mesh.cornersEnd(v))
+        first = std::min(first, *mesh.cornersBegin(v) / 3), last = std::max(last, mesh.cornersEnd(v)[-1] / 3);
+    const unsigned u = first < nF ? shareOf(nF, first, threads) : 0;  // a run of isolated vertices: thread 0
+    ws.owner[r] = std::uint8_t(u);
+    auto& [b, e] = window[std::size_t(t) * threads + u];
+    if (first < nF) b = std::min(b, first), e = std::max(e, last + 1);
+  }
+}
+
+// Thread t's vertices, as runs; and within its window, the runs of kBlock faces it looks at, those
+// holding a corner of its vertices (on a torus the first thread's window is every face). Runs where
+// every corner is its own are added as one thread adds them, asking no owner: most faces.
+void listSpans(const SurfaceMesh& mesh, unsigned t, unsigned threads, const Windows& window, NormalsWorkspace& ws) {
+  const Index nV = mesh.nVertices(), nF = mesh.nFaces(), runs = (nV + kOwnerRun - 1) / kOwnerRun;
+  for (Index r = 0; r < runs; ++r)
+    if (ws.owner[r] == t) {
+      const Index b = r * kOwnerRun, e = std::min(nV, b + kOwnerRun);
+      auto& spans = ws.vertexSpans[t];
+      if (!spans.empty() && spans.back().second == b) spans.back().second = e;
+      else
+        spans.push_back({b, e});
+    }
+  Index b = nF, e = 0;
+  for (unsigned p = 0; p < threads; ++p)
+    b = std::min(b, window[std::size_t(p) * threads + t].first),
+    e = std::max(e, window[std::size_t(p) * threads + t].second);
+  const CornerShare share{0, 0, ws.owner.data(), std::uint8_t(t), 0};
+  auto& spans = ws.faceSpans[t];
+  for (Index f = b; f < e; f += kBlock) {
+    const Index end = std::min(e, f + kBlock);
+    bool any = false, all = true;
+    for (Index g = f; g < end; ++g) {
+      const Index* v = mesh.faceVertices().data() + 3 * std::size_t(g);
+      any = any || share.touches(v), all = all && share.mine(v[0]) && share.mine(v[1]) && share.mine(v[2]);
+    }
+    if (!any) continue;
+    if (!spans.empty() && spans.back().last == f && spans.back().allMine == all) spans.back().last = end;
+    else
+      spans.push_back({f, end, all});
+  }
+}
+
+// Who owns which vertices depends on the connectivity alone: found once per mesh and thread count.
+void findOwners(const SurfaceMesh& mesh, unsigned threads, bool faceNormals, NormalsWorkspace& ws) {
+  const Index runs = (mesh.nVertices() + kOwnerRun - 1) / kOwnerRun;
+  ws.ownersOf = 0, ws.owner.resize(runs);
+  Windows window(std::size_t(threads) * threads, {mesh.nFaces(), 0});
+  onThreads(threads, [&](unsigned t) { prepareShare(mesh, t, threads, faceNormals, false, ws, window); });
+  ws.faceSpans.assign(threads, {}), ws.vertexSpans.assign(threads, {});
+  onThreads(threads, [&](unsigned t) { listSpans(mesh, t, threads, window, ws); });
+  ws.ownersOf = mesh.connectivityId(), ws.ownersThreads = threads;
+}
+
+// The whole-mesh pass for the schemes in `mask`. Every run of kOwnerRun vertices belongs to the
+// thread whose share of the faces holds the run's first face; each thread adds, in face order, the
+// corners of its own vertices only, over the faces from its vertices' first to their last (faces with
+// corners of two threads' vertices are computed by both: few, where faces and vertices are numbered
+// alike, as meshes are), then normalises its vertices (only it adds to their sums, so it need not
+// wait for the others). So every vertex's sum is added in the order the per-vertex functions add it:
+// the same bits on any number of threads, into one array.
+void normalsOfSchemesInto(const SurfaceMesh& mesh, unsigned mask, unsigned threads, NormalsWorkspace& ws,
+                          std::array<VertexNormals, kSchemeCount>& out) {
+  const Index nV = mesh.nVertices(), nF = mesh.nFaces();
+  // The other schemes' arrays are left as they are: clearing them would mean zeroing them on the
+  // next call that asks for them, which costs as much as a scheme.
+  for (std::size_t s = 0; s < kSchemeCount; ++s)
+    if (mask & bit(s)) out[s].normal.resize(nV), out[s].defined.resize(nV);
+  if (!mesh.isTriangleMesh()) return polygonNormalsInto(mesh, mask, ws, out);
+  threads = passThreads(mesh, threads);
   const bool faceNormals = dispatched(mask) & bit(5);
   if (faceNormals) ws.faceNormals.resize(nF);
   const std::size_t stride = std::size_t(strideOf(mask));
-  // All zero between calls (normalizeSums clears what it reads, the sinks are cleared below, growing
-  // adds zeros), whatever the stride: no zeroing pass here unless a pass was cut short (an exception
-  // starting a thread).
-  if (!ws.sumsZero) std::fill(ws.triangleSums.begin(), ws.triangleSums.end(), 0.0);
-  ws.sumsZero = false;
-  ws.triangleSums.resize(stride * (std::size_t(nV) + threads) + 7);  // and a sink slot per thread, and room to align
-  // On a cache line: a vertex's sums are 32-byte vectors, and where the array starts 16 bytes past a
-  // line (as large allocations do), every other one would straddle two lines.
-  double* const sums =
-      ws.triangleSums.data() + (-(reinterpret_cast<std::uintptr_t>(ws.triangleSums.data()) / sizeof(double)) & 7);
+  double* const sums = zeroedSums(ws, stride, nV, threads);
   ws.threads = threads;
-  // Who owns which vertices depends on the connectivity alone: found once per mesh and thread count
-  // (1.4-2 ms a call on a million faces, 14-19% of equally weighted on two threads).
-  const Index runs = (nV + kOwnerRun - 1) / kOwnerRun;
   const bool ownersKnown = threads == 1 || (ws.ownersOf == mesh.connectivityId() && ws.ownersThreads == threads);
-  // The faces each thread looks at, as found by each part of the vertices: [part p][thread u].
-  std::vector<std::pair<Index, Index>> window;
-  if (!ownersKnown) ws.ownersOf = 0, ws.owner.resize(runs), window.assign(std::size_t(threads) * threads, {nF, 0});
-  auto prepare = [&](unsigned t) {
-    if (faceNormals)
-      for (Index f = shareStart(nF, t, threads); f < shareStart(nF, t + 1, threads);
-           ++f) {  // inline: through faceFrame's call, the six took 1.08x
-        const Index* v = mesh.faceVertices().data() + 3 * std::size_t(f);
-        ws.faceNormals[f] = triangleFrame(mesh.position(v[0]), mesh.position(v[1]), mesh.position(v[2])).normal;
-      }
-    if (ownersKnown) return;
-    for (Index r = shareStart(runs, t, threads); r < shareStart(runs, t + 1, threads); ++r) {
-      Index first = nF, last = 0;  // the run's first and last face (corners are listed in face order; a triangle's
-                                   // corners are 3f, 3f+1, 3f+2)
-      for (Index v = r * kOwnerRun; v < std::min(nV, (r + 1) * kOwnerRun); ++v)
-        if (mesh.cornersBegin(v) != mesh.cornersEnd(v))
-          first = std::min(first, *mesh.cornersBegin(v) / 3), last = std::max(last, mesh.cornersEnd(v)[-1] / 3);
-      const unsigned u =
-          first < nF ? shareOf(nF, first, threads) : 0;  // a run of isolated vertices: thread 0, no faces
-      ws.owner[r] = std::uint8_t(u);
-      auto& [b, e] = window[std::size_t(t) * threads + u];
-      if (first < nF) b = std::min(b, first), e = std::max(e, last + 1);
-    }
-  };
-  if (faceNormals || !ownersKnown) onThreads(threads, prepare);
-  if (!ownersKnown) {
-    // Each thread's vertices, as runs; and within its window, the runs of kBlock faces it looks at,
-    // those holding a corner of its vertices (on a torus the first thread's window is every face).
-    ws.faceSpans.assign(threads, {}), ws.vertexSpans.assign(threads, {});
-    onThreads(threads, [&](unsigned t) {
-      for (Index r = 0; r < runs; ++r)
-        if (ws.owner[r] == t) {
-          const Index b = r * kOwnerRun, e = std::min(nV, b + kOwnerRun);
-          auto& spans = ws.vertexSpans[t];
-          if (!spans.empty() && spans.back().second == b) spans.back().second = e;
-          else
-            spans.push_back({b, e});
-        }
-      Index b = nF, e = 0;
-      for (unsigned p = 0; p < threads; ++p)
-        b = std::min(b, window[std::size_t(p) * threads + t].first),
-        e = std::max(e, window[std::size_t(p) * threads + t].second);
-      // Runs where every corner is the thread's own are added as one thread adds them, asking no
-      // owner: most faces (on the 1M-face torus 99% of those each thread looks at, on the 1.3M-face
-      // icosphere 90-93%). In-process A/B, two threads: singles 0.89-0.95x, the five 0.95-0.99x.
-      const CornerShare share{0, 0, ws.owner.data(), std::uint8_t(t), 0};
-      auto& spans = ws.faceSpans[t];
-      for (Index f = b; f < e; f += kBlock) {
-        const Index end = std::min(e, f + kBlock);
-        bool any = false, all = true;
-        for (Index g = f; g < end; ++g) {
-          const Index* v = mesh.faceVertices().data() + 3 * std::size_t(g);
-          any = any || share.touches(v), all = all && share.mine(v[0]) && share.mine(v[1]) && share.mine(v[2]);
-        }
-        if (!any) continue;
-        if (!spans.empty() && spans.back().last == f && spans.back().allMine == all) spans.back().last = end;
-        else
-          spans.push_back({f, end, all});
-      }
-    });
-    ws.ownersOf = mesh.connectivityId(), ws.ownersThreads = threads;
+  if (!ownersKnown) findOwners(mesh, threads, faceNormals, ws);
+  else if (faceNormals) {
+    Windows none;
+    onThreads(threads, [&](unsigned t) { prepareShare(mesh, t, threads, true, true, ws, none); });
   }
-  // Each thread adds its vertices' corners, then normalises its vertices: only it adds to their sums,
-  // so it need not wait for the others in between.
   const NormalsView view(out, 0);
   static const bool fourLanes = fourLanesPay();
   const Vec3* faceUnitNormals = faceNormals ? ws.faceNormals.data() : nullptr;

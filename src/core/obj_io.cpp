@@ -218,28 +218,24 @@ std::string directoryOf(const std::string& path) {
   return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
 }
 
-SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::string* directory,
-                  ObjReadReport* report) {
-  if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xEF\xBB\xBF", 3) == 0)
-    bytes.remove_prefix(3);  // UTF-8 byte order mark
-  LineIndex index = indexLines(bytes, name);
-
+// The material libraries named, which are not read: said, with whether the file is there.
+void reportMaterialLibraries(const LineIndex& index, const std::string& name, const std::string* directory,
+                             ObjReadReport& report) {
   for (const auto& [line, library] : index.materialLibraries) {
-    if (!report) break;
     if (!directory)
-      report->warnings.push_back(name + ":" + std::to_string(line) + ": material library '" + library +
-                                 "' is not loaded (materials are not used)");
+      report.warnings.push_back(name + ":" + std::to_string(line) + ": material library '" + library +
+                                "' is not loaded (materials are not used)");
     else if (!std::ifstream(*directory + library))
-      report->warnings.push_back(name + ":" + std::to_string(line) + ": material library '" + library +
-                                 "' not found (materials are not used)");
+      report.warnings.push_back(name + ":" + std::to_string(line) + ": material library '" + library +
+                                "' not found (materials are not used)");
   }
+}
 
-  // Nothing to parse further (ten million vertices and no face end here, before a second copy).
-  if (index.faceLine.empty()) throw InputError(name, 0, "the mesh has no faces");
-
-  // tinyobjloader's streaming interface: it hands over each face's indices as it reads them, with no
-  // per-face containers of its own (its LoadObj builds them and copies them into shapes: 70% of the
-  // read).
+// The faces of the index's face text, read by tinyobjloader's streaming interface: it hands over each
+// face's indices as it reads them, with no per-face containers of its own (its LoadObj builds them and
+// copies them into shapes: most of the read). It reads from a stream: a view over the face text, a
+// megabyte of whole lines at a time, for the browser's optimised code (indexSomeLines).
+PolygonSoup readFaces(const LineIndex& index, const std::string& name) {
   PolygonSoup soup;
   soup.faceVertices.reserve(index.corners), soup.faceStart.reserve(index.faceLine.size() + 1);
   tinyobj::callback_t callback;
@@ -249,8 +245,6 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
       faces.faceVertices.push_back(Index(corners[k].vertex_index - 1));  // absolute, checked above
     faces.faceStart.push_back(Index(faces.faceVertices.size()));
   };
-  // tinyobjloader reads from a stream; a view over the face text avoids one more copy. It is given
-  // the text a megabyte of whole lines at a time, for the browser's optimised code (indexSomeLines).
   struct ViewBuffer : std::streambuf {
     ViewBuffer(std::string_view s) {
       char* p = const_cast<char*>(s.data());
@@ -264,15 +258,60 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
     ViewBuffer buffer(faces.substr(pos, end - pos));
     std::istream in(&buffer);
     std::string warn, err;
-    // No material reader: materials play no part in normals, and their lines were reported above.
+    // No material reader: materials play no part in normals, and their lines were reported.
     if (!tinyobj::LoadObjWithCallback(in, callback, &soup, nullptr, &warn, &err))
       throw InputError(name, 0, err.empty() ? std::string("cannot parse the file") : err.substr(0, err.find('\n')));
     pos = end;
   }
-
   if (soup.nFaces() != index.faceLine.size())
     throw InputError(
         name, 0, "read " + std::to_string(soup.nFaces()) + " faces, expected " + std::to_string(index.faceLine.size()));
+  return soup;
+}
+
+// A mesh error said in the file's terms: at its line, with OBJ (1-based) vertex indices, and faces by
+// their lines.
+InputError locatedError(const MeshError& e, const LineIndex& index, const std::string& name) {
+  std::size_t line = 0;
+  if (e.face >= 0 && std::size_t(e.face) < index.faceLine.size()) line = index.faceLine[e.face];
+  else if (e.vertex >= 0 && std::size_t(e.vertex) < index.vertexLine.size())
+    line = index.vertexLine[e.vertex];
+  auto lineOf = [&](std::int64_t f) { return std::to_string(index.faceLine[std::size_t(f)]); };
+  auto edge = [&] { return std::to_string(e.edgeFrom + 1) + "-" + std::to_string(e.edgeTo + 1); };
+  std::string message = e.what();
+  switch (e.kind) {
+    case MeshError::Kind::IndexOutOfRange:
+      message = "face uses vertex " + std::to_string(e.vertex + 1) + ", but there are only " +
+                std::to_string(index.vertexLine.size()) + " vertices";
+      break;
+    case MeshError::Kind::RepeatedVertex:
+      message = "the face repeats vertex " + std::to_string(e.vertex + 1);
+      break;
+    case MeshError::Kind::InconsistentOrientation:
+      message = "this face and the face on line " + lineOf(e.faces[0]) + " run through edge " + edge() +
+                " in the same direction (inconsistent orientation, or a duplicated face)";
+      break;
+    case MeshError::Kind::NonManifoldEdge: {
+      message = "edge " + edge() + " is shared by " + std::to_string(e.facesOnEdge) + " faces (lines ";
+      for (std::size_t k = 0; k < e.faces.size() && k < 4; ++k) message += (k ? ", " : "") + lineOf(e.faces[k]);
+      message += e.faces.size() > 4 ? ", ...)" : ")";
+      break;
+    }
+    default:
+      break;
+  }
+  return InputError(name, line, message);
+}
+
+SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::string* directory,
+                  ObjReadReport* report) {
+  if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xEF\xBB\xBF", 3) == 0)
+    bytes.remove_prefix(3);  // UTF-8 byte order mark
+  LineIndex index = indexLines(bytes, name);
+  if (report) reportMaterialLibraries(index, name, directory, *report);
+  // Nothing to parse further (ten million vertices and no face end here, before a second copy).
+  if (index.faceLine.empty()) throw InputError(name, 0, "the mesh has no faces");
+  PolygonSoup soup = readFaces(index, name);
   soup.positions = std::move(index.positions);
   std::string().swap(index.faceText);  // read: its memory can hold the connectivity next
   try {
@@ -280,37 +319,7 @@ SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::st
     if (report) reportDegenerateFaces(mesh, index, name, *report);
     return mesh;
   } catch (const MeshError& e) {
-    std::size_t line = 0;
-    if (e.face >= 0 && std::size_t(e.face) < index.faceLine.size()) line = index.faceLine[e.face];
-    else if (e.vertex >= 0 && std::size_t(e.vertex) < index.vertexLine.size())
-      line = index.vertexLine[e.vertex];
-    // Say it in the file's terms: OBJ (1-based) vertex indices, and faces by their lines.
-    auto lineOf = [&](std::int64_t f) { return std::to_string(index.faceLine[std::size_t(f)]); };
-    std::string message = e.what();
-    switch (e.kind) {
-      case MeshError::Kind::IndexOutOfRange:
-        message = "face uses vertex " + std::to_string(e.vertex + 1) + ", but there are only " +
-                  std::to_string(index.vertexLine.size()) + " vertices";
-        break;
-      case MeshError::Kind::RepeatedVertex:
-        message = "the face repeats vertex " + std::to_string(e.vertex + 1);
-        break;
-      case MeshError::Kind::InconsistentOrientation:
-        message = "this face and the face on line " + lineOf(e.faces[0]) + " run through edge " +
-                  std::to_string(e.edgeFrom + 1) + "-" + std::to_string(e.edgeTo + 1) +
-                  " in the same direction (inconsistent orientation, or a duplicated face)";
-        break;
-      case MeshError::Kind::NonManifoldEdge: {
-        message = "edge " + std::to_string(e.edgeFrom + 1) + "-" + std::to_string(e.edgeTo + 1) + " is shared by " +
-                  std::to_string(e.facesOnEdge) + " faces (lines ";
-        for (std::size_t k = 0; k < e.faces.size() && k < 4; ++k) message += (k ? ", " : "") + lineOf(e.faces[k]);
-        message += e.faces.size() > 4 ? ", ...)" : ")";
-        break;
-      }
-      default:
-        break;
-    }
-    throw InputError(name, line, message);
+    throw locatedError(e, index, name);
   }
 }
 
@@ -323,9 +332,8 @@ SurfaceMesh readObj(const std::string& path, ObjReadReport* report) {
   // size, it was "not enough memory".
   std::error_code unknown;  // where the type cannot be told, the read below says what is wrong
   if (std::filesystem::is_directory(path, unknown)) throw InputError(path, 0, "is a directory, not an OBJ file");
-  // A file of known size in one read into memory not written first; a pipe, which has no size, as a
-  // stream into a growing string (its copies were 14% of the samples of a read of the 1M-face torus in
-  // perf; read in one piece, 1057-1150 ms against 1103-1320).
+  // A file of known size in one read into memory not written first (docs/obj.md); a pipe, which has
+  // no size, as a stream into a growing string.
   std::unique_ptr<char[]> block;
   std::string streamed;
   std::string_view bytes;

@@ -68,6 +68,40 @@ RayHit castRayBruteForce(const SurfaceMesh& mesh, const Vec3& origin, const Vec3
   return hit;
 }
 
+namespace {
+using Keyed = std::vector<std::pair<std::uint32_t, std::uint32_t>>;  // (Morton code, triangle)
+
+// The triangles (three corners each) keyed by the Morton code of their centroids in the vertices'
+// box (which holds the centroids), 10 bits an axis: enough to order picking's boxes.
+Keyed mortonKeys(const SurfaceMesh& mesh, const std::vector<Index>& corners) {
+  Keyed keyed(corners.size() / 3);
+  Vec3 lo(INFINITY), hi(-INFINITY);
+  for (const Vec3& p : mesh.positions()) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const Vec3 scale = 1023.0 / glm::max(hi - lo, Vec3(1e-300));
+  for (std::uint32_t i = 0; i < std::uint32_t(keyed.size()); ++i) {
+    const Vec3 centroid =
+        (mesh.position(corners[3 * i]) + mesh.position(corners[3 * i + 1]) + mesh.position(corners[3 * i + 2])) / 3.0;
+    const Vec3 q = glm::clamp((centroid - lo) * scale, Vec3(0.0), Vec3(1023.0));
+    keyed[i] = {mortonCode(std::uint32_t(q.x), std::uint32_t(q.y), std::uint32_t(q.z)), i};
+  }
+  return keyed;
+}
+
+// Where a run of sorted codes splits: where they first differ in their highest differing bit (a cut
+// through space), or in half where they are all equal.
+std::uint32_t splitOf(const Keyed& keyed, std::uint32_t first, std::uint32_t count) {
+  const std::uint32_t a = keyed[first].first, b = keyed[first + count - 1].first;
+  if (a == b) return count / 2;
+  const std::uint32_t bit = 1u << (31 - std::countl_zero(a ^ b));
+  const auto* begin = keyed.data() + first;
+  return std::uint32_t(std::partition_point(begin, begin + count, [&](const auto& k) { return (k.first & bit) == 0; }) -
+                       begin);
+}
+}  // namespace
+
+// The triangles in the order of their centroids along a Morton (Z-order) curve: a node is a run of
+// that order, and cutting the run where its codes' highest differing bit changes cuts it in space,
+// with no per-node partitioning (docs/architecture.md).
 TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
   const std::size_t triangles = mesh.nHalfedges() - 2 * std::size_t(mesh.nFaces());  // a face of degree d has d − 2
   corners_.reserve(3 * triangles), face_.reserve(triangles);
@@ -76,23 +110,7 @@ TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
     face_.push_back(face);
   });
   const std::uint32_t n = std::uint32_t(face_.size());
-  // The triangles in the order of their centroids along a Morton (Z-order) curve: a node is a run of
-  // that order, and cutting the run where its codes' highest differing bit changes cuts it in space,
-  // with no per-node partitioning (median splits took 0.5–0.8 s on a million triangles natively,
-  // more in the browser).
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> keyed(n);
-  {
-    Vec3 lo(INFINITY), hi(-INFINITY);  // the vertices' box holds the centroids
-    for (const Vec3& p : mesh.positions()) lo = glm::min(lo, p), hi = glm::max(hi, p);
-    const Vec3 scale = 1023.0 / glm::max(hi - lo, Vec3(1e-300));  // 10 bits an axis: enough to order picking's boxes
-    for (std::uint32_t i = 0; i < n; ++i) {
-      const Vec3 centroid =
-          (mesh.position(corners_[3 * i]) + mesh.position(corners_[3 * i + 1]) + mesh.position(corners_[3 * i + 2])) /
-          3.0;
-      const Vec3 q = glm::clamp((centroid - lo) * scale, Vec3(0.0), Vec3(1023.0));
-      keyed[i] = {mortonCode(std::uint32_t(q.x), std::uint32_t(q.y), std::uint32_t(q.z)), i};
-    }
-  }
+  Keyed keyed = mortonKeys(mesh, corners_);
   radixSort(keyed);
   order_.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) order_[i] = keyed[i].second;
@@ -110,16 +128,7 @@ TriangleBvh::TriangleBvh(const SurfaceMesh& mesh) {
       for (std::uint32_t k = node.first; k < node.first + node.count; ++k) leafOf_[order_[k]] = i;
       continue;
     }
-    // Split where the run's codes first differ in their highest differing bit (a cut through space),
-    // or in half where they are all equal.
-    std::uint32_t half = node.count / 2;
-    const std::uint32_t a = keyed[node.first].first, b = keyed[node.first + node.count - 1].first;
-    if (a != b) {
-      const std::uint32_t bit = 1u << (31 - std::countl_zero(a ^ b));
-      const auto* begin = keyed.data() + node.first;
-      half = std::uint32_t(
-          std::partition_point(begin, begin + node.count, [&](const auto& k) { return (k.first & bit) == 0; }) - begin);
-    }
+    const std::uint32_t half = splitOf(keyed, node.first, node.count);
     const std::uint32_t left = std::uint32_t(nodes_.size());
     nodes_.push_back(Node{Vec3(0.0), Vec3(0.0), node.first, half, 0, i});
     nodes_.push_back(Node{Vec3(0.0), Vec3(0.0), node.first + half, node.count - half, 0, i});

@@ -247,7 +247,80 @@ int defaultResolution(std::string_view shape) {
   return 8;
 }
 
-ShapeMesh makeShape(std::string_view shape, const ShapeOptions& options) {
+namespace {
+
+// The shapes of a parametrised surface: the sphere, the ellipsoid, the torus, the cylinder.
+ShapeMesh parametricShape(std::string_view shape, int n, Tessellation t, bool quads, std::uint64_t seed) {
+  if (shape == "uv-sphere")
+    return meshSurface([](double u, double v) { return spherePoint(u, v, Vec3(1.0)); }, 2 * n, n, true, false, true, t,
+                       quads, seed);
+  if (shape == "ellipsoid")
+    return meshSurface([](double u, double v) { return spherePoint(u, v, Vec3(1.5, 1.0, 0.75)); }, 2 * n, n, true,
+                       false, true, t, quads, seed);
+  if (shape == "torus") {
+    const double R = 1.0, r = 0.4;
+    return meshSurface(
+        [=](double u, double v) {
+          const double a = 2 * kPi * u, b = 2 * kPi * v, ring = R + r * std::cos(b);
+          return SurfacePoint{Vec3(ring * std::cos(a), ring * std::sin(a), r * std::sin(b)),
+                              Vec3(std::cos(b) * std::cos(a), std::cos(b) * std::sin(a), std::sin(b)),
+                              (R + 2 * r * std::cos(b)) / (2 * r * ring), std::cos(b) / (r * ring)};
+        },
+        2 * n, n, true, true, false, t, quads, seed);
+  }
+  const double r = 0.5;  // the cylinder
+  return meshSurface(
+      [=](double u, double v) {
+        const double a = 2 * kPi * u;
+        return SurfacePoint{Vec3(r * std::cos(a), r * std::sin(a), 2 * v - 1), Vec3(std::cos(a), std::sin(a), 0),
+                            0.5 / r, 0.0};
+      },
+      2 * n, n, true, false, false, t, quads, seed);
+}
+
+// The height fields z = f(x, y), with f's first and second derivatives: the saddle, the monkey
+// saddle, the bump, the plane.
+ShapeMesh heightFieldShape(std::string_view shape, int n, Tessellation t, bool quads, std::uint64_t seed) {
+  using Jet = std::array<double, 6>;  // f, f_x, f_y, f_xx, f_xy, f_yy
+  if (shape == "saddle") {
+    const double a = 0.5;
+    return heightField(
+        [=](double x, double y) { return Jet{a * (x * x - y * y), 2 * a * x, -2 * a * y, 2 * a, 0.0, -2 * a}; }, n, t,
+        quads, seed);
+  }
+  if (shape == "monkey-saddle") {
+    const double a = 0.3;
+    return heightField(
+        [=](double x, double y) {
+          return Jet{a * (x * x * x - 3 * x * y * y),
+                     3 * a * (x * x - y * y),
+                     -6 * a * x * y,
+                     6 * a * x,
+                     -6 * a * y,
+                     -6 * a * x};
+        },
+        n, t, quads, seed);
+  }
+  if (shape == "bump") {
+    const double h = 0.5, s = 0.25;
+    return heightField(
+        [=](double x, double y) {
+          const double f = h * std::exp(-(x * x + y * y) / s);
+          return Jet{f,
+                     -2 * x / s * f,
+                     -2 * y / s * f,
+                     (4 * x * x / (s * s) - 2 / s) * f,
+                     4 * x * y / (s * s) * f,
+                     (4 * y * y / (s * s) - 2 / s) * f};
+        },
+        n, t, quads, seed);
+  }
+  return heightField([](double, double) { return Jet{}; }, n, t, quads, seed);  // the plane
+}
+
+// The options as `shape` takes them: its tessellation, and its resolution; throws where it has no
+// such tessellation, the resolution is too large, or quads do not go with them.
+std::pair<Tessellation, int> checkedOptions(std::string_view shape, const ShapeOptions& options) {
   const auto supported = tessellationsOf(shape);
   if (supported.empty()) throw std::invalid_argument("unknown shape '" + std::string(shape) + "'");
   const Tessellation t = options.tessellation.value_or(supported.front());
@@ -257,79 +330,30 @@ ShapeMesh makeShape(std::string_view shape, const ShapeOptions& options) {
   const int n = options.resolution > 0 ? options.resolution : defaultResolution(shape);
   if (n > (shape == "icosphere" ? 9 : 4096))
     throw std::invalid_argument("resolution " + std::to_string(n) + " is too large for " + std::string(shape));
-  const std::uint64_t seed = options.seed;
-  const bool quads = options.quads;
-  if (quads &&
+  if (options.quads &&
       ((t != Tessellation::Regular && t != Tessellation::Jitter) || shape == "icosphere" || shape == "schwarz-lantern"))
     throw std::invalid_argument("quads go with the regular and jitter tessellations of grid shapes, not " +
                                 std::string(shape) + " " + std::string(tessellationId(t)));
+  return {t, n};
+}
+
+}  // namespace
+
+ShapeMesh makeShape(std::string_view shape, const ShapeOptions& options) {
+  const auto [t, n] = checkedOptions(shape, options);
+  const std::uint64_t seed = options.seed;
+  const bool quads = options.quads;
   ShapeMesh m;
-  if (shape == "uv-sphere")
-    m = meshSurface([](double u, double v) { return spherePoint(u, v, Vec3(1.0)); }, 2 * n, n, true, false, true, t,
-                    quads, seed);
-  else if (shape == "ellipsoid")
-    m = meshSurface([](double u, double v) { return spherePoint(u, v, Vec3(1.5, 1.0, 0.75)); }, 2 * n, n, true, false,
-                    true, t, quads, seed);
+  if (shape == "uv-sphere" || shape == "ellipsoid" || shape == "torus" || shape == "cylinder")
+    m = parametricShape(shape, n, t, quads, seed);
+  else if (shape == "saddle" || shape == "monkey-saddle" || shape == "bump" || shape == "plane")
+    m = heightFieldShape(shape, n, t, quads, seed);
   else if (shape == "icosphere")
     m = icosphereMesh(n, t, seed);
-  else if (shape == "torus") {
-    const double R = 1.0, r = 0.4;
-    m = meshSurface(
-        [=](double u, double v) {
-          const double a = 2 * kPi * u, b = 2 * kPi * v, ring = R + r * std::cos(b);
-          return SurfacePoint{Vec3(ring * std::cos(a), ring * std::sin(a), r * std::sin(b)),
-                              Vec3(std::cos(b) * std::cos(a), std::cos(b) * std::sin(a), std::sin(b)),
-                              (R + 2 * r * std::cos(b)) / (2 * r * ring), std::cos(b) / (r * ring)};
-        },
-        2 * n, n, true, true, false, t, quads, seed);
-  } else if (shape == "cylinder") {
-    const double r = 0.5;
-    m = meshSurface(
-        [=](double u, double v) {
-          const double a = 2 * kPi * u;
-          return SurfacePoint{Vec3(r * std::cos(a), r * std::sin(a), 2 * v - 1), Vec3(std::cos(a), std::sin(a), 0),
-                              0.5 / r, 0.0};
-        },
-        2 * n, n, true, false, false, t, quads, seed);
-  } else if (shape == "saddle") {
-    const double a = 0.5;
-    m = heightField(
-        [=](double x, double y) {
-          return std::array<double, 6>{a * (x * x - y * y), 2 * a * x, -2 * a * y, 2 * a, 0.0, -2 * a};
-        },
-        n, t, quads, seed);
-  } else if (shape == "monkey-saddle") {
-    const double a = 0.3;
-    m = heightField(
-        [=](double x, double y) {
-          return std::array<double, 6>{a * (x * x * x - 3 * x * y * y),
-                                       3 * a * (x * x - y * y),
-                                       -6 * a * x * y,
-                                       6 * a * x,
-                                       -6 * a * y,
-                                       -6 * a * x};
-        },
-        n, t, quads, seed);
-  } else if (shape == "bump") {
-    const double h = 0.5, s = 0.25;
-    m = heightField(
-        [=](double x, double y) {
-          const double f = h * std::exp(-(x * x + y * y) / s);
-          return std::array<double, 6>{f,
-                                       -2 * x / s * f,
-                                       -2 * y / s * f,
-                                       (4 * x * x / (s * s) - 2 / s) * f,
-                                       4 * x * y / (s * s) * f,
-                                       (4 * y * y / (s * s) - 2 / s) * f};
-        },
-        n, t, quads, seed);
-  } else if (shape == "plane") {
-    m = heightField([](double, double) { return std::array<double, 6>{}; }, n, t, quads, seed);
-  } else if (shape == "cube") {
+  else if (shape == "cube")
     m = cubeMesh(n, t, quads, seed);
-  } else {
+  else
     m = schwarzLantern(n);
-  }
   checkOrientation(m, shape);
   return m;
 }

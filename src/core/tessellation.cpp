@@ -63,8 +63,8 @@ std::size_t flipInRounds(PolygonSoup& soup, std::size_t maxFlips, int maxRounds,
   for (int round = 0; round < maxRounds && flipped < maxFlips; ++round) {
     std::optional<SurfaceMesh> built;
     const SurfaceMesh& mesh = round == 0 && first ? *first : built.emplace(soup);
-    // The edges this round's flips made and unmade; the mesh has the others. (A set of every edge
-    // raised the peak memory of ten flips on a million faces from 321 to 392 MB.)
+    // The edges this round's flips made and unmade; the mesh has the others (a set of every edge
+    // costs much more memory on large meshes: docs/speed.md).
     std::unordered_set<std::uint64_t> made, unmade;
     auto key = [](Index a, Index b) { return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b); };
     auto isEdge = [&](Index c, Index d) {
@@ -191,42 +191,47 @@ std::vector<Index> faceRegion(const SurfaceMesh& mesh, Index face, int rings) {
   return region;
 }
 
-RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how,
-                                 std::uint64_t seed, const SurfaceMesh* connectivity, const VertexNormals* sound) {
-  RegionReport report;
-  // Polygons of the region become fans from their first corner; every triangle of the region is tracked.
+namespace {
+// The region's polygons split into fans from their first corner; returns which faces of the soup
+// after are the region's (its triangles, tracked through the flips: face ids survive them).
+std::vector<std::uint8_t> splitRegionPolygons(PolygonSoup& soup, const std::vector<Index>& faces,
+                                              RegionReport& report) {
   std::vector<std::uint8_t> inRegion(soup.nFaces(), 0);
   for (Index f : faces)
     if (f < soup.nFaces()) inRegion[f] = 1;
-  std::vector<std::uint8_t> tracked;
   const bool polygons = std::any_of(faces.begin(), faces.end(), [&](Index f) {
     return f < soup.nFaces() && soup.faceStart[f + 1] - soup.faceStart[f] != 3;
   });
-  if (!polygons) {
-    tracked = std::move(inRegion);  // the region's triangles as they are: no copy of the soup (a million faces took
-                                    // most of a region's time)
-  } else {
-    connectivity = nullptr;  // the soup's faces change
-    PolygonSoup out;
-    out.positions = std::move(soup.positions);
-    out.faceVertices.reserve(soup.faceVertices.size() + 2 * faces.size());
-    for (Index f = 0; f < soup.nFaces(); ++f) {
-      const Index b = soup.faceStart[f], e = soup.faceStart[f + 1];
-      const Index* v = soup.faceVertices.data() + b;
-      if (!inRegion[f] || e - b == 3) {
-        out.faceVertices.insert(out.faceVertices.end(), v, v + (e - b));
-        out.faceStart.push_back(Index(out.faceVertices.size()));
-        tracked.push_back(inRegion[f]);
-        continue;
-      }
-      ++report.polygonsSplit;
-      for (Index k = 1; k + 1 < e - b; ++k) {
-        out.addFace({v[0], v[k], v[k + 1]});
-        tracked.push_back(1);
-      }
+  if (!polygons) return inRegion;  // the region's triangles as they are: no copy of the soup
+  std::vector<std::uint8_t> tracked;
+  PolygonSoup out;
+  out.positions = std::move(soup.positions);
+  out.faceVertices.reserve(soup.faceVertices.size() + 2 * faces.size());
+  for (Index f = 0; f < soup.nFaces(); ++f) {
+    const Index b = soup.faceStart[f], e = soup.faceStart[f + 1];
+    const Index* v = soup.faceVertices.data() + b;
+    if (!inRegion[f] || e - b == 3) {
+      out.faceVertices.insert(out.faceVertices.end(), v, v + (e - b));
+      out.faceStart.push_back(Index(out.faceVertices.size()));
+      tracked.push_back(inRegion[f]);
+      continue;
     }
-    soup = std::move(out);
+    ++report.polygonsSplit;
+    for (Index k = 1; k + 1 < e - b; ++k) {
+      out.addFace({v[0], v[k], v[k + 1]});
+      tracked.push_back(1);
+    }
   }
+  soup = std::move(out);
+  return tracked;
+}
+}  // namespace
+
+RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& faces, RegionTriangulation how,
+                                 std::uint64_t seed, const SurfaceMesh* connectivity, const VertexNormals* sound) {
+  RegionReport report;
+  const std::vector<std::uint8_t> tracked = splitRegionPolygons(soup, faces, report);
+  if (report.polygonsSplit) connectivity = nullptr;  // the soup's faces changed
   auto inside = [&](const SurfaceMesh& mesh, Index h) {
     return tracked[mesh.face(h)] && tracked[mesh.face(mesh.twin(h))];
   };
@@ -242,17 +247,16 @@ RegionReport retriangulateRegion(PolygonSoup& soup, const std::vector<Index>& fa
     };
     report.flips = flipInRounds(
         soup, ~std::size_t(0), 1000, notDelaunay, [](std::vector<Index>&) {}, connectivity);
-  } else {
-    // About half of the region's interior edges, in a seeded random order.
-    std::optional<SurfaceMesh> built;
-    const SurfaceMesh& mesh = connectivity ? *connectivity : built.emplace(soup);
-    std::size_t interior = 0;
-    for (Index h = 0; h < mesh.nHalfedges(); ++h)
-      interior += !mesh.isBoundary(h) && h < mesh.twin(h) && inside(mesh, h);
-    Random rng(seed);
-    report.flips = flipInRounds(
-        soup, (interior + 1) / 2, 64, soundInside, [&](std::vector<Index>& c) { rng.shuffle(c); }, &mesh);
+    return report;
   }
+  // About half of the region's interior edges, in a seeded random order.
+  std::optional<SurfaceMesh> built;
+  const SurfaceMesh& mesh = connectivity ? *connectivity : built.emplace(soup);
+  std::size_t interior = 0;
+  for (Index h = 0; h < mesh.nHalfedges(); ++h) interior += !mesh.isBoundary(h) && h < mesh.twin(h) && inside(mesh, h);
+  Random rng(seed);
+  report.flips = flipInRounds(
+      soup, (interior + 1) / 2, 64, soundInside, [&](std::vector<Index>& c) { rng.shuffle(c); }, &mesh);
   return report;
 }
 

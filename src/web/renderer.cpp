@@ -180,8 +180,8 @@ void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMe
   const std::vector<GLuint> triangles = many ? triangleIndices(mesh) : std::vector<GLuint>{};
   std::optional<std::vector<ddg::Index>> written;
   // The slots of `before`'s edges, in the order setMesh uploaded them, where not listed yet: even the
-  // first edit's lines are written alone (whole, the first flip of the 2.4M-face torus waited 3.1 s
-  // for the upload under headless Chromium's software GL), and a mesh never edited lists none.
+  // first edit's lines are written alone (a whole upload of a large mesh's lines is slow under
+  // software GL: docs/speed.md), and a mesh never edited lists none.
   if (!many) {
     if (!edgeSlots_) edgeSlots_.emplace(before);
     written = edgeSlots_->update(before, mesh, change);

@@ -82,25 +82,11 @@ struct Soak {
            "&cam=" + n() + "," + n() + ",1,0,0,0&ui=" + n() + "&glen=" + n();
   }
 
-  void step() {
-    Change change;
+  // Edits of the triangles and moves of vertices (kinds 3 to 7).
+  void edit(std::size_t kind) {
     std::size_t flipped = 0;
     ddg::RegionReport report;
-    const std::size_t kind = below(12);
-    if (trace) std::printf("%ld: action %zu on %s\n", action, kind, lab::formatMeshId(doc().id()).c_str());
     switch (kind) {
-      case 0:
-        editor.open(pick(kShapes), change);
-        break;
-      case 1:
-        editor.loadObj(pick(kObjs), "soak.obj", below(2) == 0, {}, change);
-        break;
-      case 2: {
-        const std::string link = randomLink();
-        if (trace) std::printf("  %s\n", link.c_str());
-        lab::openLink(link, editor, view);
-        break;
-      }
       case 3:
         editor.flipRandomEdges(rng.next(), below(20), flipped,
                                below(2) ? lab::FlipMode::KeepSurface : lab::FlipMode::AnyEdge);
@@ -122,7 +108,7 @@ struct Soak {
             v, doc().mesh().position(v) + Vec3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)));
         break;
       }
-      case 7: {  // a drag of a few steps
+      default: {  // a drag of a few steps
         const Index v = vertex();
         if (!editor.beginDrag(v)) break;
         for (int k = int(below(5)); k >= 0; --k)
@@ -130,6 +116,33 @@ struct Soak {
         editor.endDrag();
         break;
       }
+    }
+  }
+
+  void step() {
+    Change change;
+    const std::size_t kind = below(12);
+    if (trace) std::printf("%ld: action %zu on %s\n", action, kind, lab::formatMeshId(doc().id()).c_str());
+    switch (kind) {
+      case 0:
+        editor.open(pick(kShapes), change);
+        break;
+      case 1:
+        editor.loadObj(pick(kObjs), "soak.obj", below(2) == 0, {}, change);
+        break;
+      case 2: {
+        const std::string link = randomLink();
+        if (trace) std::printf("  %s\n", link.c_str());
+        lab::openLink(link, editor, view);
+        break;
+      }
+      case 3:
+      case 4:
+      case 5:
+      case 6:
+      case 7:
+        edit(kind);
+        break;
       case 8:
         undoRedo();
         break;
