@@ -84,6 +84,8 @@ struct App {
   float panelLaidOutFor = 0.0f, atlasScale = 0.0f;
   bool firstPanelFrame = true, readyReported = false;
   long frame = 0;
+  std::uint64_t lastDrawn = 0;  // the fingerprint of what the canvas shows (frame.cpp)
+  long framesDrawn = 0;         // the frames that drew (the others were as the canvas showed)
   std::string lastHash;
 
   const lab::Document& doc() const { return editor.document(); }

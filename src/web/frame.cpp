@@ -56,18 +56,51 @@ void updateOverlay(App& app) {
   app.gpu.setOverlay(segments, doc.origin());
 }
 
+// FNV-1a over bytes: what a frame would draw, to tell a frame like the last one drawn.
+struct Fingerprint {
+  std::uint64_t h = 14695981039346656037ull;
+  void add(const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  }
+  template <class T>
+  void add(const T& value) {
+    add(&value, sizeof value);
+  }
+};
+
+// The panel's draw lists: their vertices, indices and commands (textures, clip rectangles, counts).
+void addDrawData(Fingerprint& f, const ImDrawData& d) {
+  for (int i = 0; i < d.CmdListsCount; ++i) {
+    const ImDrawList& list = *d.CmdLists[i];
+    f.add(list.VtxBuffer.Data, std::size_t(list.VtxBuffer.Size) * sizeof(ImDrawVert));
+    f.add(list.IdxBuffer.Data, std::size_t(list.IdxBuffer.Size) * sizeof(ImDrawIdx));
+    for (const ImDrawCmd& c : list.CmdBuffer) {
+      f.add(c.ClipRect), f.add(c.TextureId), f.add(c.VtxOffset), f.add(c.IdxOffset), f.add(c.ElemCount);
+      f.add(c.UserCallback != nullptr);
+    }
+  }
+}
+
 void draw(App& app) {
   ImGui::Render();
-  glViewport(0, 0, app.width, app.height);
-  glClearColor(0.96f, 0.96f, 0.97f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   DrawSettings s;
   s.flat = app.view.flat, s.wireframe = app.view.wireframe, s.heatmap = app.view.heatmap, s.glyphs = app.view.glyphs;
   s.glyphLength = float(app.view.glyphLength * app.doc().meanEdge());
   s.heatRange = glm::vec2(0.0f, app.view.heat.max);
   const Viewport vp = viewportOf(app.width, app.height, app.panelRight);
+  const glm::mat4 view = app.view.camera.view(), projection = app.view.camera.projection(vp.aspect());
+  Fingerprint f;
+  f.add(app.renderer.generation()), f.add(view), f.add(projection), f.add(vp), f.add(app.width), f.add(app.height);
+  f.add(s.flat), f.add(s.wireframe), f.add(s.heatmap), f.add(s.glyphs), f.add(s.heatRange), f.add(s.glyphLength);
+  addDrawData(f, *ImGui::GetDrawData());
+  if (f.h == app.lastDrawn) return;  // as on the canvas already
+  app.lastDrawn = f.h, ++app.framesDrawn;
+  glViewport(0, 0, app.width, app.height);
+  glClearColor(0.96f, 0.96f, 0.97f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glViewport(GLint(vp.x0), 0, GLsizei(vp.width), GLsizei(vp.height));
-  app.renderer.draw(app.view.camera.view(), app.view.camera.projection(vp.aspect()), s);
+  app.renderer.draw(view, projection, s);
   glViewport(0, 0, app.width, app.height);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }

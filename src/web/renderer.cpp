@@ -107,25 +107,32 @@ void Renderer::setLines(Lines& l, const std::vector<glm::vec3>& points, const st
 }
 
 void Renderer::setGlyphs(const std::vector<float>& glyphs, const std::vector<glm::vec3>& runColors) {
+  ++generation_;
   glBindBuffer(GL_ARRAY_BUFFER, glyphs_.vbo);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(glyphs.size() * sizeof(float)), glyphs.data(), GL_DYNAMIC_DRAW);
   glyphs_.count = GLsizei(glyphs.size() / kGlyphFloats);
   glyphColors_ = runColors;
 }
 void Renderer::updateGlyph(std::size_t glyph, const float (&data)[kGlyphFloats]) {
+  ++generation_;
   glBindBuffer(GL_ARRAY_BUFFER, glyphs_.vbo);
   glBufferSubData(GL_ARRAY_BUFFER, GLintptr(glyph * sizeof data), sizeof data, data);
 }
 void Renderer::setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) {
+  if (points == overlayPoints_ && colors == overlayColors_) return;  // set every frame, mostly the same
   setLines(overlay_, points, colors);
+  overlayPoints_ = points, overlayColors_ = colors;
+  ++generation_;
 }
 
 void Renderer::updateVertex(ddg::Index v, const glm::vec3& position) {
+  ++generation_;
   glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
   glBufferSubData(GL_ARRAY_BUFFER, GLintptr(v) * 3 * GLintptr(sizeof(float)), 3 * sizeof(float), &position.x);
 }
 
 void Renderer::updateVertexAttributes(ddg::Index v, const ddg::Vec3& normal, float value, std::uint8_t defined) {
+  ++generation_;
   const float data[5] = {float(normal.x), float(normal.y), float(normal.z), value, float(defined)};
   glBindBuffer(GL_ARRAY_BUFFER, attributeVbo_);
   glBufferSubData(GL_ARRAY_BUFFER, GLintptr(v) * 5 * GLintptr(sizeof(float)), sizeof data, data);
@@ -146,6 +153,7 @@ std::vector<GLuint> triangleIndices(const ddg::SurfaceMesh& mesh) {
 }  // namespace
 
 void Renderer::setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin) {
+  ++generation_;
   vertexCount_ = mesh.nVertices();
   std::vector<float> positions;
   positions.reserve(3 * vertexCount_);
@@ -165,6 +173,7 @@ void Renderer::setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin) {
 }
 
 void Renderer::setEdges(const std::vector<GLuint>& edges) {
+  ++generation_;
   glBindVertexArray(wireVao_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(edges.size() * sizeof(GLuint)), edges.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
@@ -174,6 +183,7 @@ void Renderer::setEdges(const std::vector<GLuint>& edges) {
 
 void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMesh& mesh,
                             const ddg::TriangleChange& change) {
+  ++generation_;
   // First what can run short, the slots moved last of it (update changes nothing unless it succeeds):
   // out of memory, nothing has changed.
   const bool many = change.faces.size() > mesh.nFaces() / 64;  // one upload, not a call a face
@@ -214,6 +224,7 @@ void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMe
 
 void Renderer::setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values,
                                    const std::vector<std::uint8_t>& defined) {
+  ++generation_;
   std::vector<float> data;
   data.reserve(5 * vertexCount_);
   for (std::size_t v = 0; v < vertexCount_; ++v)

@@ -46,6 +46,9 @@ public:
   //! How many times the wireframe's edges have been uploaded whole (state(): an edit of few triangles writes its
   //! changed lines alone).
   int edgeListUploads() const { return edgeListUploads_; }
+  //! Counts the changes of what draw() draws: a frame whose scene and panel are as the last one's
+  //! draws nothing (the canvas keeps its picture, and an idle page costs no drawing).
+  std::uint64_t generation() const { return generation_; }
 
 private:
   void setEdges(const std::vector<GLuint>& edges);  // the wireframe's
@@ -64,5 +67,7 @@ private:
       edgeSlots_;  // where the wireframe's index buffer holds each edge, once a mesh has been edited
   GLsizei triangleIndexCount_ = 0, edgeIndexCount_ = 0;
   int edgeListUploads_ = 0;
+  std::uint64_t generation_ = 0;
+  std::vector<glm::vec3> overlayPoints_, overlayColors_;  // the overlay uploaded: the same again uploads nothing
   std::size_t vertexCount_ = 0;
 };

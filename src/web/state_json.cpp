@@ -49,7 +49,7 @@ void viewFields(const App& app, JsonWriter& j) {
       .field("max", finiteOr0(s.max));
   j.field("count", s.count).field("undefined", s.undefined).endObject();
   j.field("undefined", app.doc().empty() ? std::size_t(0) : app.doc().normals(v.scheme).countUndefined());
-  j.field("frame", app.frame).field("error", app.editor.messages.error).field("warning", app.editor.messages.warning);
+  j.field("frame", app.frame).field("framesDrawn", app.framesDrawn).field("error", app.editor.messages.error).field("warning", app.editor.messages.warning);
   if (const auto& a = app.editor.awaited)
     j.key("awaiting").beginObject().field("name", a->file.name).field("edits", a->editCount).endObject();
   else

@@ -64,6 +64,16 @@ async function pasteLink(p, hash) {
 
 // E2E_FEATURES=links,edits runs those alone, for a person at work on them (ctest runs them all).
 const allFeatures = ['view', 'links', 'files', 'out_of_memory', 'inspect', 'edits', 'edit_links', 'exercises', 'devices', 'threads'];
+// The checks' other pages share one browser context: a page opens there in about half the time a
+// page of a context of its own takes (the compiled module and the files are cached).
+let sharedContext = null;
+async function newPage(viewport) {
+  sharedContext = sharedContext || (await browser.newContext());
+  const p = await sharedContext.newPage();
+  await p.setViewportSize(viewport);
+  return p;
+}
+
 const features = process.env.E2E_FEATURES ? process.env.E2E_FEATURES.split(',') : allFeatures;
 const started = Date.now();
 try {
@@ -111,7 +121,7 @@ try {
   };
 
   const context = { page, state, frames, shot, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
-                    kSchemes, degreesBetween, openApp, pasteLink, check, retriangulateWith };
+                    kSchemes, degreesBetween, openApp, pasteLink, newPage, check, retriangulateWith };
   for (const feature of features) {
     const t0 = Date.now();
     await (await import(`./features/${feature}.mjs`)).default(context);

@@ -29,11 +29,11 @@ export default async function ({ state, frames, pixels, browser, url, shots, con
     const camera = async () => (await p.evaluate(() => location.hash)).match(/cam=([^&]*)/)[1].split(',').map(Number);
     const cdp = await phone.newCDPSession(p);
     const touch = async (type, points) => { await cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points }); await frame(); };
-    // Fingers from `from` to `to` (lists of points, one per finger), in five steps.
+    // Fingers from `from` to `to` (lists of points, one per finger), in two steps.
     const gesture = async (from, to) => {
       await touch('touchStart', from.map((q, id) => ({ ...q, id })));
-      for (let k = 1; k <= 5; ++k)
-        await touch('touchMove', from.map((q, id) => ({ x: q.x + (to[id].x - q.x) * k / 5, y: q.y + (to[id].y - q.y) * k / 5, id })));
+      for (let k = 1; k <= 2; ++k)
+        await touch('touchMove', from.map((q, id) => ({ x: q.x + (to[id].x - q.x) * k / 2, y: q.y + (to[id].y - q.y) * k / 2, id })));
       await touch('touchEnd', []);
       await frame();
     };

@@ -1,7 +1,7 @@
 // Links of edited meshes: replayed on a shape, on a shipped mesh, and on a file opened from disk.
 import assert from 'node:assert/strict';
 
-export default async function ({ page, state, frames, differ, normalsOf, browser, check, retriangulateWith }) {
+export default async function ({ page, state, frames, differ, normalsOf, browser, check, retriangulateWith, newPage }) {
   await check('a link replays the edits of the mesh it shows: random flips, a clicked edge, a region', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
     assert.ok(await page.evaluate(() => window.normalsLab.flipEdges(5, 30, 'any')) > 0, 'no edge flipped');
@@ -18,7 +18,7 @@ export default async function ({ page, state, frames, differ, normalsOf, browser
     assert.equal(s.label, 'icosphere:2:regular:1, edited: 1 run of random flips, 1 edge flip, 1 region retriangulated, 1 vertex move');
     const normals = await normalsOf(page);
     const link = await page.evaluate(() => location.href);
-    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    const other = await newPage({ width: 1100, height: 750 });
     try {
       await other.goto(link);
       await other.waitForFunction((id) => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().mesh === id, s.mesh, { timeout: 60000 });
@@ -67,7 +67,7 @@ export default async function ({ page, state, frames, differ, normalsOf, browser
     const normals = await normalsOf(page);
     const link = await page.evaluate(() => location.href);
     assert.ok(link.includes('#mesh=' + s.mesh + '&'), `the link does not name the file: ${link}`);
-    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    const other = await newPage({ width: 1100, height: 750 });
     try {
       await other.goto(link);
       await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().frame > 1, null, { timeout: 60000 });

@@ -4,7 +4,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-export default async function ({ page, state, frames, shot, browser, check }) {
+export default async function ({ page, state, frames, shot, browser, check, newPage }) {
   await check('double-click sets the orbit centre, and a large file shows its reading progress', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:2:random-flips:1')));
     await frames(1);
@@ -133,7 +133,7 @@ export default async function ({ page, state, frames, shot, browser, check }) {
     assert.equal(s.faces, 12);
     await frames(1);
     const link = await page.evaluate(() => location.href);
-    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    const other = await newPage({ width: 1100, height: 750 });
     await other.goto(link);
     await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() && window.normalsLab.state().mesh === 'file:cube-small.obj',
                                 null, { timeout: 60000 });

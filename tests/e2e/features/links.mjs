@@ -2,10 +2,10 @@
 import assert from 'node:assert/strict';
 import path from 'node:path';
 
-export default async function ({ page, state, frames, pixels, browser, url, shots, consoleErrors, openApp, pasteLink, check }) {
+export default async function ({ page, state, frames, pixels, browser, url, shots, consoleErrors, openApp, pasteLink, check, newPage }) {
   await check('a shared link opens exactly that view', async () => {
     const link = await page.evaluate(() => location.href);
-    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    const other = await newPage({ width: 1100, height: 750 });
     other.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
     await other.goto(link);
     await other.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
@@ -17,7 +17,7 @@ export default async function ({ page, state, frames, pixels, browser, url, shot
   });
 
   await check('a link\'s view that is not six finite numbers leaves the view as it was and says why, one out of range is held to the orbit\'s limits; a link to a mesh the app does not have says so', async () => {
-    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    const other = await newPage({ width: 640, height: 480 });
     other.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
     other.on('pageerror', (e) => consoleErrors.push(String(e)));
     const camOf = async () => (await other.evaluate(() => location.hash)).match(/cam=([^&]*)/)[1];
@@ -56,7 +56,7 @@ export default async function ({ page, state, frames, pixels, browser, url, shot
 
   await check('the presentation scale travels in the link and scales the panel', async () => {
     const base = await page.evaluate(() => location.href.split('#')[0]);
-    const other = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    const other = await newPage({ width: 1100, height: 750 });
     const scaled = await (await openApp(other, base + '#mesh=icosphere:2:regular:1&ui=2.00')).state();
     assert.equal(scaled.uiScale, 2);
     // The font rasterised at twice its 13 pixels, not a 13-pixel atlas drawn twice as large (blurred).
@@ -66,7 +66,7 @@ export default async function ({ page, state, frames, pixels, browser, url, shot
     await other.screenshot({ path: path.join(shots, 'presentation-scale.png') });
     await other.close();
     // A link's NaN scale or glyph length falls back to the defaults (a NaN would blank the panel).
-    const odd = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+    const odd = await newPage({ width: 1100, height: 750 });
     await odd.goto(base + '#mesh=icosphere:2:regular:1&ui=nan&glen=nan');
     await odd.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null, null, { timeout: 60000 });
     await odd.evaluate(() => window.normalsLab.ready);
@@ -79,7 +79,7 @@ export default async function ({ page, state, frames, pixels, browser, url, shot
   // The model's side of hostile links runs natively (tests/lab: the link corpus, and lab_soak's random
   // links); here, what only the page has: the address bar the app writes, and the drawing going on.
   await check('6 links of random, hostile parts pasted over the page: the app goes on drawing, and neither the address bar nor state() holds a NaN or an infinity', async () => {
-    const p = await browser.newPage({ viewport: { width: 800, height: 600 } });
+    const p = await newPage({ width: 800, height: 600 });
     p.on('pageerror', (e) => consoleErrors.push(String(e)));  // not the console's 404s: some links name teaching-set files that are not there
     await openApp(p, url);
     let seed = 20261220;  // a seeded generator: the same links every run

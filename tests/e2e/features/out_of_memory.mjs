@@ -162,7 +162,8 @@ export default async function ({ page, state, frames, kSchemes, check }) {
     await frames(2);
     assert.equal((await state()).dragVertex, i);
     // Each of the first 48 allocations (the frame's input comes first: the move, 20-odd), then every
-    // 9th (the panel's text, some 200 a frame; each in turn made this test 100 s long).
+    // 9th of the frame's some 800 (the panel's text): each in turn took minutes. The model's side of
+    // a move runs out at every allocation natively (tests/lab/out_of_memory_test.cpp).
     const errors = new Map();
     let k = 0;
     for (; k < 2000; k += k < 48 ? 1 : 9) {

@@ -1,7 +1,7 @@
 // Threads: the pthreads build where the page is cross-origin isolated, the one-thread build elsewhere, the same normals.
 import assert from 'node:assert/strict';
 
-export default async function ({ page, state, shot, normalsOf, browser, otherUrl, pageOnlyUrl, isolated, consoleErrors, openApp, check }) {
+export default async function ({ page, state, shot, normalsOf, browser, otherUrl, pageOnlyUrl, isolated, consoleErrors, openApp, check, newPage }) {
   await check((isolated ? 'cross-origin isolated, the pass runs on two threads with the one-thread build\'s normals to the bit, and the clock times a vertex move in microseconds'
                         : 'not cross-origin isolated, the page runs the one-thread build, with the pthreads build\'s normals to the bit') +
               '; isolated with a worker\'s script that is not, the one-thread build', async () => {
@@ -22,9 +22,11 @@ export default async function ({ page, state, shot, normalsOf, browser, otherUrl
     assert.ok(await page.evaluate(() => window.normalsLab.moveVertex(7, window.normalsLab.vertexPosition(7).map((x) => x * 1.01))));
     const moved = await state();
     assert.ok(moved.localUpdateMs >= (isolated ? 1e-9 : 0) && moved.localUpdateMs < 50, `the local update read ${moved.localUpdateMs} ms`);
+    // The shown mesh light again: other pages open slowly beside one drawing 81,920 faces.
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:1:regular:1')));
     // The same mesh on a page served another way: its isolation and its build's threads, the same normals.
     const servedAt = async (address, iso, passThreads) => {
-      const p = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+      const p = await newPage({ width: 480, height: 360 });  // small: SwiftShader draws every pixel
       p.on('pageerror', (e) => consoleErrors.push(String(e)));
       const { state: st } = await openApp(p, address);
       assert.equal(await p.evaluate(() => window.crossOriginIsolated), iso);

@@ -2,7 +2,7 @@
 import assert from 'node:assert/strict';
 import path from 'node:path';
 
-export default async function ({ page, state, frames, shot, pixels, differ, browser, url, shots, kSchemes, openApp, check }) {
+export default async function ({ page, state, frames, shot, pixels, differ, browser, url, shots, kSchemes, openApp, check, newPage }) {
   await check('opens on a default mesh and draws it', async () => {
     const s = await state();
     assert.ok(s.vertices > 0 && s.faces > 0, JSON.stringify(s));
@@ -37,8 +37,16 @@ export default async function ({ page, state, frames, shot, pixels, differ, brow
     await page.waitForFunction((w) => window.normalsLab.state().wireframe === w, !before.wireframe);
     const b = await shot('wireframe-off');
     assert.ok(differ(a, b));
+    // Nothing changing, the frames go on but draw nothing (the canvas keeps its picture); a key that
+    // changes the picture draws again.
+    const idle = await state();
+    await frames(10);
+    const after = await state();
+    assert.ok(after.frame >= idle.frame + 10 && after.framesDrawn === idle.framesDrawn, `${after.framesDrawn - idle.framesDrawn} of 10 idle frames drew`);
+    assert.ok(!differ(b, await shot('wireframe-off-idle')), 'the idle canvas lost its picture');
     await page.keyboard.press('w');
     await page.waitForFunction((w) => window.normalsLab.state().wireframe === w, before.wireframe);
+    assert.ok((await state()).framesDrawn > after.framesDrawn, 'W drew nothing');
   });
 
   await check('F, G and the camera (orbit, zoom, R) change the picture and the link', async () => {
@@ -111,7 +119,7 @@ export default async function ({ page, state, frames, shot, pixels, differ, brow
 
   // The README's picture, from one of its links, opened cold: no error in the panel.
   await check("the README's picture: a prepared link opens without an error", async () => {
-    const other = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    const other = await newPage({ width: 1280, height: 800 });
     const link = '#mesh=cube:3:random-flips:7&scheme=angle-weighted&heat=1&ha=equally-weighted&hb=angle-weighted&cam=0.700,0.450,4.2,0,0,0';
     const { state: st, frames: fr } = await openApp(other, url + link);
     await fr(3);
