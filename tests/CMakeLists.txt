@@ -86,6 +86,11 @@ if(NOT EMSCRIPTEN)
   target_link_libraries(lab_soak PRIVATE ddg_lab)
   add_test(NAME lab_soak COMMAND ${NL_SANITIZE_BUILD_DIR}/bin/lab_soak --actions 100000 --seed 1)
 
+  # Every generated shape, tessellation, resolution 4-128 and seed 1-50: natively only (ten thousand meshes).
+  add_executable(shape_catalogue_tests shape_catalogue_test.cpp)
+  target_link_libraries(shape_catalogue_tests PRIVATE ddg_core GTest::gtest_main)
+  add_test(NAME shape_catalogue COMMAND shape_catalogue_tests)
+
   add_executable(cli_tests cli_test.cpp)
   target_link_libraries(cli_tests PRIVATE ddg_core GTest::gtest_main)
   target_compile_definitions(cli_tests PRIVATE NL_CLI="$<TARGET_FILE:normals-lab>"

@@ -64,14 +64,34 @@ TEST(Study, OnTheRandomFlipCylinderEqualWeightingConvergesSlowlyAndAngleWeightin
   EXPECT_LT(rms(regular.levels.back(), Scheme::EquallyWeighted), kExactDegrees);
 }
 
-TEST(Study, CurvatureNormalsDoNotConvergePointwiseOnJitteredMeshes) {
-  // The cotan mean-curvature vector is not pointwise convergent on irregular meshes: its direction's
-  // error grows under refinement, while equal weighting's shrinks (at first order).
+TEST(Study, OnJitteredMeshesEverySchemeConvergesAtFirstOrderWhereTheCurvatureIsNotSmall) {
+  // Jittered within a fraction of each cell's shorter side (no fold, no sliver), the ellipsoid's
+  // normals all converge, at first order: the irregular cells, not the schemes, cost the second.
   const Study study = convergenceStudy("ellipsoid", Tessellation::Jitter, 5);
-  EXPECT_GT(rms(study.levels.back(), Scheme::MeanCurvature), rms(study.levels.front(), Scheme::MeanCurvature));
-  EXPECT_GT(rms(study.levels.back(), Scheme::MeanCurvature), 10.0);
-  EXPECT_LT(rms(study.levels.back(), Scheme::EquallyWeighted),
-            rms(study.levels.front(), Scheme::EquallyWeighted) / 5.0);
+  for (Scheme s : kSchemes) {
+    EXPECT_GT(study.order[std::size_t(s)], 0.8) << schemeId(s);
+    EXPECT_LT(study.order[std::size_t(s)], 1.7) << schemeId(s);
+    EXPECT_LT(rms(study.levels.back(), s), rms(study.levels.front(), s) / 3.0) << schemeId(s);
+  }
+  // On the monkey saddle, where H is small over much of the surface, the mean-curvature normal's
+  // direction (that of the cotan vector, whose error does not shrink with it) hardly converges,
+  // while angle weighting's does.
+  const Study saddle = convergenceStudy("monkey-saddle", Tessellation::Jitter, 5);
+  EXPECT_LT(saddle.order[std::size_t(Scheme::MeanCurvature)], 0.5);
+  EXPECT_GT(rms(saddle.levels.back(), Scheme::MeanCurvature), 10.0);
+  EXPECT_GT(saddle.order[std::size_t(Scheme::AngleWeighted)], 0.8);
+}
+
+TEST(Study, AngleWeightingIsLeftByRandomFlipsOnlyWhereTheCellsArePlanar) {
+  // A planar quad's tip angles at a corner sum the same for either diagonal: on the cylinder random
+  // flips leave angle weighting exact (above); on the curved cells of the monkey saddle and the bump
+  // they multiply its error.
+  const std::size_t angle = std::size_t(Scheme::AngleWeighted);
+  for (const char* shape : {"monkey-saddle", "bump"}) {
+    const double flipped = convergenceStudy(shape, Tessellation::RandomFlips, 5).levels.back().error[angle].rms;
+    const double regular = convergenceStudy(shape, Tessellation::Regular, 5).levels.back().error[angle].rms;
+    EXPECT_GT(flipped, 4.0 * regular) << shape;
+  }
 }
 
 }  // namespace

@@ -91,8 +91,9 @@ Vec3 areaGradient(const SurfaceMesh& mesh, Index v);
 //! (Exercise 2.4), walking the one-ring's halfedges. Throws std::invalid_argument on polygon faces.
 Vec3 areaGradientCotan(const SurfaceMesh& mesh, Index v);
 
-//! Circumcentric dual (Voronoi) area of vertex v on a triangle mesh, ⅛ Σ_j (cot α_j + cot β_j) |p_j − p|²:
-//! the area the cotan Laplacian is divided by to approximate 2HN. Throws on polygon faces.
+//! Circumcentric dual area of vertex v on a triangle mesh, ⅛ Σ_j (cot α_j + cot β_j) |p_j − p|²: the
+//! area the cotan Laplacian is divided by to approximate 2HN. It is the Voronoi area of v only where
+//! no triangle at v is obtuse (an obtuse one's circumcentre lies outside it). Throws on polygon faces.
 double circumcentricDualArea(const SurfaceMesh& mesh, Index v);
 
 //! Enclosed volume Σ of signed tetrahedra (q, p_0, p_k, p_{k+1}) over each face's fan; for a closed
@@ -100,8 +101,9 @@ double circumcentricDualArea(const SurfaceMesh& mesh, Index v);
 double enclosedVolume(const SurfaceMesh& mesh, const Vec3& q = Vec3(0.0));
 //! Face f's part of it: the signed volume of the tetrahedra (q, p_0, p_k, p_{k+1}) of its fan.
 double faceVolume(const SurfaceMesh& mesh, Index f, const Vec3& q = Vec3(0.0));
-//! Gradient of the enclosed volume with respect to vertex v, ⅓ Σ_f A_f N_f (Exercise 2.6): exact on
-//! closed triangle meshes; parallel to the area-weighted normal everywhere.
+//! ⅓ Σ_f A_f N_f over the faces of vertex v (Exercise 2.6): the gradient of the enclosed volume with
+//! respect to v where v is inside the surface and its faces are triangles; at a boundary vertex or
+//! beside a polygon it is not (volumeGradientFiniteDifference is).
 Vec3 volumeGradient(const SurfaceMesh& mesh, Index v);
 
 //! Σ of the areas of the faces around vertex v, with v placed at p: all of the total area that

@@ -76,11 +76,28 @@ void triangulateGrid(PolygonSoup& s, int nu, int nv, Tessellation t, bool quads,
     }
 }
 
+// How far a jittered vertex moves along each direction, at most: this much of its shorter cell side
+// (in space, not in the parameters: near a sphere's poles the cells are narrow around), so that no
+// triangle folds over or has a corner over 150° (tests/shape_catalogue_test.cpp).
+constexpr double kJitter = 0.15;
+
+// (u, v) moved within kJitter of its shorter cell side along u and along v, the sides measured
+// across the vertex.
+void jitter(const SurfaceMap& f, int nu, int nv, Random& rng, double& u, double& v) {
+  const double hu = 0.5 / nu, hv = 0.5 / nv;
+  const double along = glm::length(f(u + hu, v).p - f(u - hu, v).p),
+               across = glm::length(f(u, v + hv).p - f(u, v - hv).p);
+  const double side = std::min(along, across);
+  const double du = rng.uniform(-kJitter, kJitter) * side, dv = rng.uniform(-kJitter, kJitter) * side;
+  if (along > 0.0) u += du / (along * nu);
+  if (across > 0.0) v += dv / (across * nv);
+}
+
 // A parameter grid of nu × nv cells over a map; periodic in u (closing the loop), optionally in v,
 // or with poles at v = 0 and v = 1 (spheres), the pole caps fanned.
 ShapeMesh meshSurface(const SurfaceMap& f, int nu, int nv, bool periodicU, bool periodicV, bool poles, Tessellation t,
                       bool quads, std::uint64_t seed) {
-  if (t == Tessellation::Anisotropic) nu *= 4, nv = std::max(poles ? 3 : 2, nv / 2);
+  if (t == Tessellation::Anisotropic) nu *= 4, nv = std::max(poles || periodicV ? 3 : 2, nv / 2);
   if (t == Tessellation::Fans) nu += nu % 2, nv += nv % 2;
   Random rng(seed);
   ShapeMesh m;
@@ -90,7 +107,7 @@ ShapeMesh meshSurface(const SurfaceMap& f, int nu, int nv, bool periodicU, bool 
     for (int i = 0; i < cols; ++i) {
       const bool boundary = (!periodicU && (i == 0 || i == nu)) || (!periodicV && !poles && (j == 0 || j == nv));
       double u = double(i) / nu, v = double(j) / nv;
-      if (t == Tessellation::Jitter && !boundary) u += rng.uniform(-0.3, 0.3) / nu, v += rng.uniform(-0.3, 0.3) / nv;
+      if (t == Tessellation::Jitter && !boundary) jitter(f, nu, nv, rng, u, v);
       addPoint(m, f(u, v), boundary);
     }
   const Index south = Index(m.soup.positions.size());
@@ -155,7 +172,7 @@ ShapeMesh cubeMesh(int n, Tessellation t, bool quads, std::uint64_t seed) {
         if (g[k] == 0 || g[k] == n) normal[k] = g[k] == 0 ? -1.0 : 1.0, ++onFaces;
       if (t == Tessellation::Jitter && onFaces == 1)  // face-interior vertices move within their face
         for (int k = 0; k < 3; ++k)
-          if (normal[k] == 0.0) p[k] += rng.uniform(-0.3, 0.3) * 2.0 / n;
+          if (normal[k] == 0.0) p[k] += rng.uniform(-kJitter, kJitter) * 2.0 / n;
       addPoint(m, {p, glm::normalize(normal), 0.0, 0.0}, false);
     }
     return it->second;

@@ -22,7 +22,7 @@ const Scene kScenes[5] = {
      false},
     {SceneKind::VectorAreaPatch, "patch", "Exercise 2.2: the vector area depends only on the boundary",
      "A dome spanning a fixed circle. Drag its interior vertices (D): the area changes, the vector area "
-     "1/2 sum over faces of A_f N_f does not - it is 1/2 the integral of the boundary loop, x cross dx.",
+     "(the sum over faces of A_f N_f) does not - it is 1/2 the integral over the boundary loop of x cross dx.",
      [] { return ddg::diskPatch(16, 5, [](double r) { return 0.8 * std::sqrt(1 - r * r); }); }, true},
     {SceneKind::VectorAreaBand, "band", "Exercise 2.2: a circular band has zero vector area",
      "A cylinder without caps: its two boundary circles run opposite ways, so the vector area is zero however the band "
@@ -59,9 +59,16 @@ SignedAreas signedAreas(const ddg::SurfaceMesh& polygon, const Vec3& q) {
 }
 
 DragGradients dragGradients(const ddg::SurfaceMesh& m, Index v, double meanEdge) {
-  return {m.isTriangleMesh() ? ddg::areaGradientCotan(m, v) : ddg::areaGradient(m, v),
-          ddg::areaGradientFiniteDifference(m, v, 1e-6 * meanEdge), ddg::volumeGradient(m, v),
-          ddg::volumeGradientFiniteDifference(m, v, 1e-6 * meanEdge)};
+  DragGradients g{m.isTriangleMesh() ? ddg::areaGradientCotan(m, v) : ddg::areaGradient(m, v),
+                  ddg::areaGradientFiniteDifference(m, v, 1e-6 * meanEdge), ddg::volumeGradient(m, v),
+                  ddg::volumeGradientFiniteDifference(m, v, 1e-6 * meanEdge)};
+  bool polygons = false;
+  for (const Index* c = m.cornersBegin(v); c != m.cornersEnd(v); ++c)
+    polygons = polygons || m.faceDegree(m.face(*c)) != 3;
+  g.identity = m.isBoundaryVertex(v) ? VolumeIdentity::AtBoundary
+               : polygons            ? VolumeIdentity::BesidePolygons
+                                     : VolumeIdentity::Holds;
+  return g;
 }
 
 std::vector<Segment> dragArrows(const ddg::SurfaceMesh& m, Index v, const DragGradients& g, double meanEdge,

@@ -44,8 +44,12 @@ SignedAreas signedAreas(const ddg::SurfaceMesh& polygon, const Vec3& q);
 
 //! The gradients at a dragged vertex, by their formulas and by finite differences (steps of 10⁻⁶
 //! mean edges).
+//! Whether ⅓ Σ A_f N_f is the gradient of the enclosed volume at the dragged vertex: at a vertex
+//! inside the surface all of whose faces are triangles; not at the boundary, not beside a polygon.
+enum class VolumeIdentity : std::uint8_t { Holds, AtBoundary, BesidePolygons };
 struct DragGradients {
   Vec3 area{0.0}, areaFD{0.0}, volume{0.0}, volumeFD{0.0};
+  VolumeIdentity identity = VolumeIdentity::Holds;
 };
 DragGradients dragGradients(const ddg::SurfaceMesh& mesh, Index v, double meanEdge);
 //! Their arrows: the area gradient and each face's own ½ u⊥ (one scale, so they add up on screen),

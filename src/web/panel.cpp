@@ -215,8 +215,7 @@ void dragReadout(const App& app) {
               glm::length(g.areaFD) / std::max(glm::length(g.area), 1e-300));
   ImGui::Text("volume gradient 1/3 sum A N: (% .6g, % .6g, % .6g)", g.volume.x, g.volume.y, g.volume.z);
   ImGui::Text("  vs finite differences: %.3g°", ddg::angleBetween(g.volume, g.volumeFD) * 180.0 / M_PI);
-  if (const auto n = app.doc().normals(ddg::Scheme::AreaWeighted).at(ddg::Index(app.drag.vertex)))
-    ImGui::Text("  vs the area-weighted normal: %.3g°", ddg::angleBetween(g.volume, *n) * 180.0 / M_PI);
+  ImGui::TextDisabled("%s", prose::kVolumeIdentity[std::size_t(g.identity)]);
 }
 
 // Undo and redo of every edit (moves, flips, regions), and undo of them all.

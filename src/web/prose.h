@@ -32,6 +32,15 @@ inline const char* const kDragTool =
     "interior vertex of a closed triangle mesh the volume gradient 1/3 sum A_f N_f (blue) is parallel to the "
     "area-weighted normal (green); on polygons and at the boundary the two differ, and the panel shows by how much.";
 
+//! Beside the volume gradient in the drag readout: whether 1/3 sum A_f N_f is it at the vertex dragged.
+inline const char* const kVolumeIdentity[] = {
+    "here 1/3 sum A_f N_f is the volume gradient (the vertex is inside the surface, its faces triangles): it "
+    "agrees with the finite differences",
+    "not here: at a boundary vertex 1/3 sum A_f N_f is not the volume gradient (an open surface encloses no volume)",
+    "not here: beside a polygon 1/3 sum A_f N_f is not the volume gradient (a polygon that is not planar bounds "
+    "no single cone)",
+};
+
 inline const char* const kTessellationLab =
     "Flip edges of the triangulation without moving any vertex - at random, or by clicking one with the "
     "edge tool - or pick another tessellation of a shape above, and see which schemes' normals move. Flips that "
@@ -44,7 +53,10 @@ inline const char* const kConvergence =
     "log error against log h (order 2: the error falls fourfold as h halves). Mean and Gauss curvature are "
     "compared with sign(H) N and sign(K) N, where |H| and |K| are at least a tenth of their largest.";
 
-inline const char* const kSameShape = "same shape, other tessellation: same vertices, other triangles";
+inline const char* const kSameShape =
+    "same shape, other tessellation: regular, alternating and random-flips keep the vertices (fans too, at an even "
+    "resolution, but not on the cube), and the panel reports how far each scheme moved; anisotropic and jitter move "
+    "the vertices";
 inline const char* const kRegionNote = "polygons in the region become triangles; then its edges flip";
 
 inline const char* const kViewHelp[] = {

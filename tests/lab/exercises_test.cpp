@@ -2,6 +2,10 @@
 
 #include "exercises.h"
 
+#include <cmath>
+
+#include "surfaces.h"
+
 #include <gtest/gtest.h>
 
 #include "random.h"
@@ -41,6 +45,31 @@ TEST(Exercises, TheDragsGradientsAgreeWithFiniteDifferences) {
   double sumOfWeights = 0.0;
   for (const EdgeWeight& w : cotanWeightsAround(ring, 0)) sumOfWeights += w.weight;
   EXPECT_GT(sumOfWeights, 0.0);
+}
+
+// ⅓ Σ A_f N_f is the volume gradient where the panel says so, and it says so only there: inside a
+// closed triangle mesh it equals the finite differences; at the dome's rim and beside its quads not.
+TEST(Exercises, TheVolumeIdentityIsSaidToHoldExactlyWhereItHolds) {
+  auto apart = [](const DragGradients& g) { return ddg::angleBetween(g.volume, g.volumeFD) * 180.0 / M_PI; };
+  const ddg::SurfaceMesh sphere{ddg::makeShape("icosphere", {2, ddg::Tessellation::Jitter, 3}).soup};
+  const DragGradients inside = dragGradients(sphere, 7, 0.1);
+  EXPECT_EQ(inside.identity, VolumeIdentity::Holds);
+  EXPECT_LT(apart(inside), 1e-4);
+  EXPECT_NEAR(glm::length(inside.volumeFD) / glm::length(inside.volume), 1.0, 1e-6);
+  const ddg::SurfaceMesh dome{findScene("patch")->build()};  // quads, a rim, and a fan of triangles at its apex
+  int polygons = 0, rim = 0;
+  for (Index v = 0; v < dome.nVertices(); ++v) {
+    const DragGradients g = dragGradients(dome, v, 0.1);
+    polygons += g.identity == VolumeIdentity::BesidePolygons, rim += g.identity == VolumeIdentity::AtBoundary;
+    if (g.identity == VolumeIdentity::Holds) EXPECT_LT(apart(g), 1e-4) << v;  // the apex, amid triangles
+  }
+  EXPECT_EQ(polygons + rim, int(dome.nVertices()) - 1);
+  EXPECT_GT(polygons, 0);
+  EXPECT_GT(rim, 0);
+  // Beside the dome's quads the two differ by degrees (its vertices' quads are not planar).
+  const DragGradients beside = dragGradients(dome, 20, 0.1);
+  ASSERT_EQ(beside.identity, VolumeIdentity::BesidePolygons);
+  EXPECT_GT(apart(beside), 0.1);
 }
 
 }  // namespace
