@@ -185,4 +185,12 @@ OpenedFileBase openedFileOf(std::string_view bytes, std::string_view name) {
   return {hex, std::string(name)};
 }
 
+std::string shownMesh(const MeshId& id) {
+  if (const auto* p = std::get_if<ProceduralBase>(&id.base)) return "shown: " + formatBase(*p) + ", made below";
+  if (const auto* f = std::get_if<ShippedBase>(&id.base)) return "shown: " + f->name + ", of the teaching set";
+  if (const auto* f = std::get_if<OpenedFileBase>(&id.base)) return "shown: " + f->name + ", a file opened here";
+  const Scene* scene = findScene(std::get<SceneBase>(id.base).id);
+  return "shown: the scene of " + std::string(scene ? scene->title : "an exercise");
+}
+
 }  // namespace lab

@@ -107,6 +107,9 @@ std::string formatEdit(const Edit& edit);
 
 //! The panel's name for the mesh: the base (a file by its name), then the edits counted by kind.
 std::string meshLabel(const MeshId& id);
+//! What the Mesh section says is shown: the shape of its controls, a teaching-set file, a file
+//! opened from disk, or an exercise scene (none of which the shape controls made).
+std::string shownMesh(const MeshId& id);
 
 //! The id of a file opened from disk with these bytes and this name.
 OpenedFileBase openedFileOf(std::string_view bytes, std::string_view name);

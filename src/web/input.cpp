@@ -179,7 +179,7 @@ void handleInput(App& app) {
                                      [&] { retriangulateRegionAt(app, io.MousePos.x, io.MousePos.y); });
   if (handleSceneQ(app, io)) return;
   if (app.tool == Tool::Drag && ImGui::IsMouseClicked(0)) {
-    const int v = pickerOf(app).vertexAt(io.MousePos.x, io.MousePos.y);
+    const int v = pickerOf(app).vertexPressed(io.MousePos.x, io.MousePos.y, 8.0 * app.pixelRatio);
     if (v >= 0 && app.editor.beginDrag(Index(v))) app.drag.vertex = v, app.drag.dragging = true;
   }
   if (app.drag.dragging && (d.x != 0.0f || d.y != 0.0f)) dragStep(app, d, io.KeyShift);

@@ -95,6 +95,7 @@ void shapeControls(App& app) {
 
 void meshSection(App& app) {
   if (!ImGui::CollapsingHeader("Mesh", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::TextUnformatted(lab::shownMesh(app.doc().id()).c_str());  // one line, whatever is shown
   shapeControls(app);
   if (!app.shipped.empty()) {
     std::vector<const char*> names;

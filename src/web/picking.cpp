@@ -5,6 +5,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "screen.h"
+
 using ddg::Vec3;
 
 Viewport viewportOf(int canvasWidth, int canvasHeight, float panelRight) {
@@ -35,6 +37,13 @@ Hit Picker::cast(const Ray& ray) const {
     if (const double dist = glm::length(doc.mesh().position(c) - at); dist < nearest)
       nearest = dist, hit.vertex = int(c);
   return hit;
+}
+
+int Picker::vertexPressed(double x, double y, double radius) const {
+  if (const int v = vertexAt(x, y); v >= 0 || doc.empty()) return v;
+  const auto near = lab::nearestVertexOnScreen(doc.mesh(), doc.origin(), viewProjection(),
+                                               {viewport.x0, viewport.width, viewport.height}, x, y, radius);
+  return near && vertexOnScreen(*near) ? int(*near) : -1;
 }
 
 std::optional<glm::vec2> Picker::project(const Vec3& x) const {

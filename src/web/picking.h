@@ -36,6 +36,9 @@ struct Picker {
   Ray rayThrough(double x, double y) const;
   Hit cast(const Ray& ray) const;
   int vertexAt(double x, double y) const { return cast(rayThrough(x, y)).vertex; }
+  //! The vertex under a press: the ray's, or where it misses the surface, a visible vertex within
+  //! `radius` canvas pixels (a corner pressed exactly, whose ray can pass just outside its faces).
+  int vertexPressed(double x, double y, double radius) const;
   //! Canvas pixel of point x (mesh coordinates); none behind the camera.
   std::optional<glm::vec2> project(const ddg::Vec3& x) const;
   //! Canvas pixel of vertex v; none where it is behind the camera, off the view or hidden.

@@ -2,6 +2,8 @@
 
 #include "mesh_id.h"
 
+#include "exercises.h"
+
 #include <gtest/gtest.h>
 
 #include "random.h"
@@ -89,6 +91,14 @@ TEST(MeshId, AnOpenedFileIsNamedByItsBytesAndName) {
   EXPECT_EQ(a.fingerprint.size(), 16u);
   EXPECT_NE(a.fingerprint, b.fingerprint);
   EXPECT_EQ(openedFileOf("v 0 0 0\n", "a.obj"), a);
+}
+
+TEST(MeshId, TheMeshSectionSaysWhatIsShownNotTheLastShape) {
+  auto shown = [](const char* id) { return shownMesh(parseMeshId(id)->id); };
+  EXPECT_EQ(shown("torus:8:regular:1+flips:1:3"), "shown: torus:8:regular:1, made below");
+  EXPECT_EQ(shown("file:bunny.obj"), "shown: bunny.obj, of the teaching set");
+  EXPECT_EQ(shown("obj:0123456789abcdef:scan.obj"), "shown: scan.obj, a file opened here");
+  EXPECT_EQ(shown("scene:polygon"), std::string("shown: the scene of ") + findScene("polygon")->title);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include "view.h"
 
+#include "screen.h"
+
 #include <fstream>
 #include <string>
 
@@ -103,6 +105,22 @@ TEST(View, ALinkToTheMeshShownKeepsItAndItsEdits) {
   EXPECT_EQ(editor.meshesShown, shown);
   EXPECT_FALSE(again.change.any());
   EXPECT_FALSE(view.wireframe);
+}
+
+TEST(Screen, APressNearAVertexFindsTheNearestInFrontOfTheCamera) {
+  ddg::PolygonSoup soup;
+  soup.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  soup.addFace({0, 1, 2});
+  const ddg::SurfaceMesh m{soup};
+  const glm::mat4 identity(1.0f);  // clip = position: x, y in [-1, 1] onto 200 x 100 pixels from x0 = 50
+  const ScreenRect rect{50.0f, 200.0f, 100.0f};
+  // Vertex 1 at (1, 0): pixel (250, 50); vertex 0 at (150, 50); vertex 2 at (150, 0).
+  EXPECT_EQ(nearestVertexOnScreen(m, Vec3(0.0), identity, rect, 247.0, 53.0, 8.0), std::optional<Index>(1));
+  EXPECT_EQ(nearestVertexOnScreen(m, Vec3(0.0), identity, rect, 150.0, 4.0, 8.0), std::optional<Index>(2));
+  EXPECT_FALSE(nearestVertexOnScreen(m, Vec3(0.0), identity, rect, 200.0, 50.0, 8.0));  // none within 8 pixels
+  glm::mat4 behind(1.0f);
+  behind[3][3] = -1.0f;  // w = -1: every vertex behind the camera
+  EXPECT_FALSE(nearestVertexOnScreen(m, Vec3(0.0), behind, rect, 250.0, 50.0, 8.0));
 }
 
 }  // namespace

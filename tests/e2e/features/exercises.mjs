@@ -33,6 +33,34 @@ export default async function ({ page, state, frames, shot, check }) {
     await page.keyboard.press('d');
   });
 
+  await check('Exercise 2.3: a press exactly on a corner of the triangle grabs that corner, not the camera', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:triangle')));
+    await page.mouse.move(900, 400);
+    await frames(2);
+    if ((await state()).tool !== 'drag') await page.keyboard.press('d');
+    await page.waitForFunction(() => window.normalsLab.state().tool === 'drag');
+    const camera = () => page.evaluate(() => location.hash.match(/cam=[^&]*/)[0]);
+    const cam0 = await camera();
+    for (const corner of [1, 2]) {  // (1, 0, 0) and (0.3, 0.8, 0): the ray through each can pass outside the face
+      const p0 = await page.evaluate((v) => window.normalsLab.vertexPosition(v), corner);
+      const at = await page.evaluate((v) => window.normalsLab.vertexScreenPosition(v), corner);
+      await page.mouse.move(at.x, at.y);
+      await frames(1);
+      await page.mouse.down();
+      await frames(1);
+      await page.mouse.move(at.x + 12, at.y - 9, { steps: 3 });
+      await frames(1);
+      await page.mouse.up();
+      await frames(2);
+      assert.equal((await state()).dragVertex, corner);
+      const p1 = await page.evaluate((v) => window.normalsLab.vertexPosition(v), corner);
+      assert.ok(Math.hypot(...p1.map((x, k) => x - p0[k])) > 1e-3, `corner ${corner} did not move`);
+    }
+    assert.equal(await camera(), cam0, 'the press orbited');
+    await page.keyboard.press('d');
+    await page.waitForFunction(() => window.normalsLab.state().tool === 'orbit');
+  });
+
   await check('Exercise 2.1: q dragged on the canvas, even outside the polygon, keeps the signed areas summing to its area', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:polygon')));
     await frames(2);
