@@ -22,6 +22,7 @@ set(NL_CORE_TESTS
   lab/exercises_test.cpp
   lab/link_test.cpp
   lab/mesh_id_test.cpp
+  lab/ranking_test.cpp
   lab/view_test.cpp
 )
 

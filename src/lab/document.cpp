@@ -35,6 +35,7 @@ Change Document::commit(ddg::SurfaceMesh mesh, MeshId id, std::optional<ddg::Ver
   mesh_ = std::move(mesh);
   id_ = std::move(id);
   timings_.moveMs = timings_.localUpdateMs = -1.0;  // this mesh's moves, not the last one's
+  ++revision_;
   return Change{};
 }
 
@@ -149,6 +150,7 @@ Change Document::moveVertex(Index v, const Vec3& p) {
   ddg::recomputeNormalsAt(m, change.vertices, normals_);
   timings_.localUpdateMs = nowMs() - t0;
   timings_.moveMs = nowMs() - moveStart;
+  ++revision_;
   return change;
 }
 

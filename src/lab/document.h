@@ -4,6 +4,7 @@
 //! says what changed.
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -65,6 +66,8 @@ public:
   double meanEdge() const { return meanEdge_; }
   const MeshId& id() const { return id_; }
   const Timings& timings() const { return timings_; }
+  //! Counts the changes of the mesh and its normals: what is derived from them is current while it stays.
+  std::uint64_t revision() const { return revision_; }
   //! `normals-lab bench`'s JSON for the mesh shown, on up to `threads`; the mesh and its normals end
   //! as they began.
   std::string bench(unsigned threads, int repeat);
@@ -100,6 +103,7 @@ private:
   Vec3 origin_{0.0};
   double meanEdge_ = 1.0;  // the mean halfedge length
   Timings timings_;
+  std::uint64_t revision_ = 0;
 };
 
 }  // namespace lab

@@ -88,3 +88,8 @@ void App::applyLink(const std::string& hash) {
   if (opened.glyphs) gpu.glyphsDirty = true;
   if (opened.fetch) browser::loadShipped(opened.fetch->first, opened.fetch->second);
 }
+
+const std::vector<lab::SchemeError>& App::rankingNow() {
+  if (rankingRevision != doc().revision()) ranking = lab::rankedErrors(doc()), rankingRevision = doc().revision();
+  return ranking;
+}

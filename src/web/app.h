@@ -10,6 +10,7 @@
 #include "edits.h"
 #include "gpu_sync.h"
 #include "link.h"
+#include "ranking.h"
 #include "renderer.h"
 #include "study.h"
 #include "view.h"
@@ -63,6 +64,10 @@ struct App {
   lab::View view;
   Tool tool = Tool::Orbit;
   ShapeControls shape;
+  //! The ranking of the schemes against the exact normal, for the document's revision it was made for.
+  std::vector<lab::SchemeError> ranking;
+  std::uint64_t rankingRevision = ~std::uint64_t(0);
+  const std::vector<lab::SchemeError>& rankingNow();
   DragState drag;
   PointerQueue pointer;
   ApiBuffers api;

@@ -151,6 +151,44 @@ void normalsSection(App& app, float k) {
   ImGui::TextDisabled("magenta: undefined normal");
 }
 
+// "Do some definitions work better than others? When? Why?" for the shape shown: the schemes ranked
+// by their angle to its exact normal, and why the best and the worst are so.
+void rankingSection(App& app) {
+  const auto& ranked = app.rankingNow();
+  if (ranked.empty() || !ImGui::CollapsingHeader("Which scheme works best here?")) return;
+  ImGui::TextDisabled("%s", prose::kRanking);
+  ImGui::PushTextWrapPos(-1.0f);  // the cells' text on one line each
+  if (ImGui::BeginTable("ranking", 4, ImGuiTableFlags_SizingFixedFit)) {
+    for (const char* head : {"", "scheme", "RMS", "max"}) ImGui::TableSetupColumn(head);
+    ImGui::TableHeadersRow();
+    for (std::size_t r = 0; r < ranked.size(); ++r) {
+      const std::size_t s = std::size_t(ranked[r].scheme);
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn(), ImGui::Text("%zu", r + 1);
+      ImGui::TableNextColumn(), ImGui::TextColored(schemeColor(s), "%s", schemeName(s).c_str());
+      if (ranked[r].compared == 0) {
+        ImGui::TableNextColumn(), ImGui::TextDisabled("no vertex to compare");
+        continue;
+      }
+      if (ranked[r].max < 1e-9) {  // as the study says it: exact, below 1e-9 degrees
+        ImGui::TableNextColumn(), ImGui::TextUnformatted("exact");
+        ImGui::TableNextColumn();
+        continue;
+      }
+      ImGui::TableNextColumn(), ImGui::Text("%.3g°", ranked[r].rms);
+      ImGui::TableNextColumn(), ImGui::Text("%.3g°", ranked[r].max);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::PopTextWrapPos();
+  const std::size_t best = std::size_t(ranked.front().scheme);
+  std::size_t worst = best;
+  for (const auto& e : ranked)
+    if (e.compared) worst = std::size_t(e.scheme);
+  ImGui::TextWrapped("Best here: %s, exact or close on %s. Worst: %s, thrown by %s.", schemeName(best).c_str(),
+                     prose::kGoodAt[best], schemeName(worst).c_str(), prose::kBrokenBy[worst]);
+}
+
 // A heatmap target's combo: the schemes, and the exact normal where the mesh has one.
 bool heatTargetCombo(const char* label, lab::HeatTarget& target, bool exactToo) {
   std::vector<std::string> names;
@@ -345,6 +383,7 @@ void drawPanel(App& app) {
   messageLines(app);
   meshSection(app);
   normalsSection(app, k);
+  rankingSection(app);
   heatmapSection(app);
   exercisesSection(app);
   dragSection(app);

@@ -23,6 +23,28 @@ inline const char* const kSchemeNotes[ddg::kSchemeCount] = {
     "gradient of the total mean curvature, outward where the Gauss curvature is positive (beyond the homework).",
 };
 
+//! The ranking's sentence: where each scheme is exact or close, and what breaks it (docs/shapes.md
+//! has the measurements behind each).
+inline const char* const kGoodAt[ddg::kSchemeCount] = {
+    "faces around each vertex that are alike (regular grids)",
+    "faces around each vertex of like size",
+    "any cut of flat pieces: a planar polygon's tip angle at p is the same however it is split",
+    "a mean curvature well away from zero",
+    "a vertex whose neighbours lie with it on one sphere (spheres; the torus and the cylinder on their grids)",
+    "a Gauss curvature well away from zero",
+};
+inline const char* const kBrokenBy[ddg::kSchemeCount] = {
+    "an uneven cut: every face counts the same however small",
+    "faces of very different sizes around a vertex: the large outweigh the small (the uv-sphere's poles)",
+    "curved cells cut unevenly (random flips of the monkey saddle: 22 times its error on the regular grid)",
+    "a small mean curvature: on a nearly flat piece or a saddle its direction is ill-conditioned",
+    "neighbours far off one common sphere (long thin cells, flipped)",
+    "a small Gauss curvature: on a nearly flat piece its direction is ill-conditioned",
+};
+inline const char* const kRanking =
+    "Each scheme's angle to the exact normal of the shape shown, over its interior vertices (the curvature "
+    "normals up to their sign, which is that of H or K), best first; it follows every edit.";
+
 inline const char* const kDragTool =
     "Grab a vertex with the left button and move it in the view plane, or, up and down the screen, along the normal "
     "shown (with mean curvature shown: along the area gradient); the right button orbits. The gradient of the total "

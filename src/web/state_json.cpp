@@ -49,7 +49,10 @@ void viewFields(const App& app, JsonWriter& j) {
       .field("max", finiteOr0(s.max));
   j.field("count", s.count).field("undefined", s.undefined).endObject();
   j.field("undefined", app.doc().empty() ? std::size_t(0) : app.doc().normals(v.scheme).countUndefined());
-  j.field("frame", app.frame).field("framesDrawn", app.framesDrawn).field("error", app.editor.messages.error).field("warning", app.editor.messages.warning);
+  j.field("frame", app.frame)
+      .field("framesDrawn", app.framesDrawn)
+      .field("error", app.editor.messages.error)
+      .field("warning", app.editor.messages.warning);
   if (const auto& a = app.editor.awaited)
     j.key("awaiting").beginObject().field("name", a->file.name).field("edits", a->editCount).endObject();
   else
@@ -92,6 +95,16 @@ void speedFields(const App& app, JsonWriter& j) {
   j.field("editVertices", t.editVertices);
 }
 
+// The schemes ranked against the exact normal (none for a file or a scene): the panel's table.
+void rankingFields(const App& app, JsonWriter& j) {
+  j.key("ranking").beginArray();
+  for (const lab::SchemeError& e : lab::rankedErrors(app.doc())) {
+    j.beginObject().field("scheme", ddg::schemeId(e.scheme)).field("rms", finiteOr0(e.rms));
+    j.field("max", finiteOr0(e.max)).field("compared", e.compared).endObject();
+  }
+  j.endArray();
+}
+
 void sceneFields(const App& app, JsonWriter& j) {
   const lab::Scene* scene = app.editor.scene();
   vec(j, "vectorArea", app.doc().totals().vectorArea);
@@ -113,6 +126,7 @@ std::string stateJson(const App& app) {
   panelFields(app, j);
   speedFields(app, j);
   sceneFields(app, j);
+  rankingFields(app, j);
   return j.endObject().text();
 }
 

@@ -61,6 +61,20 @@ export default async function ({ page, state, frames, shot, check }) {
     await page.waitForFunction(() => window.normalsLab.state().tool === 'orbit');
   });
 
+  await check('the schemes ranked against the exact normal of the shape shown, after each edit; none for a scene', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cylinder:16:random-flips:1')));
+    const r0 = (await state()).ranking;
+    assert.equal(r0.length, 6);
+    const compared = r0.filter((e) => e.compared > 0);
+    compared.slice(1).forEach((e, k) => assert.ok(compared[k].rms <= e.rms, JSON.stringify(r0)));
+    const angle = () => page.evaluate(() => window.normalsLab.state().ranking.find((e) => e.scheme === 'angle-weighted').rms);
+    assert.ok((await angle()) < 1e-9);
+    assert.ok((await page.evaluate(() => window.normalsLab.flipEdges(3, 30, 'any'))) > 0);
+    assert.ok((await angle()) > 1e-6, 'the ranking did not follow the flips');
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:one-ring')));
+    assert.deepEqual((await state()).ranking, []);
+  });
+
   await check('Exercise 2.1: q dragged on the canvas, even outside the polygon, keeps the signed areas summing to its area', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:polygon')));
     await frames(2);
