@@ -98,6 +98,9 @@ if(NOT EMSCRIPTEN)
                                                NL_SHARED_MESHES="${NL_SHARED_MESHES}" NL_MESHES="${CMAKE_SOURCE_DIR}/meshes")
   add_test(NAME cli_tests COMMAND cli_tests)
 
+  # The GitHub workflows, which cannot run here: actionlint, and what they run.
+  add_test(NAME workflows COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/workflows.mjs ${CMAKE_SOURCE_DIR}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
   # The web app in headless Chromium (playwright-core from tests/e2e/node_modules, installed by
   # script/setup); screenshots land in build/e2e/ for people to look at.
   add_test(NAME web_e2e COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e

@@ -13,7 +13,7 @@
   const canvas = document.getElementById('canvas');
   const status = document.getElementById('status');
   const fileInput = document.getElementById('file');
-  let resolveReady;
+  let resolveReady, firstFrameMs = null;
   const ready = new Promise((resolve) => { resolveReady = resolve; });
 
   function setStatus(text) { status.textContent = text || ''; }
@@ -155,9 +155,14 @@
 
   const api = {
     ready,
-    _resolveReady() { setStatus(''); listShipped().then(() => resolveReady(api)); },
+    _resolveReady() {
+      firstFrameMs = performance.now();  // since the page's navigation began
+      setStatus('');
+      listShipped().then(() => resolveReady(api));
+    },
     // null until the WebAssembly runtime is up (await normalsLab.ready for the first frame).
-    state: () => (runtimeReady ? JSON.parse(Module.UTF8ToString(Module._nl_state())) : null),
+    // The app's state; firstFrameMs: from the page's navigation to the app's first frame.
+    state: () => (runtimeReady ? { ...JSON.parse(Module.UTF8ToString(Module._nl_state())), firstFrameMs } : null),
     setScheme: (id) => Module.ccall('nl_set_scheme', 'number', ['string'], [id]) === 1,
     setGlyphLength: (edges) => Module._nl_set_glyph_length(edges),
     // Times the mesh shown as `normals-lab bench` does, `repeat` rounds on `threads` threads (at most
@@ -249,7 +254,27 @@
     }
     return 'app.js';
   }
-  appScript().then((src) => {
+  // On a host that sends no isolation headers (GitHub Pages), the site's own service worker adds
+  // them (web/service-worker.js): registered, it controls the page once it reloads, once. It also
+  // keeps the site for a visit without network, so it is registered where the page is isolated
+  // already too. ?coi=0 turns the isolation off (the one-thread build, as the host serves it).
+  async function isolate() {
+    const coiOff = /[?&]coi=0(?![^&#?])/.test(location.search);
+    if (coiOff || !('serviceWorker' in navigator) || !window.isSecureContext) return false;
+    try {
+      await navigator.serviceWorker.register('service-worker.js');  // relative: under any sub-path
+    } catch (e) {
+      console.warn('service-worker.js: ' + e.message);
+      return false;
+    }
+    if (window.crossOriginIsolated || sessionStorage.getItem('normals-lab-reloaded')) return false;
+    if (!navigator.serviceWorker.controller)
+      await new Promise((resolve) => navigator.serviceWorker.addEventListener('controllerchange', resolve, { once: true }));
+    sessionStorage.setItem('normals-lab-reloaded', '1');  // once: where the headers do not take, on one thread
+    location.reload();
+    return true;
+  }
+  isolate().then((reloading) => (reloading ? new Promise(() => {}) : appScript())).then((src) => {
     const app = document.createElement('script');
     app.src = src;
     app.onerror = () => setStatus(`Normals Lab could not load ${src}`);

@@ -35,8 +35,12 @@ function(nl_core_library name)
     target_compile_definitions(${name} PRIVATE NL_NO_KERNEL_CLONES)
   endif()
   if(EMSCRIPTEN)
-    # WASM SIMD (128-bit: two doubles) for the same vectorised loops.
+    # WASM SIMD (128-bit: two doubles) for the same vectorised loops; NL_CORE_OPT (e.g. -O3) overrides
+    # the build's optimisation for the core alone, where the rest is built for size.
     target_compile_options(${name} PUBLIC -msimd128)
+    if(NL_CORE_OPT)
+      target_compile_options(${name} PRIVATE ${NL_CORE_OPT})
+    endif()
   else()
     find_package(Threads REQUIRED)
     target_link_libraries(${name} PUBLIC Threads::Threads)

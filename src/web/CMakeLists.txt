@@ -37,6 +37,14 @@ function(nl_app target output lab allocation imgui)
   target_link_libraries(${target} PRIVATE ${lab} ${allocation} ${imgui})
   target_compile_options(${target} PRIVATE ${NL_WARNINGS} -Wno-dollar-in-identifier-extension)  # EM_ASM uses $0
   target_link_options(${target} PRIVATE ${NL_APP_LINK_OPTIONS} ${ARGN})
+  # Binaryen's size passes after the -O3 link: 2% smaller, the normals as fast (-Oz throughout made
+  # the wasm 28% smaller and the normals five times slower: docs/speed.md, "The site's size").
+  set(features --enable-simd --enable-bulk-memory --enable-sign-ext --enable-mutable-globals
+               --enable-nontrapping-float-to-int)
+  if(output MATCHES "threads")
+    list(APPEND features --enable-threads)
+  endif()
+  add_custom_command(TARGET ${target} POST_BUILD COMMAND wasm-opt -Oz ${features} ${NL_SITE}/${output}.wasm -o ${NL_SITE}/${output}.wasm)
 endfunction()
 nl_app(normals_lab_app app ddg_lab nl_allocation_failure imgui -sENVIRONMENT=web)
 # The pass's worker comes with ddg_core_threads; the heap's limit is given, as shared memory needs
@@ -50,7 +58,8 @@ nl_app(normals_lab_app_threads app-threads ddg_lab_threads nl_allocation_failure
 file(GLOB NL_TEACHING_MESHES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/meshes/*.obj)
 set(NL_MESH_NAMES "")
 set(NL_SITE_FILES "")
-foreach(source IN ITEMS ${CMAKE_SOURCE_DIR}/web/index.html ${CMAKE_SOURCE_DIR}/web/normals-lab.js ${CMAKE_SOURCE_DIR}/web/style.css LISTS NL_TEACHING_MESHES)
+foreach(source IN ITEMS ${CMAKE_SOURCE_DIR}/web/index.html ${CMAKE_SOURCE_DIR}/web/normals-lab.js ${CMAKE_SOURCE_DIR}/web/service-worker.js
+                      ${CMAKE_SOURCE_DIR}/web/style.css LISTS NL_TEACHING_MESHES)
   get_filename_component(name ${source} NAME)
   if(name MATCHES "\\.obj$")
     list(APPEND NL_MESH_NAMES "\"${name}\"")

@@ -17,7 +17,10 @@ fs.mkdirSync(shots, { recursive: true });
 // sends the headers with the page alone (pageOnlyUrl), which leaves the pthreads build no worker.
 const server = await serveSite(site, { isolation: isolated }), otherServer = await serveSite(site, { isolation: !isolated });
 const pageOnlyServer = await serveSite(site, { isolation: 'page' });
-const url = server.url, otherUrl = otherServer.url, pageOnlyUrl = pageOnlyServer.url;
+// A page served without the headers is isolated by the site's service worker unless opened with
+// ?coi=0: the one-thread build the checks of a plain host expect (features/site.mjs tests the worker).
+const url = isolated ? server.url : server.url + '?coi=0', otherUrl = isolated ? otherServer.url + '?coi=0' : otherServer.url;
+const pageOnlyUrl = pageOnlyServer.url + '?coi=0';  // its worker's script as that host serves it
 
 const browser = await chromium.launch({
   executablePath: '/usr/bin/chromium',
@@ -63,7 +66,7 @@ async function pasteLink(p, hash) {
 }
 
 // E2E_FEATURES=links,edits runs those alone, for a person at work on them (ctest runs them all).
-const allFeatures = ['view', 'links', 'files', 'out_of_memory', 'inspect', 'edits', 'edit_links', 'exercises', 'devices', 'threads'];
+const allFeatures = ['view', 'links', 'files', 'out_of_memory', 'inspect', 'edits', 'edit_links', 'exercises', 'devices', 'threads', 'site'];
 // The checks' other pages share one browser context: a page opens there in about half the time a
 // page of a context of its own takes (the compiled module and the files are cached).
 let sharedContext = null;
@@ -121,7 +124,7 @@ try {
   };
 
   const context = { page, state, frames, shot, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
-                    kSchemes, degreesBetween, openApp, pasteLink, newPage, check, retriangulateWith };
+                    kSchemes, degreesBetween, openApp, pasteLink, newPage, check, retriangulateWith, site, serveSite };
   for (const feature of features) {
     const t0 = Date.now();
     await (await import(`./features/${feature}.mjs`)).default(context);

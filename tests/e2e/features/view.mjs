@@ -9,6 +9,7 @@ export default async function ({ page, state, frames, shot, pixels, differ, brow
     assert.equal(s.mesh, 'icosphere:3:regular:1');
     // The panel's cost of a recompute: a small mesh's, below the clock's tick, is a mean over calls.
     assert.ok(s.recomputeMs > 0 && s.recomputeMs < 20, `recomputeMs ${s.recomputeMs}`);
+    assert.ok(s.firstFrameMs > 0 && s.firstFrameMs < 60000, `firstFrameMs ${s.firstFrameMs}`);
     const p = await pixels(await shot('default'));
     assert.ok(p.background < 0.97 * p.total, `canvas is blank: ${JSON.stringify(p)}`);
     assert.ok(p.colours > 200, `too few colours for a shaded mesh: ${p.colours}`);
