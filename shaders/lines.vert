@@ -1,5 +1,5 @@
 #version 300 es
-// Wireframe edges and the drag demo's overlay: positions with a per-vertex colour.
+// Wireframe edges, the overlays' lines and filled triangles: positions with a per-vertex colour.
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aColor;
 uniform mat4 uView;

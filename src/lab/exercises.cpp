@@ -10,8 +10,9 @@ namespace lab {
 
 const Scene kScenes[5] = {
     {SceneKind::SignedAreas, "polygon", "Exercise 2.1: signed areas from any point q",
-     "The triangles (q, p_i, p_i+1) are counted with sign: positive (blue) where they turn like the polygon, negative "
-     "(vermillion) where they turn back. Move q anywhere, even outside: their sum stays the polygon's area, "
+     "The triangles (q, p_i, p_i+1) are counted with sign: positive (filled blue) where they turn like the polygon, "
+     "negative (vermillion) where they turn back. Grab q on the canvas and move it anywhere, even outside: where a "
+     "positive and a negative triangle overlap they cancel (the pale parts), and their sum stays the polygon's area, "
      "A = 1/2 sum ((p_i - q) x (p_i+1 - q)) . N.",
      [] {
        ddg::PolygonSoup s;
@@ -106,6 +107,19 @@ std::vector<Segment> sceneOverlay(const Scene& scene, const ddg::SurfaceMesh& m,
   if (scene.kind == SceneKind::VectorAreaPatch || scene.kind == SceneKind::VectorAreaBand) {
     const Vec3 centroid = ddg::vertexCentroid(m);
     out.push_back({centroid, centroid + totals.vectorArea / std::max(std::sqrt(totals.area), 1e-300), kReddishPurple});
+  }
+  return out;
+}
+
+std::vector<FilledTriangle> sceneFills(const Scene& scene, const ddg::SurfaceMesh& m, const Vec3& q) {
+  std::vector<FilledTriangle> out;
+  if (scene.kind != SceneKind::SignedAreas) return out;
+  const std::vector<Vec3> polygon = ddg::facePolygon(m, 0);
+  const Vec3 lift(0, 0, 0.005);  // over the face, under the outlines
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Vec3 &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
+    const double area = 0.5 * glm::cross(a - q, b - q).z;
+    out.push_back({{q + lift, a + lift, b + lift}, area >= 0.0 ? kBlue : kVermillion, area});
   }
   return out;
 }

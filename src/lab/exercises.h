@@ -35,6 +35,16 @@ struct Segment {
   Rgb colour;
 };
 
+//! A triangle filled over the surface, see-through: Exercise 2.1's signed triangles from q.
+struct FilledTriangle {
+  std::array<Vec3, 3> corners;
+  Rgb colour;
+  double signedArea = 0.0;  //!< its area, negative where it turns the other way round N = +z
+};
+//! The triangles (q, p_i, p_i+1) of Exercise 2.1's polygon, blue where they turn the polygon's way
+//! (positive area), vermillion where not; none in another scene.
+std::vector<FilledTriangle> sceneFills(const Scene& scene, const ddg::SurfaceMesh& mesh, const Vec3& q);
+
 //! Exercise 2.1's two numbers: the signed areas of the triangles (q, p_i, p_i+1) summed, and the area.
 struct SignedAreas {
   double sum, area;

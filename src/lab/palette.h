@@ -9,6 +9,7 @@ namespace lab {
 
 struct Rgb {
   float r, g, b;
+  bool operator==(const Rgb&) const = default;
 };
 
 inline constexpr Rgb kOrange{0.902f, 0.624f, 0.0f}, kSkyBlue{0.337f, 0.706f, 0.914f},

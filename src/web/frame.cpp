@@ -49,11 +49,14 @@ void updateOverlay(App& app) {
     segments = lab::dragArrows(doc.mesh(), v, app.drag.gradients, doc.meanEdge(),
                                doc.normals(ddg::Scheme::AreaWeighted).at(v));
   }
+  std::vector<lab::FilledTriangle> fills;
   if (const lab::Scene* scene = app.editor.scene()) {
     const auto more = lab::sceneOverlay(*scene, doc.mesh(), app.drag.qPoint(), doc.totals());
     segments.insert(segments.end(), more.begin(), more.end());
+    fills = lab::sceneFills(*scene, doc.mesh(), app.drag.qPoint());
   }
   app.gpu.setOverlay(segments, doc.origin());
+  app.gpu.setFills(fills, doc.origin());
 }
 
 // FNV-1a over bytes: what a frame would draw, to tell a frame like the last one drawn.

@@ -104,6 +104,15 @@ bool GpuSync::syncGlyphs(const lab::Document& doc, const lab::View& view, lab::M
   return !glyphsDirty || !view.glyphs || messages.unlessOutOfMemory("for the glyphs", [&] { uploadGlyphs(doc, view); });
 }
 
+void GpuSync::setFills(const std::vector<lab::FilledTriangle>& triangles, const ddg::Vec3& origin) {
+  std::vector<glm::vec3> points, colors;
+  for (const lab::FilledTriangle& t : triangles) {
+    for (const ddg::Vec3& p : t.corners) points.push_back(glm::vec3(p - origin));
+    colors.push_back(rgb(t.colour));
+  }
+  renderer_.setFills(points, colors);
+}
+
 void GpuSync::setOverlay(const std::vector<lab::Segment>& segments, const ddg::Vec3& origin) {
   std::vector<glm::vec3> points, colors;
   for (const lab::Segment& s : segments) {

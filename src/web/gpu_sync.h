@@ -26,6 +26,7 @@ public:
   //! The glyphs, where they are shown and out of date; false out of memory (said).
   bool syncGlyphs(const lab::Document& doc, const lab::View& view, lab::Messages& messages);
   void setOverlay(const std::vector<lab::Segment>& segments, const ddg::Vec3& origin);
+  void setFills(const std::vector<lab::FilledTriangle>& triangles, const ddg::Vec3& origin);
 
   bool attributesDirty = true, glyphsDirty = true;
   bool meshDirty = false;  //!< the mesh's buffers are to be uploaded whole (a change's lists were lost)

@@ -41,6 +41,7 @@ void setCamera(GLuint program, const glm::mat4& view, const glm::mat4& projectio
   glUseProgram(program);
   glUniformMatrix4fv(glGetUniformLocation(program, "uView"), 1, GL_FALSE, glm::value_ptr(view));
   glUniformMatrix4fv(glGetUniformLocation(program, "uProjection"), 1, GL_FALSE, glm::value_ptr(projection));
+  glUniform1f(glGetUniformLocation(program, "uAlpha"), 1.0f);  // opaque, unless a draw says otherwise
 }
 
 }  // namespace
@@ -58,6 +59,7 @@ bool Renderer::init() {
   wireColorVbo_ = buffers[4];
   initLines(glyphs_);  // its attribute 1 is the direction, not a colour
   initLines(overlay_);
+  initLines(fills_);
 
   glBindVertexArray(meshVao_);
   glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
@@ -125,6 +127,21 @@ void Renderer::setOverlay(const std::vector<glm::vec3>& points, const std::vecto
   ++generation_;
 }
 
+void Renderer::setFills(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) {
+  if (points == fillPoints_ && colors == fillColors_) return;
+  std::vector<glm::vec3> perEnd;  // setLines takes a colour per pair of points
+  for (std::size_t i = 0; i < points.size(); ++i) perEnd.push_back(colors[i / 3]);
+  std::vector<float> data;
+  data.reserve(6 * points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    data.insert(data.end(), {points[i].x, points[i].y, points[i].z, perEnd[i].x, perEnd[i].y, perEnd[i].z});
+  glBindBuffer(GL_ARRAY_BUFFER, fills_.vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
+  fills_.count = GLsizei(points.size());
+  fillPoints_ = points, fillColors_ = colors;
+  ++generation_;
+}
+
 void Renderer::updateVertex(ddg::Index v, const glm::vec3& position) {
   ++generation_;
   glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
@@ -169,7 +186,8 @@ void Renderer::setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin) {
   setEdges(edges);
   edgeSlots_.reset();  // listed at the first edit, from the edges as uploaded here
   triangleIndexCount_ = GLsizei(triangles.size());
-  glyphs_.count = overlay_.count = 0;
+  glyphs_.count = overlay_.count = fills_.count = 0;
+  overlayPoints_.clear(), overlayColors_.clear(), fillPoints_.clear(), fillColors_.clear();  // set anew
 }
 
 void Renderer::setEdges(const std::vector<GLuint>& edges) {
@@ -251,6 +269,17 @@ void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const Dr
     glBindVertexArray(wireVao_);
     glVertexAttrib3f(1, 0.12f, 0.12f, 0.14f);  // context state, not the VAO's: set it each time
     glDrawElements(GL_LINES, edgeIndexCount_, GL_UNSIGNED_INT, nullptr);
+  }
+  if (fills_.count > 0) {  // see-through over the surface, where they overlap the deeper
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    glUniform1f(glGetUniformLocation(lineProgram_, "uAlpha"), 0.35f);
+    glBindVertexArray(fills_.vao);
+    glDrawArrays(GL_TRIANGLES, 0, fills_.count);
+    glUniform1f(glGetUniformLocation(lineProgram_, "uAlpha"), 1.0f);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
   }
   if (s.glyphs && glyphs_.count > 0 && !glyphColors_.empty()) {
     setCamera(glyphProgram_, view, projection);

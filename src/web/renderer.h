@@ -39,6 +39,9 @@ public:
   void updateGlyph(std::size_t glyph, const float (&data)[kGlyphFloats]);
   //! Segments drawn over everything (the drag demo's gradient arrows): x y z r g b per end.
   void setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
+  //! Triangles filled over the surface, see-through (Exercise 2.1's signed triangles): x y z per
+  //! corner, r g b per triangle.
+  void setFills(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
   //! A moved vertex: its position, and its shading attributes, changed in place (no full upload).
   void updateVertex(ddg::Index v, const glm::vec3& position);
   void updateVertexAttributes(ddg::Index v, const ddg::Vec3& normal, float value, std::uint8_t defined);
@@ -61,7 +64,7 @@ private:
   };
   void initLines(Lines& l);
   void setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
-  Lines glyphs_, overlay_;              // glyphs_.count counts glyphs, overlay_.count line ends
+  Lines glyphs_, overlay_, fills_;      // glyphs_.count counts glyphs, overlay_.count line ends, fills_ corners
   std::vector<glm::vec3> glyphColors_;  // a run of glyphs_.count / size() glyphs each
   std::optional<ddg::EdgeSlots>
       edgeSlots_;  // where the wireframe's index buffer holds each edge, once a mesh has been edited
@@ -69,5 +72,6 @@ private:
   int edgeListUploads_ = 0;
   std::uint64_t generation_ = 0;
   std::vector<glm::vec3> overlayPoints_, overlayColors_;  // the overlay uploaded: the same again uploads nothing
+  std::vector<glm::vec3> fillPoints_, fillColors_;
   std::size_t vertexCount_ = 0;
 };

@@ -72,5 +72,22 @@ TEST(Exercises, TheVolumeIdentityIsSaidToHoldExactlyWhereItHolds) {
   EXPECT_GT(apart(beside), 0.1);
 }
 
+TEST(Exercises, TheSignedTrianglesAreFilledInTwoColoursAndSumToThePolygonsArea) {
+  const ddg::SurfaceMesh polygon{findScene("polygon")->build()};
+  for (const Vec3& q : {Vec3(0.5, 0.5, 0), Vec3(4, -1, 0)}) {  // inside, then outside the L
+    const auto fills = sceneFills(*findScene("polygon"), polygon, q);
+    ASSERT_EQ(fills.size(), 6u);
+    double sum = 0.0;
+    int negative = 0;
+    for (const auto& f : fills) {
+      sum += f.signedArea, negative += f.signedArea < 0.0;
+      EXPECT_EQ(f.colour, f.signedArea >= 0.0 ? kBlue : kVermillion);
+    }
+    EXPECT_NEAR(sum, 3.0, 1e-12);                       // the L's area, wherever q is
+    EXPECT_EQ(negative > 0, q.x > 2.0) << "q " << q.x;  // inside a star-shaped spot, every triangle turns one way
+  }
+  EXPECT_TRUE(sceneFills(*findScene("triangle"), polygon, Vec3(0.0)).empty());
+}
+
 }  // namespace
 }  // namespace lab

@@ -2,6 +2,20 @@
 import assert from 'node:assert/strict';
 
 export default async function ({ page, state, frames, shot, check }) {
+  // Pixels right of the panel tinted toward the filled triangles' blue and vermillion.
+  const tints = (png) => page.evaluate(async (b64) => {
+    const img = new Image(); img.src = 'data:image/png;base64,' + b64; await img.decode();
+    const c = document.createElement('canvas'); c.width = img.width; c.height = img.height;
+    const g = c.getContext('2d'); g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let blue = 0, red = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if ((i / 4) % c.width < 400) continue;
+      if (d[i + 2] > d[i] + 30) blue++;
+      if (d[i] >= d[i + 2] + 12) red++;  // vermillion, or vermillion over blue (warm)
+    }
+    return { blue, red };
+  }, png.toString('base64'));
   await check('the exercise scenes open from a link, and the patch keeps its vector area while its interior moves', async () => {
     for (const scene of ['polygon', 'patch', 'band', 'triangle', 'one-ring'])
       assert.ok(await page.evaluate((id) => window.normalsLab.loadShape('scene:' + id), scene), scene);
@@ -75,7 +89,7 @@ export default async function ({ page, state, frames, shot, check }) {
     assert.deepEqual((await state()).ranking, []);
   });
 
-  await check('Exercise 2.1: q dragged on the canvas, even outside the polygon, keeps the signed areas summing to its area', async () => {
+  await check('Exercise 2.1: the signed triangles filled, blue and vermillion; q dragged on the canvas, even outside the polygon, keeps them summing to its area', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:polygon')));
     await frames(2);
     const s0 = await state();
@@ -85,6 +99,9 @@ export default async function ({ page, state, frames, shot, check }) {
     assert.ok(at, 'q is not on the canvas');
     const camera = () => page.evaluate(() => location.hash.match(/cam=[^&]*/)[0]);
     const cam0 = await camera();
+    // q inside: every signed triangle filled blue; outside, some vermillion (negative).
+    const inside = await tints(await shot('exercise-polygon-inside'));
+    assert.ok(inside.blue > 20000 && inside.red < 200, `q inside: ${JSON.stringify(inside)}`);  // outlines alone: some 2,600 blue
     await page.mouse.move(at.x, at.y);
     await frames(1);
     await page.mouse.down();
@@ -100,7 +117,8 @@ export default async function ({ page, state, frames, shot, check }) {
     assert.ok(outside, `q ${JSON.stringify(s1.sceneQ)} is still inside the polygon`);
     assert.ok(Math.abs(s1.signedAreaSum - s1.polygonArea) < 1e-9, `sum ${s1.signedAreaSum} vs area ${s1.polygonArea}`);
     assert.equal(await camera(), cam0);  // grabbing q does not orbit
-    await shot('exercise-polygon');
+    const out = await tints(await shot('exercise-polygon'));
+    assert.ok(out.blue > 20000 && out.red > 4000, `q outside: ${JSON.stringify(out)}`);
   });
 
   await check('the convergence study of the panel\'s shape: equal weighting first order on a random-flip cylinder, angle weighting exact; second order on a regular torus', async () => {
