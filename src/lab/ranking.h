@@ -17,6 +17,14 @@ struct SchemeError {
   std::size_t compared = 0;
 };
 
+//! For each of the five schemes of the homework (kSchemes' order), a mesh where it does worst of the
+//! five (tests/lab/ranking_test.cpp checks each): what a scheme's card opens. Angle weighting was the
+//! worst of the five on no mesh of the catalogue with more than one interior vertex (some 6,000
+//! shapes, tessellations, seeds and edits searched); its mesh is the coarsest bump, cut at random.
+inline constexpr const char* kWhereWorst[5] = {"ellipsoid:4:random-flips:3", "uv-sphere:6:regular:1",
+                                               "bump:2:regular:4+flips:4:8", "icosphere:3:random-flips:1",
+                                               "cylinder:4:anisotropic:6+region:6:2:random:6"};
+
 //! The six schemes' errors, smallest RMS first (ties in the schemes' order; those with no vertex to
 //! compare last); none without an exact normal (a file, a scene).
 std::vector<SchemeError> rankedErrors(const Document& doc);

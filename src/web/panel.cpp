@@ -138,7 +138,11 @@ void normalsSection(App& app, float k) {
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   const std::size_t shown = std::size_t(app.view.scheme);
   ImGui::TextWrapped("%s: %s", schemeName(shown).c_str(), prose::kSchemeNotes[shown]);
+  ImGui::TextWrapped("Exact or close on %s; thrown by %s.", prose::kGoodAt[shown], prose::kBrokenBy[shown]);
   ImGui::PopStyleColor();
+  if (shown < 5 && ImGui::SmallButton("open a mesh where it does worst of the five"))
+    app.applyLink(std::string("#mesh=") + lab::kWhereWorst[shown] +
+                  "&scheme=" + std::string(ddg::schemeId(ddg::kSchemes[shown])));
   ImGui::Checkbox("wireframe (W)", &app.view.wireframe);
   ImGui::SameLine();
   ImGui::Checkbox("flat (F)", &app.view.flat);

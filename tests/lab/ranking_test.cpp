@@ -53,5 +53,17 @@ TEST(Ranking, NoneWithoutAnExactNormal) {
   EXPECT_TRUE(rankedErrors(e.document()).empty());
 }
 
+TEST(Ranking, EachCardsMeshIsWhereItsSchemeDoesWorstOfTheFive) {
+  for (std::size_t k = 0; k < 5; ++k) {
+    Editor e = opened(kWhereWorst[k]);
+    double worst = -1.0;
+    ddg::Scheme last = ddg::Scheme::GaussCurvature;
+    for (const SchemeError& r : rankedErrors(e.document()))
+      if (r.scheme != ddg::Scheme::GaussCurvature && r.compared && r.rms > worst) worst = r.rms, last = r.scheme;
+    EXPECT_EQ(last, ddg::kSchemes[k]) << kWhereWorst[k];
+    EXPECT_EQ(e.messages.error, "") << kWhereWorst[k];
+  }
+}
+
 }  // namespace
 }  // namespace lab
