@@ -84,5 +84,16 @@ TEST(Surfaces, SameGeometryDifferentTriangulation) {
   }
 }
 
+TEST(Surfaces, KeepsVerticesSaysWhichTessellationsHaveTheRegularOnesVertices) {
+  for (std::string_view shape : kShapeIds)
+    for (Tessellation t : tessellationsOf(shape))
+      for (int n : {3, 4}) {
+        const auto regular = makeShape(shape, {n, Tessellation::Regular, 1});
+        const auto other = makeShape(shape, {n, t, 2});
+        EXPECT_EQ(keepsVertices(shape, t, n), other.soup.positions == regular.soup.positions)
+            << shape << ":" << n << ":" << tessellationId(t);
+      }
+}
+
 }  // namespace
 }  // namespace ddg

@@ -356,6 +356,12 @@ std::pair<Tessellation, int> checkedOptions(std::string_view shape, const ShapeO
 
 }  // namespace
 
+bool keepsVertices(std::string_view shape, Tessellation t, int resolution) {
+  using T = Tessellation;
+  if (t == T::Regular || t == T::Alternating || t == T::RandomFlips) return true;
+  return t == T::Fans && shape != "cube" && resolution % 2 == 0;
+}
+
 ShapeMesh makeShape(std::string_view shape, const ShapeOptions& options) {
   const auto [t, n] = checkedOptions(shape, options);
   const std::uint64_t seed = options.seed;

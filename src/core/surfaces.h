@@ -55,6 +55,10 @@ struct ShapeMesh {
 std::vector<Tessellation> tessellationsOf(std::string_view shape);
 //! The default resolution of a shape.
 int defaultResolution(std::string_view shape);
+//! Whether `shape` at `resolution` under tessellation t has the vertices of its regular tessellation
+//! (the same positions in the same order): regular, alternating and random-flips always; fans at an
+//! even resolution, except on the cube; anisotropic and jitter never.
+bool keepsVertices(std::string_view shape, Tessellation t, int resolution);
 //! Generates a shape; throws std::invalid_argument for an unknown shape or an unsupported tessellation.
 ShapeMesh makeShape(std::string_view shape, const ShapeOptions& options = {});
 

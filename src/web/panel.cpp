@@ -78,11 +78,13 @@ void shapeControls(App& app) {
   const std::string_view kind = ddg::kShapeIds[std::size_t(s.kind)];
   const auto tessellations = ddg::tessellationsOf(kind);
   s.tessellation = std::min(s.tessellation, int(tessellations.size()) - 1);
-  if (ImGui::BeginCombo("tessellation",
-                        std::string(ddg::tessellationId(tessellations[std::size_t(s.tessellation)])).c_str())) {
+  // Those that move the vertices say so: switching to them shows another mesh, not another cut.
+  auto label = [&](ddg::Tessellation t) {
+    return std::string(ddg::tessellationId(t)) + (ddg::keepsVertices(kind, t, s.resolution) ? "" : " (other vertices)");
+  };
+  if (ImGui::BeginCombo("tessellation", label(tessellations[std::size_t(s.tessellation)]).c_str())) {
     for (std::size_t t = 0; t < tessellations.size(); ++t)
-      if (ImGui::Selectable(std::string(ddg::tessellationId(tessellations[t])).c_str(), int(t) == s.tessellation))
-        s.tessellation = int(t);
+      if (ImGui::Selectable(label(tessellations[t]).c_str(), int(t) == s.tessellation)) s.tessellation = int(t);
     ImGui::EndCombo();
   }
   ImGui::SliderInt(kind == "icosphere" ? "subdivisions" : "resolution", &s.resolution, 1, kind == "icosphere" ? 7 : 256,

@@ -97,6 +97,13 @@ export default async function ({ page, state, frames, shot, check }) {
     assert.ok(Math.abs(s0.polygonArea - 3) < 1e-12, `polygon area ${s0.polygonArea}`);  // the L of the scene: 2·1 + 1·1
     const at = await page.evaluate(() => window.normalsLab.sceneQScreenPosition());
     assert.ok(at, 'q is not on the canvas');
+    // No heatmap or glyphs over the polygon (earlier checks may leave them on): only the fills tint it.
+    await page.mouse.move(1095, 745);
+    for (const [key, field] of [['h', 'heatmap'], ['g', 'glyphs']])
+      if ((await state())[field]) {
+        await page.keyboard.press(key);
+        await page.waitForFunction((f) => !window.normalsLab.state()[f], field);
+      }
     const camera = () => page.evaluate(() => location.hash.match(/cam=[^&]*/)[0]);
     const cam0 = await camera();
     // q inside: every signed triangle filled blue; outside, some vermillion (negative).
