@@ -450,7 +450,7 @@ void Editor::endDrag() { recordLastMove(); }
 
 // The move begun has ended where its vertex is now: the id and the history record it, unless the
 // vertex is where it was.
-void Editor::recordLastMove() {
+void Editor::recordLastMove(bool redoing) {
   if (!move_) return;
   const Index v = Index(std::get<MoveEdit>(move_->edit).vertex);
   const Vec3 now = doc_.mesh().position(v);
@@ -458,19 +458,21 @@ void Editor::recordLastMove() {
     move_->edit = MoveEdit{v, now};
     doc_.id().edits.push_back(move_->edit);  // into the room beginMove made
     remember(std::move(*move_));
-    redo_.clear();
+    if (!redoing) redo_.clear();
   }
   move_.reset();
 }
 
-Change Editor::move(Index v, const Vec3& p) {
+Change Editor::move(Index v, const Vec3& p) { return moveOnce(v, p, false); }
+
+Change Editor::moveOnce(Index v, const Vec3& p, bool redoing) {
   if (!beginMove(v)) return {};
   Change change = moveTo(v, p);
   if (!change.any()) {
     move_.reset();
     return change;
   }
-  recordLastMove();
+  recordLastMove(redoing);
   return change;
 }
 
@@ -524,23 +526,10 @@ bool Editor::undo(Change& change) {
 // A move again, or the edit of the triangles made again on the triangles it was made on (the same
 // result: every edit is a function of the mesh it applies to).
 Change Editor::redoStep(const HistoryStep& step) {
-  if (const auto* m = std::get_if<MoveEdit>(&step.edit)) {
-    if (!beginMove(Index(m->vertex))) return {};
-    Change change = moveTo(Index(m->vertex), m->position);
-    if (!change.any()) move_.reset();
-    else {
-      const Index v = Index(m->vertex);
-      move_->edit = MoveEdit{v, doc_.mesh().position(v)};
-      doc_.id().edits.push_back(move_->edit);
-      remember(std::move(*move_)), move_.reset();
-    }
-    return change;
-  }
+  if (const auto* m = std::get_if<MoveEdit>(&step.edit)) return moveOnce(Index(m->vertex), m->position, true);
   auto e = triangleEditOf(doc_.mesh(), step.edit);
   if (!e) return {};
-  Change change = retriangulate(std::move(*e), true);
-  if (change.shown()) scene_ = nullptr;
-  return change;
+  return retriangulate(std::move(*e), true);
 }
 
 bool Editor::redo(Change& change) {

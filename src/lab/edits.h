@@ -129,7 +129,9 @@ private:
   void report(const Normals& before, const std::string& what, const std::vector<Index>* changed, bool surfaceKept);
   Change moveTo(Index v, const Vec3& p);
   bool beginMove(Index v);
-  void recordLastMove();
+  //! Remembers the move begun, as an undo step; a new edit (not a redo) forgets what could be redone.
+  void recordLastMove(bool redoing = false);
+  Change moveOnce(Index v, const Vec3& p, bool redoing);
   void remember(HistoryStep&& step) noexcept;
   Change undoTriangles(const HistoryStep& step);
   Change redoStep(const HistoryStep& step);
