@@ -96,11 +96,12 @@ void Renderer::initLines(Lines& l) {
   glBindVertexArray(0);
 }
 
-void Renderer::setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) {
+void Renderer::setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors,
+                        std::size_t pointsPerColour) {
   std::vector<float> data;
   data.reserve(6 * points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const glm::vec3& c = colors[i / 2];
+    const glm::vec3& c = colors[i / pointsPerColour];
     data.insert(data.end(), {points[i].x, points[i].y, points[i].z, c.x, c.y, c.z});
   }
   glBindBuffer(GL_ARRAY_BUFFER, l.vbo);
@@ -129,15 +130,7 @@ void Renderer::setOverlay(const std::vector<glm::vec3>& points, const std::vecto
 
 void Renderer::setFills(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) {
   if (points == fillPoints_ && colors == fillColors_) return;
-  std::vector<glm::vec3> perEnd;  // setLines takes a colour per pair of points
-  for (std::size_t i = 0; i < points.size(); ++i) perEnd.push_back(colors[i / 3]);
-  std::vector<float> data;
-  data.reserve(6 * points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-    data.insert(data.end(), {points[i].x, points[i].y, points[i].z, perEnd[i].x, perEnd[i].y, perEnd[i].z});
-  glBindBuffer(GL_ARRAY_BUFFER, fills_.vbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
-  fills_.count = GLsizei(points.size());
+  setLines(fills_, points, colors, 3);  // a colour per triangle
   fillPoints_ = points, fillColors_ = colors;
   ++generation_;
 }

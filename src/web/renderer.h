@@ -63,7 +63,9 @@ private:
     GLsizei count = 0;
   };
   void initLines(Lines& l);
-  void setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
+  //! Points and their colours (one per `pointsPerColour` points: 2 for segments, 3 for triangles).
+  void setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors,
+                std::size_t pointsPerColour = 2);
   Lines glyphs_, overlay_, fills_;      // glyphs_.count counts glyphs, overlay_.count line ends, fills_ corners
   std::vector<glm::vec3> glyphColors_;  // a run of glyphs_.count / size() glyphs each
   std::optional<ddg::EdgeSlots>
