@@ -89,7 +89,7 @@ void App::applyLink(const std::string& hash) {
   if (opened.fetch) browser::loadShipped(opened.fetch->first, opened.fetch->second);
 }
 
-const std::vector<lab::SchemeError>& App::rankingNow() {
+const std::vector<lab::SchemeError>& App::rankingNow() const {
   if (rankingRevision != doc().revision()) ranking = lab::rankedErrors(doc()), rankingRevision = doc().revision();
   return ranking;
 }

@@ -65,9 +65,10 @@ struct App {
   Tool tool = Tool::Orbit;
   ShapeControls shape;
   //! The ranking of the schemes against the exact normal, for the document's revision it was made for.
-  std::vector<lab::SchemeError> ranking;
-  std::uint64_t rankingRevision = ~std::uint64_t(0);
-  const std::vector<lab::SchemeError>& rankingNow();
+  //! A cache (so mutable): the state and the panel read it every frame, it changes with the document.
+  mutable std::vector<lab::SchemeError> ranking;
+  mutable std::uint64_t rankingRevision = ~std::uint64_t(0);
+  const std::vector<lab::SchemeError>& rankingNow() const;
   DragState drag;
   PointerQueue pointer;
   ApiBuffers api;

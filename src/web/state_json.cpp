@@ -98,7 +98,7 @@ void speedFields(const App& app, JsonWriter& j) {
 // The schemes ranked against the exact normal (none for a file or a scene): the panel's table.
 void rankingFields(const App& app, JsonWriter& j) {
   j.key("ranking").beginArray();
-  for (const lab::SchemeError& e : lab::rankedErrors(app.doc())) {
+  for (const lab::SchemeError& e : app.rankingNow()) {
     j.beginObject().field("scheme", ddg::schemeId(e.scheme)).field("rms", finiteOr0(e.rms));
     j.field("max", finiteOr0(e.max)).field("compared", e.compared).endObject();
   }
