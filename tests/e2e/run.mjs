@@ -123,7 +123,23 @@ try {
     await page.waitForFunction((t) => new RegExp(`\\+${t === 'edge' ? 'flip' : 'region'}:[^+]*$`).test(window.normalsLab.state().mesh), tool, { timeout: 30000 });
   };
 
-  const context = { page, state, frames, shot, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
+  // A press at `at` as a person makes it (ImGui reads the position a frame before the press); resolves
+  // with the button held. dragBy: such a press, moved by (dx, dy) in `steps`, released.
+  const pressAt = async (at) => {
+    await page.mouse.move(at.x, at.y);
+    await frames(1);
+    await page.mouse.down();
+    await frames(2);
+  };
+  const dragBy = async (at, dx, dy, steps = 3) => {
+    await pressAt(at);
+    await page.mouse.move(at.x + dx, at.y + dy, { steps });
+    await frames(1);
+    await page.mouse.up();
+    await frames(2);
+  };
+
+  const context = { page, state, frames, shot, pressAt, dragBy, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
                     kSchemes, degreesBetween, openApp, pasteLink, newPage, check, retriangulateWith, site, serveSite };
   for (const feature of features) {
     const t0 = Date.now();

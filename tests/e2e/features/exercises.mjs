@@ -1,7 +1,7 @@
 // The exercises and the study: the scenes, Exercise 2.1's q on the canvas, the convergence study.
 import assert from 'node:assert/strict';
 
-export default async function ({ page, state, frames, shot, check }) {
+export default async function ({ page, state, frames, shot, dragBy, check }) {
   // Pixels right of the panel tinted toward the filled triangles' blue and vermillion.
   const tints = (png) => page.evaluate(async (b64) => {
     const img = new Image(); img.src = 'data:image/png;base64,' + b64; await img.decode();
@@ -31,14 +31,7 @@ export default async function ({ page, state, frames, shot, check }) {
     const apex = s0.vertices - 1;
     const at = await page.evaluate((v) => window.normalsLab.vertexScreenPosition(v), apex);
     assert.ok(at, 'the apex is not visible');
-    await page.mouse.move(at.x, at.y);
-    await frames(1);
-    await page.mouse.down();
-    await frames(1);
-    await page.mouse.move(at.x + 15, at.y + 20, { steps: 3 });
-    await frames(1);
-    await page.mouse.up();
-    await frames(2);
+    await dragBy(at, 15, 20);
     const s1 = await state();
     assert.equal(s1.dragVertex, apex);
     assert.ok(Math.abs(s1.area - s0.area) > 1e-4, 'the area did not change');
@@ -58,14 +51,7 @@ export default async function ({ page, state, frames, shot, check }) {
     for (const corner of [1, 2]) {  // (1, 0, 0) and (0.3, 0.8, 0): the ray through each can pass outside the face
       const p0 = await page.evaluate((v) => window.normalsLab.vertexPosition(v), corner);
       const at = await page.evaluate((v) => window.normalsLab.vertexScreenPosition(v), corner);
-      await page.mouse.move(at.x, at.y);
-      await frames(1);
-      await page.mouse.down();
-      await frames(1);
-      await page.mouse.move(at.x + 12, at.y - 9, { steps: 3 });
-      await frames(1);
-      await page.mouse.up();
-      await frames(2);
+      await dragBy(at, 12, -9);
       assert.equal((await state()).dragVertex, corner);
       const p1 = await page.evaluate((v) => window.normalsLab.vertexPosition(v), corner);
       assert.ok(Math.hypot(...p1.map((x, k) => x - p0[k])) > 1e-3, `corner ${corner} did not move`);
@@ -109,14 +95,7 @@ export default async function ({ page, state, frames, shot, check }) {
     // q inside: every signed triangle filled blue; outside, some vermillion (negative).
     const inside = await tints(await shot('exercise-polygon-inside'));
     assert.ok(inside.blue > 20000 && inside.red < 200, `q inside: ${JSON.stringify(inside)}`);  // outlines alone: some 2,600 blue
-    await page.mouse.move(at.x, at.y);
-    await frames(1);
-    await page.mouse.down();
-    await frames(1);
-    await page.mouse.move(at.x + 420, at.y, { steps: 6 });
-    await frames(1);
-    await page.mouse.up();
-    await frames(2);
+    await dragBy(at, 420, 0, 6);
     const s1 = await state();
     const moved = Math.hypot(s1.sceneQ[0] - s0.sceneQ[0], s1.sceneQ[1] - s0.sceneQ[1]);
     assert.ok(moved > 0.5, `q moved by ${moved}: ${JSON.stringify(s0.sceneQ)} → ${JSON.stringify(s1.sceneQ)}`);

@@ -1,7 +1,7 @@
 // Looking at normals: the heatmap, hovering a vertex, dragging one along the area gradient.
 import assert from 'node:assert/strict';
 
-export default async function ({ page, state, frames, shot, differ, kSchemes, degreesBetween, check }) {
+export default async function ({ page, state, frames, shot, differ, kSchemes, degreesBetween, pressAt, dragBy, check }) {
   await check('the heatmap shows the angle between two schemes with its statistics', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:2:random-flips:1')));
     await page.mouse.move(900, 400);
@@ -48,10 +48,7 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
     const at = await page.evaluate((v) => window.normalsLab.vertexScreenPosition(v), i);
     const p0 = await page.evaluate((v) => window.normalsLab.vertexPosition(v), i);
     const area0 = (await state()).area;
-    await page.mouse.move(at.x, at.y);
-    await frames(1);
-    await page.mouse.down();
-    await frames(2);
+    await pressAt(at);
     const s0 = await state();
     const g0 = s0.areaGradient;  // the gradient where the drag starts
     await page.mouse.move(at.x + 6, at.y - 4, { steps: 3 });
@@ -106,16 +103,9 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
       await page.keyboard.press(String(kSchemes.indexOf(scheme) + 1));
       await page.waitForFunction((id) => window.normalsLab.state().scheme === id, scheme);
       const [n0, nAngle] = await page.evaluate(([v, id]) => [window.normalsLab.vertexNormal(v, id), window.normalsLab.vertexNormal(v, 'angle-weighted')], [j, scheme]);
-      await page.mouse.move(atJ.x, atJ.y);
-      await frames(1);
       if (withShift) await page.keyboard.down('Shift');
-      await page.mouse.down();
-      await frames(2);
-      await page.mouse.move(atJ.x + 5, atJ.y - 6, { steps: 3 });
-      await frames(1);
-      await page.mouse.up();
+      await dragBy(atJ, 5, -6);
       if (withShift) await page.keyboard.up('Shift');  // before Ctrl+Z: Ctrl+Shift+Z redoes
-      await frames(2);
       assert.equal((await state()).dragVertex, j);
       const d = (await page.evaluate((v) => window.normalsLab.vertexPosition(v), j)).map((x, k) => x - pJ[k]);
       const apart = degreesBetween(n0, nAngle), off = degreesBetween(d, n0);

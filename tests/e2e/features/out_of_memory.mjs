@@ -1,7 +1,7 @@
 // Out of memory at every allocation of a load, a flip, a link's replay, a move and a drag's frames.
 import assert from 'node:assert/strict';
 
-export default async function ({ page, state, frames, kSchemes, check }) {
+export default async function ({ page, state, frames, kSchemes, pressAt, check }) {
   // Out of memory at the n-th allocation of an action, for every n in turn until it succeeds: what
   // `state()` and the normals of four vertices read after each failure (the loop runs in the page:
   // hundreds of rounds).
@@ -156,10 +156,7 @@ export default async function ({ page, state, frames, kSchemes, check }) {
     });
     const at = await page.evaluate((v) => window.normalsLab.vertexScreenPosition(v), i);
     const p0 = await page.evaluate((v) => window.normalsLab.vertexPosition(v), i);
-    await page.mouse.move(at.x, at.y);
-    await frames(1);
-    await page.mouse.down();
-    await frames(2);
+    await pressAt(at);
     assert.equal((await state()).dragVertex, i);
     // Each of the first 48 allocations (the frame's input comes first: the move, 20-odd), then every
     // 9th of the frame's some 800 (the panel's text): each in turn took minutes. The model's side of
