@@ -178,6 +178,15 @@ double circumcentricDualArea(const SurfaceMesh& mesh, Index v) {
   return sum / 8.0;
 }
 
+double barycentricDualArea(const SurfaceMesh& mesh, Index v) {
+  double sum = 0.0;
+  for (const Index* c = mesh.cornersBegin(v); c != mesh.cornersEnd(v); ++c) {
+    const Index f = mesh.face(*c);
+    sum += glm::length(faceVectorArea(mesh, f)) / double(mesh.faceDegree(f));
+  }
+  return sum;
+}
+
 double faceVolume(const SurfaceMesh& mesh, Index f, const Vec3& q) {
   const auto& P = mesh.positions();
   const Index h0 = mesh.faceHalfedge(f);

@@ -95,6 +95,9 @@ Vec3 areaGradientCotan(const SurfaceMesh& mesh, Index v);
 //! area the cotan Laplacian is divided by to approximate 2HN. It is the Voronoi area of v only where
 //! no triangle at v is obtuse (an obtuse one's circumcentre lies outside it). Throws on polygon faces.
 double circumcentricDualArea(const SurfaceMesh& mesh, Index v);
+//! Barycentric dual area of vertex v: ⅓ Σ_f A_f over its triangles (a polygon's area shared among its
+//! corners alike). Dividing the cotan Laplacian by it does not converge pointwise to 2HN (Exercise 2.5).
+double barycentricDualArea(const SurfaceMesh& mesh, Index v);
 
 //! Enclosed volume Σ of signed tetrahedra (q, p_0, p_k, p_{k+1}) over each face's fan; for a closed
 //! mesh it does not depend on q.

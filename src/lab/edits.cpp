@@ -41,7 +41,7 @@ bool Editor::open(std::string_view idText, Change& change) {
     messages.error = "no mesh is called '" + std::string(idText) + "': " + (parsed ? knownMeshes() : why);
     return false;
   }
-  if (const auto* scene = std::get_if<SceneBase>(&parsed->id.base)) change.merge(openScene(*findScene(scene->id)));
+  if (const auto* scene = std::get_if<SceneBase>(&parsed->id.base)) change.merge(openScene(*findScene(scene->id), scene->level));
   else
     change.merge(openProcedural(std::get<ProceduralBase>(parsed->id.base)));
   if (!change.shown()) return false;
@@ -49,9 +49,11 @@ bool Editor::open(std::string_view idText, Change& change) {
   return true;
 }
 
-Change Editor::openScene(const Scene& scene) {
-  Change change =
-      shown(doc_.show(ddg::SurfaceMesh{scene.build()}, MeshId{SceneBase{scene.id}, {}}, std::nullopt), false);
+Change Editor::openScene(const Scene& scene, std::optional<int> level) {
+  const int at = scene.maxLevel > 0 ? std::clamp(level.value_or(scene.defaultLevel), 0, scene.maxLevel) : 0;
+  const bool again = scene_ == &scene;
+  Change change = shown(
+      doc_.show(ddg::SurfaceMesh{scene.build(at)}, MeshId{SceneBase{scene.id, at}, {}}, std::nullopt, again), again);
   scene_ = &scene;
   return change;
 }

@@ -67,7 +67,9 @@ public:
   //! False where it names no such mesh or the shape cannot be made (said in the panel).
   bool open(std::string_view idText, Change& change);
   Change openProcedural(const ProceduralBase& base);
-  Change openScene(const Scene& scene);
+  //! A scene, at `level` where it has levels (its default where none is given); the same scene at
+  //! another level keeps the view.
+  Change openScene(const Scene& scene, std::optional<int> level = std::nullopt);
   //! OBJ bytes: parsed, `release` called (the bytes may go), shown; a link's awaited file gets its
   //! edits replayed. False, with the located error in messages.error, where it does not load.
   bool loadObj(std::string_view bytes, const std::string& name, bool shipped, const std::function<void()>& release,

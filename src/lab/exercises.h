@@ -16,17 +16,30 @@ namespace lab {
 using ddg::Index;
 using ddg::Vec3;
 
-enum class SceneKind { SignedAreas, VectorAreaPatch, VectorAreaBand, TriangleGradient, CotanOneRing };
+enum class SceneKind {
+  SignedAreas,
+  VectorAreaPatch,
+  VectorAreaBand,
+  TriangleGradient,
+  CotanOneRing,
+  CotanLaplacian,
+  Tetrahedra
+};
 
 struct Scene {
   SceneKind kind;
-  const char* id;  //!< in links: scene:ID
+  const char* id;  //!< in links: scene:ID, or scene:ID:LEVEL where it has levels
   const char* title;
   const char* text;
-  ddg::PolygonSoup (*build)();
-  bool dragTool;  //!< opened with the drag tool on
+  ddg::PolygonSoup (*build)(int level);
+  bool dragTool;         //!< opened with the drag tool on
+  int maxLevel = 0;      //!< refinements 0..maxLevel (0: the scene has one mesh)
+  int defaultLevel = 0;  //!< the level scene:ID opens
 };
-extern const Scene kScenes[5];
+extern const Scene kScenes[7];
+//! Whether the scene has a point q to grab (Exercises 2.1 and 2.6), and where q starts.
+bool hasQ(const Scene& scene);
+Vec3 startingQ(const Scene& scene);
 //! The scene with this id; none where there is no such scene.
 const Scene* findScene(std::string_view id);
 
@@ -39,10 +52,11 @@ struct Segment {
 struct FilledTriangle {
   std::array<Vec3, 3> corners;
   Rgb colour;
-  double signedArea = 0.0;  //!< its area, negative where it turns the other way round N = +z
+  double signedArea = 0.0;  //!< its area, negative where it turns the other way round N = +z (2.6: its tetrahedron's volume)
 };
 //! The triangles (q, p_i, p_i+1) of Exercise 2.1's polygon, blue where they turn the polygon's way
-//! (positive area), vermillion where not; none in another scene.
+//! (positive area), vermillion where not; Exercise 2.6's faces, blue where the tetrahedron from q to
+//! them is positive, vermillion where negative, none where flat; none in another scene.
 std::vector<FilledTriangle> sceneFills(const Scene& scene, const ddg::SurfaceMesh& mesh, const Vec3& q);
 
 //! Exercise 2.1's two numbers: the signed areas of the triangles (q, p_i, p_i+1) summed, and the area.
@@ -67,9 +81,33 @@ DragGradients dragGradients(const ddg::SurfaceMesh& mesh, Index v, double meanEd
 std::vector<Segment> dragArrows(const ddg::SurfaceMesh& mesh, Index v, const DragGradients& g, double meanEdge,
                                 const std::optional<Vec3>& areaWeighted);
 
-//! What a scene draws: the signed triangles from q (2.1), the vector area from the centroid (2.2).
+//! What a scene draws: the signed triangles from q (2.1), the vector area from the centroid (2.2),
+//! the cotan Laplacian over each dual area at every vertex (2.5), the tetrahedra's edges from q and,
+//! with q on a vertex, its volume gradient beside its vector area (2.6).
 std::vector<Segment> sceneOverlay(const Scene& scene, const ddg::SurfaceMesh& mesh, const Vec3& q,
-                                  const ddg::MeshTotals& totals);
+                                  const ddg::MeshTotals& totals, double meanEdge);
+
+//! Exercise 2.5 on a mesh of the unit sphere: the worst relative error over the vertices of the cotan
+//! Laplacian Δp = ½ Σ (cot α + cot β)(p_j − p) divided by each dual area, against 2HN = −2p/|p|.
+struct LaplacianErrors {
+  Index vertices = 0;
+  double circumcentric = 0.0, barycentric = 0.0;
+  Index worstBarycentric = 0;  //!< the vertex where the barycentric area errs most
+};
+LaplacianErrors laplacianErrors(const ddg::SurfaceMesh& sphere);
+//! The same for the scene's every level, 0 to its maxLevel (computed once).
+const std::vector<LaplacianErrors>& laplacianTable();
+
+//! Exercise 2.6: the tetrahedra from q to every face (each face's fan), their signed volumes summed,
+//! against the enclosed volume (from the origin), and how many are positive, negative and flat (q in
+//! the plane of their face: the faces at q where q is on a vertex).
+struct Tetrahedra {
+  double sum = 0.0, enclosed = 0.0;
+  std::size_t positive = 0, negative = 0, flat = 0;
+};
+Tetrahedra tetrahedraFrom(const ddg::SurfaceMesh& mesh, const Vec3& q);
+//! The vertex at q exactly (q put on it); none elsewhere.
+std::optional<Index> vertexAtPoint(const ddg::SurfaceMesh& mesh, const Vec3& q);
 
 //! Exercise 2.4's weights cot α + cot β on the edges at v, with their midpoints.
 struct EdgeWeight {

@@ -41,6 +41,19 @@ std::optional<ProceduralBase> proceduralFromText(const std::string& base) {
   return out;
 }
 
+// scene:ID opens a scene with levels at its default one; scene:ID:LEVEL at LEVEL, 0 to its maxLevel.
+std::optional<MeshBase> sceneFromText(const Scene& scene, const std::vector<std::string>& p, std::string* why) {
+  if (p.size() == 2) return SceneBase{scene.id, scene.defaultLevel};
+  const bool number = p.size() == 3 && !p[2].empty() && p[2].size() <= 2 &&
+                      std::all_of(p[2].begin(), p[2].end(), [](char c) { return c >= '0' && c <= '9'; });
+  const int level = number ? std::stoi(p[2]) : -1;
+  if (scene.maxLevel > 0 && level >= 0 && level <= scene.maxLevel) return SceneBase{scene.id, level};
+  if (why)
+    *why = "scene:" + std::string(scene.id) +
+           (scene.maxLevel > 0 ? " takes a level from 0 to " + std::to_string(scene.maxLevel) : " takes no level");
+  return std::nullopt;
+}
+
 std::optional<MeshBase> baseFromText(const std::string& base, std::string* why) {
   if (base.rfind("obj:", 0) == 0) {
     OpenedFileBase file = openedFileFromText(base);
@@ -50,7 +63,7 @@ std::optional<MeshBase> baseFromText(const std::string& base, std::string* why) 
   }
   if (base.rfind("file:", 0) == 0) return ShippedBase{base.substr(5)};
   const auto p = split(base, ':');
-  if (p.size() == 2 && p[0] == "scene" && findScene(p[1])) return SceneBase{p[1]};
+  if (p.size() >= 2 && p[0] == "scene" && findScene(p[1])) return sceneFromText(*findScene(p[1]), p, why);
   if (auto procedural = proceduralFromText(base)) return *procedural;
   if (why) {
     std::string shapes, scenes;
@@ -114,7 +127,11 @@ std::string formatBase(const MeshBase& base) {
                                         std::string(ddg::tessellationId(b.tessellation)) + ":" +
                                         std::to_string(b.seed) + (b.quads ? ":quads" : "");
                                },
-                               [](const SceneBase& b) { return "scene:" + b.id; },
+                               [](const SceneBase& b) {
+                                 const Scene* scene = findScene(b.id);
+                                 return "scene:" + b.id +
+                                        (scene && scene->maxLevel > 0 ? ":" + std::to_string(b.level) : "");
+                               },
                                [](const ShippedBase& b) { return "file:" + b.name; },
                                [](const OpenedFileBase& b) {
                                  return b.fingerprint.empty() ? "obj:" + b.name
@@ -189,8 +206,10 @@ std::string shownMesh(const MeshId& id) {
   if (const auto* p = std::get_if<ProceduralBase>(&id.base)) return "shown: " + formatBase(*p) + ", made below";
   if (const auto* f = std::get_if<ShippedBase>(&id.base)) return "shown: " + f->name + ", of the teaching set";
   if (const auto* f = std::get_if<OpenedFileBase>(&id.base)) return "shown: " + f->name + ", a file opened here";
-  const Scene* scene = findScene(std::get<SceneBase>(id.base).id);
-  return "shown: the scene of " + std::string(scene ? scene->title : "an exercise");
+  const SceneBase& base = std::get<SceneBase>(id.base);
+  const Scene* scene = findScene(base.id);
+  return "shown: the scene of " + std::string(scene ? scene->title : "an exercise") +
+         (scene && scene->maxLevel > 0 ? ", level " + std::to_string(base.level) : "");
 }
 
 }  // namespace lab

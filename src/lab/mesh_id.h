@@ -27,9 +27,10 @@ struct ProceduralBase {
   bool quads = false;
   bool operator==(const ProceduralBase&) const = default;
 };
-//! scene:ID, one of the homework's exercise scenes.
+//! scene:ID, one of the homework's exercise scenes; scene:ID:LEVEL, a scene with levels at that one.
 struct SceneBase {
   std::string id;
+  int level = 0;  //!< 0 in a scene without levels
   bool operator==(const SceneBase&) const = default;
 };
 //! file:NAME, a mesh of the site's teaching set.

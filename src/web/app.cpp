@@ -48,6 +48,8 @@ App::App(unsigned threads, bool fine) : editor(threads), gpu(renderer), passThre
 void App::apply(const lab::Change& change) {
   view.follow(change, doc());
   if (change.shown()) hoverVertex = drag.vertex = -1, drag.dragging = false;
+  if (change.mesh && editor.scene() != drag.qScene)
+    if ((drag.qScene = editor.scene())) drag.q = lab::startingQ(*drag.qScene), drag.draggingQ = false;
   // The panel's shape controls show a shape shown (a link or the console may have chosen it), so
   // that Generate starts from it; out of memory they keep what they showed (the mesh is whole).
   if (const auto* procedural = std::get_if<lab::ProceduralBase>(&doc().id().base); procedural && change.mesh) try {

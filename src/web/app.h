@@ -44,14 +44,15 @@ struct DragState {
   int vertex = -1;
   lab::DragGradients gradients;
   bool draggingQ = false;
-  float q[2] = {0.3f, 0.4f};
-  ddg::Vec3 qPoint() const { return ddg::Vec3(q[0], q[1], 0.0); }
+  ddg::Vec3 q{0.3, 0.4, 0.0};  //!< Exercise 2.1's q (z = 0) or 2.6's, from lab::startingQ when a scene opens
+  ddg::Vec3 qGrabbed{0.0};    //!< where q was grabbed: 2.6's q moves in the plane through it facing the camera
+  const lab::Scene* qScene = nullptr;  //!< the scene q was placed for
 };
 
 //! What the JS API hands back through pointers: kept here, not in statics.
 struct ApiBuffers {
   std::string text;
-  double numbers[4] = {0, 0, 0, 0};
+  double numbers[5] = {0, 0, 0, 0, 0};
 };
 
 struct App {
@@ -80,6 +81,7 @@ struct App {
   std::optional<ddg::Study> study;  //!< the last convergence study the panel ran
   bool studyJustRun = false;        //!< the panel then opens its section and scrolls to it
   int regionRings = 2, regionMode = 0, flipSeed = 1;
+  int qVertexPick = 1;  //!< Exercise 2.6: the vertex (1-based) the panel puts q on
   lab::FlipMode flipMode = lab::FlipMode::KeepSurface;  //!< the random flips' buttons
   int hoverVertex = -1;
   float hoverWidth = 0.0f;  //!< the vertex's table, in canvas pixels (0: none shown)

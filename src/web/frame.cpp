@@ -12,6 +12,7 @@
 #include "imgui_internal.h"  // ErrorCheckEndFrameRecover: a frame cut short by std::bad_alloc
 #include "input.h"
 #include "panel.h"
+#include "panel_items.h"
 #include "picking.h"
 #include "widgets.h"
 
@@ -51,9 +52,9 @@ void updateOverlay(App& app) {
   }
   std::vector<lab::FilledTriangle> fills;
   if (const lab::Scene* scene = app.editor.scene()) {
-    const auto more = lab::sceneOverlay(*scene, doc.mesh(), app.drag.qPoint(), doc.totals());
+    const auto more = lab::sceneOverlay(*scene, doc.mesh(), app.drag.q, doc.totals(), doc.meanEdge());
     segments.insert(segments.end(), more.begin(), more.end());
-    fills = lab::sceneFills(*scene, doc.mesh(), app.drag.qPoint());
+    fills = lab::sceneFills(*scene, doc.mesh(), app.drag.q);
   }
   app.gpu.setOverlay(segments, doc.origin());
   app.gpu.setFills(fills, doc.origin());
@@ -119,6 +120,7 @@ void App::runFrame() {
   ImGui::GetIO().DisplaySize = ImVec2(float(width), float(height));  // canvas pixels, as GLFW reports the mouse
   ImGui::GetIO().DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
   applyUiScale(*this, uiPixels());
+  beginItemFrame();
   ImGui::NewFrame();
   // Out of memory in a frame, what it edits is whole (edits are all-or-nothing); what it draws is
   // cut short: the panel's open windows closed, the arrows and the link as on the last frame.

@@ -81,16 +81,34 @@ void dragStep(App& app, const ImVec2& d, bool shift) {
   app.apply(app.editor.dragTo(v, p + step));
 }
 
-// Exercise 2.1: a press near q grabs it (24 CSS pixels); then q follows the mouse in the plane z = 0.
+// Exercise 2.6's q under the mouse: on a visible vertex within 10 CSS pixels (exactly), else in the
+// plane through where it was grabbed, facing the camera (kept within the scene's box).
+Vec3 tetrahedraQ(const App& app, const Picker& picker, const ImVec2& mouse) {
+  if (const int v = picker.vertexNear(mouse.x, mouse.y, 10.0 * app.pixelRatio); v >= 0)
+    return app.doc().mesh().position(Index(v));
+  const Vec3 eye = Vec3(app.view.camera.eye()) + app.doc().origin();
+  const auto at = picker.onPlane(mouse.x, mouse.y, app.drag.qGrabbed, glm::normalize(app.drag.qGrabbed - eye));
+  return at ? glm::clamp(*at, Vec3(-3.0), Vec3(3.0)) : app.drag.q;
+}
+
+// Exercises 2.1 and 2.6: a press near q grabs it (24 CSS pixels); then q follows the mouse, in the
+// plane z = 0 (2.1) or as tetrahedraQ says (2.6).
 bool handleSceneQ(App& app, const ImGuiIO& io) {
-  const bool polygon = app.editor.scene() && app.editor.scene()->kind == lab::SceneKind::SignedAreas;
-  if (polygon && app.tool != Tool::Drag && ImGui::IsMouseClicked(0))
-    if (const auto at = pickerOf(app).project(app.drag.qPoint()))
-      app.drag.draggingQ = glm::length(*at - glm::vec2(io.MousePos.x, io.MousePos.y)) < 24.0f * app.pixelRatio;
-  if (!app.drag.draggingQ) return false;
-  if (const auto q = pickerOf(app).onPlaneZ0(io.MousePos.x, io.MousePos.y)) {
-    app.drag.q[0] = std::clamp(q->x, -3.0f, 5.0f), app.drag.q[1] = std::clamp(q->y, -3.0f, 5.0f);
+  const lab::Scene* scene = app.editor.scene();
+  if (!scene || !lab::hasQ(*scene)) {
+    app.drag.draggingQ = false;
+    return false;
   }
+  const Picker picker = pickerOf(app);
+  if (app.tool != Tool::Drag && ImGui::IsMouseClicked(0))
+    if (const auto at = picker.project(app.drag.q)) {
+      app.drag.draggingQ = glm::length(*at - glm::vec2(io.MousePos.x, io.MousePos.y)) < 24.0f * app.pixelRatio;
+      app.drag.qGrabbed = app.drag.q;
+    }
+  if (!app.drag.draggingQ) return false;
+  if (scene->kind == lab::SceneKind::Tetrahedra) app.drag.q = tetrahedraQ(app, picker, io.MousePos);
+  else if (const auto q = picker.onPlaneZ0(io.MousePos.x, io.MousePos.y))
+    app.drag.q = Vec3(std::clamp(q->x, -3.0f, 5.0f), std::clamp(q->y, -3.0f, 5.0f), 0.0);
   return true;
 }
 

@@ -10,6 +10,7 @@
 #include "app.h"
 #include "imgui.h"
 #include "input.h"
+#include "panel_items.h"
 #include "picking.h"
 #include "state_json.h"
 #include "text.h"
@@ -192,11 +193,10 @@ EMSCRIPTEN_KEEPALIVE const double* nl_retriangulate_region(int face, int rings, 
   return numbers(split, flips);
 }
 
-//! Canvas position (device pixels) of Exercise 2.1's q: [x, y, visible].
+//! Canvas position (device pixels) of Exercise 2.1's or 2.6's q: [x, y, visible].
 EMSCRIPTEN_KEEPALIVE const double* nl_scene_q_screen() {
   const lab::Scene* scene = app->editor.scene();
-  const auto p =
-      scene && scene->kind == lab::SceneKind::SignedAreas ? picker().project(app->drag.qPoint()) : std::nullopt;
+  const auto p = scene && lab::hasQ(*scene) ? picker().project(app->drag.q) : std::nullopt;
   return p ? numbers(p->x, p->y, 1.0) : numbers(0.0, 0.0, 0.0);
 }
 
@@ -206,6 +206,16 @@ EMSCRIPTEN_KEEPALIVE const char* nl_study() {
   const char* out = nullptr;
   if (app->runStudy())
     app->messages().unlessOutOfMemory("for the convergence study", [&] { out = text(studyJson(*app->study)); });
+  return out;
+}
+
+//! Where the last frame laid out the `nth` panel item labelled `label` (its text before any "##"):
+//! [left, top, right, bottom, found] in canvas pixels; found 0 where there is none.
+EMSCRIPTEN_KEEPALIVE const double* nl_panel_item(const char* label, int nth) {
+  const auto r = itemRect(label ? label : "", nth);
+  double* out = app->api.numbers;
+  if (r) out[0] = r->min.x, out[1] = r->min.y, out[2] = r->max.x, out[3] = r->max.y;
+  out[4] = r ? 1.0 : 0.0;
   return out;
 }
 

@@ -228,6 +228,67 @@ void heatmapSection(App& app) {
                        FLT_MAX, ImVec2(0, 60));
 }
 
+void signedAreasReadout(App& app) {
+  const double lo = -3.0, hi = 5.0;
+  ImGui::DragScalarN("q", ImGuiDataType_Double, &app.drag.q.x, 2, 0.01f, &lo, &hi, "%.3f");
+  ImGui::TextDisabled("or grab q (where the triangles meet) on the canvas");
+  const lab::SignedAreas areas = lab::signedAreas(app.doc().mesh(), app.drag.q);
+  ImGui::Text("sum of signed areas %.12f", areas.sum);
+  ImGui::Text("polygon area        %.12f", areas.area);
+}
+
+// Exercise 2.5: the level shown, and each level's worst errors (the shown one marked).
+void laplacianReadout(App& app, const lab::Scene& scene) {
+  const int level = std::get<lab::SceneBase>(app.doc().id().base).level;
+  ImGui::BeginDisabled(level == 0);
+  if (ImGui::Button("coarser")) app.apply(app.editor.openScene(scene, level - 1));
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(level == scene.maxLevel);
+  if (ImGui::Button("refine")) app.apply(app.editor.openScene(scene, level + 1));
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::Text("level %d", level);
+  if (!ImGui::BeginTable("laplacian", 4, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) return;
+  for (const char* head : {"level", "vertices", "circumcentric", "barycentric"}) ImGui::TableSetupColumn(head);
+  ImGui::TableHeadersRow();
+  const auto& table = lab::laplacianTable();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::Text(int(i) == level ? "> %zu" : "  %zu", i);
+    ImGui::TableNextColumn();
+    ImGui::Text("%u", unsigned(table[i].vertices));
+    ImGui::TableNextColumn();
+    ImGui::Text("%.2e", table[i].circumcentric);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.2f%%", 100.0 * table[i].barycentric);
+  }
+  ImGui::EndTable();
+  ImGui::TextDisabled("the worst relative error |Lp / A - 2HN| / |2HN| over the vertices");
+}
+
+// Exercise 2.6: q, the tetrahedra's volumes summed against the enclosed volume, q on a vertex.
+void tetrahedraReadout(App& app) {
+  const double lo = -3.0, hi = 3.0;
+  ImGui::DragScalarN("q", ImGuiDataType_Double, &app.drag.q.x, 3, 0.01f, &lo, &hi, "%.3f");
+  const ddg::SurfaceMesh& mesh = app.doc().mesh();
+  const lab::Tetrahedra t = lab::tetrahedraFrom(mesh, app.drag.q);
+  ImGui::Text("sum of signed volumes %.12f", t.sum);
+  ImGui::Text("enclosed volume       %.12f", t.enclosed);
+  ImGui::Text("tetrahedra: %zu positive, %zu negative, %zu flat", t.positive, t.negative, t.flat);
+  if (ImGui::SliderInt("q on vertex", &app.qVertexPick, 1, int(mesh.nVertices())))
+    app.drag.q = mesh.position(ddg::Index(std::clamp(app.qVertexPick, 1, int(mesh.nVertices())) - 1));
+  const auto p = lab::vertexAtPoint(mesh, app.drag.q);
+  if (p) app.qVertexPick = int(*p) + 1;
+  if (p) {
+    const ddg::Vec3 g = ddg::volumeGradient(mesh, *p);
+    ImGui::Text("q is on vertex %u: 1/3 sum A_i N_i = (% .5f, % .5f, % .5f)", unsigned(*p + 1), g.x, g.y, g.z);
+  } else {
+    ImGui::TextDisabled("drag q onto a vertex (or pick one) for the volume gradient there");
+  }
+}
+
 void exercisesSection(App& app) {
   if (!ImGui::CollapsingHeader("Exercises", ImGuiTreeNodeFlags_DefaultOpen)) return;
   for (const lab::Scene& scene : lab::kScenes)
@@ -239,13 +300,9 @@ void exercisesSection(App& app) {
   if (!scene) return;
   ImGui::Separator();
   ImGui::TextWrapped("%s", scene->text);
-  if (scene->kind == lab::SceneKind::SignedAreas) {
-    ImGui::DragFloat2("q", app.drag.q, 0.01f, -3.0f, 5.0f);
-    ImGui::TextDisabled("or grab q (where the triangles meet) on the canvas");
-    const lab::SignedAreas areas = lab::signedAreas(app.doc().mesh(), app.drag.qPoint());
-    ImGui::Text("sum of signed areas %.12f", areas.sum);
-    ImGui::Text("polygon area        %.12f", areas.area);
-  }
+  if (scene->kind == lab::SceneKind::SignedAreas) signedAreasReadout(app);
+  if (scene->kind == lab::SceneKind::CotanLaplacian) laplacianReadout(app, *scene);
+  if (scene->kind == lab::SceneKind::Tetrahedra) tetrahedraReadout(app);
   const ddg::Vec3& a = app.doc().totals().vectorArea;
   ImGui::Text("vector area (% .6f, % .6f, % .6f)", a.x, a.y, a.z);
 }

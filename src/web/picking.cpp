@@ -41,6 +41,11 @@ Hit Picker::cast(const Ray& ray) const {
 
 int Picker::vertexPressed(double x, double y, double radius) const {
   if (const int v = vertexAt(x, y); v >= 0 || doc.empty()) return v;
+  return vertexNear(x, y, radius);
+}
+
+int Picker::vertexNear(double x, double y, double radius) const {
+  if (doc.empty()) return -1;
   const auto near = lab::nearestVertexOnScreen(doc.mesh(), doc.origin(), viewProjection(),
                                                {viewport.x0, viewport.width, viewport.height}, x, y, radius);
   return near && vertexOnScreen(*near) ? int(*near) : -1;
@@ -63,11 +68,16 @@ std::optional<glm::vec2> Picker::vertexOnScreen(ddg::Index v) const {
   return px;
 }
 
-std::optional<glm::vec2> Picker::onPlaneZ0(double mx, double my) const {
+std::optional<Vec3> Picker::onPlane(double mx, double my, const Vec3& point, const Vec3& normal) const {
   const Ray ray = rayThrough(mx, my);
-  if (std::abs(ray.direction.z) < 1e-9) return std::nullopt;
-  const double t = -ray.origin.z / ray.direction.z;
+  const double across = glm::dot(ray.direction, normal);
+  if (std::abs(across) < 1e-9) return std::nullopt;
+  const double t = glm::dot(point - ray.origin, normal) / across;
   if (t <= 0.0) return std::nullopt;
-  const Vec3 at = ray.origin + t * ray.direction;
-  return glm::vec2(float(at.x), float(at.y));
+  return ray.origin + t * ray.direction;
+}
+
+std::optional<glm::vec2> Picker::onPlaneZ0(double mx, double my) const {
+  const auto at = onPlane(mx, my, Vec3(0.0), Vec3(0, 0, 1));
+  return at ? std::optional(glm::vec2(float(at->x), float(at->y))) : std::nullopt;
 }

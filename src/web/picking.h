@@ -43,6 +43,10 @@ struct Picker {
   std::optional<glm::vec2> project(const ddg::Vec3& x) const;
   //! Canvas pixel of vertex v; none where it is behind the camera, off the view or hidden.
   std::optional<glm::vec2> vertexOnScreen(ddg::Index v) const;
-  //! Where the ray through a pixel meets the plane z = 0 (Exercise 2.1's q), in front of the camera.
+  //! A visible vertex whose projection is within `radius` canvas pixels of (x, y); -1 where none is.
+  int vertexNear(double x, double y, double radius) const;
+  //! Where the ray through a pixel meets the plane through `point` across `normal`, in front of the camera.
+  std::optional<ddg::Vec3> onPlane(double x, double y, const ddg::Vec3& point, const ddg::Vec3& normal) const;
+  //! The same in the plane z = 0 (Exercise 2.1's q).
   std::optional<glm::vec2> onPlaneZ0(double x, double y) const;
 };

@@ -105,14 +105,33 @@ void rankingFields(const App& app, JsonWriter& j) {
   j.endArray();
 }
 
+void laplacianFields(const App& app, JsonWriter& j) {
+  const lab::LaplacianErrors e = lab::laplacianErrors(app.doc().mesh());
+  j.key("laplacian").beginObject().field("level", std::get<lab::SceneBase>(app.doc().id().base).level);
+  j.field("circumcentric", finiteOr0(e.circumcentric)).field("barycentric", finiteOr0(e.barycentric));
+  j.field("worstBarycentricDegree", app.doc().mesh().vertexDegree(e.worstBarycentric)).endObject();
+}
+
+void tetrahedraFields(const App& app, JsonWriter& j) {
+  const lab::Tetrahedra t = lab::tetrahedraFrom(app.doc().mesh(), app.drag.q);
+  j.key("tetrahedra").beginObject().field("sum", finiteOr0(t.sum)).field("enclosed", finiteOr0(t.enclosed));
+  j.field("positive", t.positive).field("negative", t.negative).field("flat", t.flat);
+  const auto p = lab::vertexAtPoint(app.doc().mesh(), app.drag.q);
+  p ? j.field("qVertex", *p) : j.key("qVertex").null();
+  j.endObject();
+}
+
 void sceneFields(const App& app, JsonWriter& j) {
   const lab::Scene* scene = app.editor.scene();
   vec(j, "vectorArea", app.doc().totals().vectorArea);
   scene ? j.field("scene", scene->id) : j.key("scene").null();
-  if (!scene || scene->kind != lab::SceneKind::SignedAreas) return;
-  const lab::SignedAreas areas = lab::signedAreas(app.doc().mesh(), app.drag.qPoint());
-  j.key("sceneQ").beginArray().value(finiteOr0(app.drag.q[0])).value(finiteOr0(app.drag.q[1])).endArray();
-  j.field("signedAreaSum", finiteOr0(areas.sum)).field("polygonArea", finiteOr0(areas.area));
+  if (scene && lab::hasQ(*scene)) vec(j, "sceneQ", app.drag.q);
+  if (scene && scene->kind == lab::SceneKind::SignedAreas) {
+    const lab::SignedAreas areas = lab::signedAreas(app.doc().mesh(), app.drag.q);
+    j.field("signedAreaSum", finiteOr0(areas.sum)).field("polygonArea", finiteOr0(areas.area));
+  }
+  if (scene && scene->kind == lab::SceneKind::CotanLaplacian) laplacianFields(app, j);
+  if (scene && scene->kind == lab::SceneKind::Tetrahedra) tetrahedraFields(app, j);
 }
 
 }  // namespace

@@ -139,7 +139,29 @@ try {
     await frames(2);
   };
 
-  const context = { page, state, frames, shot, pressAt, dragBy, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
+  // Clicks the panel item labelled `label` (its nth) where it is laid out, first scrolling the panel
+  // with the wheel, as a person would, until it shows; resolves two frames after the click.
+  const clickPanelItem = async (label, nth = 0) => {
+    const find = () => page.evaluate(([l, n]) => window.normalsLab.panelItem(l, n), [label, nth]);
+    let r = await find();
+    for (let notch = 0; !r && notch < 60; notch++) {
+      const before = (await state()).panelScroll;
+      await page.mouse.move(200, 400);
+      await page.mouse.wheel(0, notch < 30 ? 100 : -100);
+      await frames(2);
+      if ((await state()).panelScroll === before && notch < 30) notch = 29;  // at the bottom: up instead
+      r = await find();
+    }
+    assert.ok(r && r.height > 2, `no "${label}" in the panel`);
+    await page.mouse.move(r.x + r.width / 2, r.y + r.height / 2);
+    await frames(1);
+    await page.mouse.down();
+    await frames(1);
+    await page.mouse.up();
+    await frames(2);
+  };
+
+  const context = { page, state, frames, shot, pressAt, dragBy, clickPanelItem, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
                     kSchemes, degreesBetween, openApp, pasteLink, newPage, check, retriangulateWith, site, serveSite };
   for (const feature of features) {
     const t0 = Date.now();

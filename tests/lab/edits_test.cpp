@@ -196,6 +196,21 @@ TEST(Editor, AScenesIdOpensItAndAnyOtherMeshClosesIt) {
   EXPECT_FALSE(e.scene());
 }
 
+TEST(Editor, AnotherLevelOfTheSceneShownKeepsTheView) {
+  Editor e = opened("scene:laplacian:1");
+  const Scene& scene = *e.scene();
+  EXPECT_EQ(e.document().mesh().nVertices(), 42u);
+  const Change finer = e.openScene(scene, 2);
+  EXPECT_TRUE(finer.mesh);
+  EXPECT_FALSE(finer.viewRadius);
+  EXPECT_EQ(formatMeshId(e.document().id()), "scene:laplacian:2");
+  EXPECT_EQ(e.document().mesh().nVertices(), 162u);
+  EXPECT_EQ(e.scene(), &scene);
+  Editor other = opened("scene:polygon");
+  EXPECT_TRUE(other.openScene(scene, 99).viewRadius);  // from another scene: a view of its own
+  EXPECT_EQ(formatMeshId(other.document().id()), "scene:laplacian:5");  // the level kept within 0..5
+}
+
 }  // namespace
 }  // namespace lab
 

@@ -27,7 +27,7 @@ TEST(MeshId, AProceduralIdReadsWithItsDefaultsMadeExplicit) {
 TEST(MeshId, EveryKindOfBaseAndEditRoundTrips) {
   for (const char* text :
        {"icosphere:3:regular:1+flips:5:4+flip:3-9+region:12:2:delaunay:4+move:7:0.25:-1.4999999999999999e-07:3",
-        "scene:polygon", "scene:one-ring+move:1:0:0:0.5", "file:bunny.obj+flips:1:1",
+        "scene:polygon", "scene:one-ring+move:1:0:0:0.5", "scene:laplacian:4", "scene:tetrahedra", "file:bunny.obj+flips:1:1",
         "obj:0123456789abcdef:my%20mesh%2Bv2.obj+flip:1-2", "obj:old-style.obj"}) {
     const auto parsed = parseMeshId(text);
     ASSERT_TRUE(parsed) << text;
@@ -35,6 +35,8 @@ TEST(MeshId, EveryKindOfBaseAndEditRoundTrips) {
     EXPECT_EQ(formatMeshId(parsed->id), text);
     EXPECT_EQ(parseMeshId(formatMeshId(parsed->id))->id, parsed->id) << text;
   }
+  EXPECT_EQ(formatMeshId(parseMeshId("scene:laplacian")->id),
+            "scene:laplacian:" + std::to_string(findScene("laplacian")->defaultLevel));
   const auto file = parseMeshId("obj:0123456789abcdef:my%20mesh%2Bv2.obj");
   EXPECT_EQ(std::get<OpenedFileBase>(file->id.base).name, "my mesh+v2.obj");
   EXPECT_EQ(std::get<OpenedFileBase>(parseMeshId("obj:old-style.obj")->id.base).fingerprint, "");
@@ -65,7 +67,8 @@ TEST(MeshId, TheFirstPartThatIsNoEditIsKeptAndTheEditsBeforeIt) {
 }
 
 TEST(MeshId, ABaseOfNoShapeSceneOrFileSaysWhatThereIs) {
-  for (const char* text : {"", "+++", "blob:3", "scene:nope", "scene:polygon:extra", "obj:"}) {
+  for (const char* text : {"", "+++", "blob:3", "scene:nope", "scene:polygon:extra", "scene:polygon:1",
+                           "scene:laplacian:6", "scene:laplacian:-1", "scene:laplacian:x", "scene:laplacian:2:3", "obj:"}) {
     std::string why;
     EXPECT_FALSE(parseMeshId(text, &why)) << text;
     EXPECT_FALSE(why.empty()) << text;
@@ -76,6 +79,8 @@ TEST(MeshId, ABaseOfNoShapeSceneOrFileSaysWhatThereIs) {
   EXPECT_NE(why.find("scene:polygon"), std::string::npos) << why;
   parseMeshId("obj:", &why);
   EXPECT_EQ(why, "names no file");
+  parseMeshId("scene:laplacian:9", &why);
+  EXPECT_EQ(why, "scene:laplacian takes a level from 0 to 5");
 }
 
 TEST(MeshId, TheLabelNamesTheBaseAndCountsTheEditsByKind) {
@@ -99,6 +104,7 @@ TEST(MeshId, TheMeshSectionSaysWhatIsShownNotTheLastShape) {
   EXPECT_EQ(shown("file:bunny.obj"), "shown: bunny.obj, of the teaching set");
   EXPECT_EQ(shown("obj:0123456789abcdef:scan.obj"), "shown: scan.obj, a file opened here");
   EXPECT_EQ(shown("scene:polygon"), std::string("shown: the scene of ") + findScene("polygon")->title);
+  EXPECT_EQ(shown("scene:laplacian:3"), std::string("shown: the scene of ") + findScene("laplacian")->title + ", level 3");
 }
 
 }  // namespace

@@ -45,7 +45,10 @@ const char* const kShapes[] = {"icosphere:1",
                                "scene:patch",
                                "scene:band",
                                "scene:triangle",
-                               "scene:one-ring"};
+                               "scene:one-ring",
+                               "scene:laplacian:1",
+                               "scene:laplacian:9",
+                               "scene:tetrahedra"};
 const char* const kObjs[] = {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
                              "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n",
                              "v 0 0 0\nf 1 2 3\n",

@@ -1,7 +1,7 @@
 // The exercises and the study: the scenes, Exercise 2.1's q on the canvas, the convergence study.
 import assert from 'node:assert/strict';
 
-export default async function ({ page, state, frames, shot, dragBy, check }) {
+export default async function ({ page, state, frames, shot, pressAt, dragBy, clickPanelItem, check }) {
   // Pixels right of the panel tinted toward the filled triangles' blue and vermillion.
   const tints = (png) => page.evaluate(async (b64) => {
     const img = new Image(); img.src = 'data:image/png;base64,' + b64; await img.decode();
@@ -17,7 +17,7 @@ export default async function ({ page, state, frames, shot, dragBy, check }) {
     return { blue, red };
   }, png.toString('base64'));
   await check('the exercise scenes open from a link, and the patch keeps its vector area while its interior moves', async () => {
-    for (const scene of ['polygon', 'patch', 'band', 'triangle', 'one-ring'])
+    for (const scene of ['polygon', 'patch', 'band', 'triangle', 'laplacian', 'tetrahedra', 'one-ring'])
       assert.ok(await page.evaluate((id) => window.normalsLab.loadShape('scene:' + id), scene), scene);
     assert.equal((await state()).scene, 'one-ring');
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:band')));
@@ -105,6 +105,69 @@ export default async function ({ page, state, frames, shot, dragBy, check }) {
     assert.equal(await camera(), cam0);  // grabbing q does not orbit
     const out = await tints(await shot('exercise-polygon'));
     assert.ok(out.blue > 20000 && out.red > 4000, `q outside: ${JSON.stringify(out)}`);
+  });
+
+  await check('Exercise 2.5: refined with the panel\'s button, the cotan Laplacian over the circumcentric area converges to 2HN, over the barycentric area it stalls', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:laplacian:1')));
+    await frames(2);
+    const camera = () => page.evaluate(() => location.hash.match(/cam=[^&]*/)[0]);
+    const cam0 = await camera();
+    const levels = [];
+    for (let level = 1; level <= 4; level++) {
+      const s = await state();
+      assert.equal(s.laplacian.level, level);
+      assert.equal(s.mesh, `scene:laplacian:${level}`);
+      levels.push(s.laplacian);
+      if (level === 2) await shot('exercise-laplacian');
+      if (level < 4) await clickPanelItem('refine');
+    }
+    assert.ok(levels[0].circumcentric < 1e-12, `level 1: ${levels[0].circumcentric}`);  // every vertex symmetric
+    for (let l = 2; l < levels.length; l++)
+      assert.ok(levels[l].circumcentric < 0.55 * levels[l - 1].circumcentric, `level ${l + 1}: ${JSON.stringify(levels)}`);
+    for (const l of levels.slice(1)) {
+      assert.ok(l.barycentric > 0.13, `the barycentric quotient converged: ${JSON.stringify(levels)}`);
+      assert.equal(l.worstBarycentricDegree, 5);
+    }
+    assert.equal(await camera(), cam0, 'refining reset the view');
+    await clickPanelItem('coarser');
+    assert.equal((await state()).laplacian.level, 3);
+  });
+
+  await check('Exercise 2.6: q dragged on the canvas, the tetrahedra sum to the enclosed volume; dropped on a vertex, that vertex\'s tetrahedra flat, its volume gradient drawn', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:tetrahedra')));
+    await frames(2);
+    const close = (t) => Math.abs(t.sum - t.enclosed) <= 1e-12 * Math.abs(t.enclosed);
+    const s0 = await state();
+    assert.equal(s0.tool, 'orbit');
+    assert.ok(close(s0.tetrahedra) && s0.tetrahedra.positive > 0 && s0.tetrahedra.negative > 0, JSON.stringify(s0.tetrahedra));
+    assert.equal(s0.tetrahedra.qVertex, null);
+    const camera = () => page.evaluate(() => location.hash.match(/cam=[^&]*/)[0]);
+    const cam0 = await camera();
+    await dragBy(await page.evaluate(() => window.normalsLab.sceneQScreenPosition()), 90, 60, 5);
+    const s1 = await state();
+    assert.ok(Math.hypot(...s1.sceneQ.map((x, k) => x - s0.sceneQ[k])) > 0.1, `q stayed at ${s1.sceneQ}`);
+    assert.ok(close(s1.tetrahedra), JSON.stringify(s1.tetrahedra));
+    // Onto a visible vertex well away from q: q lands on it exactly.
+    const q = await page.evaluate(() => window.normalsLab.sceneQScreenPosition());
+    const [v, at] = await page.evaluate((from) => {
+      for (let i = 0; i < window.normalsLab.state().vertices; i++) {
+        const p = window.normalsLab.vertexScreenPosition(i);
+        if (p && p.x > 450 && Math.hypot(p.x - from.x, p.y - from.y) > 80) return [i, p];
+      }
+      return [-1, null];
+    }, q);
+    assert.ok(v >= 0, 'no vertex to drop q on');
+    await pressAt(q);
+    await page.mouse.move(at.x + 2, at.y - 1, { steps: 6 });
+    await frames(1);
+    await page.mouse.up();
+    await frames(2);
+    const s2 = await state();
+    assert.equal(s2.tetrahedra.qVertex, v);
+    assert.deepEqual(s2.sceneQ, await page.evaluate((i) => window.normalsLab.vertexPosition(i), v));
+    assert.ok(s2.tetrahedra.flat >= 6 && close(s2.tetrahedra), JSON.stringify(s2.tetrahedra));  // its six triangles
+    assert.equal(await camera(), cam0, 'grabbing q orbited');
+    await shot('exercise-tetrahedra');
   });
 
   await check('the convergence study of the panel\'s shape: equal weighting first order on a random-flip cylinder, angle weighting exact; second order on a regular torus', async () => {
