@@ -75,6 +75,23 @@ export default async function ({ page, state, frames, shot, pressAt, dragBy, cli
     assert.deepEqual((await state()).ranking, []);
   });
 
+  await check('each scheme\'s card: its button, clicked, opens a mesh where that scheme does worst of the five', async () => {
+    const schemes = ['equally-weighted', 'area-weighted', 'angle-weighted', 'mean-curvature', 'sphere-inscribed'];
+    for (const [k, scheme] of schemes.entries()) {
+      await page.mouse.move(900, 400);  // keys reach the app over the canvas
+      await page.keyboard.press(String(k + 1));
+      await page.waitForFunction((id) => window.normalsLab.state().scheme === id, scheme);
+      const before = (await state()).mesh;
+      await clickPanelItem('open a mesh where it does worst of the five');
+      await page.waitForFunction((m) => window.normalsLab.state().mesh !== m, before);
+      const s = await state();
+      assert.equal(s.scheme, scheme, 'the card\'s link changed the scheme shown');
+      const five = s.ranking.filter((e) => e.compared > 0 && e.scheme !== 'gauss-curvature');
+      assert.equal(five.length, 5, JSON.stringify(s.ranking));
+      assert.equal(five[4].scheme, scheme, `${s.mesh}: ${JSON.stringify(five)}`);
+    }
+  });
+
   await check('Exercise 2.1: the signed triangles filled, blue and vermillion; q dragged on the canvas, even outside the polygon, keeps them summing to its area', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:polygon')));
     await frames(2);
