@@ -56,6 +56,14 @@ endif()
 
 if(NOT EMSCRIPTEN)
   add_test(NAME core_tests COMMAND core_tests)
+  # The panel's sentences in its font (Debian's fonts-dejavu-core; stb_truetype from ImGui's sources).
+  set(NL_PANEL_FONT_FILE /usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf)
+  add_executable(panel_text_tests web/panel_text_test.cpp)
+  target_include_directories(panel_text_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/web)
+  target_include_directories(panel_text_tests SYSTEM PRIVATE ${CMAKE_SOURCE_DIR}/.deps/imgui)
+  target_link_libraries(panel_text_tests PRIVATE ddg_lab ${NL_GTEST})
+  target_compile_definitions(panel_text_tests PRIVATE NL_PANEL_FONT="${NL_PANEL_FONT_FILE}")
+  add_test(NAME panel_text COMMAND panel_text_tests)
   # The core and the lab stay portable: no GL, ImGui, GLFW or Emscripten header in them.
   add_test(NAME layering COMMAND sh -c "! grep -rnE '#include *[<\"](GL|GLES[0-9]*|GLFW|emscripten|imgui)' ${CMAKE_SOURCE_DIR}/src/core ${CMAKE_SOURCE_DIR}/src/lab")
   # Again with the choices of two-double vectors (the baseline code's) on this machine's clone.

@@ -13,7 +13,7 @@ const Scene kScenes[7] = {
      "The triangles (q, p_i, p_i+1) are counted with sign: positive (filled blue) where they turn like the polygon, "
      "negative (vermillion) where they turn back. Grab q on the canvas and move it anywhere, even outside: where a "
      "positive and a negative triangle overlap they cancel (the pale parts), and their sum stays the polygon's area, "
-     "A = 1/2 sum ((p_i - q) x (p_i+1 - q)) . N.",
+     "A = ½ Σ ((p_i − q) × (p_i+1 − q)) · N.",
      [](int) {
        ddg::PolygonSoup s;
        s.positions = {Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 1, 0), Vec3(1, 1, 0), Vec3(1, 2, 0), Vec3(0, 2, 0)};
@@ -23,7 +23,7 @@ const Scene kScenes[7] = {
      false},
     {SceneKind::VectorAreaPatch, "patch", "Exercise 2.2: the vector area depends only on the boundary",
      "A dome spanning a fixed circle. Drag its interior vertices (D): the area changes, the vector area "
-     "(the sum over faces of A_f N_f) does not - it is 1/2 the integral over the boundary loop of x cross dx.",
+     "Σ A_f N_f does not: it is ½ ∫ x × dx around the boundary loop.",
      [](int) { return ddg::diskPatch(16, 5, [](double r) { return 0.8 * std::sqrt(1 - r * r); }); }, true},
     {SceneKind::VectorAreaBand, "band", "Exercise 2.2: a circular band has zero vector area",
      "A cylinder without caps: its two boundary circles run opposite ways, so the vector area is zero however the band "
@@ -33,7 +33,7 @@ const Scene kScenes[7] = {
      },
      true},
     {SceneKind::TriangleGradient, "triangle", "Exercise 2.3: the area gradient of a triangle",
-     "Drag a corner: the gradient of the area with respect to it is 1/2 u-perp, the opposite edge turned a quarter "
+     "Drag a corner: the gradient of the area with respect to it is ½ u⊥, the opposite edge turned a quarter "
      "toward the corner, half its length (the orange arrow). Moving the corner along the edge changes nothing.",
      [](int) {
        ddg::PolygonSoup s;
@@ -43,16 +43,16 @@ const Scene kScenes[7] = {
      },
      true},
     {SceneKind::CotanOneRing, "one-ring", "Exercise 2.4: the cotan formula on a one-ring",
-     "Drag the centre: each face adds its 1/2 u-perp, and together they make 1/2 sum (cot a_j + cot b_j)(p - p_j). "
-     "The weights cot a_j + cot b_j are written on the edges; the two gradients in the panel agree.",
+     "Drag the centre: each face adds its ½ u⊥, and together they make ½ Σ (cot α_j + cot β_j)(p − p_j). "
+     "The weights cot α_j + cot β_j are written on the edges; the two gradients in the panel agree.",
      [](int) { return ddg::oneRing(6, 0.4); }, true},
     {SceneKind::CotanLaplacian, "laplacian", "Exercise 2.5: the cotan Laplacian tends to 2HN",
      "The unit sphere, refined level by level. At each vertex the cotan Laplacian "
-     "1/2 sum (cot a_j + cot b_j)(p_j - p) (the area gradient reversed) is divided by a dual area and "
+     "½ Σ (cot α_j + cot β_j)(p_j − p) (the area gradient reversed) is divided by a dual area and "
      "compared with 2HN, which on the sphere has length 2 and points to the centre. Drawn at each vertex, twice its "
      "length: the error over the circumcentric area (vermillion) and over the barycentric one, a third of each "
      "triangle (sky blue). With every vertex on the sphere, the circumcentric quotient's "
-     "part along p is exact (that area is 1/2 p . grad A there): only its sideways part errs, and from level 2 on its "
+     "part along p is exact (that area is ½ p · ∇A there): only its sideways part errs, and from level 2 on its "
      "worst error halves with each level. The barycentric quotient's worst error stays above 13% from level 2 on, at a "
      "vertex with five neighbours: it does not converge pointwise.",
      [](int level) { return ddg::icosphere(level, 1.0); }, false, 5, 2},
@@ -61,7 +61,7 @@ const Scene kScenes[7] = {
      "the side the triangle's normal turns away from, negative (vermillion) where not. Grab q (where the grey edges "
      "meet) and move it anywhere, inside or outside: the signed volumes sum to the enclosed volume. Put q on a vertex "
      "p (drag it onto one): the tetrahedra of p's triangles are flat, the others do not depend on p, so the gradient of "
-     "the volume at p is the sum over p's triangles of 1/3 A_i N_i (blue), a third of p's vector area sum A_i N_i "
+     "the volume at p is the sum over p's triangles of ⅓ A_i N_i (blue), a third of p's vector area Σ A_i N_i "
      "(green).",
      [](int) { return ddg::makeShape("torus", {6, ddg::Tessellation::Regular, 1}).soup; }, false},
 };

@@ -26,7 +26,13 @@ set(NL_SITE ${CMAKE_BINARY_DIR}/site)
 # The app twice: app.js on one thread, for any static host; app-threads.js with pthreads (the pass on
 # two threads), which needs SharedArrayBuffer, so a page that is cross-origin isolated (served with
 # COOP and COEP headers, as script/server does); the page's glue loads one (web/normals-lab.js).
+# The panel's font, from Debian's fonts-dejavu-core (script/setup installs it), into the app's files.
+set(NL_PANEL_FONT /usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf CACHE FILEPATH "the panel's font")
+if(NOT EXISTS ${NL_PANEL_FONT})
+  message(FATAL_ERROR "the panel's font ${NL_PANEL_FONT} is missing: run script/setup (fonts-dejavu-core)")
+endif()
 set(NL_APP_LINK_OPTIONS
+  --embed-file ${NL_PANEL_FONT}@/fonts/DejaVuSansMono.ttf
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
   -sEXPORTED_FUNCTIONS=[_main,_malloc,_free,_nl_load_obj,_nl_set_scheme,_nl_set_glyph_length,_nl_bench,_nl_load_shape,_nl_replay_edits,_nl_apply_hash,_nl_state,_nl_set_shipped,_nl_report_error,_nl_vertex_screen,_nl_vertex_position,_nl_face_vertices,_nl_face_degree,_nl_vertex_normal,_nl_move_vertex,_nl_undo,_nl_redo,_nl_flip_edges,_nl_retriangulate_region,_nl_scene_q_screen,_nl_fail_allocation,_nl_study,_nl_pinch,_nl_panel_item]
   -sEXPORTED_RUNTIME_METHODS=[ccall,UTF8ToString,stringToUTF8,lengthBytesUTF8,HEAPU8,HEAPU32,HEAPF64])

@@ -1,6 +1,8 @@
 // One frame of the app: input, the panel, what the GPU lacks, the drawing, and the link.
 
 #include <GLES3/gl3.h>
+
+#include <cstdio>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
@@ -12,11 +14,28 @@
 #include "imgui_internal.h"  // ErrorCheckEndFrameRecover: a frame cut short by std::bad_alloc
 #include "input.h"
 #include "panel.h"
+#include "glyphs.h"
 #include "panel_items.h"
 #include "picking.h"
 #include "widgets.h"
 
 namespace {
+
+// DejaVu Sans Mono (Debian's fonts-dejavu-core, embedded at build time) at 13 CSS pixels: a monospace
+// face, so the panel's columns stay aligned, with the Greek and mathematical symbols of lab::kGlyphRanges.
+constexpr const char* kPanelFontFile = "/fonts/DejaVuSansMono.ttf";  // --embed-file, src/web/CMakeLists.txt
+constexpr const char* kPanelFontName = "DejaVu Sans Mono";
+bool addPanelFont(float scale) {
+  static_assert(sizeof(ImWchar) == sizeof(lab::kGlyphRanges[0]));
+  if (std::FILE* f = std::fopen(kPanelFontFile, "rb")) std::fclose(f);
+  else
+    return false;
+  ImFontConfig font;
+  font.OversampleH = 2;
+  std::snprintf(font.Name, sizeof font.Name, "%s", kPanelFontName);
+  const auto* ranges = reinterpret_cast<const ImWchar*>(lab::kGlyphRanges);
+  return ImGui::GetIO().Fonts->AddFontFromFileTTF(kPanelFontFile, 13.0f * scale, &font, ranges) != nullptr;
+}
 
 // The UI drawn at `scale` canvas pixels per CSS pixel: the font rasterised at that size and the
 // style's sizes scaled with it. The atlas is rebuilt only when the scale passes an eighth;
@@ -27,9 +46,11 @@ void applyUiScale(App& app, float scale) {
   if (steps != app.atlasScale) {
     app.atlasScale = steps;
     io.Fonts->Clear();
-    ImFontConfig font;
-    font.SizePixels = 13.0f * steps;  // ProggyClean's own size, 13 pixels, times the scale
-    io.Fonts->AddFontDefault(&font);
+    if (!addPanelFont(steps)) {  // ImGui's own bitmap font, where the site's TTF is missing
+      ImFontConfig font;
+      font.SizePixels = 13.0f * steps;  // ProggyClean's own size, 13 pixels, times the scale
+      io.Fonts->AddFontDefault(&font);
+    }
     ImGui_ImplOpenGL3_DestroyFontsTexture();
     ImGui_ImplOpenGL3_CreateFontsTexture();
     ImGuiStyle style;

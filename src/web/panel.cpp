@@ -265,7 +265,7 @@ void laplacianReadout(App& app, const lab::Scene& scene) {
     ImGui::Text("%.2f%%", 100.0 * table[i].barycentric);
   }
   ImGui::EndTable();
-  ImGui::TextDisabled("the worst relative error |Lp / A - 2HN| / |2HN| over the vertices");
+  ImGui::TextDisabled("the worst relative error |Δp / A − 2HN| / |2HN| over the vertices");
 }
 
 // Exercise 2.6: q, the tetrahedra's volumes summed against the enclosed volume, q on a vertex.
@@ -283,7 +283,7 @@ void tetrahedraReadout(App& app) {
   if (p) app.qVertexPick = int(*p) + 1;
   if (p) {
     const ddg::Vec3 g = ddg::volumeGradient(mesh, *p);
-    ImGui::Text("q is on vertex %u: 1/3 sum A_i N_i = (% .5f, % .5f, % .5f)", unsigned(*p + 1), g.x, g.y, g.z);
+    ImGui::Text("q is on vertex %u: ⅓ Σ A_i N_i = (% .5f, % .5f, % .5f)", unsigned(*p + 1), g.x, g.y, g.z);
   } else {
     ImGui::TextDisabled("drag q onto a vertex (or pick one) for the volume gradient there");
   }
@@ -311,11 +311,11 @@ void dragReadout(const App& app) {
   const lab::DragGradients& g = app.drag.gradients;
   ImGui::Text("vertex %d (numbered from 1, as the OBJ file and the link number it)", app.drag.vertex + 1);
   ImGui::Text("area gradient, %s: (% .6g, % .6g, % .6g)",
-              app.doc().mesh().isTriangleMesh() ? "cotan" : "sum of 1/2 u-perp", g.area.x, g.area.y, g.area.z);
+              app.doc().mesh().isTriangleMesh() ? "cotan" : "Σ ½ u⊥", g.area.x, g.area.y, g.area.z);
   ImGui::Text("by finite differences:    (% .6g, % .6g, % .6g)", g.areaFD.x, g.areaFD.y, g.areaFD.z);
   ImGui::Text("  angle between %.3g°, length ratio %.9f", ddg::angleBetween(g.area, g.areaFD) * 180.0 / M_PI,
               glm::length(g.areaFD) / std::max(glm::length(g.area), 1e-300));
-  ImGui::Text("volume gradient 1/3 sum A N: (% .6g, % .6g, % .6g)", g.volume.x, g.volume.y, g.volume.z);
+  ImGui::Text("volume gradient ⅓ Σ A N: (% .6g, % .6g, % .6g)", g.volume.x, g.volume.y, g.volume.z);
   ImGui::Text("  vs finite differences: %.3g°", ddg::angleBetween(g.volume, g.volumeFD) * 180.0 / M_PI);
   ImGui::TextDisabled("%s", prose::kVolumeIdentity[std::size_t(g.identity)]);
 }

@@ -5,21 +5,21 @@
 
 namespace prose {
 
-//! Under the schemes' list, the one shown: its term and what sets it apart (the font has Latin-1,
-//! not Greek, so the letters are spelt out).
+//! Under the schemes' list, the one shown: its term and what sets it apart (in the symbols of
+//! lab::kGlyphRanges, which the panel's font has).
 inline const char* const kSchemeNotes[ddg::kSchemeCount] = {
-    "sum of N_f: every face counts the same, however small, so the normal changes when the faces "
+    "Σ N_f: every face counts the same, however small, so the normal changes when the faces "
     "around p are cut differently.",
-    "sum of A_f N_f, the vector area (at an interior vertex of a closed triangle mesh, 1/3 of it is the volume "
+    "Σ A_f N_f, the vector area (at an interior vertex of a closed triangle mesh, ⅓ of it is the volume "
     "gradient): large faces count more. "
     "At a vertex inside the surface it depends only on the ring of neighbours, not on where p is.",
-    "sum of theta_f N_f, theta_f the tip angle at p: unchanged however the faces around p are cut "
+    "Σ θ_f N_f, θ_f the tip angle at p: unchanged however the faces around p are cut "
     "into flat pieces.",
-    "the area gradient, sum of ½ u_f-perp (the cotan formula on triangles): outward on convex surfaces, "
+    "the area gradient ∇A = Σ ½ u_f⊥ (the cotan formula on triangles): outward on convex surfaces, "
     "inward on concave ones, undefined where the surface is flat.",
-    "sum of (e_j × e_j+1) / (|e_j|² |e_j+1|²), e_j = p_j - p (Max 1999): exact when p and its "
+    "Σ (e_j × e_j+1) / (|e_j|² |e_j+1|²), e_j = p_j − p (Max 1999): exact when p and its "
     "neighbours lie on a sphere.",
-    "sum of -½ phi_e ê over the edges e at p, phi_e the signed dihedral angle: away from the boundary, the "
+    "Σ −½ φ_e ê over the edges e at p, φ_e the signed dihedral angle: away from the boundary, the "
     "gradient of the total mean curvature, outward where the Gauss curvature is positive (beyond the homework).",
 };
 
@@ -48,24 +48,24 @@ inline const char* const kRanking =
 inline const char* const kDragTool =
     "Grab a vertex with the left button and move it in the view plane, or, up and down the screen, along the normal "
     "shown (with mean curvature shown: along the area gradient); the right button orbits. The gradient of the total "
-    "area A with respect to the vertex is the sum over its faces of 1/2 u-perp, each "
+    "area A with respect to the vertex is the sum over its faces of ½ u⊥, each "
     "face's opposite edge turned a quarter toward the vertex (orange arrows, one per face); on triangles it is the "
-    "cotan formula 1/2 sum (cot a + cot b)(p - p_j). Moving the vertex along it grows the area fastest. At an "
-    "interior vertex of a closed triangle mesh the volume gradient 1/3 sum A_f N_f (blue) is parallel to the "
+    "cotan formula ½ Σ (cot α + cot β)(p − p_j). Moving the vertex along it grows the area fastest. At an "
+    "interior vertex of a closed triangle mesh the volume gradient ⅓ Σ A_f N_f (blue) is parallel to the "
     "area-weighted normal (green); on polygons and at the boundary the two differ, and the panel shows by how much.";
 
-//! Beside the volume gradient in the drag readout: whether 1/3 sum A_f N_f is it at the vertex dragged.
+//! Beside the volume gradient in the drag readout: whether ⅓ Σ A_f N_f is it at the vertex dragged.
 inline const char* const kVolumeIdentity[] = {
-    "here 1/3 sum A_f N_f is the volume gradient (the vertex is inside the surface, its faces triangles): it "
+    "here ⅓ Σ A_f N_f is the volume gradient (the vertex is inside the surface, its faces triangles): it "
     "agrees with the finite differences",
-    "not here: at a boundary vertex 1/3 sum A_f N_f is not the volume gradient (an open surface encloses no volume)",
-    "not here: beside a polygon 1/3 sum A_f N_f is not the volume gradient (a polygon that is not planar bounds "
+    "not here: at a boundary vertex ⅓ Σ A_f N_f is not the volume gradient (an open surface encloses no volume)",
+    "not here: beside a polygon ⅓ Σ A_f N_f is not the volume gradient (a polygon that is not planar bounds "
     "no single cone)",
 };
 
 inline const char* const kTessellationLab =
-    "Flip edges of the triangulation without moving any vertex - at random, or by clicking one with the "
-    "edge tool - or pick another tessellation of a shape above, and see which schemes' normals move. Flips that "
+    "Flip edges of the triangulation without moving any vertex — at random, or by clicking one with the "
+    "edge tool — or pick another tessellation of a shape above, and see which schemes' normals move. Flips that "
     "keep the surface take only edges between two triangles in one plane (a convex quad): the surface stays, "
     "only its cut changes. Flips of any edge bend the surface too.";
 
@@ -82,10 +82,10 @@ inline const char* const kSameShape =
 inline const char* const kRegionNote = "polygons in the region become triangles; then its edges flip";
 
 inline const char* const kViewHelp[] = {
-    "left-drag orbit, right/shift-drag pan, wheel zoom",
+    "left-drag orbit, right/Shift-drag pan, wheel zoom",
     "double-click: orbit about that point, R: reset",
     "touch: one finger orbits, two pan and pinch to zoom, a tap on the title opens or closes this panel",
-    "keys 1-6 schemes, W wireframe, F flat, G glyphs, H heatmap, D drag, E edge tool, T region tool",
+    "keys 1–6 schemes, W wireframe, F flat, G glyphs, H heatmap, D drag, E edge tool, T region tool",
 };
 
 }  // namespace prose

@@ -74,6 +74,7 @@ void panelFields(const App& app, JsonWriter& j) {
   const ImGuiIO& io = ImGui::GetIO();
   j.field("uiScale", finiteOr0(app.view.uiScale)).field("panelOpen", drawn && !drawn->Collapsed);
   j.field("panelScroll", finiteOr0(drawn ? drawn->Scroll.y : 0.0));
+  j.field("font", io.Fonts->Fonts.empty() ? "" : io.Fonts->Fonts[0]->GetDebugName());
   j.field("fontPixels", finiteOr0(io.Fonts->Fonts.empty() ? 0.0 : io.Fonts->Fonts[0]->FontSize))
       .field("fontScale", finiteOr0(io.FontGlobalScale));
 }

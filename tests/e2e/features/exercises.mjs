@@ -17,6 +17,7 @@ export default async function ({ page, state, frames, shot, pressAt, dragBy, cli
     return { blue, red };
   }, png.toString('base64'));
   await check('the exercise scenes open from a link, and the patch keeps its vector area while its interior moves', async () => {
+    assert.equal((await state()).font, 'DejaVu Sans Mono');  // the panel's TTF, with the formulas' symbols
     for (const scene of ['polygon', 'patch', 'band', 'triangle', 'laplacian', 'tetrahedra', 'one-ring'])
       assert.ok(await page.evaluate((id) => window.normalsLab.loadShape('scene:' + id), scene), scene);
     assert.equal((await state()).scene, 'one-ring');

@@ -25,7 +25,7 @@ export default async function ({ browser, isolated, site, serveSite, normalsOf, 
     const report = { 'app.wasm': bytes('app.wasm'), 'app.js': bytes('app.js'), 'app-threads.wasm': bytes('app-threads.wasm'),
                      'app-threads.js': bytes('app-threads.js') + bytes('app-threads.worker.js'), page, meshes };
     console.log(`     site bytes: ${JSON.stringify(report)}`);
-    for (const build of ['app', 'app-threads']) assert.ok(report[`${build}.wasm`] < 1.5e6, `${build}.wasm: ${report[`${build}.wasm`]} bytes`);
+    for (const build of ['app', 'app-threads']) assert.ok(report[`${build}.wasm`] < 1.6e6, `${build}.wasm: ${report[`${build}.wasm`]} bytes`);
   });
 
   await check('under a sub-path (as on GitHub Pages) the app loads, shows a shipped mesh and opens a link', async () => {
