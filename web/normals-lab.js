@@ -188,12 +188,13 @@
     // Where Exercise 2.1's point q is on the page ({x, y}), or null outside that scene.
     sceneQScreenPosition: () => toPage(Module._nl_scene_q_screen()),
     // Where the last frame laid out the nth (from 0) panel item with this label (a button's,
-    // checkbox's or header's text before any '##'): {x, y, width, height} in CSS pixels, or null.
+    // checkbox's or header's text before any '##'): {x, y, width, height, whole} in CSS pixels (of
+    // the part shown; whole: none of it scrolled out of view), or null.
     panelItem: (label, nth = 0) => {
       const p = Module.ccall('nl_panel_item', 'number', ['string', 'number'], [label, nth]) / 8, a = Module.HEAPF64;
       if (!a[p + 4]) return null;
       const r = canvas.getBoundingClientRect(), scale = r.width / canvas.width;
-      return { x: r.left + a[p] * scale, y: r.top + a[p + 1] * scale, width: (a[p + 2] - a[p]) * scale, height: (a[p + 3] - a[p + 1]) * scale };
+      return { x: r.left + a[p] * scale, y: r.top + a[p + 1] * scale, width: (a[p + 2] - a[p]) * scale, height: (a[p + 3] - a[p + 1]) * scale, whole: a[p + 5] === 1 };
     },
     // The position of vertex i (0-based), or null for a vertex that does not exist.
     vertexPosition: (i) => {
@@ -217,6 +218,8 @@
     // The last edit of any kind (a move, one flipEdges call, a clicked edge, a region) taken back, as
     // Ctrl+Z does, and made again, as Ctrl+Shift+Z does: true where there was one.
     undo: () => Module._nl_undo() === 1,
+    // Everything back to the page as first opened, as the panel's "reset everything" (R resets the camera).
+    reset: () => Module._nl_reset(),
     redo: () => Module._nl_redo() === 1,
     // Flips keeping the surface ('preserve-geometry': only edges between coplanar triangles of a convex
     // quad) or of any edge ('any': the surface changes too); returns how many flipped.

@@ -91,6 +91,24 @@ void App::applyLink(const std::string& hash) {
   if (opened.fetch) browser::loadShipped(opened.fetch->first, opened.fetch->second);
 }
 
+void App::resetAll() {
+  const float radius = view.camera.sceneRadius;
+  lab::Change change;
+  editor.open(lab::kDefaultMesh, change);  // its history gone, as on a page just opened
+  view = lab::View{};
+  view.camera.reset(change.viewRadius.value_or(radius));
+  change.viewRadius.reset();
+  tool = Tool::Orbit, drag = DragState{}, shape = ShapeControls{}, flipMode = lab::FlipMode::KeepSurface;
+  study.reset(), help = false, uiScalePending.reset();
+  editor.messages = {}, editor.awaited.reset();
+  apply(change);
+  gpu.attributesDirty = gpu.glyphsDirty = gpu.statisticsDirty = true;
+}
+
+void App::hintSeen() {
+  if (hint) hint = false, browser::rememberHintSeen();
+}
+
 const std::vector<lab::SchemeError>& App::rankingNow() const {
   if (rankingRevision != doc().revision()) ranking = lab::rankedErrors(doc()), rankingRevision = doc().revision();
   return ranking;

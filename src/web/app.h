@@ -44,15 +44,15 @@ struct DragState {
   int vertex = -1;
   lab::DragGradients gradients;
   bool draggingQ = false;
-  ddg::Vec3 q{0.3, 0.4, 0.0};  //!< Exercise 2.1's q (z = 0) or 2.6's, from lab::startingQ when a scene opens
-  ddg::Vec3 qGrabbed{0.0};    //!< where q was grabbed: 2.6's q moves in the plane through it facing the camera
+  ddg::Vec3 q{0.3, 0.4, 0.0};          //!< Exercise 2.1's q (z = 0) or 2.6's, from lab::startingQ when a scene opens
+  ddg::Vec3 qGrabbed{0.0};             //!< where q was grabbed: 2.6's q moves in the plane through it facing the camera
   const lab::Scene* qScene = nullptr;  //!< the scene q was placed for
 };
 
 //! What the JS API hands back through pointers: kept here, not in statics.
 struct ApiBuffers {
   std::string text;
-  double numbers[5] = {0, 0, 0, 0, 0};
+  double numbers[6] = {0, 0, 0, 0, 0, 0};
 };
 
 struct App {
@@ -81,7 +81,7 @@ struct App {
   std::optional<ddg::Study> study;  //!< the last convergence study the panel ran
   bool studyJustRun = false;        //!< the panel then opens its section and scrolls to it
   int regionRings = 2, regionMode = 0, flipSeed = 1;
-  int qVertexPick = 1;  //!< Exercise 2.6: the vertex (1-based) the panel puts q on
+  int qVertexPick = 1;                                  //!< Exercise 2.6: the vertex (1-based) the panel puts q on
   lab::FlipMode flipMode = lab::FlipMode::KeepSurface;  //!< the random flips' buttons
   int hoverVertex = -1;
   float hoverWidth = 0.0f;  //!< the vertex's table, in canvas pixels (0: none shown)
@@ -91,6 +91,9 @@ struct App {
   float panelRight = 0.0f;  //!< where the panel ends, in canvas pixels: the 3-D view starts there
   float panelLaidOutFor = 0.0f, atlasScale = 0.0f;
   bool firstPanelFrame = true, readyReported = false;
+  bool help = false;                    //!< the overlay of every key and pointer action (? or F1)
+  bool hint = true;                     //!< the one-line hint to it, until a key is used (once per browser)
+  std::optional<float> uiScalePending;  //!< the UI-scale slider's value while it is dragged
   long frame = 0;
   std::uint64_t lastDrawn = 0;  // the fingerprint of what the canvas shows (frame.cpp)
   long framesDrawn = 0;         // the frames that drew (the others were as the canvas showed)
@@ -108,5 +111,9 @@ struct App {
   //! Procedural shapes and scenes by id (then edits), as links and the console name them.
   bool openMeshId(const std::string& id);
   bool runStudy();
+  //! Back to the page as first opened: the default mesh, view, tool and panel (the help hint stays seen).
+  void resetAll();
+  //! The hint has done its work: hidden, and not shown again in this browser.
+  void hintSeen();
   void runFrame();
 };

@@ -64,6 +64,19 @@ void runMainLoop(void (*frame)()) { emscripten_set_main_loop(frame, 0, true); }
 
 void reportReady() { EM_ASM(window.normalsLab && window.normalsLab._resolveReady();); }
 
+// localStorage can be missing or refuse (a private window): then the hint shows on every visit.
+// JavaScript, not C++:
+// clang-format off
+bool hintSeenBefore() {
+  return EM_ASM_INT({
+    try { return localStorage.getItem('normalsLab.hintSeen') === '1' ? 1 : 0; } catch (e) { return 0; }
+  }) != 0;
+}
+void rememberHintSeen() {
+  EM_ASM({ try { localStorage.setItem('normalsLab.hintSeen', '1'); } catch (e) {} });
+}
+// clang-format on
+
 // Device pixels (crisp on high-DPI screens); not glfwSetWindowSize, as Emscripten's GLFW asks for
 // fullscreen when the size equals the screen's.
 CanvasSize fitCanvas(const CanvasSize& last) {

@@ -18,6 +18,9 @@ void openFilePicker();
 //! Fetches meshes/NAME into the app; then replays `edits` ("+…", may be empty) on it.
 void loadShipped(const std::string& name, const std::string& edits);
 void reportReady();  //!< resolves normalsLab.ready, once the first frame is drawn
+//! Whether this browser has been shown the help's one-line hint (kept in localStorage), and keeping so.
+bool hintSeenBefore();
+void rememberHintSeen();
 
 //! Calls `notches(x, y)` for each wheel event over the canvas, in notches, up and right positive
 //! (100 pixels or 3 lines a notch); the page does not scroll or zoom.

@@ -8,13 +8,14 @@
 
 #include "app.h"
 #include "browser.h"
+#include "canvas_windows.h"
+#include "glyphs.h"
 #include "imgui.h"
 #include "imgui_impl_glfw.h"
 #include "imgui_impl_opengl3.h"
 #include "imgui_internal.h"  // ErrorCheckEndFrameRecover: a frame cut short by std::bad_alloc
 #include "input.h"
 #include "panel.h"
-#include "glyphs.h"
 #include "panel_items.h"
 #include "picking.h"
 #include "widgets.h"
@@ -148,6 +149,9 @@ void App::runFrame() {
   try {
     handleInput(*this);
     drawPanel(*this);
+    messagesWindow(*this);
+    helpOverlay(*this);
+    helpHint(*this);
     hoverTooltip(*this);
     gpu.sync(doc(), view, messages());
     if (!gpu.syncGlyphs(doc(), view, messages())) view.glyphs = false;  // built when shown

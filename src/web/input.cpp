@@ -9,6 +9,7 @@
 #include "browser.h"
 #include "clock.h"
 #include "imgui.h"
+#include "keys.h"
 #include "picking.h"
 
 using ddg::Index;
@@ -20,27 +21,11 @@ Picker pickerOf(const App& app) {
   return {app.doc(), app.view.camera, viewportOf(app.width, app.height, app.panelRight)};
 }
 
-void toggle(App& app, Tool t) { app.tool = app.tool == t ? Tool::Orbit : t; }
-
 // ImGui 1.86 samples key state once a frame, so a quick tap can fall between two frames: the app's
 // own keys come from the GLFW key callback's queue instead.
 void handleKeys(App& app) {
-  for (const auto& [key, mods] : app.pointer.keyPresses) {
-    if (key >= GLFW_KEY_1 && key < GLFW_KEY_1 + int(ddg::kSchemeCount))
-      app.selectScheme(ddg::kSchemes[std::size_t(key - GLFW_KEY_1)]);
-    if (key == GLFW_KEY_W) app.view.wireframe = !app.view.wireframe;
-    if (key == GLFW_KEY_F) app.view.flat = !app.view.flat;
-    if (key == GLFW_KEY_G) app.view.glyphs = !app.view.glyphs, app.gpu.glyphsDirty = true;
-    if (key == GLFW_KEY_H) app.view.heatmap = !app.view.heatmap, app.gpu.attributesDirty = true;
-    if (key == GLFW_KEY_R) app.view.camera.reset(app.view.camera.sceneRadius);
-    if (key == GLFW_KEY_D) toggle(app, Tool::Drag);
-    if (key == GLFW_KEY_N) app.drag.alongNormal = !app.drag.alongNormal;
-    if (key == GLFW_KEY_E) toggle(app, Tool::Edge);
-    if (key == GLFW_KEY_T) toggle(app, Tool::Region);
-    const bool command = mods & (GLFW_MOD_CONTROL | GLFW_MOD_SUPER);
-    if (command && key == GLFW_KEY_Z) (mods & GLFW_MOD_SHIFT) ? redo(app) : undo(app);
-    if (command && key == GLFW_KEY_Y) redo(app);
-  }
+  for (const auto& [key, mods] : app.pointer.keyPresses)
+    if (runKey(app, key, mods)) app.hintSeen();
 }
 
 // The edge tool: flips the polygon edge nearest to where the mouse ray meets the surface.

@@ -210,13 +210,19 @@ EMSCRIPTEN_KEEPALIVE const char* nl_study() {
 }
 
 //! Where the last frame laid out the `nth` panel item labelled `label` (its text before any "##"):
-//! [left, top, right, bottom, found] in canvas pixels; found 0 where there is none.
+//! [left, top, right, bottom, found, whole] in canvas pixels; found 0 where there is none, whole 0
+//! where part of it is scrolled out of view.
 EMSCRIPTEN_KEEPALIVE const double* nl_panel_item(const char* label, int nth) {
   const auto r = itemRect(label ? label : "", nth);
   double* out = app->api.numbers;
   if (r) out[0] = r->min.x, out[1] = r->min.y, out[2] = r->max.x, out[3] = r->max.y;
-  out[4] = r ? 1.0 : 0.0;
+  out[4] = r ? 1.0 : 0.0, out[5] = r && r->whole ? 1.0 : 0.0;
   return out;
+}
+
+//! Everything back to the page as first opened (the panel's "reset everything").
+EMSCRIPTEN_KEEPALIVE void nl_reset() {
+  app->messages().unlessOutOfMemory("to reset", [] { app->resetAll(); });
 }
 
 //! The state that matters, as JSON.

@@ -31,6 +31,7 @@ int main() {
   ImGui_ImplOpenGL3_Init("#version 300 es");
   if (!app.renderer.init()) return 1;
   bindJsApi(app);
+  app.hint = !browser::hintSeenBefore();
   app.applyLink(browser::locationHash());
   browser::runMainLoop([] { app.runFrame(); });
   return 0;

@@ -29,6 +29,18 @@ std::string onceText(const App& app, double ms) {
   return text;
 }
 
+// Text in a room of `lines` lines, whatever it says: what follows never moves because it changed
+// (longer text is cut off; the panel is as wide as ever).
+template <typename Draw>
+void reservedLines(const char* id, int lines, Draw draw) {
+  const float height = float(lines) * ImGui::GetTextLineHeightWithSpacing();
+  ImGui::BeginChild(id, ImVec2(0.0f, height), false, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::PushTextWrapPos(0.0f);
+  draw();
+  ImGui::PopTextWrapPos();
+  ImGui::EndChild();
+}
+
 // What the last operations cost: a lecturer shows that a flip costs its few vertices, not the mesh.
 void performanceLine(const App& app) {
   const lab::Timings& t = app.doc().timings();
@@ -40,32 +52,21 @@ void performanceLine(const App& app) {
       t.moveMs < 0.0 ? "no vertex moved yet"
                      : "a vertex move " + onceText(app, t.moveMs) + " (normals " + onceText(app, t.localUpdateMs) + ")";
   const std::string threads = t.recomputeThreads > 1 ? " on " + std::to_string(t.recomputeThreads) + " threads" : "";
-  ImGui::TextDisabled("six schemes: %.*f ms per recompute%s; %s%s; glyphs %s", t.recomputeMs < 1.0 ? 3 : 1,
-                      t.recomputeMs, threads.c_str(), edit.c_str(), move.c_str(),
-                      onceText(app, app.gpu.glyphMs).c_str());
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("six schemes: %.*f ms per recompute%s; %s%s; glyphs %s", t.recomputeMs < 1.0 ? 3 : 1,
+                     t.recomputeMs, threads.c_str(), edit.c_str(), move.c_str(),
+                     onceText(app, app.gpu.glyphMs).c_str());
+  ImGui::PopStyleColor();
 }
 
-void messageLines(App& app) {
-  lab::Messages& m = app.messages();
-  if (!m.error.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1));
-    ImGui::TextWrapped("%s", m.error.c_str());
-    ImGui::PopStyleColor();
-    if (ImGui::SmallButton("dismiss")) m.error.clear();
-  }
-  if (!m.warning.empty()) ImGui::TextWrapped("%s", m.warning.c_str());
-  if (const auto& awaited = app.editor.awaited) {
-    const std::size_t n = awaited->editCount;
-    ImGui::TextWrapped(
-        "This link is of %s, a file opened from disk: a link names it but cannot carry it. Open it here%s.",
-        awaited->file.name.c_str(),
-        n == 0   ? ""
-        : n == 1 ? " and the link's edit is replayed on it"
-                 : (" and the link's " + std::to_string(n) + " edits are replayed on it").c_str());
-    if (ImGui::SmallButton("Open it...")) browser::openFilePicker();
-    ImGui::SameLine();
-    if (ImGui::SmallButton("dismiss##awaited")) app.editor.awaited.reset();
-  }
+// The mesh shown (two lines) and what the last operations cost (three), in room kept for them.
+void statusLines(const App& app) {
+  const auto& m = app.doc().mesh();
+  reservedLines("##label", 2, [&] {
+    ImGui::TextWrapped("%s (%s, %s)", lab::meshLabel(app.doc().id()).c_str(),
+                       counted(m.nVertices(), "vertex", "vertices").c_str(), counted(m.nFaces(), "face").c_str());
+  });
+  reservedLines("##performance", 3, [&] { performanceLine(app); });
 }
 
 void shapeControls(App& app) {
@@ -310,8 +311,8 @@ void exercisesSection(App& app) {
 void dragReadout(const App& app) {
   const lab::DragGradients& g = app.drag.gradients;
   ImGui::Text("vertex %d (numbered from 1, as the OBJ file and the link number it)", app.drag.vertex + 1);
-  ImGui::Text("area gradient, %s: (% .6g, % .6g, % .6g)",
-              app.doc().mesh().isTriangleMesh() ? "cotan" : "Σ ½ u⊥", g.area.x, g.area.y, g.area.z);
+  ImGui::Text("area gradient, %s: (% .6g, % .6g, % .6g)", app.doc().mesh().isTriangleMesh() ? "cotan" : "Σ ½ u⊥",
+              g.area.x, g.area.y, g.area.z);
   ImGui::Text("by finite differences:    (% .6g, % .6g, % .6g)", g.areaFD.x, g.areaFD.y, g.areaFD.z);
   ImGui::Text("  angle between %.3g°, length ratio %.9f", ddg::angleBetween(g.area, g.areaFD) * 180.0 / M_PI,
               glm::length(g.areaFD) / std::max(glm::length(g.area), 1e-300));
@@ -343,7 +344,11 @@ void dragSection(App& app) {
   ImGui::Checkbox("along its normal (N, or hold Shift)", &app.drag.alongNormal);
   ImGui::TextWrapped("%s", prose::kDragTool);
   ImGui::Text("area %.9g   volume %.9g", app.doc().totals().area, app.doc().totals().volume);
-  if (app.drag.vertex >= 0) dragReadout(app);
+  reservedLines("##dragReadout", 8, [&] {
+    if (app.drag.vertex >= 0) dragReadout(app);
+    else
+      ImGui::TextDisabled("grab a vertex with the drag tool (D): its gradients are read here");
+  });
 }
 
 void tessellationSection(App& app) {
@@ -373,7 +378,6 @@ void tessellationSection(App& app) {
   ImGui::RadioButton("random flips", &app.regionMode, 1);
   ImGui::TextDisabled("%s", prose::kRegionNote);
   historyButtons(app);
-  if (!app.editor.moved.text.empty()) ImGui::TextUnformatted(app.editor.moved.text.c_str());
 }
 
 void convergenceSection(App& app, float k) {
@@ -387,9 +391,17 @@ void convergenceSection(App& app, float k) {
 
 void viewSection(App& app) {
   if (!ImGui::CollapsingHeader("View")) return;
-  ImGui::SliderFloat("UI scale (projector)", &app.view.uiScale, lab::kUiScale.lo, lab::kUiScale.hi, "%.2f");
-  for (const char* line : prose::kViewHelp) ImGui::TextDisabled("%s", line);
+  // Applied on release: laid out anew mid-drag, the slider would move under the pointer.
+  float scale = app.uiScalePending.value_or(app.view.uiScale);
+  if (ImGui::SliderFloat("UI scale (projector)", &scale, lab::kUiScale.lo, lab::kUiScale.hi, "%.2f"))
+    app.uiScalePending = scale;
+  if (!ImGui::IsItemActive() && app.uiScalePending) app.view.uiScale = *app.uiScalePending, app.uiScalePending.reset();
+  if (ImGui::Button("keys and mouse (? or F1)")) app.help = !app.help, app.hintSeen();
+  ImGui::SameLine();
   if (ImGui::Button("Copy link to this view")) browser::copyLinkToClipboard();
+  if (ImGui::Button("reset everything")) app.resetAll();
+  ImGui::SameLine();
+  ImGui::TextDisabled("the page as first opened");
 }
 
 }  // namespace
@@ -439,11 +451,7 @@ void drawPanel(App& app) {
   // region tool's): nothing is cut off at any UI scale.
   ImGui::PushTextWrapPos(0.0f);
   ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
-  const auto& m = app.doc().mesh();
-  ImGui::Text("%s (%s, %s)", lab::meshLabel(app.doc().id()).c_str(),
-              counted(m.nVertices(), "vertex", "vertices").c_str(), counted(m.nFaces(), "face").c_str());
-  performanceLine(app);
-  messageLines(app);
+  statusLines(app);
   meshSection(app);
   normalsSection(app, k);
   rankingSection(app);

@@ -30,8 +30,11 @@ void beginItemFrame() {
 
 std::optional<ItemRect> itemRect(std::string_view label, int nth) {
   const Frame& last = frames[current ^ 1];
-  for (std::size_t i = 0; i < last.count; ++i)
-    if (label == last.items[i].label.data() && nth-- == 0) return last.items[i].rect;
+  for (std::size_t i = 0; i < last.count; ++i) {
+    const ItemRect& r = last.items[i].rect;
+    const bool shown = r.max.x > r.min.x && r.max.y > r.min.y;  // not scrolled out of its window
+    if (shown && label == last.items[i].label.data() && nth-- == 0) return r;
+  }
   return std::nullopt;
 }
 
@@ -45,9 +48,9 @@ void ImGuiTestEngineHook_ItemInfo(ImGuiContext* ctx, ImGuiID, const char* label,
   const std::size_t n = std::min<std::size_t>(end ? std::size_t(end - label) : std::strlen(label), 63);
   std::memcpy(item.label.data(), label, n);
   item.label[n] = '\0';
-  const ImRect r = ctx->LastItemData.Rect;
+  const ImRect r = ctx->LastItemData.NavRect;  // a slider's frame, without its label
   const ImRect clip = ctx->CurrentWindow ? ctx->CurrentWindow->ClipRect : r;
-  item.rect = {ImMax(r.Min, clip.Min), ImMin(r.Max, clip.Max)};
+  item.rect = {ImMax(r.Min, clip.Min), ImMin(r.Max, clip.Max), clip.Contains(r)};
 }
 void ImGuiTestEngineHook_Log(ImGuiContext*, const char*, ...) {}
 const char* ImGuiTestEngine_FindItemDebugLabel(ImGuiContext*, ImGuiID) { return nullptr; }

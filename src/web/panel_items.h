@@ -9,11 +9,12 @@
 #include <imgui.h>
 
 struct ItemRect {
-  ImVec2 min, max;  //!< canvas pixels
+  ImVec2 min, max;     //!< canvas pixels, of the part its window shows
+  bool whole = false;  //!< none of it scrolled out of view
 };
 
 //! Starts the frame's list; the last frame's stays readable until the next frame begins.
 void beginItemFrame();
-//! The `nth` (from 0) item of the last frame so labelled (its text before any "##"), laid out where
-//! its window shows it; none where there is no such item.
+//! The `nth` (from 0) item of the last frame so labelled (its text before any "##") that its window
+//! shows (the part shown); none where no such item is in view.
 std::optional<ItemRect> itemRect(std::string_view label, int nth = 0);

@@ -81,11 +81,4 @@ inline const char* const kSameShape =
     "the vertices";
 inline const char* const kRegionNote = "polygons in the region become triangles; then its edges flip";
 
-inline const char* const kViewHelp[] = {
-    "left-drag orbit, right/Shift-drag pan, wheel zoom",
-    "double-click: orbit about that point, R: reset",
-    "touch: one finger orbits, two pan and pinch to zoom, a tap on the title opens or closes this panel",
-    "keys 1–6 schemes, W wireframe, F flat, G glyphs, H heatmap, D drag, E edge tool, T region tool",
-};
-
 }  // namespace prose

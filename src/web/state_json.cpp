@@ -77,6 +77,7 @@ void panelFields(const App& app, JsonWriter& j) {
   j.field("font", io.Fonts->Fonts.empty() ? "" : io.Fonts->Fonts[0]->GetDebugName());
   j.field("fontPixels", finiteOr0(io.Fonts->Fonts.empty() ? 0.0 : io.Fonts->Fonts[0]->FontSize))
       .field("fontScale", finiteOr0(io.FontGlobalScale));
+  j.field("help", app.help).field("hint", app.hint);
 }
 
 void speedFields(const App& app, JsonWriter& j) {

@@ -66,7 +66,7 @@ async function pasteLink(p, hash) {
 }
 
 // E2E_FEATURES=links,edits runs those alone, for a person at work on them (ctest runs them all).
-const allFeatures = ['view', 'links', 'files', 'out_of_memory', 'inspect', 'edits', 'edit_links', 'exercises', 'devices', 'threads', 'site'];
+const allFeatures = ['view', 'links', 'files', 'out_of_memory', 'inspect', 'edits', 'edit_links', 'exercises', 'classroom', 'devices', 'threads', 'site'];
 // The checks' other pages share one browser context: a page opens there in about half the time a
 // page of a context of its own takes (the compiled module and the files are cached).
 let sharedContext = null;
@@ -139,10 +139,13 @@ try {
     await frames(2);
   };
 
-  // Clicks the panel item labelled `label` (its nth) where it is laid out, first scrolling the panel
-  // with the wheel, as a person would, until it shows; resolves two frames after the click.
-  const clickPanelItem = async (label, nth = 0) => {
-    const find = () => page.evaluate(([l, n]) => window.normalsLab.panelItem(l, n), [label, nth]);
+  // Where the panel item labelled `label` (its nth) is, first scrolling the panel with the wheel, as
+  // a person would, until it shows whole. clickPanelItem: a click on it; resolves two frames after.
+  const findPanelItem = async (label, nth = 0) => {
+    const find = async () => {
+      const r = await page.evaluate(([l, n]) => window.normalsLab.panelItem(l, n), [label, nth]);
+      return r && r.whole ? r : null;
+    };
     let r = await find();
     for (let notch = 0; !r && notch < 60; notch++) {
       const before = (await state()).panelScroll;
@@ -153,6 +156,10 @@ try {
       r = await find();
     }
     assert.ok(r && r.height > 2, `no "${label}" in the panel`);
+    return r;
+  };
+  const clickPanelItem = async (label, nth = 0) => {
+    const r = await findPanelItem(label, nth);
     await page.mouse.move(r.x + r.width / 2, r.y + r.height / 2);
     await frames(1);
     await page.mouse.down();
@@ -161,7 +168,7 @@ try {
     await frames(2);
   };
 
-  const context = { page, state, frames, shot, pressAt, dragBy, clickPanelItem, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
+  const context = { page, state, frames, shot, pressAt, dragBy, findPanelItem, clickPanelItem, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
                     kSchemes, degreesBetween, openApp, pasteLink, newPage, check, retriangulateWith, site, serveSite };
   for (const feature of features) {
     const t0 = Date.now();

@@ -24,7 +24,6 @@ std::vector<std::string> panelSentences() {
   for (const auto* list : {&prose::kSchemeNotes, &prose::kGoodAt, &prose::kBrokenBy})
     for (const char* s : *list) out.emplace_back(s);
   for (const char* s : prose::kVolumeIdentity) out.emplace_back(s);
-  for (const char* s : prose::kViewHelp) out.emplace_back(s);
   for (const char* s : {prose::kRanking, prose::kDragTool, prose::kTessellationLab, prose::kConvergence,
                         prose::kSameShape, prose::kRegionNote})
     out.emplace_back(s);

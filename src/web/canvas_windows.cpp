@@ -1,0 +1,107 @@
+#include "canvas_windows.h"
+
+#include <algorithm>
+#include <string>
+
+#include "app.h"
+#include "browser.h"
+#include "imgui.h"
+#include "keys.h"
+#include "picking.h"
+
+namespace {
+
+constexpr ImGuiWindowFlags kOverlay = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                      ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
+
+Viewport viewOf(const App& app) { return viewportOf(app.width, app.height, app.panelRight); }
+
+void errorLines(lab::Messages& m) {
+  if (m.error.empty()) return;
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1));
+  ImGui::TextWrapped("%s", m.error.c_str());
+  ImGui::PopStyleColor();
+  if (ImGui::SmallButton("dismiss")) m.error.clear();
+}
+
+void awaitedLines(App& app) {
+  const auto& awaited = app.editor.awaited;
+  if (!awaited) return;
+  const std::size_t n = awaited->editCount;
+  const std::string edits = n == 0   ? ""
+                            : n == 1 ? " and the link's edit is replayed on it"
+                                     : " and the link's " + std::to_string(n) + " edits are replayed on it";
+  ImGui::TextWrapped(
+      "This link is of %s, a file opened from disk: a link names it but cannot carry it. Open it here%s.",
+      awaited->file.name.c_str(), edits.c_str());
+  if (ImGui::SmallButton("Open it...")) browser::openFilePicker();
+  ImGui::SameLine();
+  if (ImGui::SmallButton("dismiss##awaited")) app.editor.awaited.reset();
+}
+
+}  // namespace
+
+void messagesWindow(App& app) {
+  lab::Messages& m = app.messages();
+  const std::string& moved = app.editor.moved.text;
+  if (m.error.empty() && m.warning.empty() && !app.editor.awaited && moved.empty()) return;
+  const float k = app.uiPixels();
+  const Viewport vp = viewOf(app);
+  ImGui::SetNextWindowPos(ImVec2(vp.x0 + 10 * k, vp.height - 10 * k), ImGuiCond_Always, ImVec2(0, 1));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::min(560 * k, vp.width - 20 * k), vp.height * 0.4f));
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  if (ImGui::Begin("###messages", nullptr, kOverlay)) {
+    ImGui::PushTextWrapPos(std::min(540 * k, vp.width - 40 * k));
+    errorLines(m);
+    if (!m.warning.empty()) ImGui::TextWrapped("%s", m.warning.c_str());
+    awaitedLines(app);
+    if (!moved.empty()) {
+      ImGui::TextUnformatted(moved.c_str());
+      if (ImGui::SmallButton("dismiss##moved")) app.editor.moved.text.clear();
+    }
+    ImGui::PopTextWrapPos();
+  }
+  ImGui::End();
+}
+
+void helpOverlay(App& app) {
+  if (!app.help) return;
+  const Viewport vp = viewOf(app);
+  ImGui::SetNextWindowPos(ImVec2(vp.x0 + 0.5f * vp.width, 0.5f * vp.height), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  // As wide as its text wants up to the view's width, as tall as its rows (a 0 axis fits them).
+  ImGui::SetNextWindowSize(ImVec2(std::min(720.0f * app.uiPixels(), 0.95f * vp.width), 0.0f), ImGuiCond_Always);
+  if (!ImGui::Begin("Keys and mouse (? or F1 closes)###help", &app.help,
+                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                        ImGuiWindowFlags_NoResize)) {
+    ImGui::End();
+    return;
+  }
+  if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+    ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed);
+    ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthStretch);
+    for (const KeyBinding& b : keyBindings()) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn(), ImGui::TextUnformatted(b.keys);
+      ImGui::TableNextColumn(), ImGui::TextUnformatted(b.what);
+    }
+    for (const PointerAction& p : pointerActions()) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn(), ImGui::TextUnformatted(p.how);
+      ImGui::TableNextColumn(), ImGui::TextWrapped("%s", p.what);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+void helpHint(App& app) {
+  if (!app.hint || app.help) return;
+  const float k = app.uiPixels();
+  const Viewport vp = viewOf(app);
+  ImGui::SetNextWindowPos(ImVec2(vp.x0 + vp.width - 10 * k, 10 * k), ImGuiCond_Always, ImVec2(1, 0));
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  if (ImGui::Begin("###hint", nullptr, kOverlay | ImGuiWindowFlags_NoInputs))
+    ImGui::TextUnformatted("Press ? or F1 for the keys and mouse actions");
+  ImGui::End();
+}

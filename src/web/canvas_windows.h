@@ -1,0 +1,13 @@
+#pragma once
+//! What the app draws over the canvas beside the 3-D view, pushing nothing in the panel: the
+//! messages (errors, warnings, a file a link waits for, how far the normals moved), the help
+//! overlay and its one-line hint.
+
+struct App;
+
+//! The messages, at the foot of the 3-D view; none where there is nothing to say.
+void messagesWindow(App& app);
+//! Every key (from the key table the input runs) and pointer action, where app.help is on.
+void helpOverlay(App& app);
+//! "Press ? or F1 for help", at the view's top right, until the hint is seen.
+void helpHint(App& app);

@@ -1,0 +1,109 @@
+// The app as a classroom instrument: the help overlay and its hint, a panel that stays put while its
+// text changes, the UI-scale slider applied on release, and "reset everything".
+import assert from 'node:assert/strict';
+import path from 'node:path';
+
+export default async function ({ page, state, frames, shot, findPanelItem, clickPanelItem, check, newPage, openApp, url, shots }) {
+  await check('? and F1 open and close the help of every key and mouse action, Esc closes it; a first visit hints at it once', async () => {
+    await page.mouse.move(900, 400);  // over the canvas: keys reach the app
+    const before = await page.screenshot();
+    await page.keyboard.press('Shift+Slash');  // '?' on a US keyboard
+    await page.waitForFunction(() => window.normalsLab.state().help === true);
+    const help = await shot('help');
+    assert.notEqual(Buffer.compare(before, help), 0, 'the help did not show');
+    await page.keyboard.press('F1');
+    await page.waitForFunction(() => window.normalsLab.state().help === false);
+    await page.keyboard.press('F1');
+    await page.waitForFunction(() => window.normalsLab.state().help === true);
+    await page.keyboard.press('Escape');
+    await page.waitForFunction(() => window.normalsLab.state().help === false);
+    // A browser that has not seen the hint: it shows until a key is used, and not on the next visit.
+    const p = await newPage({ width: 1100, height: 750 });
+    try {
+      const fresh = await openApp(p, url);
+      await p.evaluate(() => localStorage.removeItem('normalsLab.hintSeen'));
+      await p.reload();
+      await p.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null);
+      await p.evaluate(() => window.normalsLab.ready);
+      assert.equal((await fresh.state()).hint, true);
+      await p.screenshot({ path: path.join(shots, 'hint.png') });
+      await p.mouse.move(900, 400);
+      await p.keyboard.press('w');
+      await p.waitForFunction(() => window.normalsLab.state().hint === false);
+      await p.reload();
+      await p.waitForFunction(() => window.normalsLab && window.normalsLab.state() !== null);
+      assert.equal(await p.evaluate(() => window.normalsLab.state().hint), false, 'the hint came back');
+    } finally {
+      await p.close();
+    }
+  });
+
+  // Items of the panel's top (visible without scrolling) and where they are.
+  const labels = ['Generate', 'Open OBJ...', '1  equally weighted', 'wireframe (W)'];
+  const places = () => page.evaluate((ls) => ls.map((l) => window.normalsLab.panelItem(l)), labels);
+  await check('nothing in the panel moves while its status lines change: a longer mesh label, timings, an error, a report, a drag', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
+    await page.mouse.move(200, 400);
+    await page.mouse.wheel(0, -10000);  // the panel's top
+    await frames(3);
+    const p0 = await places();
+    assert.ok(p0.every((r) => r), JSON.stringify(p0));
+    const steps = [
+      () => window.normalsLab.flipEdges(2, 5, 'any'),                     // a label with edits, a report
+      () => window.normalsLab.loadShape('no-such-shape'),                 // an error
+      () => window.normalsLab.moveVertex(3, [0.1, 0.2, 1.1]),             // a move's timing
+      () => window.normalsLab.loadShape('cube:2:random-flips:1+flips:1:3+flip:1-2+move:2:0:0:1'),
+    ];
+    for (const [k, step] of steps.entries()) {
+      await page.evaluate(step);
+      await frames(3);
+      assert.deepEqual(await places(), p0, `after step ${k + 1}: ${JSON.stringify(await places())}`);
+    }
+    await shot('steady-panel');
+  });
+
+  await check('the UI-scale slider, dragged to 2.0, gives 2.0 (applied on release: nothing moves under the pointer)', async () => {
+    await clickPanelItem('View');  // open the section
+    const r = await findPanelItem('UI scale (projector)');
+    const scale0 = (await state()).uiScale;
+    // ImGui's slider: the grab's centre runs from half a grab in from either end (grab 10 px here).
+    const target = 2.0, lo = 0.75, hi = 3.0, grab = 10 * scale0;
+    const x = (v) => r.x + grab / 2 + ((v - lo) / (hi - lo)) * (r.width - grab);
+    await page.mouse.move(x(scale0), r.y + r.height / 2);
+    await frames(1);
+    await page.mouse.down();
+    await frames(1);
+    for (const v of [1.3, 1.7, target]) {
+      await page.mouse.move(x(v), r.y + r.height / 2, { steps: 3 });
+      await frames(1);
+      assert.equal((await state()).uiScale, scale0, 'the scale changed mid-drag');
+      assert.deepEqual(await page.evaluate(() => window.normalsLab.panelItem('UI scale (projector)')), r, 'the slider moved mid-drag');
+    }
+    await page.mouse.up();
+    await frames(3);
+    const scale = (await state()).uiScale;
+    assert.ok(Math.abs(scale - target) < 0.05, `aimed at ${target}, got ${scale}`);
+    await page.evaluate(() => window.normalsLab.reset());
+    await frames(2);
+    assert.equal((await state()).uiScale, 1);
+  });
+
+  await check('"reset everything" gives the page as first opened', async () => {
+    await page.mouse.move(900, 400);
+    for (const key of ['2', 'h', 'g', 'f', 'd']) await page.keyboard.press(key);
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('torus:8:jitter:2')));
+    await frames(2);
+    await clickPanelItem('reset everything');
+    const keys = ['mesh', 'scheme', 'wireframe', 'flat', 'glyphs', 'heatmap', 'heatA', 'heatB', 'tool', 'cam', 'uiScale',
+                  'glyphLength', 'scene', 'undoSteps', 'redoSteps', 'error', 'help', 'alongNormal', 'dragVertex'];
+    const pick = (s) => Object.fromEntries(keys.map((k) => [k, s[k]]));
+    const reset = pick(await state());
+    const p = await newPage({ width: 1100, height: 750 });
+    try {
+      const fresh = await openApp(p, url);
+      assert.deepEqual(reset, pick(await fresh.state()));
+    } finally {
+      await p.close();
+    }
+  });
+}
