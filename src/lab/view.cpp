@@ -1,5 +1,10 @@
 #include "view.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include <glm/trigonometric.hpp>
+
 namespace lab {
 
 void View::follow(const Change& change, const Document& doc) {
@@ -7,6 +12,15 @@ void View::follow(const Change& change, const Document& doc) {
   heat.fitRange = true;
   heat.fit(doc);
   if (change.viewRadius) camera.reset(*change.viewRadius);
+}
+
+float edgePixels(double meanEdge, const OrbitCamera& camera, float height) {
+  const double across = 2.0 * double(camera.distance) * std::tan(glm::radians(22.5));  // the view's height there
+  return float(meanEdge / std::max(across, 1e-300) * double(height));
+}
+
+bool View::wireframeShown(double meanEdge, float height, float pixelRatio) const {
+  return wireframe && edgePixels(meanEdge, camera, height) >= kMinEdgePixels * pixelRatio;
 }
 
 namespace {

@@ -26,7 +26,15 @@ struct View {
   //! camera reset where the change says so.
   void follow(const Change& change, const Document& doc);
   GlyphMode glyphMode() const { return !glyphs ? GlyphMode::Off : allGlyphs ? GlyphMode::All : GlyphMode::Shown; }
+  //! Whether the wireframe is drawn: where it is on and the edges are kMinEdgePixels apart on a view
+  //! `height` pixels tall at `pixelRatio` (closer, they would hide the surface as a black silhouette).
+  bool wireframeShown(double meanEdge, float height, float pixelRatio) const;
 };
+
+//! How far apart the mesh's edges are on the screen: its mean edge length at the camera's distance
+//! to its target, through the 45° field of view onto a view `height` pixels tall.
+float edgePixels(double meanEdge, const OrbitCamera& camera, float height);
+inline constexpr float kMinEdgePixels = 4.0f;  //!< CSS pixels
 
 //! What opening a link did beyond the document.
 struct LinkOutcome {

@@ -102,6 +102,7 @@ struct App {
   const lab::Document& doc() const { return editor.document(); }
   lab::Messages& messages() { return editor.messages; }
   float uiPixels() const { return view.uiScale * pixelRatio; }  //!< canvas pixels per CSS pixel of the UI
+  bool wireframeShown() const { return view.wireframeShown(doc().meanEdge(), float(height), pixelRatio); }
 
   //! After the model changed: the view, the drawing and the heatmap follow.
   void apply(const lab::Change& change);

@@ -111,7 +111,8 @@ void addDrawData(Fingerprint& f, const ImDrawData& d) {
 void draw(App& app) {
   ImGui::Render();
   DrawSettings s;
-  s.flat = app.view.flat, s.wireframe = app.view.wireframe, s.heatmap = app.view.heatmap, s.glyphs = app.view.glyphs;
+  s.flat = app.view.flat, s.heatmap = app.view.heatmap, s.glyphs = app.view.glyphs;
+  s.wireframe = app.wireframeShown();
   s.glyphLength = float(app.view.glyphLength * app.doc().meanEdge());
   s.heatRange = glm::vec2(0.0f, app.view.heat.max);
   const Viewport vp = viewportOf(app.width, app.height, app.panelRight);

@@ -149,6 +149,10 @@ void normalsSection(App& app, float k) {
   ImGui::Checkbox("wireframe (W)", &app.view.wireframe);
   ImGui::SameLine();
   ImGui::Checkbox("flat (F)", &app.view.flat);
+  if (app.view.wireframe && !app.wireframeShown()) {  // on the same line: it pushes nothing down
+    ImGui::SameLine();
+    ImGui::TextDisabled("edges too close: zoom in");
+  }
   if (ImGui::Checkbox("glyphs (G)", &app.view.glyphs)) app.gpu.glyphsDirty = true;
   ImGui::SameLine();
   if (ImGui::Checkbox("all schemes", &app.view.allGlyphs)) app.gpu.glyphsDirty = true;
@@ -339,7 +343,6 @@ void dragSection(App& app) {
   if (!ImGui::CollapsingHeader("Drag a vertex: the area gradient", ImGuiTreeNodeFlags_DefaultOpen)) return;
   bool dragTool = app.tool == Tool::Drag;
   if (ImGui::Checkbox("drag tool (D)", &dragTool)) app.tool = dragTool ? Tool::Drag : Tool::Orbit;
-  ImGui::SameLine();
   historyButtons(app);
   ImGui::Checkbox("along its normal (N, or hold Shift)", &app.drag.alongNormal);
   ImGui::TextWrapped("%s", prose::kDragTool);

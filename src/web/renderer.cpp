@@ -260,7 +260,10 @@ void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const Dr
   setCamera(lineProgram_, view, projection);
   if (s.wireframe) {
     glBindVertexArray(wireVao_);
-    glVertexAttrib3f(1, 0.12f, 0.12f, 0.14f);  // context state, not the VAO's: set it each time
+    // Dark over the shaded grey, light over the heatmap's dark blues (context state: set each time).
+    if (s.heatmap) glVertexAttrib3f(1, 0.93f, 0.93f, 0.95f);
+    else
+      glVertexAttrib3f(1, 0.12f, 0.12f, 0.14f);
     glDrawElements(GL_LINES, edgeIndexCount_, GL_UNSIGNED_INT, nullptr);
   }
   if (fills_.count > 0) {  // see-through over the surface, where they overlap the deeper

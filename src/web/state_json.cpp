@@ -39,6 +39,9 @@ void viewFields(const App& app, JsonWriter& j) {
   const lab::View& v = app.view;
   const ddg::AngleStatistics& s = v.heat.stats;
   j.field("scheme", ddg::schemeId(v.scheme)).field("wireframe", v.wireframe).field("flat", v.flat);
+  j.field("wireframeShown", app.wireframeShown())
+      .field("edgePixels",
+             finiteOr0(lab::edgePixels(app.doc().meanEdge(), v.camera, float(app.height)) / app.pixelRatio));
   j.field("glyphs", v.glyphs).field("heatmap", v.heatmap);
   orNull(j, "hoverVertex", app.hoverVertex);
   j.field("hoverWidth", finiteOr0(app.hoverWidth));

@@ -125,3 +125,27 @@ TEST(Screen, APressNearAVertexFindsTheNearestInFrontOfTheCamera) {
 
 }  // namespace
 }  // namespace lab
+
+namespace lab {
+namespace {
+
+// The wireframe shows only where the edges are a few pixels apart: a coarse mesh at the default
+// view, not a fine one, which a zoom in brings back.
+TEST(View, TheWireframeShowsWhereItsEdgesAreAFewPixelsApart) {
+  View v;
+  v.camera.reset(1.0f);
+  const float height = 750.0f;
+  const double across = 2.0 * 3.2 * std::tan(M_PI / 8.0);  // the view's height at the target
+  EXPECT_NEAR(edgePixels(0.1, v.camera, height), 0.1 / across * height, 1e-3);
+  const double coarse = 8.0 * across / height, fine = 2.0 * across / height;  // 8 and 2 pixels apart
+  EXPECT_TRUE(v.wireframeShown(coarse, height, 1.0f));
+  EXPECT_FALSE(v.wireframeShown(fine, height, 1.0f));
+  EXPECT_FALSE(v.wireframeShown(coarse, height, 2.5f));  // 8 device pixels are 3.2 CSS pixels
+  v.camera.distance /= 3.0f;                             // zoomed in: 6 pixels apart
+  EXPECT_TRUE(v.wireframeShown(fine, height, 1.0f));
+  v.wireframe = false;
+  EXPECT_FALSE(v.wireframeShown(coarse, height, 1.0f));
+}
+
+}  // namespace
+}  // namespace lab

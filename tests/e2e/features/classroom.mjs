@@ -88,6 +88,23 @@ export default async function ({ page, state, frames, shot, findPanelItem, click
     assert.equal((await state()).uiScale, 1);
   });
 
+  await check('the wireframe shows only where its edges are at least 4 pixels apart on the screen: zoomed out, not; zoomed in, again', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:6:regular:1')));  // 81,920 faces
+    await page.mouse.move(900, 400);
+    if (!(await state()).wireframe) await page.keyboard.press('w');
+    await frames(2);
+    const consistent = (s) => s.wireframeShown === (s.wireframe && s.edgePixels >= 4);
+    const s0 = await state();
+    assert.ok(consistent(s0), JSON.stringify([s0.wireframeShown, s0.edgePixels]));
+    for (let i = 0; i < 20 && (await state()).edgePixels >= 4; i++) { await page.mouse.wheel(0, 100); await frames(1); }
+    const out = await state();
+    assert.ok(out.edgePixels < 4 && out.wireframe && !out.wireframeShown, JSON.stringify([out.wireframeShown, out.edgePixels]));
+    await shot('wireframe-too-fine');
+    for (let i = 0; i < 40 && (await state()).edgePixels < 4; i++) { await page.mouse.wheel(0, -100); await frames(1); }
+    const back = await state();
+    assert.ok(back.edgePixels >= 4 && back.wireframeShown, JSON.stringify([back.wireframeShown, back.edgePixels]));
+  });
+
   await check('"reset everything" gives the page as first opened', async () => {
     await page.mouse.move(900, 400);
     for (const key of ['2', 'h', 'g', 'f', 'd']) await page.keyboard.press(key);
