@@ -232,6 +232,28 @@ TEST(ObjIo, WriteObjFileLeavesNoPartialFileWhenItCannotWrite) {
   std::remove(path.c_str());
 }
 
+// The app's exports are the CLI's bytes: the OBJ `export` writes (read back: the same
+// positions), and the CSV `normals` prints, undefined normals as 0 0 0.
+TEST(ObjIo, TheExportsAreTheCLIsBytesAndReadBackToTheSameMesh) {
+  SurfaceMesh m{gridPlane(3, 3, /*quads=*/false)};
+  const VertexNormals normals = vertexNormals(m, Scheme::MeanCurvature);  // undefined on the flat plane
+  ASSERT_GT(normals.countUndefined(), 0u);
+  const std::string text = objWithNormals(m, normals, Scheme::MeanCurvature);
+  const std::string path = ::testing::TempDir() + "normals_lab_export_test.obj";
+  writeObjFile(path, m, &normals, exportComment(Scheme::MeanCurvature, normals));
+  std::ifstream file(path, std::ios::binary);
+  EXPECT_EQ(text, std::string(std::istreambuf_iterator<char>(file), {}));
+  std::remove(path.c_str());
+  EXPECT_NE(text.find("# vertex normals: mean-curvature; " + std::to_string(normals.countUndefined()) + " undefined"),
+            std::string::npos);
+  const SurfaceMesh back = readObjFromBuffer(text, "export.obj");
+  EXPECT_EQ(back.positions(), m.positions());
+  const std::string csv = normalsCsv(vertexNormals(m, Scheme::AngleWeighted));
+  EXPECT_EQ(csv.rfind("vertex,nx,ny,nz,defined\n0,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), std::ptrdiff_t(m.nVertices()) + 1);
+  EXPECT_NE(normalsCsv(normals).find(",0,0,0,0\n"), std::string::npos);
+}
+
 #if !defined(__EMSCRIPTEN__)
 TEST(ObjIo, ReadsAPipeAsItReadsAFile) {
   // A file is read in one piece of its size; a pipe has no size, and is read as a stream: the same

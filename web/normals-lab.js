@@ -218,6 +218,10 @@
     // The last edit of any kind (a move, one flipEdges call, a clicked edge, a region) taken back, as
     // Ctrl+Z does, and made again, as Ctrl+Shift+Z does: true where there was one.
     undo: () => Module._nl_undo() === 1,
+    // The mesh shown with a scheme's normals (the one shown by default) as `normals-lab export` writes
+    // it, and the normals as `normals-lab normals` prints them (CSV); null for no such scheme.
+    exportObj: (scheme) => exportText(scheme, 0),
+    exportCsv: (scheme) => exportText(scheme, 1),
     // Everything back to the page as first opened, as the panel's "reset everything" (R resets the camera).
     reset: () => Module._nl_reset(),
     redo: () => Module._nl_redo() === 1,
@@ -240,6 +244,11 @@
     get maxFileBytes() { return maxFileBytes; },
     set maxFileBytes(n) { maxFileBytes = n; },
   };
+  function exportText(scheme, kind) {
+    const id = scheme === undefined ? api.state().scheme : scheme;
+    const p = Module.ccall('nl_export', 'number', ['string', 'number'], [id, kind]);
+    return p ? Module.UTF8ToString(p) : null;
+  }
   // A canvas position the core returned ([x, y, visible] in device pixels) as CSS pixels of the page.
   function toPage(address) {
     const p = address / 8, a = Module.HEAPF64;

@@ -143,17 +143,7 @@ Arguments parseArguments(int argc, char** argv) {
 }
 
 void printNormalsCsv(const ddg::VertexNormals& normals) {
-  std::string out = "vertex,nx,ny,nz,defined\n";
-  char row[128];
-  for (std::size_t v = 0; v < normals.normal.size(); ++v) {
-    if (normals.defined[v]) {
-      const ddg::Vec3& n = normals.normal[v];
-      std::snprintf(row, sizeof row, "%zu,%.17g,%.17g,%.17g,1\n", v, n.x, n.y, n.z);
-    } else {
-      std::snprintf(row, sizeof row, "%zu,0,0,0,0\n", v);
-    }
-    out += row;
-  }
+  const std::string out = ddg::normalsCsv(normals);
   std::fwrite(out.data(), 1, out.size(), stdout);
 }
 
@@ -320,9 +310,7 @@ int runMeshCommand(const Arguments& args) {
       printComparison(args.mesh, mesh);
     else {
       const ddg::VertexNormals normals = ddg::vertexNormals(mesh, *args.scheme);
-      const std::string comment = "vertex normals: " + std::string(ddg::schemeId(*args.scheme)) + "; " +
-                                  std::to_string(normals.countUndefined()) + " undefined, written as 0 0 0";
-      ddg::writeObjFile(args.output, mesh, &normals, comment);
+      ddg::writeObjFile(args.output, mesh, &normals, ddg::exportComment(*args.scheme, normals));
     }
     if (std::fflush(stdout) != 0) {
       std::fprintf(stderr, "error: cannot write to standard output\n");

@@ -383,6 +383,30 @@ void writeObj(std::ostream& out, const SurfaceMesh& mesh, const VertexNormals* n
   }
 }
 
+std::string exportComment(Scheme scheme, const VertexNormals& normals) {
+  return "vertex normals: " + std::string(schemeId(scheme)) + "; " + std::to_string(normals.countUndefined()) +
+         " undefined, written as 0 0 0";
+}
+
+std::string objWithNormals(const SurfaceMesh& mesh, const VertexNormals& normals, Scheme scheme) {
+  std::ostringstream out;
+  writeObj(out, mesh, &normals, exportComment(scheme, normals));
+  return std::move(out).str();
+}
+
+std::string normalsCsv(const VertexNormals& normals) {
+  std::string out = "vertex,nx,ny,nz,defined\n";
+  char row[128];
+  for (std::size_t v = 0; v < normals.normal.size(); ++v) {
+    const Vec3& n = normals.normal[v];
+    if (normals.defined[v]) std::snprintf(row, sizeof row, "%zu,%.17g,%.17g,%.17g,1\n", v, n.x, n.y, n.z);
+    else
+      std::snprintf(row, sizeof row, "%zu,0,0,0,0\n", v);
+    out += row;
+  }
+  return out;
+}
+
 void writeObjFile(const std::string& path, const SurfaceMesh& mesh, const VertexNormals* normals,
                   std::string_view comment) {
   const std::string tmp = path + ".tmp";

@@ -36,6 +36,12 @@ SurfaceMesh readObjFromBuffer(std::string_view bytes, const std::string& name, O
 //! normals are given, and faces as `f v//vn`.
 void writeObj(std::ostream& out, const SurfaceMesh& mesh, const VertexNormals* normals = nullptr,
               std::string_view comment = {});
+//! The comment `normals-lab export` writes: the scheme, and how many of its normals are undefined.
+std::string exportComment(Scheme scheme, const VertexNormals& normals);
+//! The mesh with the scheme's normals, as `normals-lab export` writes the file (the app's export).
+std::string objWithNormals(const SurfaceMesh& mesh, const VertexNormals& normals, Scheme scheme);
+//! The normals as `normals-lab normals` prints them: vertex,nx,ny,nz,defined, vertices from 0, %.17g.
+std::string normalsCsv(const VertexNormals& normals);
 //! Writes to a file atomically (a temporary file renamed into place): never a partial file.
 void writeObjFile(const std::string& path, const SurfaceMesh& mesh, const VertexNormals* normals = nullptr,
                   std::string_view comment = {});

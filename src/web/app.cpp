@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "browser.h"
+#include "obj_io.h"
 #include "surfaces.h"
 
 const char* toolId(Tool t) {
@@ -103,6 +104,11 @@ void App::resetAll() {
   editor.messages = {}, editor.awaited.reset();
   apply(change);
   gpu.attributesDirty = gpu.glyphsDirty = gpu.statisticsDirty = true;
+}
+
+std::string App::exportText(ddg::Scheme s, bool csv) const {
+  const ddg::VertexNormals& normals = doc().normals(s);
+  return csv ? ddg::normalsCsv(normals) : ddg::objWithNormals(doc().mesh(), normals, s);
 }
 
 void App::hintSeen() {

@@ -114,6 +114,9 @@ struct App {
   bool runStudy();
   //! Back to the page as first opened: the default mesh, view, tool and panel (the help hint stays seen).
   void resetAll();
+  //! The mesh shown with scheme s's normals as `normals-lab export` writes it, or (csv) the normals
+  //! as `normals-lab normals` prints them.
+  std::string exportText(ddg::Scheme s, bool csv) const;
   //! The hint has done its work: hidden, and not shown again in this browser.
   void hintSeen();
   void runFrame();

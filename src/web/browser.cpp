@@ -62,6 +62,20 @@ void onWheelNotches(void (*notches)(double x, double y)) {
 
 void runMainLoop(void (*frame)()) { emscripten_set_main_loop(frame, 0, true); }
 
+void download(const std::string& name, const std::string& bytes, const char* type) {
+  // JavaScript, not C++:
+  // clang-format off
+  EM_ASM({
+    const blob = new Blob([HEAPU8.slice($1, $1 + $2)], { type: UTF8ToString($3) });
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = UTF8ToString($0);
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+  }, name.c_str(), bytes.data(), bytes.size(), type);
+  // clang-format on
+}
+
 void reportReady() { EM_ASM(window.normalsLab && window.normalsLab._resolveReady();); }
 
 // localStorage can be missing or refuse (a private window): then the hint shows on every visit.

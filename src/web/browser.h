@@ -17,6 +17,8 @@ void copyLinkToClipboard();
 void openFilePicker();
 //! Fetches meshes/NAME into the app; then replays `edits` ("+…", may be empty) on it.
 void loadShipped(const std::string& name, const std::string& edits);
+//! Offers `bytes` to the person as a file called `name` (a download), of MIME type `type`.
+void download(const std::string& name, const std::string& bytes, const char* type);
 void reportReady();  //!< resolves normalsLab.ready, once the first frame is drawn
 //! Whether this browser has been shown the help's one-line hint (kept in localStorage), and keeping so.
 bool hintSeenBefore();

@@ -220,6 +220,15 @@ EMSCRIPTEN_KEEPALIVE const double* nl_panel_item(const char* label, int nth) {
   return out;
 }
 
+//! The mesh shown with a scheme's normals as `normals-lab export` writes it (`kind` 0), or the
+//! normals as `normals-lab normals` prints them (1); null for a scheme of no such id, or out of memory.
+EMSCRIPTEN_KEEPALIVE const char* nl_export(const char* id, int kind) {
+  const auto s = ddg::schemeFromId(id ? id : "");
+  const char* out = nullptr;
+  if (s) app->messages().unlessOutOfMemory("to export", [&] { out = text(app->exportText(*s, kind == 1)); });
+  return out;
+}
+
 //! Everything back to the page as first opened (the panel's "reset everything").
 EMSCRIPTEN_KEEPALIVE void nl_reset() {
   app->messages().unlessOutOfMemory("to reset", [] { app->resetAll(); });

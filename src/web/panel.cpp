@@ -1,6 +1,7 @@
 #include "panel.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cfloat>
 #include <cstdio>
 #include <iterator>
@@ -135,6 +136,23 @@ void schemeList(App& app, float k) {
   }
 }
 
+// The shown scheme's normals as the CLI's files: the mesh with them as vn lines, or a CSV.
+void exportButtons(App& app) {
+  const std::string scheme(ddg::schemeId(app.view.scheme));
+  std::string name = lab::formatBase(app.doc().id().base).substr(0, 60);
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.') c = '-';
+  auto save = [&](bool csv) {
+    app.messages().unlessOutOfMemory("to export", [&] {
+      browser::download(name + "." + scheme + (csv ? ".csv" : ".obj"), app.exportText(app.view.scheme, csv),
+                        csv ? "text/csv" : "model/obj");
+    });
+  };
+  if (ImGui::SmallButton("save OBJ with these normals")) save(false);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("save CSV")) save(true);
+}
+
 void normalsSection(App& app, float k) {
   if (!ImGui::CollapsingHeader("Normals", ImGuiTreeNodeFlags_DefaultOpen)) return;
   schemeList(app, k);
@@ -146,6 +164,7 @@ void normalsSection(App& app, float k) {
   if (shown < 5 && ImGui::SmallButton("open a mesh where it does worst of the five"))
     app.applyLink(std::string("#mesh=") + lab::kWhereWorst[shown] +
                   "&scheme=" + std::string(ddg::schemeId(ddg::kSchemes[shown])));
+  exportButtons(app);
   ImGui::Checkbox("wireframe (W)", &app.view.wireframe);
   ImGui::SameLine();
   ImGui::Checkbox("flat (F)", &app.view.flat);

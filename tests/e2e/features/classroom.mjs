@@ -1,9 +1,12 @@
 // The app as a classroom instrument: the help overlay and its hint, a panel that stays put while its
 // text changes, the UI-scale slider applied on release, and "reset everything".
 import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 
-export default async function ({ page, state, frames, shot, findPanelItem, clickPanelItem, check, newPage, openApp, url, shots }) {
+export default async function ({ page, state, frames, shot, findPanelItem, clickPanelItem, check, newPage, openApp, url, shots, site }) {
   await check('? and F1 open and close the help of every key and mouse action, Esc closes it; a first visit hints at it once', async () => {
     await page.mouse.move(900, 400);  // over the canvas: keys reach the app
     const before = await page.screenshot();
@@ -103,6 +106,26 @@ export default async function ({ page, state, frames, shot, findPanelItem, click
     for (let i = 0; i < 40 && (await state()).edgePixels < 4; i++) { await page.mouse.wheel(0, -100); await frames(1); }
     const back = await state();
     assert.ok(back.edgePixels >= 4 && back.wireframeShown, JSON.stringify([back.wireframeShown, back.edgePixels]));
+  });
+
+  await check('the mesh with the shown normals saved as OBJ and CSV: the bytes `normals-lab export` and `normals` give', async () => {
+    assert.equal(await page.evaluate(() => window.normalsLab.loadShipped('cube-random-flips.obj')), null);
+    const cli = path.resolve(site, '../../native/bin/normals-lab'), file = path.join(site, 'meshes', 'cube-random-flips.obj');
+    const out = path.join(os.tmpdir(), `normals-lab-e2e-export-${process.pid}.obj`);
+    for (const scheme of ['mean-curvature', 'sphere-inscribed']) {
+      execFileSync(cli, ['export', file, '--scheme', scheme, '-o', out]);
+      assert.equal(await page.evaluate((s) => window.normalsLab.exportObj(s), scheme), fs.readFileSync(out, 'utf8'), scheme);
+      const csv = execFileSync(cli, ['normals', file, '--scheme', scheme]).toString();
+      assert.equal(await page.evaluate((s) => window.normalsLab.exportCsv(s), scheme), csv, scheme);
+    }
+    fs.rmSync(out);
+    assert.equal(await page.evaluate(() => window.normalsLab.exportObj('no-such-scheme')), null);
+    // The panel's button saves the shown scheme's file.
+    await page.mouse.move(900, 400);
+    await page.keyboard.press('4');
+    const [download] = await Promise.all([page.waitForEvent('download'), clickPanelItem('save OBJ with these normals')]);
+    assert.equal(download.suggestedFilename(), 'file-cube-random-flips.obj.mean-curvature.obj');
+    assert.equal(fs.readFileSync(await download.path(), 'utf8'), await page.evaluate(() => window.normalsLab.exportObj('mean-curvature')));
   });
 
   await check('"reset everything" gives the page as first opened', async () => {
