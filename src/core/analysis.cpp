@@ -29,10 +29,11 @@ AngleStatistics angleStatistics(const VertexAngles& angles) {
   s.undefined = angles.degrees.size() - values.size();
   if (values.empty()) return s;
   double sum = 0.0, sum2 = 0.0;
+  s.min = values.front();
   for (double x : values) {
     sum += x;
     sum2 += x * x;
-    s.max = std::max(s.max, x);
+    s.max = std::max(s.max, x), s.min = std::min(s.min, x);
   }
   s.mean = sum / double(values.size());
   s.rms = std::sqrt(sum2 / double(values.size()));

@@ -12,7 +12,7 @@ namespace ddg {
 struct AngleStatistics {
   std::size_t count = 0;      //!< vertices compared
   std::size_t undefined = 0;  //!< vertices skipped because either normal is undefined
-  double mean = 0.0, rms = 0.0, p95 = 0.0, max = 0.0;
+  double mean = 0.0, rms = 0.0, p95 = 0.0, max = 0.0, min = 0.0;
 };
 
 //! Per vertex, the angle in degrees between a and b; `defined` says where both are defined.

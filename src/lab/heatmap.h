@@ -23,6 +23,9 @@ struct Heatmap {
   void fit(const Document& doc);
   //! The statistics and histogram over the whole mesh; returns the angles they came from.
   ddg::VertexAngles update(const Document& doc);
+  //! Whether every vertex compared has the same angle (to 1e-9 of it): its colours then say nothing,
+  //! and the scale is set so that they are one middle colour, not saturated.
+  bool oneValue() const;
   //! Vertex v's angle in degrees, and whether both normals are defined there.
   float valueAt(const Document& doc, Index v, bool& defined) const;
 };

@@ -8,6 +8,7 @@
 #include "imgui.h"
 #include "keys.h"
 #include "picking.h"
+#include "widgets.h"
 
 namespace {
 
@@ -95,11 +96,28 @@ void helpOverlay(App& app) {
   ImGui::End();
 }
 
+void colourBarWindow(App& app) {
+  if (!app.view.heatmap) return;
+  const float k = app.uiPixels();
+  const Viewport vp = viewOf(app);
+  ImGui::SetNextWindowPos(ImVec2(vp.x0 + vp.width - 10 * k, 10 * k), ImGuiCond_Always, ImVec2(1, 0));
+  ImGui::SetNextWindowSize(ImVec2(std::min(320 * k, vp.width - 20 * k), 0.0f), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.9f);
+  if (ImGui::Begin("###colourBar", nullptr, kOverlay & ~ImGuiWindowFlags_AlwaysAutoResize)) {
+    const lab::Heatmap& heat = app.view.heat;
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextWrapped("angle between %s and %s", heatTargetName(heat.a).c_str(), heatTargetName(heat.b).c_str());
+    ImGui::PopTextWrapPos();
+    colorBar(heat);
+  }
+  ImGui::End();
+}
+
 void helpHint(App& app) {
   if (!app.hint || app.help) return;
   const float k = app.uiPixels();
   const Viewport vp = viewOf(app);
-  ImGui::SetNextWindowPos(ImVec2(vp.x0 + vp.width - 10 * k, 10 * k), ImGuiCond_Always, ImVec2(1, 0));
+  ImGui::SetNextWindowPos(ImVec2(vp.x0 + 0.5f * vp.width, 10 * k), ImGuiCond_Always, ImVec2(0.5f, 0));
   ImGui::SetNextWindowBgAlpha(0.85f);
   if (ImGui::Begin("###hint", nullptr, kOverlay | ImGuiWindowFlags_NoInputs))
     ImGui::TextUnformatted("Press ? or F1 for the keys and mouse actions");

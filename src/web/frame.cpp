@@ -153,6 +153,7 @@ void App::runFrame() {
     messagesWindow(*this);
     helpOverlay(*this);
     helpHint(*this);
+    colourBarWindow(*this);
     hoverTooltip(*this);
     gpu.sync(doc(), view, messages());
     if (!gpu.syncGlyphs(doc(), view, messages())) view.glyphs = false;  // built when shown

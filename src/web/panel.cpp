@@ -244,12 +244,15 @@ void heatmapSection(App& app) {
     app.gpu.attributesDirty = true;
   if (ImGui::SmallButton("fit to 95th percentile"))
     heat.max = float(std::max(heat.stats.p95, 1e-3)), app.gpu.attributesDirty = true;
-  colorBar(heat.max);
+  colorBar(heat);
   ImGui::Text("mean %.4f°  rms %.4f°", heat.stats.mean, heat.stats.rms);
   ImGui::Text("p95 %.4f°  max %.4f°", heat.stats.p95, heat.stats.max);
   ImGui::Text("compared %zu vertices, %zu undefined", heat.stats.count, heat.stats.undefined);
   ImGui::PlotHistogram("##histogram", heat.histogram.data(), int(heat.histogram.size()), 0, "vertices per bin", 0.0f,
                        FLT_MAX, ImVec2(0, 60));
+  char end[32];  // its axis: the angle, 0 to the range's top
+  std::snprintf(end, sizeof end, "%.3g°", heat.max);
+  endLabels(ImGui::GetItemRectSize().x, "0°", "angle", end);
 }
 
 void signedAreasReadout(App& app) {

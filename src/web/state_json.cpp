@@ -49,7 +49,9 @@ void viewFields(const App& app, JsonWriter& j) {
   j.field("mean", finiteOr0(s.mean))
       .field("rms", finiteOr0(s.rms))
       .field("p95", finiteOr0(s.p95))
-      .field("max", finiteOr0(s.max));
+      .field("max", finiteOr0(s.max))
+      .field("min", finiteOr0(s.min));
+  j.field("oneValue", v.heat.oneValue()).field("rangeMax", finiteOr0(v.heat.max));
   j.field("count", s.count).field("undefined", s.undefined).endObject();
   j.field("undefined", app.doc().empty() ? std::size_t(0) : app.doc().normals(v.scheme).countUndefined());
   j.field("frame", app.frame)

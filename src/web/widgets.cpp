@@ -63,7 +63,21 @@ void hoverTooltip(App& app) {
   ImGui::EndTooltip();
 }
 
-void colorBar(float max) {
+void endLabels(float w, const char* left, const char* mid, const char* right) {
+  const float x0 = ImGui::GetCursorPosX();
+  ImGui::TextUnformatted(left);
+  ImGui::SameLine(x0 + 0.5f * (w - ImGui::CalcTextSize(mid).x));
+  ImGui::TextUnformatted(mid);
+  ImGui::SameLine(x0 + w - ImGui::CalcTextSize(right).x);
+  ImGui::TextUnformatted(right);
+}
+
+std::string heatTargetName(lab::HeatTarget t) {
+  return t.scheme ? schemeName(std::size_t(*t.scheme)) : "the exact normal";
+}
+
+void colorBar(const lab::Heatmap& heat) {
+  const float max = heat.max;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 p = ImGui::GetCursorScreenPos();
   const float w = ImGui::GetContentRegionAvail().x, h = ImGui::GetFrameHeight();
@@ -72,15 +86,14 @@ void colorBar(float max) {
     dl->AddRectFilled(ImVec2(p.x + w * i / n, p.y), ImVec2(p.x + w * (i + 1) / n + 1, p.y + h),
                       ImGui::ColorConvertFloat4ToU32(imColor(lab::viridis((i + 0.5f) / n))));
   ImGui::Dummy(ImVec2(w, h));
+  if (heat.oneValue()) {  // its colours say nothing: say the value
+    ImGui::Text("every vertex compared: %.4g°", heat.stats.max);
+    return;
+  }
   char mid[32], end[32];  // labels at the left end, the middle and the right end of the bar
   std::snprintf(mid, sizeof mid, "%.3g°", max * 0.5);
   std::snprintf(end, sizeof end, "%.3g°", max);
-  const float x0 = ImGui::GetCursorPosX();
-  ImGui::Text("0°");
-  ImGui::SameLine(x0 + 0.5f * (w - ImGui::CalcTextSize(mid).x));
-  ImGui::TextUnformatted(mid);
-  ImGui::SameLine(x0 + w - ImGui::CalcTextSize(end).x);
-  ImGui::TextUnformatted(end);
+  endLabels(w, "0°", mid, end);
 }
 
 namespace {

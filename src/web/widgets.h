@@ -2,6 +2,9 @@
 //! The panel's and the canvas's drawn pieces: the hover table, the colour bar, the study's table
 //! and plot, Exercise 2.4's weights.
 
+#include <string>
+
+#include "heatmap.h"
 #include "imgui.h"
 #include "normals.h"
 #include "palette.h"
@@ -16,8 +19,12 @@ std::string schemeName(std::size_t s);
 
 //! The hovered vertex's normals and the angles between them, as a tooltip.
 void hoverTooltip(App& app);
-//! The heatmap's colour bar with its range's ends and middle.
-void colorBar(float max);
+//! Three labels on one line: at the left end, the middle and the right end of `w` pixels.
+void endLabels(float w, const char* left, const char* mid, const char* right);
+//! A heatmap target's name, for the panel and the canvas.
+std::string heatTargetName(lab::HeatTarget t);
+//! The heatmap's colour bar with its range's ends and middle (or, of one value, that value).
+void colorBar(const lab::Heatmap& heat);
 //! The study's table (each scheme's error at the coarsest and the finest level, and its order) and
 //! its log–log plot of every scheme's error against h.
 void studyTable(const ddg::Study& study, float uiPixels);

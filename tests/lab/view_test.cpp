@@ -149,3 +149,28 @@ TEST(View, TheWireframeShowsWhereItsEdgesAreAFewPixelsApart) {
 
 }  // namespace
 }  // namespace lab
+
+namespace lab {
+namespace {
+
+// A heatmap of one value (every vertex the same angle) says so, and is scaled to a middle colour.
+TEST(View, AHeatmapOfOneValueSaysSoAndIsNotSaturated) {
+  Editor e;
+  Change change;
+  ASSERT_TRUE(e.open("plane:4:regular:1", change));  // every scheme's normal is +z: every angle 0
+  Heatmap h;
+  h.update(e.document());
+  EXPECT_TRUE(h.oneValue());
+  EXPECT_EQ(h.stats.min, h.stats.max);
+  ASSERT_TRUE(e.open("icosphere:2:jitter:1", change));
+  h.fitRange = true;
+  h.update(e.document());
+  EXPECT_FALSE(h.oneValue());
+  EXPECT_LT(h.stats.min, h.stats.max);
+  EXPECT_EQ(h.max, float(h.stats.p95));
+  h.stats.min = h.stats.max = 2.38;  // as the chamfered cube's every vertex
+  EXPECT_TRUE(h.oneValue());
+}
+
+}  // namespace
+}  // namespace lab

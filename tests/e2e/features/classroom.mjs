@@ -128,6 +128,43 @@ export default async function ({ page, state, frames, shot, findPanelItem, click
     assert.equal(fs.readFileSync(await download.path(), 'utf8'), await page.evaluate(() => window.normalsLab.exportObj('mean-curvature')));
   });
 
+  await check('with the heatmap on, its colour bar and the pair it compares are on the canvas; a range of one value says so, unsaturated', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:3:jitter:1')));
+    await page.mouse.move(900, 400);
+    if (!(await state()).heatmap) await page.keyboard.press('h');
+    await page.waitForFunction(() => window.normalsLab.state().heatmap);
+    // Viridis's ends in the view's top right corner, where the bar is (the mesh is in the middle).
+    const corner = async () => {
+      const png = await page.screenshot({ clip: { x: 760, y: 0, width: 340, height: 70 } });
+      return page.evaluate(async (b64) => {
+        const img = new Image(); img.src = 'data:image/png;base64,' + b64; await img.decode();
+        const c = document.createElement('canvas'); c.width = img.width; c.height = img.height;
+        const g = c.getContext('2d'); g.drawImage(img, 0, 0);
+        const d = g.getImageData(0, 0, c.width, c.height).data;
+        let purple = 0, yellow = 0;
+        for (let i = 0; i < d.length; i += 4) {
+          if (d[i] < 90 && d[i + 1] < 40 && d[i + 2] > 60 && d[i + 2] < 120) purple++;
+          if (d[i] > 220 && d[i + 1] > 200 && d[i + 2] < 80) yellow++;
+        }
+        return { purple, yellow };
+      }, png.toString('base64'));
+    };
+    const bar = await corner();
+    assert.ok(bar.purple > 50 && bar.yellow > 50, JSON.stringify(bar));
+    await shot('colour-bar');
+    assert.equal((await state()).stats.oneValue, false);
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('plane:4:regular:1')));  // every angle 0
+    await frames(2);
+    const one = (await state()).stats;
+    assert.ok(one.oneValue && one.min === one.max, JSON.stringify(one));
+    assert.ok(one.rangeMax > one.max, 'the one value saturates the scale');
+    await shot('colour-bar-one-value');
+    await page.keyboard.press('h');
+    await page.waitForFunction(() => !window.normalsLab.state().heatmap);
+    const none = await corner();
+    assert.ok(none.purple < 10 && none.yellow < 10, `a bar without the heatmap: ${JSON.stringify(none)}`);
+  });
+
   await check('"reset everything" gives the page as first opened', async () => {
     await page.mouse.move(900, 400);
     for (const key of ['2', 'h', 'g', 'f', 'd']) await page.keyboard.press(key);
