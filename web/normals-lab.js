@@ -222,6 +222,20 @@
     // it, and the normals as `normals-lab normals` prints them (CSV); null for no such scheme.
     exportObj: (scheme) => exportText(scheme, 0),
     exportCsv: (scheme) => exportText(scheme, 1),
+    // A PNG of the canvas (its width × height pixels) as the next frame draws it without the panel,
+    // with a caption and, under the heatmap, its colour bar: resolves with its data URL.
+    screenshot: () => new Promise((resolve) => {
+      pictureWaiters.push(resolve);
+      Module._nl_keep_picture(0);
+    }),
+    _pictureTaken(url, name, download) {
+      for (const resolve of pictureWaiters.splice(0)) resolve(url);
+      if (!download) return;
+      const a = document.createElement('a');
+      a.href = url;
+      a.download = name;
+      a.click();
+    },
     // Everything back to the page as first opened, as the panel's "reset everything" (R resets the camera).
     reset: () => Module._nl_reset(),
     redo: () => Module._nl_redo() === 1,
@@ -244,6 +258,7 @@
     get maxFileBytes() { return maxFileBytes; },
     set maxFileBytes(n) { maxFileBytes = n; },
   };
+  const pictureWaiters = [];
   function exportText(scheme, kind) {
     const id = scheme === undefined ? api.state().scheme : scheme;
     const p = Module.ccall('nl_export', 'number', ['string', 'number'], [id, kind]);

@@ -1,6 +1,7 @@
 #include "app.h"
 
 #include <algorithm>
+#include <cctype>
 #include <iterator>
 
 #include "browser.h"
@@ -109,6 +110,13 @@ void App::resetAll() {
 std::string App::exportText(ddg::Scheme s, bool csv) const {
   const ddg::VertexNormals& normals = doc().normals(s);
   return csv ? ddg::normalsCsv(normals) : ddg::objWithNormals(doc().mesh(), normals, s);
+}
+
+std::string App::pictureName(const char* extension) const {
+  std::string name = lab::formatBase(doc().id().base).substr(0, 60);
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.') c = '-';
+  return name + "." + std::string(ddg::schemeId(view.scheme)) + "." + extension;
 }
 
 void App::hintSeen() {

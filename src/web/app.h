@@ -94,6 +94,8 @@ struct App {
   bool help = false;                    //!< the overlay of every key and pointer action (? or F1)
   bool hint = true;                     //!< the one-line hint to it, until a key is used (once per browser)
   std::optional<float> uiScalePending;  //!< the UI-scale slider's value while it is dragged
+  bool keepRequested = false;           //!< the next frame draws the picture to keep (P, the panel, screenshot())
+  bool keepDownload = false;            //!< and offers it as a file
   long frame = 0;
   std::uint64_t lastDrawn = 0;  // the fingerprint of what the canvas shows (frame.cpp)
   long framesDrawn = 0;         // the frames that drew (the others were as the canvas showed)
@@ -117,6 +119,10 @@ struct App {
   //! The mesh shown with scheme s's normals as `normals-lab export` writes it, or (csv) the normals
   //! as `normals-lab normals` prints them.
   std::string exportText(ddg::Scheme s, bool csv) const;
+  //! A picture of the view (no panel) to keep: as a file offered to the person, or for the page alone.
+  void keepPicture(bool download) { keepRequested = true, keepDownload = keepDownload || download; }
+  //! The file name of a picture or export of what is shown: the mesh's base, the scheme, `extension`.
+  std::string pictureName(const char* extension = "png") const;
   //! The hint has done its work: hidden, and not shown again in this browser.
   void hintSeen();
   void runFrame();

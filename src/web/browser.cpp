@@ -76,6 +76,15 @@ void download(const std::string& name, const std::string& bytes, const char* typ
   // clang-format on
 }
 
+void keepPicture(const std::string& name, bool download) {
+  // JavaScript, not C++:
+  // clang-format off
+  EM_ASM({
+    window.normalsLab && window.normalsLab._pictureTaken(Module['canvas'].toDataURL('image/png'), UTF8ToString($0), $1);
+  }, name.c_str(), download ? 1 : 0);
+  // clang-format on
+}
+
 void reportReady() { EM_ASM(window.normalsLab && window.normalsLab._resolveReady();); }
 
 // localStorage can be missing or refuse (a private window): then the hint shows on every visit.

@@ -19,6 +19,9 @@ void openFilePicker();
 void loadShipped(const std::string& name, const std::string& edits);
 //! Offers `bytes` to the person as a file called `name` (a download), of MIME type `type`.
 void download(const std::string& name, const std::string& bytes, const char* type);
+//! The canvas as drawn this frame, as a PNG: handed to screenshot()'s waiters, and offered as the
+//! file `name` where `download`.
+void keepPicture(const std::string& name, bool download);
 void reportReady();  //!< resolves normalsLab.ready, once the first frame is drawn
 //! Whether this browser has been shown the help's one-line hint (kept in localStorage), and keeping so.
 bool hintSeenBefore();

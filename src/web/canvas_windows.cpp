@@ -96,6 +96,24 @@ void helpOverlay(App& app) {
   ImGui::End();
 }
 
+void captionWindow(App& app) {
+  const float k = app.uiPixels();
+  const Viewport vp = viewOf(app);
+  const lab::Heatmap& heat = app.view.heat;
+  const std::string what = app.view.heatmap
+                               ? "angle between " + heatTargetName(heat.a) + " and " + heatTargetName(heat.b)
+                               : schemeName(std::size_t(app.view.scheme)) + " normals";
+  const std::string caption = lab::meshLabel(app.doc().id()) + ": " + what;
+  // Sized here: a window sizing itself stays hidden on the frame it first shows, the only frame it has.
+  const ImVec2 pad = ImGui::GetStyle().WindowPadding, text = ImGui::CalcTextSize(caption.c_str());
+  ImGui::SetNextWindowPos(ImVec2(vp.x0 + 10 * k, vp.height - 10 * k), ImGuiCond_Always, ImVec2(0, 1));
+  ImGui::SetNextWindowSize(ImVec2(text.x + 2 * pad.x, text.y + 2 * pad.y), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  if (ImGui::Begin("###caption", nullptr, (kOverlay & ~ImGuiWindowFlags_AlwaysAutoResize) | ImGuiWindowFlags_NoInputs))
+    ImGui::TextUnformatted(caption.c_str());
+  ImGui::End();
+}
+
 void colourBarWindow(App& app) {
   if (!app.view.heatmap) return;
   const float k = app.uiPixels();

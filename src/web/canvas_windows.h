@@ -9,6 +9,8 @@ struct App;
 void messagesWindow(App& app);
 //! Every key (from the key table the input runs) and pointer action, where app.help is on.
 void helpOverlay(App& app);
+//! A picture's caption at the view's foot: the mesh, and the scheme shown or the heatmap's pair.
+void captionWindow(App& app);
 //! The heatmap's colour bar with the pair it compares, at the view's top right, while it shows.
 void colourBarWindow(App& app);
 //! "Press ? or F1 for help", at the view's top, until the hint is seen.

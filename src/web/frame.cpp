@@ -108,7 +108,23 @@ void addDrawData(Fingerprint& f, const ImDrawData& d) {
   }
 }
 
-void draw(App& app) {
+// The frame's windows: the panel and what sits over the canvas; for a picture kept (a screenshot),
+// only the caption and the colour bar, over a view as wide as the canvas.
+void drawWindows(App& app, bool keeping) {
+  if (keeping) {
+    app.panelRight = 0.0f;
+    captionWindow(app);
+  } else {
+    drawPanel(app);
+    messagesWindow(app);
+    helpOverlay(app);
+    helpHint(app);
+    hoverTooltip(app);
+  }
+  colourBarWindow(app);
+}
+
+void draw(App& app, bool keeping) {
   ImGui::Render();
   DrawSettings s;
   s.flat = app.view.flat, s.heatmap = app.view.heatmap, s.glyphs = app.view.glyphs;
@@ -121,8 +137,8 @@ void draw(App& app) {
   f.add(app.renderer.generation()), f.add(view), f.add(projection), f.add(vp), f.add(app.width), f.add(app.height);
   f.add(s.flat), f.add(s.wireframe), f.add(s.heatmap), f.add(s.glyphs), f.add(s.heatRange), f.add(s.glyphLength);
   addDrawData(f, *ImGui::GetDrawData());
-  if (f.h == app.lastDrawn) return;  // as on the canvas already
-  app.lastDrawn = f.h, ++app.framesDrawn;
+  if (f.h == app.lastDrawn && !keeping) return;          // as on the canvas already
+  app.lastDrawn = keeping ? 0 : f.h, ++app.framesDrawn;  // after a picture kept, the next frame draws
   glViewport(0, 0, app.width, app.height);
   glClearColor(0.96f, 0.96f, 0.97f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -130,6 +146,7 @@ void draw(App& app) {
   app.renderer.draw(view, projection, s);
   glViewport(0, 0, app.width, app.height);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (keeping) browser::keepPicture(app.pictureName(), std::exchange(app.keepDownload, false));  // before it is shown
 }
 
 }  // namespace
@@ -147,14 +164,10 @@ void App::runFrame() {
   ImGui::NewFrame();
   // Out of memory in a frame, what it edits is whole (edits are all-or-nothing); what it draws is
   // cut short: the panel's open windows closed, the arrows and the link as on the last frame.
+  const bool keeping = std::exchange(keepRequested, false);
   try {
     handleInput(*this);
-    drawPanel(*this);
-    messagesWindow(*this);
-    helpOverlay(*this);
-    helpHint(*this);
-    colourBarWindow(*this);
-    hoverTooltip(*this);
+    drawWindows(*this, keeping);
     gpu.sync(doc(), view, messages());
     if (!gpu.syncGlyphs(doc(), view, messages())) view.glyphs = false;  // built when shown
     updateOverlay(*this);
@@ -163,7 +176,7 @@ void App::runFrame() {
     ImGui::ErrorCheckEndFrameRecover(nullptr);
     messages().error = "not enough memory to draw everything";
   }
-  draw(*this);
+  draw(*this, keeping);
   ++frame;
   messages().unlessOutOfMemory("to update the link", [&] {
     std::string hash = lab::formatLink(lab::linkOf(editor, view));

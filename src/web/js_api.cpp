@@ -229,6 +229,9 @@ EMSCRIPTEN_KEEPALIVE const char* nl_export(const char* id, int kind) {
   return out;
 }
 
+//! The next frame draws the view to keep as a picture (a file offered to the person where `download`).
+EMSCRIPTEN_KEEPALIVE void nl_keep_picture(int download) { app->keepPicture(download != 0); }
+
 //! Everything back to the page as first opened (the panel's "reset everything").
 EMSCRIPTEN_KEEPALIVE void nl_reset() {
   app->messages().unlessOutOfMemory("to reset", [] { app->resetAll(); });

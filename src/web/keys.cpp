@@ -37,6 +37,7 @@ const KeyBinding kBindings[] = {
     {GLFW_KEY_Z, kCommand, "Ctrl+Z", "undo the last edit", [](App& a) { undo(a); }},
     {GLFW_KEY_Z, kCommandShift, "Ctrl+Shift+Z", "redo", [](App& a) { redo(a); }},
     {GLFW_KEY_Y, kCommand, "Ctrl+Y", "redo", [](App& a) { redo(a); }},
+    {GLFW_KEY_P, kAnyShift, "P", "save a picture of the view, without the panel", [](App& a) { a.keepPicture(true); }},
     {GLFW_KEY_SLASH, kShift, "?", "this help, open or closed", [](App& a) { a.help = !a.help; }},
     {GLFW_KEY_F1, kAnyShift, "F1", "this help, open or closed", [](App& a) { a.help = !a.help; }},
     {GLFW_KEY_ESCAPE, kAnyShift, "Esc", "close the help", [](App& a) { a.help = false; }},

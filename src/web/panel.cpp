@@ -138,13 +138,9 @@ void schemeList(App& app, float k) {
 
 // The shown scheme's normals as the CLI's files: the mesh with them as vn lines, or a CSV.
 void exportButtons(App& app) {
-  const std::string scheme(ddg::schemeId(app.view.scheme));
-  std::string name = lab::formatBase(app.doc().id().base).substr(0, 60);
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.') c = '-';
   auto save = [&](bool csv) {
     app.messages().unlessOutOfMemory("to export", [&] {
-      browser::download(name + "." + scheme + (csv ? ".csv" : ".obj"), app.exportText(app.view.scheme, csv),
+      browser::download(app.pictureName(csv ? "csv" : "obj"), app.exportText(app.view.scheme, csv),
                         csv ? "text/csv" : "model/obj");
     });
   };
@@ -424,6 +420,9 @@ void viewSection(App& app) {
   if (ImGui::Button("keys and mouse (? or F1)")) app.help = !app.help, app.hintSeen();
   ImGui::SameLine();
   if (ImGui::Button("Copy link to this view")) browser::copyLinkToClipboard();
+  if (ImGui::Button("save a picture (P)")) app.keepPicture(true);
+  ImGui::SameLine();
+  ImGui::TextDisabled("the view, without the panel");
   if (ImGui::Button("reset everything")) app.resetAll();
   ImGui::SameLine();
   ImGui::TextDisabled("the page as first opened");

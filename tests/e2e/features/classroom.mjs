@@ -165,6 +165,45 @@ export default async function ({ page, state, frames, shot, findPanelItem, click
     assert.ok(none.purple < 10 && none.yellow < 10, `a bar without the heatmap: ${JSON.stringify(none)}`);
   });
 
+  await check('a picture kept (screenshot(), P): the canvas\'s own pixels, without the panel, with a caption; the colour bar under the heatmap', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:3:jitter:1')));
+    await page.mouse.move(900, 400);
+    if (!(await state()).heatmap) await page.keyboard.press('h');
+    await page.waitForFunction(() => window.normalsLab.state().heatmap);
+    // The picture's size, and its pixels counted: the panel's dark grey on the left, viridis's ends top right.
+    const examine = (url) => page.evaluate(async (u) => {
+      const img = new Image(); img.src = u; await img.decode();
+      const c = document.createElement('canvas'); c.width = img.width; c.height = img.height;
+      const g = c.getContext('2d'); g.drawImage(img, 0, 0);
+      const d = g.getImageData(0, 0, c.width, c.height).data, canvas = document.querySelector('canvas');
+      let dark = 0, yellow = 0, caption = 0;
+      for (let i = 0; i < d.length; i += 4) {
+        const x = (i / 4) % c.width, y = Math.floor(i / 4 / c.width);
+        if (x < 0.3 * c.width && y < 0.6 * c.height && d[i] < 60 && d[i + 1] < 60 && d[i + 2] < 60) dark++;
+        if (x > 0.6 * c.width && y < 0.12 * c.height && d[i] > 220 && d[i + 1] > 200 && d[i + 2] < 80) yellow++;
+        if (x < 0.3 * c.width && y > 0.93 * c.height && d[i] < 60 && d[i + 1] < 60 && d[i + 2] < 60) caption++;
+      }
+      return { width: img.width, height: img.height, canvas: [canvas.width, canvas.height], dark, yellow, caption };
+    }, url);
+    const url = await page.evaluate(() => window.normalsLab.screenshot());
+    assert.ok(url.startsWith('data:image/png;base64,'));
+    fs.writeFileSync(path.join(shots, 'picture-kept.png'), Buffer.from(url.split(',')[1], 'base64'));
+    const pic = await examine(url);
+    assert.deepEqual([pic.width, pic.height], pic.canvas);
+    assert.ok(pic.dark < 500, `the panel is in the picture: ${JSON.stringify(pic)}`);
+    assert.ok(pic.yellow > 50, `no colour bar in the picture: ${JSON.stringify(pic)}`);
+    assert.ok(pic.caption > 2000, `no caption in the picture: ${JSON.stringify(pic)}`);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.keyboard.press('p')]);
+    assert.equal(download.suggestedFilename(), `icosphere-3-jitter-1.${(await state()).scheme}.png`);
+    const file = fs.readFileSync(await download.path());
+    const kept = await examine('data:image/png;base64,' + file.toString('base64'));
+    assert.deepEqual([kept.width, kept.height], pic.canvas);
+    await frames(2);
+    assert.ok((await state()).panelOpen, 'the panel did not come back');
+    await page.keyboard.press('h');
+    await page.waitForFunction(() => !window.normalsLab.state().heatmap);
+  });
+
   await check('"reset everything" gives the page as first opened', async () => {
     await page.mouse.move(900, 400);
     for (const key of ['2', 'h', 'g', 'f', 'd']) await page.keyboard.press(key);
