@@ -125,8 +125,11 @@
   }
   for (const type of ['touchstart', 'touchmove', 'touchend', 'touchcancel']) window.addEventListener(type, onTouch, { capture: true, passive: false });
   // A link pasted over the current one (only its hash differs): the page does not reload, so the app
-  // applies it (its own replaceState calls fire no such event).
-  window.addEventListener('hashchange', () => { if (runtimeReady) Module.ccall('nl_apply_hash', null, ['string'], [location.hash]); });
+  // applies it (its own replaceState calls fire no such event). The event's own address, not
+  // location's: a frame between the paste and the event may have written the app's link over it.
+  window.addEventListener('hashchange', (e) => {
+    if (runtimeReady) Module.ccall('nl_apply_hash', null, ['string'], [new URL(e.newURL).hash]);
+  });
 
   // The teaching set ships beside the page, in meshes/ (listed in meshes/index.json).
   async function loadShipped(name) {
