@@ -2,6 +2,7 @@
 //! The app: one object holding the model (lab::Editor), the view of it and the drawing, and the
 //! frame that runs input → panel → GPU sync → draw → link.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
@@ -84,7 +85,8 @@ struct App {
   int qVertexPick = 1;                                  //!< Exercise 2.6: the vertex (1-based) the panel puts q on
   lab::FlipMode flipMode = lab::FlipMode::KeepSurface;  //!< the random flips' buttons
   int hoverVertex = -1;
-  float hoverWidth = 0.0f;  //!< the vertex's table, in canvas pixels (0: none shown)
+  float hoverWidth = 0.0f;          //!< the vertex's table, in canvas pixels (0: none shown)
+  std::array<float, 4> hoverBox{};  //!< and where it is: left, top, right, bottom (canvas pixels)
 
   int width = 0, height = 0;
   float pixelRatio = 1.0f;

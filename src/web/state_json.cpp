@@ -45,6 +45,9 @@ void viewFields(const App& app, JsonWriter& j) {
   j.field("glyphs", v.glyphs).field("heatmap", v.heatmap);
   orNull(j, "hoverVertex", app.hoverVertex);
   j.field("hoverWidth", finiteOr0(app.hoverWidth));
+  j.key("hoverBox").beginArray();  // CSS pixels of the canvas
+  for (float x : app.hoverBox) j.value(finiteOr0(x / app.pixelRatio));
+  j.endArray();
   j.key("stats").beginObject().field("a", lab::heatTargetId(v.heat.a)).field("b", lab::heatTargetId(v.heat.b));
   j.field("mean", finiteOr0(s.mean))
       .field("rms", finiteOr0(s.rms))

@@ -1,9 +1,11 @@
 #include "widgets.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "app.h"
+#include "canvas_windows.h"
 #include "picking.h"
 
 ImVec4 imColor(lab::Rgb c) { return ImVec4(c.r, c.g, c.b, 1.0f); }
@@ -37,12 +39,41 @@ void hoverRow(const App& app, ddg::Index v, std::size_t a, bool compact) {
 
 }  // namespace
 
+// The view's corner farthest from the pointer and from the vertex dragged (or hovered): the table
+// hides neither, nor the ½u⊥ arrows about it; not along the colour bar's top (under the heatmap),
+// nor in the messages' corner (bottom left, where there are any).
+ImVec2 hoverCorner(const App& app, ImVec2& pivot) {
+  const Viewport vp = viewportOf(app.width, app.height, app.panelRight);
+  const Picker picker{app.doc(), app.view.camera, vp};
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  const int v = app.drag.vertex >= 0 ? app.drag.vertex : app.hoverVertex;
+  const auto at = picker.project(app.doc().mesh().position(ddg::Index(v)));
+  const ImVec2 vertex = at ? ImVec2(at->x, at->y) : mouse;
+  const float margin = 10.0f * app.uiPixels();
+  ImVec2 best(0, 0);
+  float bestDistance = -1.0f;
+  const bool messages = hasMessages(app);
+  for (const ImVec2 p : {ImVec2(1, 1), ImVec2(0, 1), ImVec2(1, 0), ImVec2(0, 0)}) {
+    if ((p.y == 0 && app.view.heatmap) || (p.x == 0 && p.y == 1 && messages)) continue;
+    const ImVec2 c(vp.x0 + margin + p.x * (vp.width - 2 * margin), margin + p.y * (vp.height - 2 * margin));
+    const float d = std::min(std::hypot(c.x - mouse.x, c.y - mouse.y), std::hypot(c.x - vertex.x, c.y - vertex.y));
+    if (d > bestDistance) bestDistance = d, best = c, pivot = p;
+  }
+  return best;
+}
+
 void hoverTooltip(App& app) {
-  app.hoverWidth = 0.0f;
+  app.hoverWidth = 0.0f, app.hoverBox = {};
   if (app.hoverVertex < 0 || ImGui::GetIO().WantCaptureMouse) return;
   const ddg::Index v = ddg::Index(app.hoverVertex);
   const auto& m = app.doc().mesh();
-  ImGui::BeginTooltip();
+  ImVec2 pivot;
+  const ImVec2 corner = hoverCorner(app, pivot);
+  ImGui::SetNextWindowPos(corner, ImGuiCond_Always, pivot);
+  ImGui::SetNextWindowBgAlpha(0.88f);
+  ImGui::Begin("###hover", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoInputs |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
   ImGui::Text("vertex %u  (%s%s)", v + 1, lab::counted(m.vertexDegree(v), "face").c_str(),
               m.isBoundaryVertex(v) ? ", boundary" : "");
   // Every pair's angle where the table fits (about 600 CSS pixels); on a narrower screen (a phone)
@@ -60,7 +91,9 @@ void hoverTooltip(App& app) {
     ImGui::EndTable();
   }
   app.hoverWidth = ImGui::GetWindowWidth();
-  ImGui::EndTooltip();
+  const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
+  app.hoverBox = {p.x, p.y, p.x + s.x, p.y + s.y};
+  ImGui::End();
 }
 
 void endLabels(float w, const char* left, const char* mid, const char* right) {

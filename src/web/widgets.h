@@ -17,7 +17,8 @@ inline ImVec4 schemeColor(std::size_t s) { return imColor(lab::kSchemeColors[s])
 //! The scheme's name, for the panel.
 std::string schemeName(std::size_t s);
 
-//! The hovered vertex's normals and the angles between them, as a tooltip.
+//! The hovered vertex's normals and the angles between them, in the view's corner farthest from the
+//! pointer and the vertex.
 void hoverTooltip(App& app);
 //! Three labels on one line: at the left end, the middle and the right end of `w` pixels.
 void endLabels(float w, const char* left, const char* mid, const char* right);

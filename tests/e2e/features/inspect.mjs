@@ -23,6 +23,10 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
     assert.ok(v >= 0 && v < (await state()).vertices);
     await shot('hover');
     assert.ok((await state()).hoverWidth > 450, 'the desktop table has not every pair\'s angle');  // the phone's has one column of them
+    // The table sits in a corner of the view, clear of the pointer and of the vertex (20 pixels round each).
+    const box = (await state()).hoverBox, at = await page.evaluate((i) => window.normalsLab.vertexScreenPosition(i), v);
+    const clear = (p) => p.x < box[0] - 20 || p.x > box[2] + 20 || p.y < box[1] - 20 || p.y > box[3] + 20;
+    assert.ok(box[2] > box[0] && clear({ x: 765, y: 385 }) && clear(at), `table ${box}, pointer (765, 385), vertex ${JSON.stringify(at)}`);
     await page.mouse.move(1090, 20);  // empty background
     await page.waitForFunction(() => window.normalsLab.state().hoverVertex === null, null, { timeout: 30000 });
   });
