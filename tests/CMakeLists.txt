@@ -18,6 +18,7 @@ set(NL_CORE_TESTS
   study_test.cpp
   surfaces_test.cpp
   tessellation_test.cpp
+  lab/demonstrations_test.cpp
   lab/edits_test.cpp
   lab/exercises_test.cpp
   lab/link_test.cpp

@@ -101,7 +101,7 @@ void App::resetAll() {
   view.camera.reset(change.viewRadius.value_or(radius));
   change.viewRadius.reset();
   tool = Tool::Orbit, drag = DragState{}, shape = ShapeControls{}, flipMode = lab::FlipMode::KeepSurface;
-  study.reset(), help = false, uiScalePending.reset();
+  study.reset(), help = false, uiScalePending.reset(), demo = nullptr, demoStep = 0;
   editor.messages = {}, editor.awaited.reset();
   apply(change);
   gpu.attributesDirty = gpu.glyphsDirty = gpu.statisticsDirty = true;
@@ -117,6 +117,13 @@ std::string App::pictureName(const char* extension) const {
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.') c = '-';
   return name + "." + std::string(ddg::schemeId(view.scheme)) + "." + extension;
+}
+
+bool App::showDemoStep(const lab::Demonstration& d, std::size_t step) {
+  if (step >= d.steps.size()) return false;
+  demo = &d, demoStep = step;
+  applyLink(d.steps[step].link);
+  return true;
 }
 
 void App::hintSeen() {

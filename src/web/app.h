@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "demonstrations.h"
 #include "edits.h"
 #include "gpu_sync.h"
 #include "link.h"
@@ -96,8 +97,13 @@ struct App {
   bool help = false;                    //!< the overlay of every key and pointer action (? or F1)
   bool hint = true;                     //!< the one-line hint to it, until a key is used (once per browser)
   std::optional<float> uiScalePending;  //!< the UI-scale slider's value while it is dragged
-  bool keepRequested = false;           //!< the next frame draws the picture to keep (P, the panel, screenshot())
-  bool keepDownload = false;            //!< and offers it as a file
+  //! The demonstration being stepped through (a built-in one, or ownDemo), and its step.
+  const lab::Demonstration* demo = nullptr;
+  std::size_t demoStep = 0;
+  std::optional<lab::Demonstration> ownDemo;
+  std::array<char, 4096> ownDemoText{};  //!< the panel's box of links and sentences
+  bool keepRequested = false;            //!< the next frame draws the picture to keep (P, the panel, screenshot())
+  bool keepDownload = false;             //!< and offers it as a file
   long frame = 0;
   std::uint64_t lastDrawn = 0;  // the fingerprint of what the canvas shows (frame.cpp)
   long framesDrawn = 0;         // the frames that drew (the others were as the canvas showed)
@@ -125,6 +131,8 @@ struct App {
   void keepPicture(bool download) { keepRequested = true, keepDownload = keepDownload || download; }
   //! The file name of a picture or export of what is shown: the mesh's base, the scheme, `extension`.
   std::string pictureName(const char* extension = "png") const;
+  //! Opens step `step` of demonstration `d` (its link), or none past its ends; true where it did.
+  bool showDemoStep(const lab::Demonstration& d, std::size_t step);
   //! The hint has done its work: hidden, and not shown again in this browser.
   void hintSeen();
   void runFrame();

@@ -136,8 +136,27 @@ void colourBarWindow(App& app) {
   ImGui::End();
 }
 
+void demoSentence(App& app) {
+  if (!app.demo || app.demoStep >= app.demo->steps.size()) return;
+  const std::string& sentence = app.demo->steps[app.demoStep].sentence;
+  const float k = app.uiPixels();
+  const Viewport vp = viewOf(app);
+  // Top left, clear of the colour bar (top right, 330 pixels) where the heatmap shows.
+  const float width = std::max(std::min(app.view.heatmap ? vp.width - 350 * k : 0.6f * vp.width, 620 * k), 200 * k);
+  ImGui::SetNextWindowPos(ImVec2(vp.x0 + 10 * k, 10 * k), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(width, 0.0f), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.9f);
+  if (ImGui::Begin("###demo", nullptr, (kOverlay & ~ImGuiWindowFlags_AlwaysAutoResize) | ImGuiWindowFlags_NoInputs)) {
+    ImGui::TextDisabled("%s, %zu of %zu", app.demo->title.c_str(), app.demoStep + 1, app.demo->steps.size());
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(sentence.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  ImGui::End();
+}
+
 void helpHint(App& app) {
-  if (!app.hint || app.help) return;
+  if (!app.hint || app.help || app.demo) return;
   const float k = app.uiPixels();
   const Viewport vp = viewOf(app);
   ImGui::SetNextWindowPos(ImVec2(vp.x0 + 0.5f * vp.width, 10 * k), ImGuiCond_Always, ImVec2(0.5f, 0));

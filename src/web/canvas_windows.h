@@ -11,6 +11,8 @@ bool hasMessages(const App& app);
 void messagesWindow(App& app);
 //! Every key (from the key table the input runs) and pointer action, where app.help is on.
 void helpOverlay(App& app);
+//! The demonstration step's sentence, at the view's top left, for the room.
+void demoSentence(App& app);
 //! A picture's caption at the view's foot: the mesh, and the scheme shown or the heatmap's pair.
 void captionWindow(App& app);
 //! The heatmap's colour bar with the pair it compares, at the view's top right, while it shows.

@@ -121,6 +121,7 @@ void drawWindows(App& app, bool keeping) {
     helpHint(app);
     hoverTooltip(app);
   }
+  demoSentence(app);
   colourBarWindow(app);
 }
 

@@ -118,6 +118,39 @@ void meshSection(App& app) {
   ImGui::TextDisabled("or drop an .obj file onto the page");
 }
 
+// An instructor's own sequence: links pasted a line each, each followed by its sentence.
+void ownDemonstration(App& app) {
+  ImGui::InputTextMultiline("##own", app.ownDemoText.data(), app.ownDemoText.size(),
+                            ImVec2(-1.0f, 4.0f * ImGui::GetTextLineHeightWithSpacing()));
+  if (!ImGui::SmallButton("step through these links")) return;
+  std::string why;
+  app.ownDemo = lab::demonstrationFromText(app.ownDemoText.data(), &why);
+  if (app.ownDemo) app.showDemoStep(*app.ownDemo, 0);
+  else
+    app.messages().error = "your sequence: " + why;
+}
+
+// Named sequences of prepared views, stepped with the arrow keys, each step a link and a sentence.
+void demonstrationsSection(App& app) {
+  if (!ImGui::CollapsingHeader("Demonstrations")) return;
+  for (const lab::Demonstration& d : lab::demonstrations())
+    if (ImGui::Selectable(d.title.c_str(), app.demo == &d)) app.showDemoStep(d, 0);
+  ImGui::TextDisabled("or your own: a link a line (#mesh=...), each followed by its sentence");
+  ownDemonstration(app);
+  if (!app.demo) return;
+  const lab::Demonstration& d = *app.demo;
+  ImGui::BeginDisabled(app.demoStep == 0);
+  if (ImGui::Button("<- previous")) app.showDemoStep(d, app.demoStep - 1);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(app.demoStep + 1 >= d.steps.size());
+  if (ImGui::Button("next ->")) app.showDemoStep(d, app.demoStep + 1);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::Text("step %zu of %zu (the arrow keys step too)", app.demoStep + 1, d.steps.size());
+  if (ImGui::SmallButton("end the demonstration")) app.demo = nullptr;
+}
+
 void schemeList(App& app, float k) {
   for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
     // The swatch is the glyph legend: each scheme's glyphs are drawn in its colour.
@@ -477,6 +510,7 @@ void drawPanel(App& app) {
   ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
   statusLines(app);
   meshSection(app);
+  demonstrationsSection(app);
   normalsSection(app, k);
   rankingSection(app);
   heatmapSection(app);

@@ -86,6 +86,15 @@ void panelFields(const App& app, JsonWriter& j) {
   j.field("fontPixels", finiteOr0(io.Fonts->Fonts.empty() ? 0.0 : io.Fonts->Fonts[0]->FontSize))
       .field("fontScale", finiteOr0(io.FontGlobalScale));
   j.field("help", app.help).field("hint", app.hint);
+  if (!app.demo) j.key("demo").null();
+  else
+    j.key("demo")
+        .beginObject()
+        .field("id", app.demo->id)
+        .field("step", app.demoStep)
+        .field("steps", app.demo->steps.size())
+        .field("link", app.demo->steps[app.demoStep].link)
+        .endObject();
 }
 
 void speedFields(const App& app, JsonWriter& j) {

@@ -54,7 +54,7 @@ ImVec2 hoverCorner(const App& app, ImVec2& pivot) {
   float bestDistance = -1.0f;
   const bool messages = hasMessages(app);
   for (const ImVec2 p : {ImVec2(1, 1), ImVec2(0, 1), ImVec2(1, 0), ImVec2(0, 0)}) {
-    if ((p.y == 0 && app.view.heatmap) || (p.x == 0 && p.y == 1 && messages)) continue;
+    if ((p.y == 0 && (app.view.heatmap || app.demo)) || (p.x == 0 && p.y == 1 && messages)) continue;
     const ImVec2 c(vp.x0 + margin + p.x * (vp.width - 2 * margin), margin + p.y * (vp.height - 2 * margin));
     const float d = std::min(std::hypot(c.x - mouse.x, c.y - mouse.y), std::hypot(c.x - vertex.x, c.y - vertex.y));
     if (d > bestDistance) bestDistance = d, best = c, pivot = p;

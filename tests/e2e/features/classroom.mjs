@@ -42,7 +42,7 @@ export default async function ({ page, state, frames, shot, findPanelItem, click
   });
 
   // Items of the panel's top (visible without scrolling) and where they are.
-  const labels = ['Generate', 'Open OBJ...', '1  equally weighted', 'wireframe (W)'];
+  const labels = ['Generate', 'Open OBJ...', 'Demonstrations', '1  equally weighted'];
   const places = () => page.evaluate((ls) => ls.map((l) => window.normalsLab.panelItem(l)), labels);
   await check('nothing in the panel moves while its status lines change: a longer mesh label, timings, an error, a report, a drag', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('icosphere:2:regular:1')));
@@ -202,6 +202,43 @@ export default async function ({ page, state, frames, shot, findPanelItem, click
     assert.ok((await state()).panelOpen, 'the panel did not come back');
     await page.keyboard.press('h');
     await page.waitForFunction(() => !window.normalsLab.state().heatmap);
+  });
+
+  await check('a demonstration stepped with the arrow keys: each step is its link opened cold, and the cylinder\'s sentences hold', async () => {
+    await clickPanelItem('Demonstrations');  // the section
+    await clickPanelItem('Tessellation dependence on a cylinder');
+    const keys = ['mesh', 'scheme', 'wireframe', 'heatmap', 'heatA', 'heatB', 'cam', 'vertices', 'faces', 'moved'];
+    const pick = (s) => Object.fromEntries(keys.map((k) => [k, s[k]]));
+    await page.mouse.move(900, 400);
+    const steps = [];
+    for (let k = 0; k < 3; k++) {
+      if (k > 0) {
+        await page.keyboard.press('ArrowRight');
+        await page.waitForFunction((n) => window.normalsLab.state().demo.step === n, k);
+        await frames(2);
+      }
+      const s = await state();
+      assert.equal(s.demo.id, 'tessellation');
+      steps.push(s);
+      if (k === 2) await shot('demonstration');
+      const p = await newPage({ width: 1100, height: 750 });
+      try {
+        const cold = await openApp(p, url + s.demo.link);
+        assert.deepEqual(pick(await cold.state()), pick(s), `step ${k + 1} differs from its link opened cold`);
+      } finally {
+        await p.close();
+      }
+    }
+    // Its claims: the flat quads' other diagonal moved equal weighting by more than a degree, angle weighting not at all.
+    assert.ok(steps[1].moved['equally-weighted'] > 1, JSON.stringify(steps[1].moved));
+    assert.ok(steps[2].moved['angle-weighted'] < 1e-9, JSON.stringify(steps[2].moved));
+    await page.keyboard.press('ArrowRight');  // past the end: it stays
+    await frames(2);
+    assert.equal((await state()).demo.step, 2);
+    await page.keyboard.press('ArrowLeft');
+    await page.waitForFunction(() => window.normalsLab.state().demo.step === 1);
+    await clickPanelItem('end the demonstration');
+    assert.equal((await state()).demo, null);
   });
 
   await check('"reset everything" gives the page as first opened', async () => {
