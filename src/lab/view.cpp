@@ -14,6 +14,19 @@ void View::follow(const Change& change, const Document& doc) {
   if (change.viewRadius) camera.reset(*change.viewRadius);
 }
 
+std::vector<double> logTicks(double lo, double hi) {
+  std::vector<double> powers, all;
+  if (!(lo > 0.0) || !(hi > lo) || !std::isfinite(hi)) return all;
+  for (int e = int(std::floor(std::log10(lo))); e <= int(std::ceil(std::log10(hi))); ++e)
+    for (double m : {1.0, 2.0, 5.0}) {
+      const double v = m * std::pow(10.0, e);
+      if (v < lo * (1 - 1e-12) || v > hi * (1 + 1e-12)) continue;
+      all.push_back(v);
+      if (m == 1.0) powers.push_back(v);
+    }
+  return powers.size() >= 3 ? powers : all;
+}
+
 float edgePixels(double meanEdge, const OrbitCamera& camera, float height) {
   const double across = 2.0 * double(camera.distance) * std::tan(glm::radians(22.5));  // the view's height there
   return float(meanEdge / std::max(across, 1e-300) * double(height));

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "camera.h"
 #include "edits.h"
@@ -30,6 +31,10 @@ struct View {
   //! `height` pixels tall at `pixelRatio` (closer, they would hide the surface as a black silhouette).
   bool wireframeShown(double meanEdge, float height, float pixelRatio) const;
 };
+
+//! A log axis's ticks from lo to hi (0 < lo < hi): the powers of ten between them, with 2 and 5
+//! times them where fewer than three powers fall inside.
+std::vector<double> logTicks(double lo, double hi);
 
 //! How far apart the mesh's edges are on the screen: its mean edge length at the camera's distance
 //! to its target, through the 45° field of view onto a view `height` pixels tall.

@@ -166,7 +166,68 @@ void studyRows(const ddg::Study& study) {
   ImGui::PopTextWrapPos();
 }
 
-// log RMS against log h over the levels above rounding; the axes' ends labelled.
+// Each scheme's marker, so that coinciding lines stay apart: circle, square, triangle, diamond, cross, plus.
+void marker(ImDrawList* dl, ImVec2 c, float r, ImU32 colour, std::size_t s) {
+  switch (s) {
+    case 0:
+      dl->AddCircleFilled(c, r, colour);
+      break;
+    case 1:
+      dl->AddRectFilled(ImVec2(c.x - r, c.y - r), ImVec2(c.x + r, c.y + r), colour);
+      break;
+    case 2:
+      dl->AddTriangleFilled(ImVec2(c.x, c.y - r), ImVec2(c.x - r, c.y + r), ImVec2(c.x + r, c.y + r), colour);
+      break;
+    case 3:
+      dl->AddQuadFilled(ImVec2(c.x, c.y - r), ImVec2(c.x + r, c.y), ImVec2(c.x, c.y + r), ImVec2(c.x - r, c.y), colour);
+      break;
+    case 4:
+      dl->AddLine(ImVec2(c.x - r, c.y - r), ImVec2(c.x + r, c.y + r), colour, 2.0f);
+      dl->AddLine(ImVec2(c.x - r, c.y + r), ImVec2(c.x + r, c.y - r), colour, 2.0f);
+      break;
+    default:
+      dl->AddLine(ImVec2(c.x - r, c.y), ImVec2(c.x + r, c.y), colour, 2.0f);
+      dl->AddLine(ImVec2(c.x, c.y - r), ImVec2(c.x, c.y + r), colour, 2.0f);
+  }
+}
+
+struct LogBox {
+  ImVec2 p;  // top left
+  float w, h, margin;
+  double hLo, hHi, eLo, eHi;
+  ImVec2 at(double edge, double rms) const {
+    const double x = std::log(edge / hLo) / std::log(hHi / hLo), y = std::log(rms / eLo) / std::log(eHi / eLo);
+    return ImVec2(p.x + margin + float(x) * (w - 2 * margin), p.y + h - margin - float(y) * (h - 2 * margin));
+  }
+};
+
+// Ticks and their labels on both log axes, and the reference slopes 1 and 2 from the top right.
+void plotAxes(ImDrawList* dl, const LogBox& b, float k) {
+  const ImU32 grid = ImGui::GetColorU32(ImGuiCol_Border), text = ImGui::GetColorU32(ImGuiCol_TextDisabled);
+  char label[32];
+  for (double t : lab::logTicks(b.hLo, b.hHi)) {
+    const ImVec2 q = b.at(t, b.eLo);
+    dl->AddLine(ImVec2(q.x, b.p.y + b.h), ImVec2(q.x, b.p.y + b.h - 5 * k), grid);
+    std::snprintf(label, sizeof label, "%g", t);
+    dl->AddText(ImVec2(q.x - 0.5f * ImGui::CalcTextSize(label).x, b.p.y + b.h + 2 * k), text, label);
+  }
+  for (double t : lab::logTicks(b.eLo, b.eHi)) {
+    const ImVec2 q = b.at(b.hLo, t);
+    dl->AddLine(ImVec2(b.p.x, q.y), ImVec2(b.p.x + 5 * k, q.y), grid);
+    std::snprintf(label, sizeof label, "%g°", t);
+    dl->AddText(ImVec2(b.p.x + 7 * k, q.y - 0.5f * ImGui::GetFontSize()), text, label);
+  }
+  for (double slope : {1.0, 2.0}) {  // e = eHi (h / hHi)^slope, down to where it leaves the box
+    const double hEnd = std::max(b.hLo, b.hHi * std::pow(b.eLo / b.eHi, 1.0 / slope));
+    const ImVec2 from = b.at(b.hHi, b.eHi), to = b.at(hEnd, b.eHi * std::pow(hEnd / b.hHi, slope));
+    dl->AddLine(from, to, text, 1.0f * k);
+    std::snprintf(label, sizeof label, "slope %g", slope);
+    dl->AddText(ImVec2(to.x + 3 * k, to.y - ImGui::GetFontSize()), text, label);
+  }
+}
+
+// log RMS against log h over the levels above rounding: ticks on both axes, slopes 1 and 2 for
+// reference, each scheme's line with its own marker.
 void studyPlot(const ddg::Study& study, float k) {
   double hLo = INFINITY, hHi = -INFINITY, eLo = INFINITY, eHi = -INFINITY;
   for (const auto& level : study.levels)
@@ -176,23 +237,30 @@ void studyPlot(const ddg::Study& study, float k) {
         eHi = std::max(eHi, e.rms);
   if (!(hHi > hLo) || !(eHi > eLo)) return;
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const ImVec2 p = ImGui::GetCursorScreenPos();
-  const float w = ImGui::GetContentRegionAvail().x, h = 140.0f * k, margin = 4.0f * k;
-  dl->AddRect(p, ImVec2(p.x + w, p.y + h), ImGui::GetColorU32(ImGuiCol_Border));
-  auto at = [&](double edge, double rms) {
-    const double x = std::log(edge / hLo) / std::log(hHi / hLo), y = std::log(rms / eLo) / std::log(eHi / eLo);
-    return ImVec2(p.x + margin + float(x) * (w - 2 * margin), p.y + h - margin - float(y) * (h - 2 * margin));
-  };
+  const LogBox b{
+      ImGui::GetCursorScreenPos(), ImGui::GetContentRegionAvail().x, 160.0f * k, 6.0f * k, hLo, hHi, eLo, eHi};
+  dl->AddRect(b.p, ImVec2(b.p.x + b.w, b.p.y + b.h), ImGui::GetColorU32(ImGuiCol_Border));
+  plotAxes(dl, b, k);
   for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
     const ImU32 colour = ImGui::ColorConvertFloat4ToU32(schemeColor(s));
     std::vector<ImVec2> line;
     for (const auto& level : study.levels)
-      if (ddg::aboveRounding(level.error[s])) line.push_back(at(level.meanEdge, level.error[s].rms));
-    if (line.size() >= 2) dl->AddPolyline(line.data(), int(line.size()), colour, 0, 2.0f * k);
-    for (const ImVec2& q : line) dl->AddCircleFilled(q, 2.5f * k, colour);
+      if (ddg::aboveRounding(level.error[s])) line.push_back(b.at(level.meanEdge, level.error[s].rms));
+    if (line.size() >= 2) dl->AddPolyline(line.data(), int(line.size()), colour, 0, 1.5f * k);
+    for (const ImVec2& q : line)
+      marker(dl, q, (5.0f - 0.5f * float(s)) * k, colour, s);  // later ones smaller: on top, both show
   }
-  ImGui::Dummy(ImVec2(w, h));
-  ImGui::TextDisabled("h %.3g to %.3g (log), RMS %.3g° to %.3g° (log)", hLo, hHi, eLo, eHi);
+  ImGui::Dummy(ImVec2(b.w, b.h + ImGui::GetTextLineHeightWithSpacing()));
+  ImGui::TextDisabled("RMS angle to the exact normal against the mean edge h, both logarithmic");
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {  // the legend: each scheme's marker
+    const ImVec2 c = ImGui::GetCursorScreenPos();
+    marker(dl, ImVec2(c.x + 5 * k, c.y + 0.5f * ImGui::GetTextLineHeight()), 3.5f * k,
+           ImGui::ColorConvertFloat4ToU32(schemeColor(s)), s);
+    ImGui::Dummy(ImVec2(12 * k, ImGui::GetTextLineHeight()));
+    ImGui::SameLine();
+    ImGui::TextColored(schemeColor(s), "%s", schemeName(s).c_str());
+    if (s % 2 == 0) ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f);
+  }
 }
 
 }  // namespace

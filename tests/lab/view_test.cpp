@@ -174,3 +174,18 @@ TEST(View, AHeatmapOfOneValueSaysSoAndIsNotSaturated) {
 
 }  // namespace
 }  // namespace lab
+
+namespace lab {
+namespace {
+
+TEST(View, LogTicksArePowersOfTenOrOneTwoFiveWithinTheRange) {
+  EXPECT_EQ(logTicks(0.003, 7.0), (std::vector<double>{0.01, 0.1, 1.0}));
+  EXPECT_EQ(logTicks(0.03, 0.9), (std::vector<double>{0.05, 0.1, 0.2, 0.5}));
+  EXPECT_EQ(logTicks(1.0, 100.0), (std::vector<double>{1.0, 10.0, 100.0}));
+  EXPECT_TRUE(logTicks(0.0, 1.0).empty());
+  EXPECT_TRUE(logTicks(2.0, 1.0).empty());
+  for (double t : logTicks(1.3e-7, 4.2e-2)) EXPECT_TRUE(t >= 1.3e-7 && t <= 4.2e-2) << t;
+}
+
+}  // namespace
+}  // namespace lab
