@@ -192,12 +192,12 @@
     sceneQScreenPosition: () => toPage(Module._nl_scene_q_screen()),
     // Where the last frame laid out the nth (from 0) panel item with this label (a button's,
     // checkbox's or header's text before any '##'): {x, y, width, height, whole} in CSS pixels (of
-    // the part shown; whole: none of it scrolled out of view), or null.
+    // the part shown; whole: none of it scrolled out of view; open: a section's header, open), or null.
     panelItem: (label, nth = 0) => {
       const p = Module.ccall('nl_panel_item', 'number', ['string', 'number'], [label, nth]) / 8, a = Module.HEAPF64;
       if (!a[p + 4]) return null;
       const r = canvas.getBoundingClientRect(), scale = r.width / canvas.width;
-      return { x: r.left + a[p] * scale, y: r.top + a[p + 1] * scale, width: (a[p + 2] - a[p]) * scale, height: (a[p + 3] - a[p + 1]) * scale, whole: a[p + 5] === 1 };
+      return { x: r.left + a[p] * scale, y: r.top + a[p + 1] * scale, width: (a[p + 2] - a[p]) * scale, height: (a[p + 3] - a[p + 1]) * scale, whole: a[p + 5] === 1, open: a[p + 6] === 1 };
     },
     // The position of vertex i (0-based), or null for a vertex that does not exist.
     vertexPosition: (i) => {

@@ -102,6 +102,7 @@ void App::resetAll() {
   change.viewRadius.reset();
   tool = Tool::Orbit, drag = DragState{}, shape = ShapeControls{}, flipMode = lab::FlipMode::KeepSurface;
   study.reset(), help = false, uiScalePending.reset(), demo = nullptr, demoStep = 0;
+  presentation = lightTheme = false;
   editor.messages = {}, editor.awaited.reset();
   apply(change);
   gpu.attributesDirty = gpu.glyphsDirty = gpu.statisticsDirty = true;

@@ -54,7 +54,7 @@ struct DragState {
 //! What the JS API hands back through pointers: kept here, not in statics.
 struct ApiBuffers {
   std::string text;
-  double numbers[6] = {0, 0, 0, 0, 0, 0};
+  double numbers[7] = {0, 0, 0, 0, 0, 0, 0};
 };
 
 struct App {
@@ -95,6 +95,9 @@ struct App {
   float panelLaidOutFor = 0.0f, atlasScale = 0.0f;
   bool firstPanelFrame = true, readyReported = false;
   bool help = false;                    //!< the overlay of every key and pointer action (? or F1)
+  bool presentation = false;            //!< for a lecture: text twice its size, a narrow panel of the essentials
+  bool lightTheme = false;              //!< the panel light (dark text) or dark (light text)
+  int themeApplied = -1;                //!< the theme the style has (frame.cpp)
   bool hint = true;                     //!< the one-line hint to it, until a key is used (once per browser)
   std::optional<float> uiScalePending;  //!< the UI-scale slider's value while it is dragged
   //! The demonstration being stepped through (a built-in one, or ownDemo), and its step.
@@ -111,7 +114,8 @@ struct App {
 
   const lab::Document& doc() const { return editor.document(); }
   lab::Messages& messages() { return editor.messages; }
-  float uiPixels() const { return view.uiScale * pixelRatio; }  //!< canvas pixels per CSS pixel of the UI
+  //! Canvas pixels per CSS pixel of the UI (twice as many in presentation mode).
+  float uiPixels() const { return view.uiScale * pixelRatio * (presentation ? 2.0f : 1.0f); }
   bool wireframeShown() const { return view.wireframeShown(doc().meanEdge(), float(height), pixelRatio); }
 
   //! After the model changed: the view, the drawing and the heatmap follow.

@@ -210,13 +210,13 @@ EMSCRIPTEN_KEEPALIVE const char* nl_study() {
 }
 
 //! Where the last frame laid out the `nth` panel item labelled `label` (its text before any "##"):
-//! [left, top, right, bottom, found, whole] in canvas pixels; found 0 where there is none, whole 0
-//! where part of it is scrolled out of view.
+//! [left, top, right, bottom, found, whole, open] in canvas pixels; found 0 where there is none, whole
+//! 0 where part of it is scrolled out of view, open 1 for a section's header that is open.
 EMSCRIPTEN_KEEPALIVE const double* nl_panel_item(const char* label, int nth) {
   const auto r = itemRect(label ? label : "", nth);
   double* out = app->api.numbers;
   if (r) out[0] = r->min.x, out[1] = r->min.y, out[2] = r->max.x, out[3] = r->max.y;
-  out[4] = r ? 1.0 : 0.0, out[5] = r && r->whole ? 1.0 : 0.0;
+  out[4] = r ? 1.0 : 0.0, out[5] = r && r->whole ? 1.0 : 0.0, out[6] = r && r->open ? 1.0 : 0.0;
   return out;
 }
 

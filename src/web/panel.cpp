@@ -130,6 +130,8 @@ void ownDemonstration(App& app) {
     app.messages().error = "your sequence: " + why;
 }
 
+void demoStepButtons(App& app);
+
 // Named sequences of prepared views, stepped with the arrow keys, each step a link and a sentence.
 void demonstrationsSection(App& app) {
   if (!ImGui::CollapsingHeader("Demonstrations")) return;
@@ -137,7 +139,11 @@ void demonstrationsSection(App& app) {
     if (ImGui::Selectable(d.title.c_str(), app.demo == &d)) app.showDemoStep(d, 0);
   ImGui::TextDisabled("or your own: a link a line (#mesh=...), each followed by its sentence");
   ownDemonstration(app);
-  if (!app.demo) return;
+  if (app.demo) demoStepButtons(app);
+}
+
+// The step shown, and the buttons that step (as the arrow keys do).
+void demoStepButtons(App& app) {
   const lab::Demonstration& d = *app.demo;
   ImGui::BeginDisabled(app.demoStep == 0);
   if (ImGui::Button("<- previous")) app.showDemoStep(d, app.demoStep - 1);
@@ -151,16 +157,21 @@ void demonstrationsSection(App& app) {
   if (ImGui::SmallButton("end the demonstration")) app.demo = nullptr;
 }
 
-void schemeList(App& app, float k) {
+// The schemes to choose, with their colours; `full`: with the glyph legend's swatches and how many
+// normals are undefined, else (presentation mode's narrow panel) short names alone.
+void schemeList(App& app, float k, bool full = true) {
+  static const char* const kShort[ddg::kSchemeCount] = {"equal", "area", "angle", "mean curv.", "sphere", "Gauss"};
   for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
-    // The swatch is the glyph legend: each scheme's glyphs are drawn in its colour.
-    ImGui::ColorButton(("##swatch" + std::to_string(s)).c_str(), schemeColor(s), ImGuiColorEditFlags_NoTooltip,
-                       ImVec2(ImGui::GetFrameHeight(), ImGui::GetFrameHeight()));
-    ImGui::SameLine();
+    if (full) {  // the swatch is the glyph legend: each scheme's glyphs are drawn in its colour
+      ImGui::ColorButton(("##swatch" + std::to_string(s)).c_str(), schemeColor(s), ImGuiColorEditFlags_NoTooltip,
+                         ImVec2(ImGui::GetFrameHeight(), ImGui::GetFrameHeight()));
+      ImGui::SameLine();
+    }
     ImGui::PushStyleColor(ImGuiCol_CheckMark, schemeColor(s));
-    const std::string label = std::to_string(s + 1) + "  " + schemeName(s);
+    const std::string label = std::to_string(s + 1) + (full ? "  " + schemeName(s) : std::string(" ") + kShort[s]);
     if (ImGui::RadioButton(label.c_str(), app.view.scheme == ddg::kSchemes[s])) app.selectScheme(ddg::kSchemes[s]);
     ImGui::PopStyleColor();
+    if (!full) continue;
     ImGui::SameLine(270 * k);
     const std::size_t undefined = app.doc().normals()[s].countUndefined();
     if (undefined) ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "%zu undefined", undefined);
@@ -456,6 +467,8 @@ void viewSection(App& app) {
   if (ImGui::Button("save a picture (P)")) app.keepPicture(true);
   ImGui::SameLine();
   ImGui::TextDisabled("the view, without the panel");
+  ImGui::Checkbox("presentation mode (text twice as large)", &app.presentation);
+  ImGui::Checkbox("light theme", &app.lightTheme);
   if (ImGui::Button("reset everything")) app.resetAll();
   ImGui::SameLine();
   ImGui::TextDisabled("the page as first opened");
@@ -474,7 +487,10 @@ bool beginPanel(App& app, float k) {
   const ImGuiCond relayout = k != app.panelLaidOutFor ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
   app.panelLaidOutFor = k;
   ImGui::SetNextWindowPos(ImVec2(10 * k, 10 * k), relayout);
-  ImGui::SetNextWindowSize(ImVec2(380 * k, 0), relayout);
+  // In presentation mode a quarter of the canvas's width, whatever the text's size.
+  if (app.presentation) ImGui::SetNextWindowSize(ImVec2(0.25f * float(app.width) - 10 * k, 0), ImGuiCond_Always);
+  else
+    ImGui::SetNextWindowSize(ImVec2(380 * k, 0), relayout);
   const bool startCollapsed = app.firstPanelFrame && 390 * app.pixelRatio > 0.5f * float(app.width);
   if (app.firstPanelFrame) ImGui::SetNextWindowCollapsed(startCollapsed), app.firstPanelFrame = false;
   const ImGuiWindow* last = panelWindow();
@@ -500,6 +516,28 @@ void touchPanel(bool open) {
 
 }  // namespace
 
+void endPanel(App& app, bool open) {
+  app.panelRight =
+      open ? ImGui::GetWindowPos().x + ImGui::GetWindowSize().x : 0.0f;  // collapsed, the view takes the width
+  ImGui::PopItemWidth();
+  ImGui::PopTextWrapPos();
+  ImGui::End();
+}
+
+// Presentation mode's panel, a quarter of the width: the schemes, the mesh, the heatmap and the
+// demonstration's step alone.
+void presentationSections(App& app, float k) {
+  ImGui::TextWrapped("%s", lab::meshLabel(app.doc().id()).c_str());
+  schemeList(app, k, false);
+  if (ImGui::Checkbox("heatmap (H)", &app.view.heatmap)) app.gpu.attributesDirty = true;
+  lab::Heatmap& heat = app.view.heat;
+  if (app.view.heatmap && heatTargetCombo("A", heat.a, false)) app.gpu.attributesDirty = heat.fitRange = true;
+  if (app.view.heatmap && heatTargetCombo("B", heat.b, app.doc().exact().has_value()))
+    app.gpu.attributesDirty = heat.fitRange = true;
+  if (app.demo) demoStepButtons(app);
+  ImGui::Checkbox("presentation mode", &app.presentation);
+}
+
 void drawPanel(App& app) {
   const float k = app.uiPixels();
   const bool open = beginPanel(app, k);
@@ -507,7 +545,12 @@ void drawPanel(App& app) {
   // Text wraps at the panel's edge, and widgets leave room for their labels (the longest is the
   // region tool's): nothing is cut off at any UI scale.
   ImGui::PushTextWrapPos(0.0f);
-  ImGui::PushItemWidth(-ImGui::CalcTextSize("rings around the face ").x);
+  ImGui::PushItemWidth(app.presentation ? -ImGui::CalcTextSize("B ").x
+                                        : -ImGui::CalcTextSize("rings around the face ").x);
+  if (app.presentation) {
+    presentationSections(app, k);
+    return endPanel(app, open);
+  }
   statusLines(app);
   meshSection(app);
   demonstrationsSection(app);
@@ -519,9 +562,5 @@ void drawPanel(App& app) {
   tessellationSection(app);
   convergenceSection(app, k);
   viewSection(app);
-  app.panelRight =
-      open ? ImGui::GetWindowPos().x + ImGui::GetWindowSize().x : 0.0f;  // collapsed, the view takes the width
-  ImGui::PopItemWidth();
-  ImGui::PopTextWrapPos();
-  ImGui::End();
+  endPanel(app, open);
 }

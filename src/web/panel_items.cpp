@@ -40,7 +40,7 @@ std::optional<ItemRect> itemRect(std::string_view label, int nth) {
 
 // The hooks ImGui calls with IMGUI_ENABLE_TEST_ENGINE: an item's label once it is laid out, unclipped.
 void ImGuiTestEngineHook_ItemAdd(ImGuiContext*, const ImRect&, ImGuiID) {}
-void ImGuiTestEngineHook_ItemInfo(ImGuiContext* ctx, ImGuiID, const char* label, ImGuiItemStatusFlags) {
+void ImGuiTestEngineHook_ItemInfo(ImGuiContext* ctx, ImGuiID, const char* label, ImGuiItemStatusFlags flags) {
   Frame& f = frames[current];
   if (!label || f.count == f.items.size()) return;
   Item& item = f.items[f.count++];
@@ -50,7 +50,9 @@ void ImGuiTestEngineHook_ItemInfo(ImGuiContext* ctx, ImGuiID, const char* label,
   item.label[n] = '\0';
   const ImRect r = ctx->LastItemData.NavRect;  // a slider's frame, without its label
   const ImRect clip = ctx->CurrentWindow ? ctx->CurrentWindow->ClipRect : r;
-  item.rect = {ImMax(r.Min, clip.Min), ImMin(r.Max, clip.Max), clip.Contains(r)};
+  const bool whole =
+      r.Min.y >= clip.Min.y && r.Max.y <= clip.Max.y;  // not scrolled out (a long label may pass the edge)
+  item.rect = {ImMax(r.Min, clip.Min), ImMin(r.Max, clip.Max), whole, (flags & ImGuiItemStatusFlags_Opened) != 0};
 }
 void ImGuiTestEngineHook_Log(ImGuiContext*, const char*, ...) {}
 const char* ImGuiTestEngine_FindItemDebugLabel(ImGuiContext*, ImGuiID) { return nullptr; }

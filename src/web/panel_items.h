@@ -10,7 +10,8 @@
 
 struct ItemRect {
   ImVec2 min, max;     //!< canvas pixels, of the part its window shows
-  bool whole = false;  //!< none of it scrolled out of view
+  bool whole = false;  //!< none of it scrolled out of view (up or down)
+  bool open = false;   //!< a section's header (or a tree node) that is open
 };
 
 //! Starts the frame's list; the last frame's stays readable until the next frame begins.

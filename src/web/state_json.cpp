@@ -85,7 +85,9 @@ void panelFields(const App& app, JsonWriter& j) {
   j.field("font", io.Fonts->Fonts.empty() ? "" : io.Fonts->Fonts[0]->GetDebugName());
   j.field("fontPixels", finiteOr0(io.Fonts->Fonts.empty() ? 0.0 : io.Fonts->Fonts[0]->FontSize))
       .field("fontScale", finiteOr0(io.FontGlobalScale));
-  j.field("help", app.help).field("hint", app.hint);
+  j.field("help", app.help).field("hint", app.hint).field("presentation", app.presentation);
+  j.field("theme", app.lightTheme ? "light" : "dark");
+  j.field("panelWidth", finiteOr0(drawn ? drawn->Size.x / app.pixelRatio : 0.0));
   if (!app.demo) j.key("demo").null();
   else
     j.key("demo")

@@ -168,7 +168,10 @@ try {
     await frames(2);
   };
 
-  const context = { page, state, frames, shot, pressAt, dragBy, findPanelItem, clickPanelItem, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
+  // Opens the panel's section of this header where it is closed.
+  const openSection = async (label) => { if (!(await findPanelItem(label)).open) await clickPanelItem(label); };
+
+  const context = { page, state, frames, shot, pressAt, dragBy, findPanelItem, clickPanelItem, openSection, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
                     kSchemes, degreesBetween, openApp, pasteLink, newPage, check, retriangulateWith, site, serveSite };
   for (const feature of features) {
     const t0 = Date.now();

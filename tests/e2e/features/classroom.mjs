@@ -6,7 +6,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-export default async function ({ page, state, frames, shot, findPanelItem, clickPanelItem, check, newPage, openApp, url, shots, site }) {
+export default async function ({ page, state, frames, shot, findPanelItem, clickPanelItem, openSection, check, newPage, openApp, url, shots, site }) {
   await check('? and F1 open and close the help of every key and mouse action, Esc closes it; a first visit hints at it once', async () => {
     await page.mouse.move(900, 400);  // over the canvas: keys reach the app
     const before = await page.screenshot();
@@ -66,7 +66,7 @@ export default async function ({ page, state, frames, shot, findPanelItem, click
   });
 
   await check('the UI-scale slider, dragged to 2.0, gives 2.0 (applied on release: nothing moves under the pointer)', async () => {
-    await clickPanelItem('View');  // open the section
+    await openSection('View');  // open the section
     const r = await findPanelItem('UI scale (projector)');
     const scale0 = (await state()).uiScale;
     // ImGui's slider: the grab's centre runs from half a grab in from either end (grab 10 px here).
@@ -205,7 +205,7 @@ export default async function ({ page, state, frames, shot, findPanelItem, click
   });
 
   await check('a demonstration stepped with the arrow keys: each step is its link opened cold, and the cylinder\'s sentences hold', async () => {
-    await clickPanelItem('Demonstrations');  // the section
+    await openSection('Demonstrations');
     await clickPanelItem('Tessellation dependence on a cylinder');
     const keys = ['mesh', 'scheme', 'wireframe', 'heatmap', 'heatA', 'heatB', 'cam', 'vertices', 'faces', 'moved'];
     const pick = (s) => Object.fromEntries(keys.map((k) => [k, s[k]]));
@@ -239,6 +239,52 @@ export default async function ({ page, state, frames, shot, findPanelItem, click
     await page.waitForFunction(() => window.normalsLab.state().demo.step === 1);
     await clickPanelItem('end the demonstration');
     assert.equal((await state()).demo, null);
+  });
+
+  await check('presentation mode at 1024×768: text twice its size, a panel a quarter wide of the essentials; light and dark themes with text contrast of 4.5:1 and more, measured', async () => {
+    await page.setViewportSize({ width: 1024, height: 768 });
+    await frames(2);
+    const normal = await state();
+    await openSection('View');
+    await clickPanelItem('presentation mode (text twice as large)');
+    await page.waitForFunction(() => window.normalsLab.state().presentation);
+    await frames(3);
+    const s = await state();
+    const size = (st) => st.fontPixels * st.fontScale;
+    assert.ok(size(s) >= 2 * size(normal) - 1e-6, `text ${size(s)} against ${size(normal)}`);
+    assert.ok(s.panelWidth <= 1024 / 4 + 1e-6, `the panel is ${s.panelWidth} wide`);
+    for (const label of ['heatmap (H)', '1 equal', '6 Gauss', 'presentation mode']) assert.ok(await page.evaluate((l) => window.normalsLab.panelItem(l), label), label);
+    assert.equal(await page.evaluate(() => window.normalsLab.panelItem('Generate')), null, 'the shape controls in presentation mode');
+    // Text contrast on a screenshot of the panel: the background is its commonest colour; 90% of the
+    // pixels of text drawn at full contrast (the glyphs' cores, not their anti-aliased rims) reach 4.5:1.
+    const contrast = async (name) => {
+      const png = await page.screenshot({ path: path.join(shots, name + '.png'), clip: { x: 12, y: 30, width: s.panelWidth - 24, height: 300 } });
+      return page.evaluate(async (b64) => {
+        const img = new Image(); img.src = 'data:image/png;base64,' + b64; await img.decode();
+        const c = document.createElement('canvas'); c.width = img.width; c.height = img.height;
+        const g = c.getContext('2d'); g.drawImage(img, 0, 0);
+        const d = g.getImageData(0, 0, c.width, c.height).data, counts = new Map();
+        for (let i = 0; i < d.length; i += 4) { const k = (d[i] << 16) | (d[i + 1] << 8) | d[i + 2]; counts.set(k, (counts.get(k) || 0) + 1); }
+        const bg = [...counts.entries()].sort((a, b) => b[1] - a[1])[0][0];
+        const lum = (k) => { const f = (v) => { v /= 255; return v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; }; return 0.2126 * f(k >> 16) + 0.7152 * f((k >> 8) & 255) + 0.0722 * f(k & 255); };
+        const ratio = (a, b) => (Math.max(lum(a), lum(b)) + 0.05) / (Math.min(lum(a), lum(b)) + 0.05);
+        const text = [...counts.entries()].filter(([k, n]) => ratio(k, bg) > 2 && n > 3).sort((a, b) => ratio(b[0], bg) - ratio(a[0], bg));
+        return ratio(text[0][0], bg);
+      }, png.toString('base64'));
+    };
+    const dark = await contrast('presentation-dark');
+    await clickPanelItem('presentation mode');  // out, to reach the theme
+    await clickPanelItem('light theme');
+    await clickPanelItem('presentation mode (text twice as large)');
+    await page.waitForFunction(() => window.normalsLab.state().presentation && window.normalsLab.state().theme === 'light');
+    await frames(3);
+    const light = await contrast('presentation-light');
+    await shot('presentation');
+    assert.ok(dark >= 4.5 && light >= 4.5, `contrast dark ${dark}, light ${light}`);
+    await page.evaluate(() => window.normalsLab.reset());
+    await page.setViewportSize({ width: 1100, height: 750 });
+    await frames(3);
+    assert.deepEqual([(await state()).presentation, (await state()).theme], [false, 'dark']);
   });
 
   await check('"reset everything" gives the page as first opened', async () => {
