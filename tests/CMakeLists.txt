@@ -112,8 +112,15 @@ if(NOT EMSCRIPTEN)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
   # The web app in headless Chromium (playwright-core from tests/e2e/node_modules, installed by
   # script/setup); screenshots land in build/e2e/ for people to look at.
+  # Its features in two entries (each well within a minute and a half): the app's, and the
+  # classroom's and the site's, which do not depend on the threads and run only served isolated.
+  set(NL_E2E_CLASSROOM classroom,site)
   add_test(NAME web_e2e COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
+  set_tests_properties(web_e2e PROPERTIES ENVIRONMENT E2E_SKIP=${NL_E2E_CLASSROOM})
+  add_test(NAME web_e2e_classroom COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e-classroom
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
+  set_tests_properties(web_e2e_classroom PROPERTIES ENVIRONMENT E2E_FEATURES=${NL_E2E_CLASSROOM})
   # Again served as a static host without the isolation headers serves it: the one-thread build.
   add_test(NAME web_e2e_plain COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e-plain --no-isolation
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/e2e)

@@ -114,6 +114,11 @@ struct App {
 
   const lab::Document& doc() const { return editor.document(); }
   lab::Messages& messages() { return editor.messages; }
+  //! Whether there is a message to show over the canvas (an error, a warning, a file awaited, a report).
+  bool hasMessages() const {
+    const lab::Messages& m = editor.messages;
+    return !m.error.empty() || !m.warning.empty() || editor.awaited || !editor.moved.text.empty();
+  }
   //! Canvas pixels per CSS pixel of the UI (twice as many in presentation mode).
   float uiPixels() const { return view.uiScale * pixelRatio * (presentation ? 2.0f : 1.0f); }
   bool wireframeShown() const { return view.wireframeShown(doc().meanEdge(), float(height), pixelRatio); }

@@ -43,15 +43,10 @@ void awaitedLines(App& app) {
 
 }  // namespace
 
-bool hasMessages(const App& app) {
-  const lab::Messages& m = app.editor.messages;
-  return !m.error.empty() || !m.warning.empty() || app.editor.awaited || !app.editor.moved.text.empty();
-}
-
 void messagesWindow(App& app) {
   lab::Messages& m = app.messages();
   const std::string& moved = app.editor.moved.text;
-  if (!hasMessages(app)) return;
+  if (!app.hasMessages()) return;
   const float k = app.uiPixels();
   const Viewport vp = viewOf(app);
   ImGui::SetNextWindowPos(ImVec2(vp.x0 + 10 * k, vp.height - 10 * k), ImGuiCond_Always, ImVec2(0, 1));

@@ -5,8 +5,6 @@
 
 struct App;
 
-//! Whether there is a message to show (an error, a warning, a file awaited, a report).
-bool hasMessages(const App& app);
 //! The messages, at the foot of the 3-D view; none where there is nothing to say.
 void messagesWindow(App& app);
 //! Every key (from the key table the input runs) and pointer action, where app.help is on.

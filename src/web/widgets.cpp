@@ -5,7 +5,6 @@
 #include <cstdio>
 
 #include "app.h"
-#include "canvas_windows.h"
 #include "picking.h"
 
 ImVec4 imColor(lab::Rgb c) { return ImVec4(c.r, c.g, c.b, 1.0f); }
@@ -52,7 +51,7 @@ ImVec2 hoverCorner(const App& app, ImVec2& pivot) {
   const float margin = 10.0f * app.uiPixels();
   ImVec2 best(0, 0);
   float bestDistance = -1.0f;
-  const bool messages = hasMessages(app);
+  const bool messages = app.hasMessages();
   for (const ImVec2 p : {ImVec2(1, 1), ImVec2(0, 1), ImVec2(1, 0), ImVec2(0, 0)}) {
     if ((p.y == 0 && (app.view.heatmap || app.demo)) || (p.x == 0 && p.y == 1 && messages)) continue;
     const ImVec2 c(vp.x0 + margin + p.x * (vp.width - 2 * margin), margin + p.y * (vp.height - 2 * margin));

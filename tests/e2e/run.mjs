@@ -65,7 +65,7 @@ async function pasteLink(p, hash) {
   return p.evaluate(() => window.normalsLab.state());
 }
 
-// E2E_FEATURES=links,edits runs those alone, for a person at work on them (ctest runs them all).
+// E2E_FEATURES=links,edits runs those alone, for a person at work on them (ctest runs them all, in two entries).
 const allFeatures = ['view', 'links', 'files', 'out_of_memory', 'inspect', 'edits', 'edit_links', 'exercises', 'classroom', 'devices', 'threads', 'site'];
 // The checks' other pages share one browser context: a page opens there in about half the time a
 // page of a context of its own takes (the compiled module and the files are cached).
@@ -77,7 +77,9 @@ async function newPage(viewport) {
   return p;
 }
 
-const features = process.env.E2E_FEATURES ? process.env.E2E_FEATURES.split(',') : allFeatures;
+// E2E_SKIP=a,b runs all but those (ctest runs them in an entry of their own).
+const skipped = (process.env.E2E_SKIP || '').split(',');
+const features = (process.env.E2E_FEATURES ? process.env.E2E_FEATURES.split(',') : allFeatures).filter((f) => !skipped.includes(f));
 const started = Date.now();
 try {
   const page = await browser.newPage({ viewport: { width: 1100, height: 750 } });

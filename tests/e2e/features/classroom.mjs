@@ -6,7 +6,8 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-export default async function ({ page, state, frames, shot, findPanelItem, clickPanelItem, openSection, check, newPage, openApp, url, shots, site }) {
+export default async function ({ page, state, frames, shot, findPanelItem, clickPanelItem, openSection, check, newPage, openApp, url, shots, site, isolated }) {
+  if (!isolated) return;  // the panel's and the canvas's, on either build alike: once
   await check('? and F1 open and close the help of every key and mouse action, Esc closes it; a first visit hints at it once', async () => {
     await page.mouse.move(900, 400);  // over the canvas: keys reach the app
     const before = await page.screenshot();
