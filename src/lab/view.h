@@ -20,12 +20,15 @@ struct View {
   float glyphLength = kGlyphLength.standard;  //!< × mean edge length
   int glyphStride = 1;
   float uiScale = kUiScale.standard;
+  std::optional<ddg::Scheme> split;  //!< side by side: the right half's scheme (the left's is `scheme`)
   Heatmap heat;
   OrbitCamera camera;
 
   //! After a change of the document: the heatmap's pair made valid and its range refitted, the
   //! camera reset where the change says so.
   void follow(const Change& change, const Document& doc);
+  //! The scheme a side shades with: 0, the single view or the split's left half; 1, its right half.
+  ddg::Scheme schemeOf(int side) const { return side == 1 && split ? *split : scheme; }
   GlyphMode glyphMode() const { return !glyphs ? GlyphMode::Off : allGlyphs ? GlyphMode::All : GlyphMode::Shown; }
   //! Whether the wireframe is drawn: where it is on and the edges are kMinEdgePixels apart on a view
   //! `height` pixels tall at `pixelRatio` (closer, they would hide the surface as a black silhouette).

@@ -103,6 +103,7 @@ void App::resetAll() {
   tool = Tool::Orbit, drag = DragState{}, shape = ShapeControls{}, flipMode = lab::FlipMode::KeepSurface;
   study.reset(), help = false, uiScalePending.reset(), demo = nullptr, demoStep = 0;
   presentation = lightTheme = false;
+  setSplit(std::nullopt);
   editor.messages = {}, editor.awaited.reset();
   apply(change);
   gpu.attributesDirty = gpu.glyphsDirty = gpu.statisticsDirty = true;
@@ -125,6 +126,18 @@ bool App::showDemoStep(const lab::Demonstration& d, std::size_t step) {
   demo = &d, demoStep = step;
   applyLink(d.steps[step].link);
   return true;
+}
+
+Viewport App::viewport(double x) const {
+  const Viewport vp = viewportOf(width, height, panelRight);
+  if (!view.split) return vp;
+  const Viewport right = halfOf(vp, 1);
+  return halfOf(vp, x >= double(right.x0) ? 1 : 0);
+}
+
+void App::setSplit(std::optional<ddg::Scheme> s) {
+  view.split = s;
+  gpu.attributesDirty = gpu.glyphsDirty = true;
 }
 
 void App::hintSeen() {

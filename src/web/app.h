@@ -12,6 +12,7 @@
 #include "edits.h"
 #include "gpu_sync.h"
 #include "link.h"
+#include "picking.h"
 #include "ranking.h"
 #include "renderer.h"
 #include "study.h"
@@ -121,6 +122,10 @@ struct App {
   }
   //! Canvas pixels per CSS pixel of the UI (twice as many in presentation mode).
   float uiPixels() const { return view.uiScale * pixelRatio * (presentation ? 2.0f : 1.0f); }
+  //! The 3-D view's part of the canvas; split side by side, the half over canvas x (the left one for x < 0).
+  Viewport viewport(double x = -1.0) const;
+  //! Side by side with scheme s on the right (none: the single view).
+  void setSplit(std::optional<ddg::Scheme> s);
   bool wireframeShown() const { return view.wireframeShown(doc().meanEdge(), float(height), pixelRatio); }
 
   //! After the model changed: the view, the drawing and the heatmap follow.

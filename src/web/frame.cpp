@@ -137,9 +137,10 @@ void draw(App& app, bool keeping) {
   s.wireframe = app.wireframeShown();
   s.glyphLength = float(app.view.glyphLength * app.doc().meanEdge());
   s.heatRange = glm::vec2(0.0f, app.view.heat.max);
-  const Viewport vp = viewportOf(app.width, app.height, app.panelRight);
+  const Viewport vp = app.viewport();  // split: each half, the left one's size
   const glm::mat4 view = app.view.camera.view(), projection = app.view.camera.projection(vp.aspect());
   Fingerprint f;
+  f.add(app.view.split.has_value()), f.add(app.view.schemeOf(1));
   f.add(app.renderer.generation()), f.add(view), f.add(projection), f.add(vp), f.add(app.width), f.add(app.height);
   f.add(s.flat), f.add(s.wireframe), f.add(s.heatmap), f.add(s.glyphs), f.add(s.heatRange), f.add(s.glyphLength);
   addDrawData(f, *ImGui::GetDrawData());
@@ -148,8 +149,11 @@ void draw(App& app, bool keeping) {
   glViewport(0, 0, app.width, app.height);
   glClearColor(0.96f, 0.96f, 0.97f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glViewport(GLint(vp.x0), 0, GLsizei(vp.width), GLsizei(vp.height));
-  app.renderer.draw(view, projection, s);
+  for (int side = 0; side < (app.view.split ? 2 : 1); ++side) {  // one camera; each half its scheme
+    const Viewport half = side == 0 ? vp : app.viewport(double(app.width));
+    glViewport(GLint(half.x0), 0, GLsizei(half.width), GLsizei(half.height));
+    app.renderer.draw(view, projection, s, side);
+  }
   glViewport(0, 0, app.width, app.height);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (keeping) browser::keepPicture(app.pictureName(), std::exchange(app.keepDownload, false));  // before it is shown

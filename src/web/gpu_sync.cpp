@@ -10,7 +10,10 @@ using ddg::Index;
 namespace {
 
 glm::vec3 rgb(lab::Rgb c) { return {c.r, c.g, c.b}; }
-bool glyphShown(const lab::View& view, std::size_t s) { return view.allGlyphs || ddg::kSchemes[s] == view.scheme; }
+bool glyphShown(const lab::View& view, std::size_t s, int side) {
+  return view.allGlyphs || ddg::kSchemes[s] == view.schemeOf(side);
+}
+int sidesOf(const lab::View& view) { return view.split ? 2 : 1; }
 
 // Glyphs sit in fixed slots, one per (shown scheme, every glyphStride-th vertex), so that a drag
 // rewrites only the moved vertices' slots; an undefined normal's glyph has direction zero.
@@ -43,12 +46,14 @@ void GpuSync::apply(const lab::Document& doc, const lab::Change& change, const l
 // In place, allocating nothing (a drag calls it after its vertex has moved).
 void GpuSync::updateAttributesOf(const lab::Document& doc, const std::vector<Index>& vertices, const lab::View& view) {
   if (attributesDirty) return;  // uploaded in full before the next draw anyway
-  const auto& selected = doc.normals(view.scheme);
-  for (Index u : vertices) {
-    bool defined = false;
-    const float value = view.heat.valueAt(doc, u, defined);
-    renderer_.updateVertexAttributes(u, selected.normal[u], value,
-                                     view.heatmap ? std::uint8_t(defined) : selected.defined[u]);
+  for (int side = 0; side < sidesOf(view); ++side) {
+    const auto& selected = doc.normals(view.schemeOf(side));
+    for (Index u : vertices) {
+      bool defined = false;
+      const float value = view.heat.valueAt(doc, u, defined);
+      renderer_.updateVertexAttributes(u, selected.normal[u], value,
+                                       view.heatmap ? std::uint8_t(defined) : selected.defined[u], side);
+    }
   }
 }
 
@@ -59,33 +64,39 @@ void GpuSync::updateGlyphsOf(const lab::Document& doc, const std::vector<Index>&
   float glyph[kGlyphFloats];
   for (Index v : vertices) {
     if (v % stride) continue;
-    for (std::size_t s = 0, run = 0; s < ddg::kSchemeCount; ++s)
-      if (glyphShown(view, s)) glyphOf(doc, s, v, glyph), renderer_.updateGlyph(run++ * perScheme + v / stride, glyph);
+    for (int side = 0; side < sidesOf(view); ++side)
+      for (std::size_t s = 0, run = 0; s < ddg::kSchemeCount; ++s)
+        if (glyphShown(view, s, side))
+          glyphOf(doc, s, v, glyph), renderer_.updateGlyph(run++ * perScheme + v / stride, glyph, side);
   }
 }
 
 void GpuSync::uploadAttributes(const lab::Document& doc, lab::View& view) {
-  const auto& selected = doc.normals(view.scheme);
   const ddg::VertexAngles angles = view.heat.update(doc);
   std::vector<float> values(angles.degrees.begin(), angles.degrees.end());
-  renderer_.setVertexAttributes(selected.normal, values, view.heatmap ? angles.defined : selected.defined);
+  for (int side = 0; side < sidesOf(view); ++side) {
+    const auto& selected = doc.normals(view.schemeOf(side));
+    renderer_.setVertexAttributes(selected.normal, values, view.heatmap ? angles.defined : selected.defined, side);
+  }
   attributesDirty = statisticsDirty = false;
 }
 
 void GpuSync::uploadGlyphs(const lab::Document& doc, const lab::View& view) {
   const double t0 = lab::nowMs();
-  glyphData_.clear();
   float glyph[kGlyphFloats];
-  std::vector<glm::vec3> colors;
-  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
-    if (!glyphShown(view, s)) continue;
-    colors.push_back(rgb(lab::kSchemeColors[s]));
-    for (Index v = 0; v < doc.mesh().nVertices(); v += Index(view.glyphStride)) {
-      glyphOf(doc, s, v, glyph);
-      glyphData_.insert(glyphData_.end(), std::begin(glyph), std::end(glyph));
+  for (int side = 0; side < sidesOf(view); ++side) {
+    glyphData_.clear();
+    std::vector<glm::vec3> colors;
+    for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
+      if (!glyphShown(view, s, side)) continue;
+      colors.push_back(rgb(lab::kSchemeColors[s]));
+      for (Index v = 0; v < doc.mesh().nVertices(); v += Index(view.glyphStride)) {
+        glyphOf(doc, s, v, glyph);
+        glyphData_.insert(glyphData_.end(), std::begin(glyph), std::end(glyph));
+      }
     }
+    renderer_.setGlyphs(glyphData_, colors, side);
   }
-  renderer_.setGlyphs(glyphData_, colors);
   ++glyphBuilds;
   glyphsDirty = false;
   glyphMs = lab::nowMs() - t0;

@@ -18,7 +18,7 @@ using ddg::Vec3;
 namespace {
 
 Picker pickerOf(const App& app) {
-  return {app.doc(), app.view.camera, viewportOf(app.width, app.height, app.panelRight)};
+  return {app.doc(), app.view.camera, app.viewport(ImGui::GetIO().MousePos.x)};  // the half under the pointer
 }
 
 // ImGui 1.86 samples key state once a frame, so a quick tap can fall between two frames: the app's

@@ -23,7 +23,7 @@ App* app = nullptr;
 
 bool isVertex(int i) { return !app->doc().empty() && i >= 0 && Index(i) < app->doc().mesh().nVertices(); }
 bool isFace(int f) { return !app->doc().empty() && f >= 0 && Index(f) < app->doc().mesh().nFaces(); }
-Picker picker() { return {app->doc(), app->view.camera, viewportOf(app->width, app->height, app->panelRight)}; }
+Picker picker() { return {app->doc(), app->view.camera, app->viewport()}; }  // split: the left half
 
 // The text handed back to the page, kept until the next call that returns text.
 const char* text(std::string s) {

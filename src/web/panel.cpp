@@ -10,6 +10,7 @@
 #include "browser.h"
 #include "imgui_internal.h"  // the panel's window: collapsed, scrolled, its title bar
 #include "input.h"
+#include "panel_items.h"
 #include "prose.h"
 #include "surfaces.h"
 #include "widgets.h"
@@ -193,9 +194,30 @@ void exportButtons(App& app) {
   if (ImGui::SmallButton("save CSV")) save(true);
 }
 
+// Side by side: the scheme shown on the left, another on the right, one camera.
+void splitControls(App& app) {
+  bool split = app.view.split.has_value();
+  if (ImGui::Checkbox("side by side with", &split)) {
+    const ddg::Scheme other =
+        app.view.scheme == ddg::Scheme::AngleWeighted ? ddg::Scheme::EquallyWeighted : ddg::Scheme::AngleWeighted;
+    app.setSplit(split ? std::optional(other) : std::nullopt);
+  }
+  if (!app.view.split) return;
+  ImGui::SameLine();
+  std::vector<std::string> names;
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) names.push_back(schemeName(s));
+  std::vector<const char*> items;
+  for (const auto& n : names) items.push_back(n.c_str());
+  int index = int(*app.view.split);
+  const bool chosen = ImGui::Combo("right half", &index, items.data(), int(items.size()));
+  noteItem("right half");  // the browser test opens it
+  if (chosen) app.setSplit(ddg::kSchemes[std::size_t(index)]);
+}
+
 void normalsSection(App& app, float k) {
   if (!ImGui::CollapsingHeader("Normals", ImGuiTreeNodeFlags_DefaultOpen)) return;
   schemeList(app, k);
+  splitControls(app);
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   const std::size_t shown = std::size_t(app.view.scheme);
   ImGui::TextWrapped("%s: %s", schemeName(shown).c_str(), prose::kSchemeNotes[shown]);

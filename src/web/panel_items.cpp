@@ -54,5 +54,10 @@ void ImGuiTestEngineHook_ItemInfo(ImGuiContext* ctx, ImGuiID, const char* label,
       r.Min.y >= clip.Min.y && r.Max.y <= clip.Max.y;  // not scrolled out (a long label may pass the edge)
   item.rect = {ImMax(r.Min, clip.Min), ImMin(r.Max, clip.Max), whole, (flags & ImGuiItemStatusFlags_Opened) != 0};
 }
+void noteItem(const char* label) {
+  ImGuiContext* ctx = ImGui::GetCurrentContext();
+  ImGuiTestEngineHook_ItemInfo(ctx, ctx->LastItemData.ID, label, ctx->LastItemData.StatusFlags);
+}
+
 void ImGuiTestEngineHook_Log(ImGuiContext*, const char*, ...) {}
 const char* ImGuiTestEngine_FindItemDebugLabel(ImGuiContext*, ImGuiID) { return nullptr; }

@@ -16,6 +16,8 @@ struct ItemRect {
 
 //! Starts the frame's list; the last frame's stays readable until the next frame begins.
 void beginItemFrame();
+//! Records the last item laid out under `label`, for the items ImGui 1.86 reports no label of (a combo).
+void noteItem(const char* label);
 //! The `nth` (from 0) item of the last frame so labelled (its text before any "##") that its window
 //! shows (the part shown); none where no such item is in view.
 std::optional<ItemRect> itemRect(std::string_view label, int nth = 0);

@@ -1,6 +1,7 @@
 #include "picking.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -13,6 +14,11 @@ Viewport viewportOf(int canvasWidth, int canvasHeight, float panelRight) {
   const float w = float(canvasWidth), h = float(std::max(canvasHeight, 1));
   if (panelRight > 0.0f && w > 2.2f * panelRight) return {panelRight, w - panelRight, h};
   return {0.0f, std::max(w, 1.0f), h};
+}
+
+Viewport halfOf(const Viewport& vp, int side) {
+  const float w = std::floor(0.5f * vp.width);
+  return {vp.x0 + float(side) * w, w, vp.height};
 }
 
 glm::mat4 Picker::viewProjection() const { return camera.projection(viewport.aspect()) * camera.view(); }

@@ -17,6 +17,8 @@ struct Viewport {
   float aspect() const { return width / height; }
 };
 Viewport viewportOf(int canvasWidth, int canvasHeight, float panelRight);
+//! A side of the split view in viewport vp: 0 its left half, 1 its right half.
+Viewport halfOf(const Viewport& vp, int side);
 
 struct Ray {
   ddg::Vec3 origin, direction;  //!< in the mesh's coordinates

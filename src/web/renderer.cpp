@@ -51,26 +51,13 @@ bool Renderer::init() {
   lineProgram_ = link(kShader_lines_vert, kShader_lines_frag);
   glyphProgram_ = link(kShader_glyphs_vert, kShader_lines_frag);
   if (!meshProgram_ || !lineProgram_ || !glyphProgram_) return false;
-  glGenVertexArrays(1, &meshVao_);
   glGenVertexArrays(1, &wireVao_);
-  GLuint buffers[5];
-  glGenBuffers(5, buffers);
-  positionVbo_ = buffers[0], attributeVbo_ = buffers[1], triangleIbo_ = buffers[2], wireIbo_ = buffers[3],
-  wireColorVbo_ = buffers[4];
-  initLines(glyphs_);  // its attribute 1 is the direction, not a colour
+  GLuint buffers[4];
+  glGenBuffers(4, buffers);
+  positionVbo_ = buffers[0], triangleIbo_ = buffers[1], wireIbo_ = buffers[2], wireColorVbo_ = buffers[3];
   initLines(overlay_);
   initLines(fills_);
-
-  glBindVertexArray(meshVao_);
-  glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glBindBuffer(GL_ARRAY_BUFFER, attributeVbo_);  // normal (3), value, defined
-  for (GLuint a = 1; a <= 3; ++a) glEnableVertexAttribArray(a);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
-  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-  glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<void*>(4 * sizeof(float)));
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_);
+  for (Side& side : sides_) initSide(side);
 
   // The wireframe shares the mesh's positions, with its own edge indices and a constant colour.
   glBindVertexArray(wireVao_);
@@ -82,6 +69,24 @@ bool Renderer::init() {
 
   glBindVertexArray(0);
   return true;
+}
+
+// A side's vertex array: the shared positions and triangles, its own attributes, its glyphs.
+void Renderer::initSide(Side& side) {
+  glGenVertexArrays(1, &side.vao);
+  glGenBuffers(1, &side.attributes);
+  initLines(side.glyphs);  // its attribute 1 is the direction, not a colour
+  glBindVertexArray(side.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glBindBuffer(GL_ARRAY_BUFFER, side.attributes);  // normal (3), value, defined
+  for (GLuint a = 1; a <= 3; ++a) glEnableVertexAttribArray(a);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<void*>(4 * sizeof(float)));
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_);
+  glBindVertexArray(0);
 }
 
 void Renderer::initLines(Lines& l) {
@@ -109,16 +114,17 @@ void Renderer::setLines(Lines& l, const std::vector<glm::vec3>& points, const st
   l.count = GLsizei(points.size());
 }
 
-void Renderer::setGlyphs(const std::vector<float>& glyphs, const std::vector<glm::vec3>& runColors) {
+void Renderer::setGlyphs(const std::vector<float>& glyphs, const std::vector<glm::vec3>& runColors, int side) {
   ++generation_;
-  glBindBuffer(GL_ARRAY_BUFFER, glyphs_.vbo);
+  Side& s = sides_[side];
+  glBindBuffer(GL_ARRAY_BUFFER, s.glyphs.vbo);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(glyphs.size() * sizeof(float)), glyphs.data(), GL_DYNAMIC_DRAW);
-  glyphs_.count = GLsizei(glyphs.size() / kGlyphFloats);
-  glyphColors_ = runColors;
+  s.glyphs.count = GLsizei(glyphs.size() / kGlyphFloats);
+  s.glyphColors = runColors;
 }
-void Renderer::updateGlyph(std::size_t glyph, const float (&data)[kGlyphFloats]) {
+void Renderer::updateGlyph(std::size_t glyph, const float (&data)[kGlyphFloats], int side) {
   ++generation_;
-  glBindBuffer(GL_ARRAY_BUFFER, glyphs_.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, sides_[side].glyphs.vbo);
   glBufferSubData(GL_ARRAY_BUFFER, GLintptr(glyph * sizeof data), sizeof data, data);
 }
 void Renderer::setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors) {
@@ -141,10 +147,11 @@ void Renderer::updateVertex(ddg::Index v, const glm::vec3& position) {
   glBufferSubData(GL_ARRAY_BUFFER, GLintptr(v) * 3 * GLintptr(sizeof(float)), 3 * sizeof(float), &position.x);
 }
 
-void Renderer::updateVertexAttributes(ddg::Index v, const ddg::Vec3& normal, float value, std::uint8_t defined) {
+void Renderer::updateVertexAttributes(ddg::Index v, const ddg::Vec3& normal, float value, std::uint8_t defined,
+                                      int side) {
   ++generation_;
   const float data[5] = {float(normal.x), float(normal.y), float(normal.z), value, float(defined)};
-  glBindBuffer(GL_ARRAY_BUFFER, attributeVbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, sides_[side].attributes);
   glBufferSubData(GL_ARRAY_BUFFER, GLintptr(v) * 5 * GLintptr(sizeof(float)), sizeof data, data);
 }
 
@@ -173,13 +180,13 @@ void Renderer::setMesh(const ddg::SurfaceMesh& mesh, const ddg::Vec3& origin) {
   const std::vector<GLuint> triangles = triangleIndices(mesh), edges = ddg::edgeEnds(mesh);
   glBindBuffer(GL_ARRAY_BUFFER, positionVbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(float)), positions.data(), GL_STATIC_DRAW);
-  glBindVertexArray(meshVao_);
+  glBindVertexArray(sides_[0].vao);  // the triangles' buffer, which both sides' arrays hold
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(),
                GL_STATIC_DRAW);
   setEdges(edges);
   edgeSlots_.reset();  // listed at the first edit, from the edges as uploaded here
   triangleIndexCount_ = GLsizei(triangles.size());
-  glyphs_.count = overlay_.count = fills_.count = 0;
+  sides_[0].glyphs.count = sides_[1].glyphs.count = overlay_.count = fills_.count = 0;
   overlayPoints_.clear(), overlayColors_.clear(), fillPoints_.clear(), fillColors_.clear();  // set anew
 }
 
@@ -208,7 +215,7 @@ void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMe
     written = edgeSlots_->update(before, mesh, change);
   }
   const std::vector<GLuint> edges = written ? std::vector<GLuint>{} : ddg::edgeEnds(mesh);
-  glBindVertexArray(meshVao_);
+  glBindVertexArray(sides_[0].vao);  // the triangles' buffer, shared by both sides
   if (many) {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(GLuint)), triangles.data(),
                  GL_STATIC_DRAW);
@@ -234,18 +241,19 @@ void Renderer::setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMe
 }
 
 void Renderer::setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values,
-                                   const std::vector<std::uint8_t>& defined) {
+                                   const std::vector<std::uint8_t>& defined, int side) {
   ++generation_;
   std::vector<float> data;
   data.reserve(5 * vertexCount_);
   for (std::size_t v = 0; v < vertexCount_; ++v)
     data.insert(data.end(),
                 {float(normals[v].x), float(normals[v].y), float(normals[v].z), values[v], float(defined[v])});
-  glBindBuffer(GL_ARRAY_BUFFER, attributeVbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, sides_[side].attributes);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
 }
 
-void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const DrawSettings& s) const {
+void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const DrawSettings& s, int sideIndex) const {
+  const Side& side = sides_[sideIndex];
   glEnable(GL_DEPTH_TEST);
   // Push the surface back a little so that edges drawn on it win the depth test at any zoom.
   glEnable(GL_POLYGON_OFFSET_FILL);
@@ -254,7 +262,7 @@ void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const Dr
   glUniform1i(glGetUniformLocation(meshProgram_, "uFlat"), s.flat ? 1 : 0);
   glUniform1i(glGetUniformLocation(meshProgram_, "uHeatmap"), s.heatmap ? 1 : 0);
   glUniform2f(glGetUniformLocation(meshProgram_, "uRange"), s.heatRange.x, s.heatRange.y);
-  glBindVertexArray(meshVao_);
+  glBindVertexArray(side.vao);
   glDrawElements(GL_TRIANGLES, triangleIndexCount_, GL_UNSIGNED_INT, nullptr);
   glDisable(GL_POLYGON_OFFSET_FILL);
   setCamera(lineProgram_, view, projection);
@@ -277,13 +285,13 @@ void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const Dr
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
   }
-  if (s.glyphs && glyphs_.count > 0 && !glyphColors_.empty()) {
+  if (s.glyphs && side.glyphs.count > 0 && !side.glyphColors.empty()) {
     setCamera(glyphProgram_, view, projection);
     glUniform1f(glGetUniformLocation(glyphProgram_, "uLength"), s.glyphLength);
-    glBindVertexArray(glyphs_.vao);
-    const GLsizei run = glyphs_.count / GLsizei(glyphColors_.size());
-    for (std::size_t k = 0; k < glyphColors_.size(); ++k) {
-      const glm::vec3& c = glyphColors_[k];
+    glBindVertexArray(side.glyphs.vao);
+    const GLsizei run = side.glyphs.count / GLsizei(side.glyphColors.size());
+    for (std::size_t k = 0; k < side.glyphColors.size(); ++k) {
+      const glm::vec3& c = side.glyphColors[k];
       glUniform3f(glGetUniformLocation(glyphProgram_, "uColor"), c.x, c.y, c.z);
       glDrawArrays(GL_LINES, 2 * GLint(k) * run, 2 * run);
     }

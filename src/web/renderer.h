@@ -30,13 +30,14 @@ public:
   //! After edge flips (a triangle mesh, as many faces, the same positions): the triangles of the
   //! changed faces, and the wireframe's lines where its edges changed; out of memory, nothing has changed.
   void setTriangles(const ddg::SurfaceMesh& before, const ddg::SurfaceMesh& mesh, const ddg::TriangleChange& change);
-  //! Per-vertex shading attributes: normal, heatmap value, defined (1) or not (0).
+  //! Per-vertex shading attributes of a side (0; 1, the split view's right half): normal, heatmap
+  //! value, defined (1) or not (0).
   void setVertexAttributes(const std::vector<ddg::Vec3>& normals, const std::vector<float>& values,
-                           const std::vector<std::uint8_t>& defined);
-  //! Glyphs, kGlyphFloats each, in runs of one colour (a scheme's), drawn DrawSettings::glyphLength long.
-  void setGlyphs(const std::vector<float>& glyphs, const std::vector<glm::vec3>& runColors);
+                           const std::vector<std::uint8_t>& defined, int side = 0);
+  //! A side's glyphs, kGlyphFloats each, in runs of one colour (a scheme's), drawn DrawSettings::glyphLength long.
+  void setGlyphs(const std::vector<float>& glyphs, const std::vector<glm::vec3>& runColors, int side = 0);
   //! One glyph (as above) rewritten in place.
-  void updateGlyph(std::size_t glyph, const float (&data)[kGlyphFloats]);
+  void updateGlyph(std::size_t glyph, const float (&data)[kGlyphFloats], int side = 0);
   //! Segments drawn over everything (the drag demo's gradient arrows): x y z r g b per end.
   void setOverlay(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
   //! Triangles filled over the surface, see-through (Exercise 2.1's signed triangles): x y z per
@@ -44,8 +45,9 @@ public:
   void setFills(const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors);
   //! A moved vertex: its position, and its shading attributes, changed in place (no full upload).
   void updateVertex(ddg::Index v, const glm::vec3& position);
-  void updateVertexAttributes(ddg::Index v, const ddg::Vec3& normal, float value, std::uint8_t defined);
-  void draw(const glm::mat4& view, const glm::mat4& projection, const DrawSettings& s) const;
+  void updateVertexAttributes(ddg::Index v, const ddg::Vec3& normal, float value, std::uint8_t defined, int side = 0);
+  //! The mesh shaded with a side's attributes and glyphs, into the viewport set.
+  void draw(const glm::mat4& view, const glm::mat4& projection, const DrawSettings& s, int side = 0) const;
   //! How many times the wireframe's edges have been uploaded whole (state(): an edit of few triangles writes its
   //! changed lines alone).
   int edgeListUploads() const { return edgeListUploads_; }
@@ -56,7 +58,7 @@ public:
 private:
   void setEdges(const std::vector<GLuint>& edges);  // the wireframe's
   GLuint meshProgram_ = 0, lineProgram_ = 0, glyphProgram_ = 0;
-  GLuint meshVao_ = 0, positionVbo_ = 0, attributeVbo_ = 0, triangleIbo_ = 0;
+  GLuint positionVbo_ = 0, triangleIbo_ = 0;
   GLuint wireVao_ = 0, wireIbo_ = 0, wireColorVbo_ = 0;
   struct Lines {
     GLuint vao = 0, vbo = 0;
@@ -66,8 +68,16 @@ private:
   //! Points and their colours (one per `pointsPerColour` points: 2 for segments, 3 for triangles).
   void setLines(Lines& l, const std::vector<glm::vec3>& points, const std::vector<glm::vec3>& colors,
                 std::size_t pointsPerColour = 2);
-  Lines glyphs_, overlay_, fills_;      // glyphs_.count counts glyphs, overlay_.count line ends, fills_ corners
-  std::vector<glm::vec3> glyphColors_;  // a run of glyphs_.count / size() glyphs each
+  // What a side shades with: its vertex array (the shared positions and triangles, its own
+  // attributes) and its glyphs (their count counts glyphs; a run of count / colours glyphs a colour).
+  struct Side {
+    GLuint vao = 0, attributes = 0;
+    Lines glyphs;
+    std::vector<glm::vec3> glyphColors;
+  };
+  void initSide(Side& side);
+  Side sides_[2];
+  Lines overlay_, fills_;  // overlay_.count counts line ends, fills_ corners
   std::optional<ddg::EdgeSlots>
       edgeSlots_;  // where the wireframe's index buffer holds each edge, once a mesh has been edited
   GLsizei triangleIndexCount_ = 0, edgeIndexCount_ = 0;

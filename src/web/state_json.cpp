@@ -87,6 +87,12 @@ void panelFields(const App& app, JsonWriter& j) {
       .field("fontScale", finiteOr0(io.FontGlobalScale));
   j.field("help", app.help).field("hint", app.hint).field("presentation", app.presentation);
   j.field("theme", app.lightTheme ? "light" : "dark");
+  const Viewport vp = app.viewport();  // the 3-D view (split: its left half), CSS pixels
+  j.key("view3d").beginArray().value(vp.x0 / app.pixelRatio).value(vp.width / app.pixelRatio);
+  j.value(vp.height / app.pixelRatio).endArray();
+  if (!app.view.split) j.key("split").null();
+  else
+    j.key("split").beginArray().value(ddg::schemeId(app.view.scheme)).value(ddg::schemeId(*app.view.split)).endArray();
   j.field("panelWidth", finiteOr0(drawn ? drawn->Size.x / app.pixelRatio : 0.0));
   if (!app.demo) j.key("demo").null();
   else

@@ -43,8 +43,8 @@ void hoverRow(const App& app, ddg::Index v, std::size_t a, bool compact) {
 // nor in the messages' corner (bottom left, where there are any).
 ImVec2 hoverCorner(const App& app, ImVec2& pivot) {
   const Viewport vp = viewportOf(app.width, app.height, app.panelRight);
-  const Picker picker{app.doc(), app.view.camera, vp};
   const ImVec2 mouse = ImGui::GetIO().MousePos;
+  const Picker picker{app.doc(), app.view.camera, app.viewport(mouse.x)};
   const int v = app.drag.vertex >= 0 ? app.drag.vertex : app.hoverVertex;
   const auto at = picker.project(app.doc().mesh().position(ddg::Index(v)));
   const ImVec2 vertex = at ? ImVec2(at->x, at->y) : mouse;
@@ -75,6 +75,12 @@ void hoverTooltip(App& app) {
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
   ImGui::Text("vertex %u  (%s%s)", v + 1, lab::counted(m.vertexDegree(v), "face").c_str(),
               m.isBoundaryVertex(v) ? ", boundary" : "");
+  if (app.view.split) {  // the two halves' normals here
+    const auto a = app.doc().normals(app.view.schemeOf(0)).at(v), b = app.doc().normals(app.view.schemeOf(1)).at(v);
+    if (a && b) ImGui::Text("between the halves: %.4f°", ddg::angleBetween(*a, *b) * 180.0 / M_PI);
+    else
+      ImGui::TextDisabled("between the halves: undefined");
+  }
   // Every pair's angle where the table fits (about 600 CSS pixels); on a narrower screen (a phone)
   // only the angle to the scheme shown.
   const bool compact = float(app.width) < 620.0f * app.uiPixels();
@@ -275,7 +281,7 @@ void studyTable(const ddg::Study& study, float k) {
 void cotanLabels(App& app) {
   const lab::Scene* scene = app.editor.scene();
   if (!scene || scene->kind != lab::SceneKind::CotanOneRing || app.drag.vertex < 0) return;
-  const Picker picker{app.doc(), app.view.camera, viewportOf(app.width, app.height, app.panelRight)};
+  const Picker picker{app.doc(), app.view.camera, app.viewport()};
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   for (const lab::EdgeWeight& w : lab::cotanWeightsAround(app.doc().mesh(), ddg::Index(app.drag.vertex))) {
     const auto at = picker.project(w.midpoint);

@@ -6,7 +6,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-export default async function ({ page, state, frames, shot, findPanelItem, clickPanelItem, openSection, check, newPage, openApp, url, shots, site, isolated }) {
+export default async function ({ page, state, frames, shot, differ, findPanelItem, clickPanelItem, openSection, check, newPage, openApp, url, shots, site, isolated }) {
   if (!isolated) return;  // the panel's and the canvas's, on either build alike: once
   await check('? and F1 open and close the help of every key and mouse action, Esc closes it; a first visit hints at it once', async () => {
     await page.mouse.move(900, 400);  // over the canvas: keys reach the app
@@ -286,6 +286,61 @@ export default async function ({ page, state, frames, shot, findPanelItem, click
     await page.setViewportSize({ width: 1100, height: 750 });
     await frames(3);
     assert.deepEqual([(await state()).presentation, (await state()).theme], [false, 'dark']);
+  });
+
+  await check('side by side: one camera, each half its scheme; one scheme twice draws equal halves, swapped schemes swap them; hover reads the same vertex on either', async () => {
+    assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:2:random-flips:1')));
+    await page.mouse.move(1090, 20);
+    for (const [key, field] of [['h', 'heatmap'], ['g', 'glyphs']])
+      if ((await state())[field]) { await page.keyboard.press(key); await page.waitForFunction((f) => !window.normalsLab.state()[f], field); }
+    await page.keyboard.press('3');
+    while (await page.evaluate(() => window.normalsLab.panelItem('dismiss'))) await clickPanelItem('dismiss');
+    await openSection('Normals');
+    await clickPanelItem('side by side with');
+    await page.mouse.move(1090, 20);
+    assert.deepEqual((await state()).split, ['angle-weighted', 'equally-weighted']);
+    const halves = async () => {
+      await frames(2);
+      const [x0, w, h] = (await state()).view3d;
+      const clip = (x) => ({ x: Math.ceil(x), y: 0, width: Math.floor(w) - 1, height: Math.floor(h) });
+      return [await page.screenshot({ clip: clip(x0) }), await page.screenshot({ clip: clip(x0 + w) })];
+    };
+    const chooseRight = async (name) => {
+      await clickPanelItem('right half');
+      await clickPanelItem(name);
+      await page.mouse.move(1090, 20);
+    };
+    const [l1, r1] = await halves();
+    assert.ok(differ(l1, r1), 'angle and equal weighting drew the same halves');
+    await shot('split');
+    await chooseRight('angle weighted');
+    assert.deepEqual((await state()).split, ['angle-weighted', 'angle-weighted']);
+    const [l2, r2] = await halves();
+    assert.ok(!differ(l2, r2), 'one scheme on both sides drew different halves');
+    assert.ok(!differ(l2, l1), 'the left half changed with the right one');
+    await page.keyboard.press('1');
+    await chooseRight('angle weighted');
+    assert.deepEqual((await state()).split, ['equally-weighted', 'angle-weighted']);
+    const [l3, r3] = await halves();
+    assert.ok(!differ(l3, r1) && !differ(r3, l1), 'swapped schemes did not swap the halves');
+    // The same vertex under the pointer on either half, its table saying the angle between the halves.
+    const [x0, w] = (await state()).view3d;
+    const at = await page.evaluate(([a, b]) => {  // the visible vertex nearest the half's middle (not on a silhouette)
+      let best = null;
+      for (let i = 0; i < window.normalsLab.state().vertices; i++) {
+        const p = window.normalsLab.vertexScreenPosition(i), mid = { x: (a + b) / 2, y: 375 };
+        if (p && (!best || Math.hypot(p.x - mid.x, p.y - mid.y) < Math.hypot(best.x - mid.x, best.y - mid.y))) best = p;
+      }
+      return best;
+    }, [x0, x0 + w]);
+    assert.ok(at, 'no vertex in view on the left half');
+    await page.mouse.move(at.x, at.y);
+    await page.waitForFunction(() => window.normalsLab.state().hoverVertex !== null);
+    const left = (await state()).hoverVertex;
+    await page.mouse.move(at.x + w, at.y);
+    await page.waitForFunction((v) => window.normalsLab.state().hoverVertex === v, left);
+    await clickPanelItem('side by side with');
+    assert.equal((await state()).split, null);
   });
 
   await check('"reset everything" gives the page as first opened', async () => {
