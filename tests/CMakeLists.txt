@@ -118,7 +118,7 @@ if(NOT EMSCRIPTEN)
   add_test(NAME web_e2e COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
   set_tests_properties(web_e2e PROPERTIES ENVIRONMENT E2E_SKIP=${NL_E2E_CLASSROOM})
-  add_test(NAME web_e2e_classroom COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e-classroom
+  add_test(NAME web_e2e_classroom COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run.mjs ${NL_WASM_BUILD_DIR}/site ${CMAKE_SOURCE_DIR}/build/e2e
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
   set_tests_properties(web_e2e_classroom PROPERTIES ENVIRONMENT E2E_FEATURES=${NL_E2E_CLASSROOM})
   # Again served as a static host without the isolation headers serves it: the one-thread build.
