@@ -20,9 +20,14 @@ char32_t decode(std::string_view text, std::size_t& i) {
 
 }  // namespace
 
+std::vector<char32_t> codePoints(std::string_view text) {
+  std::vector<char32_t> out;
+  for (std::size_t i = 0; i < text.size();) out.push_back(decode(text, i));
+  return out;
+}
+
 std::optional<char32_t> firstOutsideGlyphRanges(std::string_view text) {
-  for (std::size_t i = 0; i < text.size();) {
-    const char32_t c = decode(text, i);
+  for (const char32_t c : codePoints(text)) {
     if (c == '\n') continue;
     bool inside = false;
     for (std::size_t r = 0; kGlyphRanges[r] != 0; r += 2)

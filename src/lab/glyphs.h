@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 namespace lab {
 
@@ -13,6 +14,8 @@ namespace lab {
 inline constexpr std::uint16_t kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x206F, 0x2070,
                                                  0x209F, 0x2150, 0x21FF, 0x2200, 0x22FF, 0};
 
+//! The code points of UTF-8 `text`, in order; U+FFFD for bytes that are not UTF-8.
+std::vector<char32_t> codePoints(std::string_view text);
 //! The first code point of UTF-8 `text` outside kGlyphRanges (or not valid UTF-8: U+FFFD), if any,
 //! other than a line break.
 std::optional<char32_t> firstOutsideGlyphRanges(std::string_view text);

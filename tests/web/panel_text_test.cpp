@@ -37,6 +37,7 @@ TEST(PanelText, EveryCharacterIsInTheFontsRanges) {
   EXPECT_EQ(lab::firstOutsideGlyphRanges("emoji 😀"), U'😀');
   EXPECT_EQ(lab::firstOutsideGlyphRanges("bad \xC3"), U'\uFFFD');  // cut short
   EXPECT_EQ(lab::firstOutsideGlyphRanges("\x80"), U'\uFFFD');
+  EXPECT_EQ(lab::codePoints("a½Σ"), (std::vector<char32_t>{U'a', U'½', U'Σ'}));
   for (const std::string& s : panelSentences()) EXPECT_EQ(lab::firstOutsideGlyphRanges(s), std::nullopt) << s;
 }
 
@@ -49,12 +50,8 @@ TEST(PanelText, TheFontHasAGlyphForEveryCharacterOfThePanel) {
   EXPECT_EQ(stbtt_FindGlyphIndex(&font, 0x1F600), 0);  // it can fail: no emoji
   int symbols = 0;
   for (const std::string& s : panelSentences())
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      const unsigned char b = static_cast<unsigned char>(s[i]);
-      if (b < 0x80 || (b & 0xC0) == 0x80) continue;  // ASCII, or inside a character
-      const int more = (b >> 5) == 0x6 ? 1 : (b >> 4) == 0xE ? 2 : 3;
-      char32_t c = b & (0x3F >> more);
-      for (int k = 1; k <= more; ++k) c = (c << 6) | (static_cast<unsigned char>(s[i + std::size_t(k)]) & 0x3F);
+    for (const char32_t c : lab::codePoints(s)) {
+      if (c < 0x80) continue;  // ASCII
       EXPECT_NE(stbtt_FindGlyphIndex(&font, int(c)), 0) << "U+" << std::hex << unsigned(c) << " in: " << s;
       ++symbols;
     }
