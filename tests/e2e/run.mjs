@@ -88,22 +88,33 @@ try {
   page.on('pageerror', (e) => consoleErrors.push(String(e)));
   const { state, frames } = await openApp(page, url);
   const shot = async (name) => { await frames(2); return page.screenshot({ path: path.join(shots, name + '.png') }); };
-  // Canvas pixels read back through a 2-D canvas, for counting colours.
-  // Only the part right of the panel (x ≥ 400), so that the panel's own colours do not count.
-  const pixels = (png) => page.evaluate(async (b64) => {
-    const img = new Image(); img.src = 'data:image/png;base64,' + b64; await img.decode();
+  // A PNG's pixels (a Buffer, or a data URL), decoded in the page and counted: `classify(r, g, b, x, y,
+  // width, height)`, a function of its arguments alone (it runs in the page, from its source), names
+  // each pixel's kinds (a key, an array of keys, or null); resolves with {width, height, counts}.
+  const countPixels = (png, classify) => page.evaluate(async ([src, fn]) => {
+    const img = new Image(); img.src = src; await img.decode();
     const c = document.createElement('canvas'); c.width = img.width; c.height = img.height;
     const g = c.getContext('2d'); g.drawImage(img, 0, 0);
-    const d = g.getImageData(0, 0, c.width, c.height).data;
-    let background = 0, magenta = 0; const colours = new Set();
+    const d = g.getImageData(0, 0, c.width, c.height).data, kinds = new Function(`return (${fn})`)(), counts = {};
     for (let i = 0; i < d.length; i += 4) {
-      if ((i / 4) % c.width < 400) continue;
-      if (d[i] === 245 && d[i + 1] === 245 && d[i + 2] === 247) background++;
-      if (d[i] > 200 && d[i + 1] < 120 && d[i + 2] > 200) magenta++;
-      colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+      const keys = kinds(d[i], d[i + 1], d[i + 2], (i / 4) % c.width, Math.floor(i / 4 / c.width), c.width, c.height);
+      for (const k of keys === null ? [] : [].concat(keys)) counts[k] = (counts[k] || 0) + 1;
     }
-    return { total: (d.length / 4) * (1 - 400 / c.width), background, magenta, colours: colours.size };
-  }, png.toString('base64'));
+    return { width: img.width, height: img.height, counts };
+  }, [typeof png === 'string' ? png : 'data:image/png;base64,' + png.toString('base64'), classify.toString()]);
+  // Canvas pixels right of the panel (x ≥ 400, so that the panel's own colours do not count): the
+  // background's, magenta's, and how many colours.
+  const pixels = async (png) => {
+    const { width, height, counts } = await countPixels(png, (r, g, b, x) => {
+      if (x < 400) return null;
+      const keys = ['c' + ((r << 16) | (g << 8) | b)];
+      if (r === 245 && g === 245 && b === 247) keys.push('background');
+      if (r > 200 && g < 120 && b > 200) keys.push('magenta');
+      return keys;
+    });
+    return { total: width * height * (1 - 400 / width), background: counts.background || 0, magenta: counts.magenta || 0,
+             colours: Object.keys(counts).filter((k) => k.startsWith('c')).length };
+  };
   const differ = (a, b) => Buffer.compare(a, b) !== 0;
   // Two schemes' normals of every vertex of the mesh a page shows, as text to compare to the bit.
   const normalsOf = (p) => p.evaluate(() => {
@@ -173,7 +184,7 @@ try {
   // Opens the panel's section of this header where it is closed.
   const openSection = async (label) => { if (!(await findPanelItem(label)).open) await clickPanelItem(label); };
 
-  const context = { page, state, frames, shot, pressAt, dragBy, findPanelItem, clickPanelItem, openSection, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
+  const context = { page, state, frames, shot, pressAt, dragBy, findPanelItem, clickPanelItem, openSection, countPixels, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
                     kSchemes, degreesBetween, openApp, pasteLink, newPage, check, retriangulateWith, site, serveSite };
   for (const feature of features) {
     const t0 = Date.now();

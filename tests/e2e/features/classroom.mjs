@@ -6,7 +6,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-export default async function ({ page, state, frames, shot, differ, findPanelItem, clickPanelItem, openSection, check, newPage, openApp, url, shots, site, isolated }) {
+export default async function ({ page, state, frames, shot, differ, countPixels, findPanelItem, clickPanelItem, openSection, check, newPage, openApp, url, shots, site, isolated }) {
   if (!isolated) return;  // the panel's and the canvas's, on either build alike: once
   await check('? and F1 open and close the help of every key and mouse action, Esc closes it; a first visit hints at it once', async () => {
     await page.mouse.move(900, 400);  // over the canvas: keys reach the app
@@ -137,18 +137,9 @@ export default async function ({ page, state, frames, shot, differ, findPanelIte
     // Viridis's ends in the view's top right corner, where the bar is (the mesh is in the middle).
     const corner = async () => {
       const png = await page.screenshot({ clip: { x: 760, y: 0, width: 340, height: 70 } });
-      return page.evaluate(async (b64) => {
-        const img = new Image(); img.src = 'data:image/png;base64,' + b64; await img.decode();
-        const c = document.createElement('canvas'); c.width = img.width; c.height = img.height;
-        const g = c.getContext('2d'); g.drawImage(img, 0, 0);
-        const d = g.getImageData(0, 0, c.width, c.height).data;
-        let purple = 0, yellow = 0;
-        for (let i = 0; i < d.length; i += 4) {
-          if (d[i] < 90 && d[i + 1] < 40 && d[i + 2] > 60 && d[i + 2] < 120) purple++;
-          if (d[i] > 220 && d[i + 1] > 200 && d[i + 2] < 80) yellow++;
-        }
-        return { purple, yellow };
-      }, png.toString('base64'));
+      const { counts } = await countPixels(png, (r, g, b) =>
+        r < 90 && g < 40 && b > 60 && b < 120 ? 'purple' : r > 220 && g > 200 && b < 80 ? 'yellow' : null);
+      return { purple: counts.purple || 0, yellow: counts.yellow || 0 };
     };
     const bar = await corner();
     assert.ok(bar.purple > 50 && bar.yellow > 50, JSON.stringify(bar));
@@ -172,20 +163,16 @@ export default async function ({ page, state, frames, shot, differ, findPanelIte
     if (!(await state()).heatmap) await page.keyboard.press('h');
     await page.waitForFunction(() => window.normalsLab.state().heatmap);
     // The picture's size, and its pixels counted: the panel's dark grey on the left, viridis's ends top right.
-    const examine = (url) => page.evaluate(async (u) => {
-      const img = new Image(); img.src = u; await img.decode();
-      const c = document.createElement('canvas'); c.width = img.width; c.height = img.height;
-      const g = c.getContext('2d'); g.drawImage(img, 0, 0);
-      const d = g.getImageData(0, 0, c.width, c.height).data, canvas = document.querySelector('canvas');
-      let dark = 0, yellow = 0, caption = 0;
-      for (let i = 0; i < d.length; i += 4) {
-        const x = (i / 4) % c.width, y = Math.floor(i / 4 / c.width);
-        if (x < 0.3 * c.width && y < 0.6 * c.height && d[i] < 60 && d[i + 1] < 60 && d[i + 2] < 60) dark++;
-        if (x > 0.6 * c.width && y < 0.12 * c.height && d[i] > 220 && d[i + 1] > 200 && d[i + 2] < 80) yellow++;
-        if (x < 0.3 * c.width && y > 0.93 * c.height && d[i] < 60 && d[i + 1] < 60 && d[i + 2] < 60) caption++;
-      }
-      return { width: img.width, height: img.height, canvas: [canvas.width, canvas.height], dark, yellow, caption };
-    }, url);
+    const examine = async (url) => {
+      const { width, height, counts } = await countPixels(url, (r, g, b, x, y, w, h) => {
+        const dark = r < 60 && g < 60 && b < 60;
+        if (x < 0.3 * w && y < 0.6 * h && dark) return 'dark';
+        if (x > 0.6 * w && y < 0.12 * h && r > 220 && g > 200 && b < 80) return 'yellow';
+        return x < 0.3 * w && y > 0.93 * h && dark ? 'caption' : null;
+      });
+      const canvas = await page.evaluate(() => [document.querySelector('canvas').width, document.querySelector('canvas').height]);
+      return { width, height, canvas, dark: counts.dark || 0, yellow: counts.yellow || 0, caption: counts.caption || 0 };
+    };
     const url = await page.evaluate(() => window.normalsLab.screenshot());
     assert.ok(url.startsWith('data:image/png;base64,'));
     fs.writeFileSync(path.join(shots, 'picture-kept.png'), Buffer.from(url.split(',')[1], 'base64'));
@@ -260,18 +247,12 @@ export default async function ({ page, state, frames, shot, differ, findPanelIte
     // pixels of text drawn at full contrast (the glyphs' cores, not their anti-aliased rims) reach 4.5:1.
     const contrast = async (name) => {
       const png = await page.screenshot({ path: path.join(shots, name + '.png'), clip: { x: 12, y: 30, width: s.panelWidth - 24, height: 300 } });
-      return page.evaluate(async (b64) => {
-        const img = new Image(); img.src = 'data:image/png;base64,' + b64; await img.decode();
-        const c = document.createElement('canvas'); c.width = img.width; c.height = img.height;
-        const g = c.getContext('2d'); g.drawImage(img, 0, 0);
-        const d = g.getImageData(0, 0, c.width, c.height).data, counts = new Map();
-        for (let i = 0; i < d.length; i += 4) { const k = (d[i] << 16) | (d[i + 1] << 8) | d[i + 2]; counts.set(k, (counts.get(k) || 0) + 1); }
-        const bg = [...counts.entries()].sort((a, b) => b[1] - a[1])[0][0];
-        const lum = (k) => { const f = (v) => { v /= 255; return v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; }; return 0.2126 * f(k >> 16) + 0.7152 * f((k >> 8) & 255) + 0.0722 * f(k & 255); };
-        const ratio = (a, b) => (Math.max(lum(a), lum(b)) + 0.05) / (Math.min(lum(a), lum(b)) + 0.05);
-        const text = [...counts.entries()].filter(([k, n]) => ratio(k, bg) > 2 && n > 3).sort((a, b) => ratio(b[0], bg) - ratio(a[0], bg));
-        return ratio(text[0][0], bg);
-      }, png.toString('base64'));
+      const { counts } = await countPixels(png, (r, g, b) => (r << 16) | (g << 8) | b);
+      const bg = Number(Object.entries(counts).sort((a, b) => b[1] - a[1])[0][0]);
+      const lum = (k) => { const f = (v) => { v /= 255; return v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; }; return 0.2126 * f(k >> 16) + 0.7152 * f((k >> 8) & 255) + 0.0722 * f(k & 255); };
+      const ratio = (a, b) => (Math.max(lum(a), lum(b)) + 0.05) / (Math.min(lum(a), lum(b)) + 0.05);
+      const text = Object.entries(counts).map(([k, n]) => [Number(k), n]).filter(([k, n]) => ratio(k, bg) > 2 && n > 3).sort((a, b) => ratio(b[0], bg) - ratio(a[0], bg));
+      return ratio(text[0][0], bg);
     };
     const dark = await contrast('presentation-dark');
     await clickPanelItem('presentation mode');  // out, to reach the theme
@@ -348,6 +329,7 @@ export default async function ({ page, state, frames, shot, differ, findPanelIte
     for (const key of ['2', 'h', 'g', 'f', 'd']) await page.keyboard.press(key);
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('torus:8:jitter:2')));
     await frames(2);
+    await openSection('View');  // open or not, as earlier checks left it
     await clickPanelItem('reset everything');
     const keys = ['mesh', 'scheme', 'wireframe', 'flat', 'glyphs', 'heatmap', 'heatA', 'heatB', 'tool', 'cam', 'uiScale',
                   'glyphLength', 'scene', 'undoSteps', 'redoSteps', 'error', 'help', 'alongNormal', 'dragVertex'];

@@ -1,21 +1,18 @@
 // The exercises and the study: the scenes, Exercise 2.1's q on the canvas, the convergence study.
 import assert from 'node:assert/strict';
 
-export default async function ({ page, state, frames, shot, pressAt, dragBy, clickPanelItem, check }) {
+export default async function ({ page, state, frames, shot, pressAt, dragBy, clickPanelItem, countPixels, check }) {
   // Pixels right of the panel tinted toward the filled triangles' blue and vermillion.
-  const tints = (png) => page.evaluate(async (b64) => {
-    const img = new Image(); img.src = 'data:image/png;base64,' + b64; await img.decode();
-    const c = document.createElement('canvas'); c.width = img.width; c.height = img.height;
-    const g = c.getContext('2d'); g.drawImage(img, 0, 0);
-    const d = g.getImageData(0, 0, c.width, c.height).data;
-    let blue = 0, red = 0;
-    for (let i = 0; i < d.length; i += 4) {
-      if ((i / 4) % c.width < 400) continue;
-      if (d[i + 2] > d[i] + 30) blue++;
-      if (d[i] >= d[i + 2] + 12) red++;  // vermillion, or vermillion over blue (warm)
-    }
-    return { blue, red };
-  }, png.toString('base64'));
+  const tints = async (png) => {
+    const { counts } = await countPixels(png, (r, g, b, x) => {
+      if (x < 400) return null;
+      const keys = [];
+      if (b > r + 30) keys.push('blue');
+      if (r >= b + 12) keys.push('red');  // vermillion, or vermillion over blue (warm)
+      return keys;
+    });
+    return { blue: counts.blue || 0, red: counts.red || 0 };
+  };
   await check('the exercise scenes open from a link, and the patch keeps its vector area while its interior moves', async () => {
     assert.equal((await state()).font, 'DejaVu Sans Mono');  // the panel's TTF, with the formulas' symbols
     for (const scene of ['polygon', 'patch', 'band', 'triangle', 'laplacian', 'tetrahedra', 'one-ring'])
