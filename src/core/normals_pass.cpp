@@ -4,6 +4,15 @@
 #include <exception>
 #include <thread>
 #include <vector>
+#ifdef __EMSCRIPTEN_PTHREADS__
+#include <emscripten/threading.h>
+#include <pthread.h>
+
+#include <cerrno>
+#include <functional>
+#include <memory>
+#include <system_error>
+#endif
 
 #include "normals_kernel.h"
 
@@ -48,6 +57,56 @@ unsigned shareOf(Index n, Index i, unsigned threads) {
   return t;
 }
 
+#ifdef __EMSCRIPTEN_PTHREADS__
+// The threads of a pass, started as pthreads: on the browser's main thread a join cannot block, so
+// Emscripten spins there and warns at every pthread_join ("Blocking on the main thread is very
+// dangerous"). The same spin on pthread_tryjoin_np, serving the calls workers proxy to the main
+// thread as Emscripten's own wait does, joins them without the warning.
+class PassThreads {
+public:
+  explicit PassThreads(unsigned n) { ids_.reserve(n); }
+  PassThreads(const PassThreads&) = delete;
+  PassThreads& operator=(const PassThreads&) = delete;
+  ~PassThreads() {
+    for (pthread_t id : ids_)
+      while (pthread_tryjoin_np(id, nullptr) == EBUSY)
+        if (emscripten_is_main_browser_thread()) emscripten_main_thread_process_queued_calls();
+  }
+  template <class G>
+  void start(G g) {
+    auto task = std::make_unique<std::function<void()>>(std::move(g));
+    pthread_t id;
+    if (const int error = pthread_create(&id, nullptr, &run, task.get()))
+      throw std::system_error(error, std::generic_category(), "cannot start a thread of the pass");
+    task.release();
+    ids_.push_back(id);  // reserved: does not throw
+  }
+
+private:
+  static void* run(void* task) {
+    std::unique_ptr<std::function<void()>>(static_cast<std::function<void()>*>(task))->operator()();
+    return nullptr;
+  }
+  std::vector<pthread_t> ids_;
+};
+#else
+// The threads of a pass, joined as they are destroyed.
+class PassThreads {
+public:
+  explicit PassThreads(unsigned n) { threads_.reserve(n); }
+  ~PassThreads() {
+    for (auto& thread : threads_) thread.join();
+  }
+  template <class G>
+  void start(G g) {
+    threads_.emplace_back(std::move(g));
+  }
+
+private:
+  std::vector<std::thread> threads_;
+};
+#endif
+
 // Runs f(0), …, f(count − 1) at once, f(0) on the calling thread; rethrows what one of them threw
 // (std::bad_alloc, say) once all have ended, as it does a failure to start a thread: an exception
 // left in a thread, or a thread left running, would end the program.
@@ -63,15 +122,8 @@ void onThreads(unsigned count, const F& f) {
     }
   };
   {
-    std::vector<std::thread> pool;
-    struct JoinAll {
-      std::vector<std::thread>& pool;
-      ~JoinAll() {
-        for (auto& thread : pool) thread.join();
-      }
-    } joinAll{pool};
-    pool.reserve(count - 1);
-    for (unsigned t = 1; t < count; ++t) pool.emplace_back(run, t);
+    PassThreads pool(count - 1);
+    for (unsigned t = 1; t < count; ++t) pool.start([&run, t] { run(t); });
     run(0);
   }
   for (const auto& e : failure)

@@ -34,10 +34,16 @@ const degreesBetween = (a, b) =>
   Math.atan2(Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]), a.reduce((sum, x, k) => sum + x * b[k], 0)) * 180 / Math.PI;
 let passed = 0, failed = 0;
 const consoleErrors = [];
+let mainPage = null;  // the page the checks drive, once open
 async function check(name, fn) {
   const t0 = Date.now(), took = () => `(${((Date.now() - t0) / 1000).toFixed(1)} s)`;
   try { await fn(); passed++; console.log(`ok   ${name} ${took()}`); }
-  catch (e) { failed++; console.log(`FAIL ${name} ${took()}\n     ${e.message.split('\n').join('\n     ')}`); }
+  catch (e) {
+    failed++;
+    console.log(`FAIL ${name} ${took()}\n     ${e.message.split('\n').join('\n     ')}`);
+    // What the page showed when it failed, for a run that cannot be watched (CI).
+    if (mainPage) await mainPage.screenshot({ path: path.join(shots, `failed-${failed}.png`) }).catch(() => {});
+  }
 }
 
 // Opens the app at `address` in page p and waits for it to be ready; returns its state() and
@@ -82,9 +88,12 @@ const skipped = (process.env.E2E_SKIP || '').split(',');
 const features = (process.env.E2E_FEATURES ? process.env.E2E_FEATURES.split(',') : allFeatures).filter((f) => !skipped.includes(f));
 const started = Date.now();
 try {
-  const page = await browser.newPage({ viewport: { width: 1100, height: 750 } });
+  const page = mainPage = await browser.newPage({ viewport: { width: 1100, height: 750 } });
   // The one expected error: the 404 of the deliberately missing teaching mesh below.
-  page.on('console', (m) => { if (m.type() === 'error' && !m.location().url.endsWith('/meshes/no-such.obj')) consoleErrors.push(m.text()); });
+  // Emscripten's warning that the main thread waited on a thread (a console.warn) counts as one too.
+  page.on('console', (m) => {
+    if ((m.type() === 'error' && !m.location().url.endsWith('/meshes/no-such.obj')) || /Blocking on the main thread/.test(m.text())) consoleErrors.push(m.text());
+  });
   page.on('pageerror', (e) => consoleErrors.push(String(e)));
   const { state, frames } = await openApp(page, url);
   const shot = async (name) => { await frames(2); return page.screenshot({ path: path.join(shots, name + '.png') }); };
@@ -155,8 +164,10 @@ try {
   // Where the panel item labelled `label` (its nth) is, first scrolling the panel with the wheel, as
   // a person would, until it shows whole. clickPanelItem: a click on it; resolves two frames after.
   const findPanelItem = async (label, nth = 0) => {
+    let seen = null;  // the last record, whole or not: said when the item never shows whole
     const find = async () => {
       const r = await page.evaluate(([l, n]) => window.normalsLab.panelItem(l, n), [label, nth]);
+      seen = r || seen;
       return r && r.whole ? r : null;
     };
     let r = await find();
@@ -168,7 +179,7 @@ try {
       if ((await state()).panelScroll === before && notch < 30) notch = 29;  // at the bottom: up instead
       r = await find();
     }
-    assert.ok(r && r.height > 2, `no "${label}" in the panel`);
+    assert.ok(r && r.height > 2, `no "${label}" in the panel` + (seen ? `, last seen at ${JSON.stringify(seen)}` : ''));
     return r;
   };
   const clickPanelItem = async (label, nth = 0) => {
@@ -181,10 +192,28 @@ try {
     await frames(2);
   };
 
+  // Dismisses the messages over the canvas, one "dismiss" at a time, clicked where it shows whole (a
+  // window that has just grown is laid out whole a frame later); resolves once none is left.
+  const dismissMessages = async () => {
+    for (let tries = 0; tries < 40; tries++) {
+      const r = await page.evaluate(() => window.normalsLab.panelItem('dismiss'));
+      if (!r) return;
+      if (r.whole) {
+        await page.mouse.move(r.x + r.width / 2, r.y + r.height / 2);
+        await frames(1);
+        await page.mouse.down();
+        await frames(1);
+        await page.mouse.up();
+      }
+      await frames(2);
+    }
+    assert.fail(`a "dismiss" is left: ${JSON.stringify(await page.evaluate(() => window.normalsLab.panelItem('dismiss')))}`);
+  };
+
   // Opens the panel's section of this header where it is closed.
   const openSection = async (label) => { if (!(await findPanelItem(label)).open) await clickPanelItem(label); };
 
-  const context = { page, state, frames, shot, pressAt, dragBy, findPanelItem, clickPanelItem, openSection, countPixels, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
+  const context = { page, state, frames, shot, pressAt, dragBy, findPanelItem, clickPanelItem, dismissMessages, openSection, countPixels, pixels, differ, normalsOf, browser, url, otherUrl, pageOnlyUrl, isolated, shots, consoleErrors,
                     kSchemes, degreesBetween, openApp, pasteLink, newPage, check, retriangulateWith, site, serveSite };
   for (const feature of features) {
     const t0 = Date.now();

@@ -1,7 +1,7 @@
 // Edits of the triangles: seeded flips, their drawing, another tessellation, the edge and region tools.
 import assert from 'node:assert/strict';
 
-export default async function ({ page, state, frames, shot, differ, kSchemes, degreesBetween, check, retriangulateWith, clickPanelItem }) {
+export default async function ({ page, state, frames, shot, differ, kSchemes, degreesBetween, check, retriangulateWith, clickPanelItem, dismissMessages }) {
   await check('a seeded edge flip changes equally-weighted normals and moves no vertex; the report and the area and volume follow', async () => {
     // Flips that flip nothing leave the mesh and its link as they were, and say so.
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('scene:triangle')));
@@ -103,7 +103,7 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
     assert.equal(await page.evaluate(() => window.normalsLab.flipEdges(10, 30, 'any')), 30);
     assert.equal((await state()).edgeListUploads, uploads, 'an edit uploaded every edge');
     // The messages over the canvas (an earlier check's error, the report of how far the normals moved), dismissed.
-    while (await page.evaluate(() => window.normalsLab.panelItem('dismiss'))) await clickPanelItem('dismiss');
+    await dismissMessages();
     await page.mouse.move(1095, 745);
     const flipped = await view(), stats1 = (await state()).stats;
     // The flipped mesh as an OBJ (coordinates round-trip exactly), loaded: a whole upload of everything.
