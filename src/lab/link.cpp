@@ -63,6 +63,12 @@ void readField(const std::string& k, const std::string& v, ParsedLink& out) {
     l.uiScale = kUiScale.clamped(leadingNumber(v), kUiScale.standard);
   else if (k == "glen")
     l.glyphLength = kGlyphLength.clamped(leadingNumber(v), kGlyphLength.standard);
+  else if (k == "present")
+    l.presentation = v == "1";
+  else if (k == "theme")
+    l.lightTheme = v == "light";
+  else if (k == "split")
+    l.split = ddg::schemeFromId(v);  // an unknown scheme: the single view
 }
 
 std::string fixed(const char* format, double x) {
@@ -106,6 +112,9 @@ std::string formatLink(const Link& l) {
   }
   if (l.uiScale && *l.uiScale != kUiScale.standard) field("ui", fixed("%.2f", *l.uiScale));
   if (l.glyphLength && *l.glyphLength != kGlyphLength.standard) field("glen", fixed("%.2f", *l.glyphLength));
+  if (l.presentation.value_or(false)) field("present", "1");
+  if (l.lightTheme.value_or(false)) field("theme", "light");
+  if (l.split) field("split", std::string(ddg::schemeId(*l.split)));
   return h;
 }
 

@@ -47,6 +47,8 @@ struct Link {
   std::optional<HeatTarget> heatA, heatB;
   std::optional<CameraView> camera;
   std::optional<float> uiScale, glyphLength;
+  std::optional<bool> presentation, lightTheme;  //!< the viewer's choices: where a link is silent, kept
+  std::optional<ddg::Scheme> split;              //!< the right half's scheme; none, the single view
   bool operator==(const Link&) const = default;
 };
 
@@ -63,8 +65,8 @@ struct ParsedLink {
 //! A field given twice: the last.
 ParsedLink parseLink(std::string_view hash);
 
-//! The link of a view, every field of it written (the glyph length and UI scale only where they are
-//! not the standard), the heatmap pair by scheme id.
+//! The link of a view, every field of it written (the glyph length, the UI scale, presentation mode,
+//! the theme and the split only where they are not the standard), the heatmap pair by scheme id.
 std::string formatLink(const Link& link);
 
 //! The words the panel shows for a link's error.

@@ -64,6 +64,9 @@ void applyViewFields(const Link& l, View& view, LinkOutcome& out) {
   if (l.heatB && *l.heatB != view.heat.b) view.heat.b = *l.heatB, out.attributes = true;
   if (l.uiScale) view.uiScale = *l.uiScale;
   if (l.glyphLength) view.glyphLength = *l.glyphLength;
+  if (l.presentation) view.presentation = *l.presentation;
+  if (l.lightTheme) view.lightTheme = *l.lightTheme;
+  if (l.split != view.split) view.split = l.split, out.attributes = out.glyphs = true;  // a link without one: single
 }
 
 }  // namespace
@@ -100,6 +103,7 @@ Link linkOf(const Editor& editor, const View& view) {
   const OrbitCamera& c = view.camera;
   l.camera = CameraView{c.yaw, c.pitch, c.distance, {c.target.x, c.target.y, c.target.z}};
   l.uiScale = view.uiScale, l.glyphLength = view.glyphLength;
+  l.presentation = view.presentation, l.lightTheme = view.lightTheme, l.split = view.split;
   return l;
 }
 

@@ -20,6 +20,8 @@ struct View {
   float glyphLength = kGlyphLength.standard;  //!< × mean edge length
   int glyphStride = 1;
   float uiScale = kUiScale.standard;
+  bool presentation = false;         //!< for a lecture: text twice its size, a narrow panel of the essentials
+  bool lightTheme = false;           //!< the panel light (dark text) or dark (light text)
   std::optional<ddg::Scheme> split;  //!< side by side: the right half's scheme (the left's is `scheme`)
   Heatmap heat;
   OrbitCamera camera;

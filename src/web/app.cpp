@@ -102,7 +102,6 @@ void App::resetAll() {
   change.viewRadius.reset();
   tool = Tool::Orbit, drag = DragState{}, shape = ShapeControls{}, flipMode = lab::FlipMode::KeepSurface;
   study.reset(), help = false, uiScalePending.reset(), demo = nullptr, demoStep = 0;
-  presentation = lightTheme = false;
   setSplit(std::nullopt);
   editor.messages = {}, editor.awaited.reset();
   apply(change);

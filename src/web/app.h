@@ -96,8 +96,6 @@ struct App {
   float panelLaidOutFor = 0.0f, atlasScale = 0.0f;
   bool firstPanelFrame = true, readyReported = false;
   bool help = false;                    //!< the overlay of every key and pointer action (? or F1)
-  bool presentation = false;            //!< for a lecture: text twice its size, a narrow panel of the essentials
-  bool lightTheme = false;              //!< the panel light (dark text) or dark (light text)
   int themeApplied = -1;                //!< the theme the style has (frame.cpp)
   bool hint = true;                     //!< the one-line hint to it, until a key is used (once per browser)
   std::optional<float> uiScalePending;  //!< the UI-scale slider's value while it is dragged
@@ -121,7 +119,7 @@ struct App {
     return !m.error.empty() || !m.warning.empty() || editor.awaited || !editor.moved.text.empty();
   }
   //! Canvas pixels per CSS pixel of the UI (twice as many in presentation mode).
-  float uiPixels() const { return view.uiScale * pixelRatio * (presentation ? 2.0f : 1.0f); }
+  float uiPixels() const { return view.uiScale * pixelRatio * (view.presentation ? 2.0f : 1.0f); }
   //! The 3-D view's part of the canvas; split side by side, the half over canvas x (the left one for x < 0).
   Viewport viewport(double x = -1.0) const;
   //! Side by side with scheme s on the right (none: the single view).

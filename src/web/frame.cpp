@@ -44,8 +44,8 @@ bool addPanelFont(float scale) {
 void applyUiScale(App& app, float scale) {
   const float steps = std::max(1.0f, std::round(scale * 8.0f)) / 8.0f;
   ImGuiIO& io = ImGui::GetIO();
-  if (steps != app.atlasScale || int(app.lightTheme) != app.themeApplied) {
-    app.atlasScale = steps, app.themeApplied = int(app.lightTheme);
+  if (steps != app.atlasScale || int(app.view.lightTheme) != app.themeApplied) {
+    app.atlasScale = steps, app.themeApplied = int(app.view.lightTheme);
     io.Fonts->Clear();
     if (!addPanelFont(steps)) {  // ImGui's own bitmap font, where the site's TTF is missing
       ImFontConfig font;
@@ -55,7 +55,7 @@ void applyUiScale(App& app, float scale) {
     ImGui_ImplOpenGL3_DestroyFontsTexture();
     ImGui_ImplOpenGL3_CreateFontsTexture();
     ImGuiStyle style;
-    if (app.lightTheme) {
+    if (app.view.lightTheme) {
       ImGui::StyleColorsLight(&style);
       style.Colors[ImGuiCol_TextDisabled] = ImVec4(0.33f, 0.33f, 0.35f, 1.0f);  // 4.5:1 and more on its panel
     } else {

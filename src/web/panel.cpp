@@ -489,8 +489,8 @@ void viewSection(App& app) {
   if (ImGui::Button("save a picture (P)")) app.keepPicture(true);
   ImGui::SameLine();
   ImGui::TextDisabled("the view, without the panel");
-  ImGui::Checkbox("presentation mode (text twice as large)", &app.presentation);
-  ImGui::Checkbox("light theme", &app.lightTheme);
+  ImGui::Checkbox("presentation mode (text twice as large)", &app.view.presentation);
+  ImGui::Checkbox("light theme", &app.view.lightTheme);
   if (ImGui::Button("reset everything")) app.resetAll();
   ImGui::SameLine();
   ImGui::TextDisabled("the page as first opened");
@@ -510,7 +510,7 @@ bool beginPanel(App& app, float k) {
   app.panelLaidOutFor = k;
   ImGui::SetNextWindowPos(ImVec2(10 * k, 10 * k), relayout);
   // In presentation mode a quarter of the canvas's width, whatever the text's size.
-  if (app.presentation) ImGui::SetNextWindowSize(ImVec2(0.25f * float(app.width) - 10 * k, 0), ImGuiCond_Always);
+  if (app.view.presentation) ImGui::SetNextWindowSize(ImVec2(0.25f * float(app.width) - 10 * k, 0), ImGuiCond_Always);
   else
     ImGui::SetNextWindowSize(ImVec2(380 * k, 0), relayout);
   const bool startCollapsed = app.firstPanelFrame && 390 * app.pixelRatio > 0.5f * float(app.width);
@@ -557,7 +557,7 @@ void presentationSections(App& app, float k) {
   if (app.view.heatmap && heatTargetCombo("B", heat.b, app.doc().exact().has_value()))
     app.gpu.attributesDirty = heat.fitRange = true;
   if (app.demo) demoStepButtons(app);
-  ImGui::Checkbox("presentation mode", &app.presentation);
+  ImGui::Checkbox("presentation mode", &app.view.presentation);
 }
 
 void drawPanel(App& app) {
@@ -567,9 +567,9 @@ void drawPanel(App& app) {
   // Text wraps at the panel's edge, and widgets leave room for their labels (the longest is the
   // region tool's): nothing is cut off at any UI scale.
   ImGui::PushTextWrapPos(0.0f);
-  ImGui::PushItemWidth(app.presentation ? -ImGui::CalcTextSize("B ").x
-                                        : -ImGui::CalcTextSize("rings around the face ").x);
-  if (app.presentation) {
+  ImGui::PushItemWidth(app.view.presentation ? -ImGui::CalcTextSize("B ").x
+                                             : -ImGui::CalcTextSize("rings around the face ").x);
+  if (app.view.presentation) {
     presentationSections(app, k);
     return endPanel(app, open);
   }

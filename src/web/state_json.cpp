@@ -85,8 +85,8 @@ void panelFields(const App& app, JsonWriter& j) {
   j.field("font", io.Fonts->Fonts.empty() ? "" : io.Fonts->Fonts[0]->GetDebugName());
   j.field("fontPixels", finiteOr0(io.Fonts->Fonts.empty() ? 0.0 : io.Fonts->Fonts[0]->FontSize))
       .field("fontScale", finiteOr0(io.FontGlobalScale));
-  j.field("help", app.help).field("hint", app.hint).field("presentation", app.presentation);
-  j.field("theme", app.lightTheme ? "light" : "dark");
+  j.field("help", app.help).field("hint", app.hint).field("presentation", app.view.presentation);
+  j.field("theme", app.view.lightTheme ? "light" : "dark");
   const Viewport vp = app.viewport();  // the 3-D view (split: its left half), CSS pixels
   j.key("view3d").beginArray().value(vp.x0 / app.pixelRatio).value(vp.width / app.pixelRatio);
   j.value(vp.height / app.pixelRatio).endArray();

@@ -20,6 +20,7 @@ Link fullLink() {
   l.heatA = HeatTarget{ddg::Scheme::AreaWeighted}, l.heatB = HeatTarget::exact();
   l.camera = CameraView{0.5f, -0.25f, 3.5f, {0.125f, -1.0f, 2.0f}};
   l.uiScale = 1.5f, l.glyphLength = 2.5f;
+  l.presentation = true, l.lightTheme = true, l.split = ddg::Scheme::MeanCurvature;
   return l;
 }
 
@@ -29,7 +30,7 @@ TEST(Link, EveryFieldRoundTrips) {
   EXPECT_EQ(text,
             "#mesh=cube:2:random-flips:1+flips:3:4&scheme=sphere-inscribed&wire=0&flat=1&glyphs=all&heat=1&ha=area-"
             "weighted&hb=exact"
-            "&cam=0.500,-0.250,3.5,0.125,-1,2&ui=1.50&glen=2.50");
+            "&cam=0.500,-0.250,3.5,0.125,-1,2&ui=1.50&glen=2.50&present=1&theme=light&split=mean-curvature");
   const ParsedLink parsed = parseLink(text);
   EXPECT_TRUE(parsed.errors.empty());
   EXPECT_EQ(parsed.link, l);
@@ -41,6 +42,20 @@ TEST(Link, TheStandardSizesAreLeftOut) {
   const std::string text = formatLink(l);
   EXPECT_EQ(text.find("&ui="), std::string::npos);
   EXPECT_EQ(text.find("&glen="), std::string::npos);
+}
+
+TEST(Link, PresentationTheThemeAndTheSplitAreWrittenOnlyWhereOn) {
+  Link l = fullLink();
+  l.presentation = false, l.lightTheme = false, l.split.reset();
+  const std::string text = formatLink(l);
+  for (const char* field : {"present=", "theme=", "split="}) EXPECT_EQ(text.find(field), std::string::npos) << field;
+  const Link read = parseLink(text).link;
+  EXPECT_FALSE(read.presentation.has_value());  // silent: the viewer's choice stays
+  EXPECT_FALSE(read.lightTheme.has_value());
+  EXPECT_FALSE(read.split.has_value());
+  EXPECT_EQ(parseLink("#present=0&theme=dark").link.presentation, false);
+  EXPECT_EQ(parseLink("#present=0&theme=dark").link.lightTheme, false);
+  EXPECT_FALSE(parseLink("#split=no-such-scheme").link.split.has_value());
 }
 
 TEST(Link, AHeatmapPairWrittenAsIndicesReadsAsBefore) {

@@ -107,6 +107,28 @@ TEST(View, ALinkToTheMeshShownKeepsItAndItsEdits) {
   EXPECT_FALSE(view.wireframe);
 }
 
+TEST(View, ALinkOpensPresentationTheLightThemeAndTheSplitAndReopensToItself) {
+  Editor editor;
+  View view;
+  const LinkOutcome opened =
+      openLink("#mesh=torus:8&scheme=equally-weighted&present=1&theme=light&split=angle-weighted", editor, view);
+  EXPECT_TRUE(view.presentation);
+  EXPECT_TRUE(view.lightTheme);
+  EXPECT_EQ(view.split, ddg::Scheme::AngleWeighted);
+  EXPECT_EQ(view.schemeOf(1), ddg::Scheme::AngleWeighted);
+  EXPECT_TRUE(opened.attributes && opened.glyphs);  // the right half to draw anew
+  const std::string link = formatLink(linkOf(editor, view));
+  EXPECT_NE(link.find("&present=1&theme=light&split=angle-weighted"), std::string::npos) << link;
+  // A link silent on them (one written before they were): the viewer's presentation and theme stay,
+  // the view is single again, as the link shows it.
+  const LinkOutcome single = openLink("#mesh=torus:8&scheme=equally-weighted", editor, view);
+  EXPECT_TRUE(view.presentation && view.lightTheme);
+  EXPECT_FALSE(view.split.has_value());
+  EXPECT_TRUE(single.attributes);
+  openLink("#present=0&theme=dark", editor, view);
+  EXPECT_FALSE(view.presentation || view.lightTheme);
+}
+
 TEST(Screen, APressNearAVertexFindsTheNearestInFrontOfTheCamera) {
   ddg::PolygonSoup soup;
   soup.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};

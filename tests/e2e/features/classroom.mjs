@@ -6,7 +6,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-export default async function ({ page, state, frames, shot, differ, countPixels, findPanelItem, clickPanelItem, openSection, check, newPage, openApp, url, shots, site, isolated }) {
+export default async function ({ page, state, frames, shot, differ, countPixels, findPanelItem, clickPanelItem, dismissMessages, openSection, check, newPage, openApp, url, shots, site, isolated }) {
   if (!isolated) return;  // the panel's and the canvas's, on either build alike: once
   await check('? and F1 open and close the help of every key and mouse action, Esc closes it; a first visit hints at it once', async () => {
     await page.mouse.move(900, 400);  // over the canvas: keys reach the app
@@ -263,6 +263,15 @@ export default async function ({ page, state, frames, shot, differ, countPixels,
     const light = await contrast('presentation-light');
     await shot('presentation');
     assert.ok(dark >= 4.5 && light >= 4.5, `contrast dark ${dark}, light ${light}`);
+    // The link carries them: opened on a page of its own, the lecture's view as it is here.
+    const link = await page.evaluate(() => location.href);
+    assert.match(link, /&present=1&theme=light/);
+    const other = await newPage({ width: 1024, height: 768 });
+    const o = await openApp(other, link);
+    await o.frames(3);
+    const opened = await o.state();
+    assert.deepEqual([opened.presentation, opened.theme, opened.panelWidth <= 256], [true, 'light', true]);
+    await other.close();
     await page.evaluate(() => window.normalsLab.reset());
     await page.setViewportSize({ width: 1100, height: 750 });
     await frames(3);
@@ -275,7 +284,7 @@ export default async function ({ page, state, frames, shot, differ, countPixels,
     for (const [key, field] of [['h', 'heatmap'], ['g', 'glyphs']])
       if ((await state())[field]) { await page.keyboard.press(key); await page.waitForFunction((f) => !window.normalsLab.state()[f], field); }
     await page.keyboard.press('3');
-    while (await page.evaluate(() => window.normalsLab.panelItem('dismiss'))) await clickPanelItem('dismiss');
+    await dismissMessages();
     await openSection('Normals');
     await clickPanelItem('side by side with');
     await page.mouse.move(1090, 20);
@@ -320,6 +329,12 @@ export default async function ({ page, state, frames, shot, differ, countPixels,
     const left = (await state()).hoverVertex;
     await page.mouse.move(at.x + w, at.y);
     await page.waitForFunction((v) => window.normalsLab.state().hoverVertex === v, left);
+    // The link carries the split: opened on a page of its own, the same two schemes side by side.
+    const link = await page.evaluate(() => location.href);
+    assert.match(link, /&split=angle-weighted/);
+    const other = await newPage({ width: 640, height: 480 });
+    assert.deepEqual((await (await openApp(other, link)).state()).split, ['equally-weighted', 'angle-weighted']);
+    await other.close();
     await clickPanelItem('side by side with');
     assert.equal((await state()).split, null);
   });
