@@ -6,7 +6,9 @@
 #include "app.h"
 #include "browser.h"
 #include "imgui.h"
+#include "imgui_internal.h"
 #include "keys.h"
+#include "panel.h"
 #include "picking.h"
 #include "widgets.h"
 
@@ -154,7 +156,9 @@ void helpHint(App& app) {
   if (!app.hint || app.help || app.demo) return;
   const float k = app.uiPixels();
   const Viewport vp = viewOf(app);
-  ImGui::SetNextWindowPos(ImVec2(vp.x0 + 0.5f * vp.width, 10 * k), ImGuiCond_Always, ImVec2(0.5f, 0));
+  const ImGuiWindow* panel = panelWindow();  // collapsed (a phone), its title bar spans the top: below it
+  const float top = panel && panel->Collapsed ? panel->Pos.y + panel->Size.y + 6 * k : 10 * k;
+  ImGui::SetNextWindowPos(ImVec2(vp.x0 + 0.5f * vp.width, top), ImGuiCond_Always, ImVec2(0.5f, 0));
   ImGui::SetNextWindowBgAlpha(0.85f);
   if (ImGui::Begin("###hint", nullptr, kOverlay | ImGuiWindowFlags_NoInputs))
     ImGui::TextUnformatted("Press ? or F1 for the keys and mouse actions");

@@ -161,7 +161,6 @@ void demoStepButtons(App& app) {
 // The schemes to choose, with their colours; `full`: with the glyph legend's swatches and how many
 // normals are undefined, else (presentation mode's narrow panel) short names alone.
 void schemeList(App& app, float k, bool full = true) {
-  static const char* const kShort[ddg::kSchemeCount] = {"equal", "area", "angle", "mean curv.", "sphere", "Gauss"};
   for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) {
     if (full) {  // the swatch is the glyph legend: each scheme's glyphs are drawn in its colour
       ImGui::ColorButton(("##swatch" + std::to_string(s)).c_str(), schemeColor(s), ImGuiColorEditFlags_NoTooltip,
@@ -169,7 +168,8 @@ void schemeList(App& app, float k, bool full = true) {
       ImGui::SameLine();
     }
     ImGui::PushStyleColor(ImGuiCol_CheckMark, schemeColor(s));
-    const std::string label = std::to_string(s + 1) + (full ? "  " + schemeName(s) : std::string(" ") + kShort[s]);
+    const std::string label =
+        std::to_string(s + 1) + (full ? "  " + schemeName(s) : std::string(" ") + schemeShortName(s));
     if (ImGui::RadioButton(label.c_str(), app.view.scheme == ddg::kSchemes[s])) app.selectScheme(ddg::kSchemes[s]);
     ImGui::PopStyleColor();
     if (!full) continue;

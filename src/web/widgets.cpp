@@ -4,31 +4,41 @@
 #include <cmath>
 #include <cstdio>
 
+#include <imgui_internal.h>
+
 #include "app.h"
+#include "panel.h"
 #include "picking.h"
 
 ImVec4 imColor(lab::Rgb c) { return ImVec4(c.r, c.g, c.b, 1.0f); }
 
 std::string schemeName(std::size_t s) { return std::string(ddg::schemeName(ddg::kSchemes[s])); }
 
+const char* schemeShortName(std::size_t s) {
+  static const char* const kShort[ddg::kSchemeCount] = {"equal", "area", "angle", "mean curv.", "sphere", "Gauss"};
+  return kShort[s];
+}
+
 namespace {
 
-// One row of the hover table: the scheme, its normal, the angles to the others (or to the one shown).
-void hoverRow(const App& app, ddg::Index v, std::size_t a, bool compact) {
+// One row of the hover table: the scheme, its normal, and each pair's angle once (to the schemes
+// before it), or on a narrow screen the angle to the scheme shown alone.
+void hoverRow(const App& app, ddg::Index v, std::size_t a, bool narrow) {
   ImGui::TableNextRow();
   ImGui::TableNextColumn();
-  ImGui::TextColored(schemeColor(a), "%zu %s", a + 1, schemeName(a).c_str());
+  ImGui::TextColored(schemeColor(a), "%zu %s", a + 1, schemeShortName(a));
   ImGui::TableNextColumn();
   const auto na = app.doc().normals()[a].at(v);
   auto rounded = [](double x) {
-    return std::abs(x) < 5e-5 ? 0.0 : x;
-  };  // not "-0.0000" for a component that rounds to zero
-  if (na) ImGui::Text("% .4f % .4f % .4f", rounded(na->x), rounded(na->y), rounded(na->z));
+    return std::abs(x) < 5e-4 ? 0.0 : x;
+  };  // not "-0.000" for a component that rounds to zero
+  if (na) ImGui::Text("% .3f % .3f % .3f", rounded(na->x), rounded(na->y), rounded(na->z));
   else
     ImGui::TextDisabled("undefined");
   for (std::size_t b = 0; b < ddg::kSchemeCount; ++b) {
-    if (compact && ddg::kSchemes[b] != app.view.scheme) continue;
+    if (narrow ? ddg::kSchemes[b] != app.view.scheme : b + 1 == ddg::kSchemeCount) continue;
     ImGui::TableNextColumn();
+    if (!narrow && b >= a) continue;  // the pair's angle is in its other row
     const auto nb = app.doc().normals()[b].at(v);
     if (na && nb && a != b) ImGui::Text("%.3f", ddg::angleBetween(*na, *nb) * 180.0 / M_PI);
     else
@@ -39,7 +49,8 @@ void hoverRow(const App& app, ddg::Index v, std::size_t a, bool compact) {
 }  // namespace
 
 // The view's corner farthest from the pointer and from the vertex dragged (or hovered): the table
-// hides neither, nor the ½u⊥ arrows about it; not along the colour bar's top (under the heatmap),
+// hides neither, nor the ½u⊥ arrows about it; not along the top where something is drawn there (the
+// colour bar, a demonstration's sentence, the first visit's hint, a collapsed panel's title bar),
 // nor in the messages' corner (bottom left, where there are any).
 ImVec2 hoverCorner(const App& app, ImVec2& pivot) {
   const Viewport vp = viewportOf(app.width, app.height, app.panelRight);
@@ -52,8 +63,10 @@ ImVec2 hoverCorner(const App& app, ImVec2& pivot) {
   ImVec2 best(0, 0);
   float bestDistance = -1.0f;
   const bool messages = app.hasMessages();
+  const ImGuiWindow* panel = panelWindow();
+  const bool topTaken = app.view.heatmap || app.demo || (app.hint && !app.help) || (panel && panel->Collapsed);
   for (const ImVec2 p : {ImVec2(1, 1), ImVec2(0, 1), ImVec2(1, 0), ImVec2(0, 0)}) {
-    if ((p.y == 0 && (app.view.heatmap || app.demo)) || (p.x == 0 && p.y == 1 && messages)) continue;
+    if ((p.y == 0 && topTaken) || (p.x == 0 && p.y == 1 && messages)) continue;
     const ImVec2 c(vp.x0 + margin + p.x * (vp.width - 2 * margin), margin + p.y * (vp.height - 2 * margin));
     const float d = std::min(std::hypot(c.x - mouse.x, c.y - mouse.y), std::hypot(c.x - vertex.x, c.y - vertex.y));
     if (d > bestDistance) bestDistance = d, best = c, pivot = p;
@@ -81,20 +94,24 @@ void hoverTooltip(App& app) {
     else
       ImGui::TextDisabled("between the halves: undefined");
   }
-  // Every pair's angle where the table fits (about 600 CSS pixels); on a narrower screen (a phone)
+  // Every pair's angle where the table fits (about 500 CSS pixels); on a narrower screen (a phone)
   // only the angle to the scheme shown.
-  const bool compact = float(app.width) < 620.0f * app.uiPixels();
-  if (ImGui::BeginTable("hover", compact ? 3 : 2 + int(ddg::kSchemeCount),
-                        ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+  const bool narrow = float(app.width) < 520.0f * app.uiPixels();
+  const float k = app.uiPixels();
+  ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(3 * k, 1 * k));
+  if (ImGui::BeginTable("hover", narrow ? 3 : 1 + int(ddg::kSchemeCount),
+                        ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit)) {
     ImGui::TableSetupColumn("scheme");
     ImGui::TableSetupColumn("normal");
-    for (std::size_t s = 0; s < ddg::kSchemeCount; ++s)
-      if (!compact || ddg::kSchemes[s] == app.view.scheme)
-        ImGui::TableSetupColumn((std::string(compact ? "deg to " : "deg ") + char('1' + s)).c_str());
+    if (narrow) ImGui::TableSetupColumn(("° to " + std::to_string(std::size_t(app.view.scheme) + 1)).c_str());
+    else  // the last scheme's pairs are in the others' rows
+      for (std::size_t s = 0; s + 1 < ddg::kSchemeCount; ++s)
+        ImGui::TableSetupColumn(("° " + std::to_string(s + 1)).c_str());
     ImGui::TableHeadersRow();
-    for (std::size_t a = 0; a < ddg::kSchemeCount; ++a) hoverRow(app, v, a, compact);
+    for (std::size_t a = 0; a < ddg::kSchemeCount; ++a) hoverRow(app, v, a, narrow);
     ImGui::EndTable();
   }
+  ImGui::PopStyleVar();
   app.hoverWidth = ImGui::GetWindowWidth();
   const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
   app.hoverBox = {p.x, p.y, p.x + s.x, p.y + s.y};

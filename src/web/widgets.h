@@ -16,6 +16,8 @@ ImVec4 imColor(lab::Rgb c);
 inline ImVec4 schemeColor(std::size_t s) { return imColor(lab::kSchemeColors[s]); }
 //! The scheme's name, for the panel.
 std::string schemeName(std::size_t s);
+//! A scheme's name in a word or two (the narrow panel's, the hover table's): "equal", "mean curv.".
+const char* schemeShortName(std::size_t s);
 
 //! The hovered vertex's normals and the angles between them, in the view's corner farthest from the
 //! pointer and the vertex.

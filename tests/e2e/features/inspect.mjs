@@ -22,7 +22,9 @@ export default async function ({ page, state, frames, shot, differ, kSchemes, de
     const v = (await state()).hoverVertex;
     assert.ok(v >= 0 && v < (await state()).vertices);
     await shot('hover');
-    assert.ok((await state()).hoverWidth > 450, 'the desktop table has not every pair\'s angle');  // the phone's has one column of them
+    // Compact (it was 570 × 152): every pair's angle once, short names; the phone's has one column of them.
+    const [left, top, right, bottom] = (await state()).hoverBox;
+    assert.ok(right - left > 400 && right - left <= 480 && bottom - top <= 150, `the table is ${right - left} × ${bottom - top}`);
     // The table sits in a corner of the view, clear of the pointer and of the vertex (20 pixels round each).
     const box = (await state()).hoverBox, at = await page.evaluate((i) => window.normalsLab.vertexScreenPosition(i), v);
     const clear = (p) => p.x < box[0] - 20 || p.x > box[2] + 20 || p.y < box[1] - 20 || p.y > box[3] + 20;
