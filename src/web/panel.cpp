@@ -194,6 +194,20 @@ void exportButtons(App& app) {
   if (ImGui::SmallButton("save CSV")) save(true);
 }
 
+// A combo of the six schemes (and of the exact normal, `exactToo`): true where one was chosen.
+bool schemeCombo(const char* label, lab::HeatTarget& target, bool exactToo) {
+  std::vector<std::string> names;
+  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) names.push_back(schemeName(s));
+  if (exactToo) names.push_back("exact normal");
+  std::vector<const char*> items;
+  for (const auto& n : names) items.push_back(n.c_str());
+  int index = target.scheme ? int(*target.scheme) : int(ddg::kSchemeCount);
+  if (!ImGui::Combo(label, &index, items.data(), int(items.size()))) return false;
+  target =
+      index == int(ddg::kSchemeCount) ? lab::HeatTarget::exact() : lab::HeatTarget{ddg::kSchemes[std::size_t(index)]};
+  return true;
+}
+
 // Side by side: the scheme shown on the left, another on the right, one camera.
 void splitControls(App& app) {
   bool split = app.view.split.has_value();
@@ -204,14 +218,10 @@ void splitControls(App& app) {
   }
   if (!app.view.split) return;
   ImGui::SameLine();
-  std::vector<std::string> names;
-  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) names.push_back(schemeName(s));
-  std::vector<const char*> items;
-  for (const auto& n : names) items.push_back(n.c_str());
-  int index = int(*app.view.split);
-  const bool chosen = ImGui::Combo("right half", &index, items.data(), int(items.size()));
+  lab::HeatTarget right{*app.view.split};
+  const bool chosen = schemeCombo("right half", right, false);
   noteItem("right half");  // the browser test opens it
-  if (chosen) app.setSplit(ddg::kSchemes[std::size_t(index)]);
+  if (chosen) app.setSplit(*right.scheme);
 }
 
 void normalsSection(App& app, float k) {
@@ -282,26 +292,12 @@ void rankingSection(App& app) {
 }
 
 // A heatmap target's combo: the schemes, and the exact normal where the mesh has one.
-bool heatTargetCombo(const char* label, lab::HeatTarget& target, bool exactToo) {
-  std::vector<std::string> names;
-  for (std::size_t s = 0; s < ddg::kSchemeCount; ++s) names.push_back(schemeName(s));
-  if (exactToo) names.push_back("exact normal");
-  std::vector<const char*> items;
-  for (const auto& n : names) items.push_back(n.c_str());
-  int index = target.scheme ? int(*target.scheme) : int(ddg::kSchemeCount);
-  if (!ImGui::Combo(label, &index, items.data(), int(items.size()))) return false;
-  target =
-      index == int(ddg::kSchemeCount) ? lab::HeatTarget::exact() : lab::HeatTarget{ddg::kSchemes[std::size_t(index)]};
-  return true;
-}
-
 void heatmapSection(App& app) {
   if (!ImGui::CollapsingHeader("Heatmap: angle between normals", ImGuiTreeNodeFlags_DefaultOpen)) return;
   lab::Heatmap& heat = app.view.heat;
   if (ImGui::Checkbox("show heatmap (H)", &app.view.heatmap)) app.gpu.attributesDirty = true;
-  if (heatTargetCombo("scheme A", heat.a, false)) app.gpu.attributesDirty = heat.fitRange = true;
-  if (heatTargetCombo("scheme B", heat.b, app.doc().exact().has_value()))
-    app.gpu.attributesDirty = heat.fitRange = true;
+  if (schemeCombo("scheme A", heat.a, false)) app.gpu.attributesDirty = heat.fitRange = true;
+  if (schemeCombo("scheme B", heat.b, app.doc().exact().has_value())) app.gpu.attributesDirty = heat.fitRange = true;
   if (ImGui::SliderFloat("range max", &heat.max, 0.001f, 180.0f, "%.3f°", ImGuiSliderFlags_Logarithmic))
     app.gpu.attributesDirty = true;
   if (ImGui::SmallButton("fit to 95th percentile"))
@@ -513,6 +509,9 @@ bool beginPanel(App& app, float k) {
   if (app.view.presentation) ImGui::SetNextWindowSize(ImVec2(0.25f * float(app.width) - 10 * k, 0), ImGuiCond_Always);
   else
     ImGui::SetNextWindowSize(ImVec2(380 * k, 0), relayout);
+  // Never past the canvas's bottom, where its last items could not be scrolled into view (a height
+  // fitted to the content is held to the screen less ImGui's small margin, not to this one's).
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(FLT_MAX, std::max(float(app.height) - 20 * k, 60 * k)));
   const bool startCollapsed = app.firstPanelFrame && 390 * app.pixelRatio > 0.5f * float(app.width);
   if (app.firstPanelFrame) ImGui::SetNextWindowCollapsed(startCollapsed), app.firstPanelFrame = false;
   const ImGuiWindow* last = panelWindow();
@@ -553,8 +552,8 @@ void presentationSections(App& app, float k) {
   schemeList(app, k, false);
   if (ImGui::Checkbox("heatmap (H)", &app.view.heatmap)) app.gpu.attributesDirty = true;
   lab::Heatmap& heat = app.view.heat;
-  if (app.view.heatmap && heatTargetCombo("A", heat.a, false)) app.gpu.attributesDirty = heat.fitRange = true;
-  if (app.view.heatmap && heatTargetCombo("B", heat.b, app.doc().exact().has_value()))
+  if (app.view.heatmap && schemeCombo("A", heat.a, false)) app.gpu.attributesDirty = heat.fitRange = true;
+  if (app.view.heatmap && schemeCombo("B", heat.b, app.doc().exact().has_value()))
     app.gpu.attributesDirty = heat.fitRange = true;
   if (app.demo) demoStepButtons(app);
   ImGui::Checkbox("presentation mode", &app.view.presentation);
