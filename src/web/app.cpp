@@ -144,6 +144,9 @@ void App::hintSeen() {
 }
 
 const std::vector<lab::SchemeError>& App::rankingNow() const {
-  if (rankingRevision != doc().revision()) ranking = lab::rankedErrors(doc()), rankingRevision = doc().revision();
-  return ranking;
+  return ranking.of(doc(), [&] { return lab::rankedErrors(doc()); });
+}
+
+const lab::LaplacianErrors& App::laplacianNow() const {
+  return laplacian.of(doc(), [&] { return lab::laplacianErrors(doc().mesh()); });
 }

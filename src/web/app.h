@@ -3,6 +3,7 @@
 //! frame that runs input → panel → GPU sync → draw → link.
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -10,6 +11,7 @@
 
 #include "demonstrations.h"
 #include "edits.h"
+#include "exercises.h"
 #include "gpu_sync.h"
 #include "link.h"
 #include "picking.h"
@@ -52,6 +54,19 @@ struct DragState {
   const lab::Scene* qScene = nullptr;  //!< the scene q was placed for
 };
 
+//! A figure of the document, computed again only once its revision moved on (mutable: read through
+//! const accessors, every frame).
+template <class T>
+struct DocumentCache {
+  template <class Compute>
+  const T& of(const lab::Document& doc, Compute compute) const {
+    if (revision != doc.revision()) value = compute(), revision = doc.revision();
+    return value;
+  }
+  mutable T value{};
+  mutable std::uint64_t revision = ~std::uint64_t(0);
+};
+
 //! What the JS API hands back through pointers: kept here, not in statics.
 struct ApiBuffers {
   std::string text;
@@ -69,10 +84,11 @@ struct App {
   Tool tool = Tool::Orbit;
   ShapeControls shape;
   //! The ranking of the schemes against the exact normal, for the document's revision it was made for.
-  //! A cache (so mutable): the state and the panel read it every frame, it changes with the document.
-  mutable std::vector<lab::SchemeError> ranking;
-  mutable std::uint64_t rankingRevision = ~std::uint64_t(0);
+  //! Caches of the document's figures the state and the panel read every frame.
+  DocumentCache<std::vector<lab::SchemeError>> ranking;
+  DocumentCache<lab::LaplacianErrors> laplacian;
   const std::vector<lab::SchemeError>& rankingNow() const;
+  const lab::LaplacianErrors& laplacianNow() const;  //!< of the cotan-Laplacian scene shown
   DragState drag;
   PointerQueue pointer;
   ApiBuffers api;

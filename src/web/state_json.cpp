@@ -133,7 +133,7 @@ void rankingFields(const App& app, JsonWriter& j) {
 }
 
 void laplacianFields(const App& app, JsonWriter& j) {
-  const lab::LaplacianErrors e = lab::laplacianErrors(app.doc().mesh());
+  const lab::LaplacianErrors& e = app.laplacianNow();
   j.key("laplacian").beginObject().field("level", std::get<lab::SceneBase>(app.doc().id().base).level);
   j.field("circumcentric", finiteOr0(e.circumcentric)).field("barycentric", finiteOr0(e.barycentric));
   j.field("worstBarycentricDegree", app.doc().mesh().vertexDegree(e.worstBarycentric)).endObject();
