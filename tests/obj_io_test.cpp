@@ -222,6 +222,46 @@ TEST(ObjIo, ReadsAFileOfManyChunksAsOne) {
   }
 }
 
+TEST(ObjIo, ReadInStepsTheStagesComeInTurnAndTheMeshIsTheOneRead) {
+  const SurfaceMesh m{icosphere(6)};  // 4 MB of text: several steps of lines and of faces
+  std::ostringstream out;
+  writeObj(out, m);
+  const std::string text = out.str() + "mtllib shiny.mtl\n";
+  ObjReadReport whole, stepped;
+  const SurfaceMesh once = readObjFromBuffer(text, "big.obj", &whole);
+  ObjReader reader(text, "big.obj", &stepped);
+  std::vector<int> stepsOf(4, 0);
+  double last = -1.0;
+  ObjReader::Stage stage = reader.stage();
+  for (bool more = true; more;) {
+    EXPECT_GE(reader.fraction(), stage == reader.stage() ? last : 0.0);
+    stage = reader.stage(), last = reader.fraction();
+    ++stepsOf[int(stage)];
+    more = reader.step();
+    EXPECT_GE(int(reader.stage()), int(stage));  // never back
+  }
+  EXPECT_EQ(reader.fraction(), 1.0);
+  EXPECT_GE(stepsOf[int(ObjReader::Stage::Lines)], 4);
+  EXPECT_GE(stepsOf[int(ObjReader::Stage::Faces)], 2);
+  EXPECT_EQ(stepsOf[int(ObjReader::Stage::Mesh)], 1);
+  const SurfaceMesh back = reader.take();
+  EXPECT_EQ(back.faceVertices(), once.faceVertices());
+  EXPECT_EQ(back.positions(), once.positions());
+  EXPECT_EQ(stepped.warnings, whole.warnings);
+  ASSERT_EQ(stepped.warnings.size(), 1u);  // the material library
+  // Bad text: the same located error, thrown by the step that reaches it.
+  const std::string bad = text + "f 1 2 99999999\n";
+  ObjReader broken(bad, "t.obj");
+  std::string error;
+  try {
+    while (broken.step()) {}
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error, errorOf(bad));
+  EXPECT_NE(error, "");
+}
+
 TEST(ObjIo, WriteObjFileLeavesNoPartialFileWhenItCannotWrite) {
   const SurfaceMesh m{icosphere(0)};
   EXPECT_THROW(writeObjFile("/nonexistent-dir/out.obj", m), InputError);

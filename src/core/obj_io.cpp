@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "decimal.h"
@@ -168,19 +169,6 @@ std::int64_t faceIndex(std::string_view token, const std::string& name, std::siz
   return pos;
 }
 
-LineIndex indexLines(std::string_view text, const std::string& name) {
-  LineIndex index;
-  // Room for what the file can hold, so that nothing is copied while it grows: a file of L lines has
-  // at most L vertices and L faces, and the face text is shorter than the file unless relative
-  // indices (written out in full) make it longer, when it grows.
-  const std::size_t lines = std::size_t(std::count(text.begin(), text.end(), '\n')) + 1;
-  index.faceText.reserve(text.size() + lines);
-  index.vertexLine.reserve(lines), index.faceLine.reserve(lines);
-  constexpr std::size_t kChunk = std::size_t(1) << 16;
-  for (std::size_t pos = 0; pos < text.size();) pos = indexSomeLines(text, pos, pos + kChunk, name, index);
-  return index;
-}
-
 // Degenerate faces are kept (they are part of the connectivity) but contribute to no normal: say so,
 // for the first few by line, then how many there are in all. A face degenerate only because it is
 // small (its area's square underflows) is said to be so: the cure is to scale the mesh up, not to
@@ -235,9 +223,9 @@ void reportMaterialLibraries(const LineIndex& index, const std::string& name, co
 // face's indices as it reads them, with no per-face containers of its own (its LoadObj builds them and
 // copies them into shapes: most of the read). It reads from a stream: a view over the face text, a
 // megabyte of whole lines at a time, for the browser's optimised code (indexSomeLines).
-PolygonSoup readFaces(const LineIndex& index, const std::string& name) {
-  PolygonSoup soup;
-  soup.faceVertices.reserve(index.corners), soup.faceStart.reserve(index.faceLine.size() + 1);
+// The face lines of `faces` from `pos` on, a megabyte of whole lines, into `soup`; returns where the
+// next piece starts.
+std::size_t readFacePiece(std::string_view text, std::size_t pos, const std::string& name, PolygonSoup& soup) {
   tinyobj::callback_t callback;
   callback.index_cb = [](void* data, tinyobj::index_t* corners, int n) {
     PolygonSoup& faces = *static_cast<PolygonSoup*>(data);
@@ -251,22 +239,15 @@ PolygonSoup readFaces(const LineIndex& index, const std::string& name) {
       setg(p, p, p + s.size());
     }
   };
-  const std::string_view faces = index.faceText;
-  for (std::size_t pos = 0; pos < faces.size();) {
-    const std::size_t lineEnd = faces.find('\n', std::min(faces.size() - 1, pos + (std::size_t(1) << 20)));
-    const std::size_t end = lineEnd == std::string_view::npos ? faces.size() : lineEnd + 1;
-    ViewBuffer buffer(faces.substr(pos, end - pos));
-    std::istream in(&buffer);
-    std::string warn, err;
-    // No material reader: materials play no part in normals, and their lines were reported.
-    if (!tinyobj::LoadObjWithCallback(in, callback, &soup, nullptr, &warn, &err))
-      throw InputError(name, 0, err.empty() ? std::string("cannot parse the file") : err.substr(0, err.find('\n')));
-    pos = end;
-  }
-  if (soup.nFaces() != index.faceLine.size())
-    throw InputError(
-        name, 0, "read " + std::to_string(soup.nFaces()) + " faces, expected " + std::to_string(index.faceLine.size()));
-  return soup;
+  const std::size_t lineEnd = text.find('\n', std::min(text.size() - 1, pos + (std::size_t(1) << 20)));
+  const std::size_t end = lineEnd == std::string_view::npos ? text.size() : lineEnd + 1;
+  ViewBuffer buffer(text.substr(pos, end - pos));
+  std::istream in(&buffer);
+  std::string warn, err;
+  // No material reader: materials play no part in normals, and their lines were reported.
+  if (!tinyobj::LoadObjWithCallback(in, callback, &soup, nullptr, &warn, &err))
+    throw InputError(name, 0, err.empty() ? std::string("cannot parse the file") : err.substr(0, err.find('\n')));
+  return end;
 }
 
 // A mesh error said in the file's terms: at its line, with OBJ (1-based) vertex indices, and faces by
@@ -305,25 +286,108 @@ InputError locatedError(const MeshError& e, const LineIndex& index, const std::s
 
 SurfaceMesh parse(std::string_view bytes, const std::string& name, const std::string* directory,
                   ObjReadReport* report) {
-  if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xEF\xBB\xBF", 3) == 0)
-    bytes.remove_prefix(3);  // UTF-8 byte order mark
-  LineIndex index = indexLines(bytes, name);
-  if (report) reportMaterialLibraries(index, name, directory, *report);
-  // Nothing to parse further (ten million vertices and no face end here, before a second copy).
-  if (index.faceLine.empty()) throw InputError(name, 0, "the mesh has no faces");
-  PolygonSoup soup = readFaces(index, name);
-  soup.positions = std::move(index.positions);
-  std::string().swap(index.faceText);  // read: its memory can hold the connectivity next
-  try {
-    SurfaceMesh mesh(std::move(soup));
-    if (report) reportDegenerateFaces(mesh, index, name, *report);
-    return mesh;
-  } catch (const MeshError& e) {
-    throw locatedError(e, index, name);
-  }
+  ObjReader reader(bytes, name, report, directory);
+  while (reader.step()) {}
+  return reader.take();
 }
 
 }  // namespace
+
+struct ObjReader::State {
+  State(std::string_view b, std::string n, ObjReadReport* r, const std::string* d)
+      : bytes(b), name(std::move(n)), report(r), directory(d) {}
+  std::string_view bytes;
+  std::string name;
+  ObjReadReport* report;
+  const std::string* directory;
+  Stage stage = Stage::Lines;
+  std::size_t pos = 0;  // in the bytes (Lines), in the face text (Faces)
+  LineIndex index;
+  PolygonSoup soup;
+  std::optional<SurfaceMesh> mesh;
+};
+
+ObjReader::ObjReader(std::string_view bytes, std::string name, ObjReadReport* report, const std::string* directory)
+    : state_(std::make_unique<State>(bytes, std::move(name), report, directory)) {
+  if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xEF\xBB\xBF", 3) == 0)
+    state_->bytes.remove_prefix(3);  // UTF-8 byte order mark
+}
+ObjReader::~ObjReader() = default;
+ObjReader::ObjReader(ObjReader&&) noexcept = default;
+ObjReader& ObjReader::operator=(ObjReader&&) noexcept = default;
+
+ObjReader::Stage ObjReader::stage() const { return state_->stage; }
+
+double ObjReader::fraction() const {
+  const State& s = *state_;
+  const std::size_t total = s.stage == Stage::Lines ? s.bytes.size() : s.index.faceText.size();
+  return s.stage == Stage::Done ? 1.0 : s.stage == Stage::Mesh || total == 0 ? 0.0 : double(s.pos) / double(total);
+}
+
+bool ObjReader::step() {
+  State& s = *state_;
+  switch (s.stage) {
+    case Stage::Lines:
+      stepLines();
+      break;
+    case Stage::Faces:
+      stepFaces();
+      break;
+    case Stage::Mesh:
+      try {
+        s.mesh.emplace(std::move(s.soup));
+        if (s.report) reportDegenerateFaces(*s.mesh, s.index, s.name, *s.report);
+      } catch (const MeshError& e) {
+        throw locatedError(e, s.index, s.name);
+      }
+      s.stage = Stage::Done;
+      break;
+    case Stage::Done:
+      break;
+  }
+  return s.stage != Stage::Done;
+}
+
+void ObjReader::stepLines() {
+  State& s = *state_;
+  LineIndex& index = s.index;
+  const std::string_view text = s.bytes;
+  if (s.pos == 0) {
+    // Room for what the file can hold, so that nothing is copied while it grows: a file of L lines
+    // has at most L vertices and L faces, and the face text is shorter than the file unless relative
+    // indices (written out in full) make it longer, when it grows.
+    const std::size_t lines = std::size_t(std::count(text.begin(), text.end(), '\n')) + 1;
+    index.faceText.reserve(text.size() + lines);
+    index.vertexLine.reserve(lines), index.faceLine.reserve(lines);
+  }
+  constexpr std::size_t kChunk = std::size_t(1) << 16, kStep = std::size_t(1) << 20;
+  for (const std::size_t stop = s.pos + kStep; s.pos < text.size() && s.pos < stop;)
+    s.pos = indexSomeLines(text, s.pos, s.pos + kChunk, s.name, index);
+  if (s.pos < text.size()) return;
+  if (s.report) reportMaterialLibraries(index, s.name, s.directory, *s.report);
+  // Nothing to parse further (ten million vertices and no face end here, before a second copy).
+  if (index.faceLine.empty()) throw InputError(s.name, 0, "the mesh has no faces");
+  s.soup.faceVertices.reserve(index.corners), s.soup.faceStart.reserve(index.faceLine.size() + 1);
+  s.stage = Stage::Faces, s.pos = 0;
+}
+
+void ObjReader::stepFaces() {
+  State& s = *state_;
+  s.pos = readFacePiece(s.index.faceText, s.pos, s.name, s.soup);
+  if (s.pos < s.index.faceText.size()) return;
+  if (s.soup.nFaces() != s.index.faceLine.size())
+    throw InputError(
+        s.name, 0,
+        "read " + std::to_string(s.soup.nFaces()) + " faces, expected " + std::to_string(s.index.faceLine.size()));
+  s.soup.positions = std::move(s.index.positions);
+  std::string().swap(s.index.faceText);  // read: its memory can hold the connectivity next
+  s.stage = Stage::Mesh, s.pos = 0;
+}
+
+SurfaceMesh ObjReader::take() {
+  if (state_->stage != Stage::Done) throw std::logic_error("ObjReader::take before the read is done");
+  return std::move(*state_->mesh);
+}
 
 SurfaceMesh readObj(const std::string& path, ObjReadReport* report) {
   std::ifstream in(path, std::ios::binary);

@@ -2,6 +2,7 @@
 //! Wavefront OBJ input (through tinyobjloader) and output, with errors located as file:line.
 
 #include <iosfwd>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -24,6 +25,30 @@ public:
 //! What reading an OBJ found besides the mesh: located warnings, one per line of text.
 struct ObjReadReport {
   std::vector<std::string> warnings;
+};
+
+//! An OBJ read from memory in steps, for a caller that draws between them (the page's progress bar):
+//! the read readObjFromBuffer runs to its end. The bytes must outlive the Lines stage (the stage
+//! after it reads copies of them); step() throws InputError where they are not a mesh.
+class ObjReader {
+public:
+  enum class Stage { Lines, Faces, Mesh, Done };  //!< each line indexed, the faces read, the mesh built
+  ObjReader(std::string_view bytes, std::string name, ObjReadReport* report = nullptr,
+            const std::string* directory = nullptr);
+  ~ObjReader();
+  ObjReader(ObjReader&&) noexcept;
+  ObjReader& operator=(ObjReader&&) noexcept;
+  //! Reads on: a megabyte of lines or of faces, or the mesh's build; returns whether more is left.
+  bool step();
+  Stage stage() const;
+  double fraction() const;  //!< how much of the stage is done, 0 to 1 (the mesh's build: 0 until it is)
+  SurfaceMesh take();       //!< once done: the mesh
+
+private:
+  void stepLines();
+  void stepFaces();
+  struct State;
+  std::unique_ptr<State> state_;
 };
 
 //! Reads an OBJ file: polygons kept as they are, negative (relative) indices resolved, vn/vt and

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <type_traits>
+#include <utility>
 
 #include "analysis.h"
 #include "clock.h"
@@ -41,7 +42,8 @@ bool Editor::open(std::string_view idText, Change& change) {
     messages.error = "no mesh is called '" + std::string(idText) + "': " + (parsed ? knownMeshes() : why);
     return false;
   }
-  if (const auto* scene = std::get_if<SceneBase>(&parsed->id.base)) change.merge(openScene(*findScene(scene->id), scene->level));
+  if (const auto* scene = std::get_if<SceneBase>(&parsed->id.base))
+    change.merge(openScene(*findScene(scene->id), scene->level));
   else
     change.merge(openProcedural(std::get<ProceduralBase>(parsed->id.base)));
   if (!change.shown()) return false;
@@ -81,40 +83,105 @@ Change Editor::openProcedural(const ProceduralBase& base) {
   return {};
 }
 
+FileLoad::FileLoad(std::string_view bytes, std::string name_, bool shipped_, std::function<void()> release_)
+    : name(std::move(name_)),
+      shipped(shipped_),
+      // A shipped mesh is named in links by its name, a file opened from disk by its fingerprint too.
+      id{shipped ? MeshBase{ShippedBase{name}} : MeshBase{openedFileOf(bytes, name)}, {}},
+      release(std::move(release_)),
+      reader(bytes, name, &report) {}
+
+FileLoad::~FileLoad() {
+  if (release) release();
+}
+
+FileLoad::Stage FileLoad::stage() const {
+  if (mesh) return Stage::SetUp;
+  switch (reader.stage()) {
+    case ddg::ObjReader::Stage::Lines:
+      return Stage::Lines;
+    case ddg::ObjReader::Stage::Faces:
+      return Stage::Faces;
+    default:
+      return Stage::Mesh;
+  }
+}
+
+double FileLoad::fraction() const { return mesh ? 0.0 : reader.fraction(); }
+
+namespace {
+
+// Why a load failed, in the panel's words: where the file is not a mesh, its located error.
+std::string loadFailure(const std::string& name) {
+  try {
+    throw;
+  } catch (const ddg::InputError& e) {
+    return e.what();
+  } catch (const std::bad_alloc&) {
+    return name + ": not enough memory to load this mesh";
+  } catch (const std::exception& e) {
+    return name + ": " + e.what();
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<FileLoad> Editor::beginLoad(std::string_view bytes, const std::string& name, bool shipped,
+                                            std::function<void()> release) {
+  try {
+    return std::make_unique<FileLoad>(bytes, name, shipped, std::move(release));
+  } catch (...) {
+    messages.error = loadFailure(name);
+  }
+  if (release) release();  // not taken by a load
+  return nullptr;
+}
+
+LoadStep Editor::stepLoad(FileLoad& load, Change& change) {
+  try {
+    if (!load.mesh) {
+      const double t0 = nowMs();
+      const bool more = load.reader.step();
+      if (load.reader.stage() != ddg::ObjReader::Stage::Lines && load.release)
+        std::exchange(load.release, nullptr)();  // read: the bytes go, before the set-up's arrays need room
+      if (!more) load.mesh.emplace(load.reader.take());
+      load.parseMs += nowMs() - t0;
+      return LoadStep::More;
+    }
+    parseMs = load.parseMs;
+    const std::optional<AwaitedFile> waited = awaited;
+    change.merge(shown(doc_.show(std::move(*load.mesh), std::move(load.id), std::nullopt), false));
+    load.mesh.reset();
+    messages.error.clear(), messages.warning.clear();
+    for (const auto& w : load.report.warnings) messages.warning += "warning: " + w + "\n";
+    if (waited && !load.shipped) replayAwaited(*waited, load.name, change);
+    return LoadStep::Shown;
+  } catch (...) {
+    messages.error = loadFailure(load.name);
+  }
+  return LoadStep::Failed;
+}
+
+// A link's file opened from disk, now shown: the link's edits replayed where it is the same file.
+void Editor::replayAwaited(const AwaitedFile& waited, const std::string& name, Change& change) {
+  const auto& file = std::get<OpenedFileBase>(doc_.id().base);
+  const bool same =
+      waited.file.fingerprint.empty() ? waited.file.name == name : file.fingerprint == waited.file.fingerprint;
+  if (same)
+    messages.unlessOutOfMemory("to replay the link's edits",
+                               [&] { replay(waited.edits, waited.editTexts, waited.badEdit, change); });
+  else if (waited.editCount > 0)
+    messages.warning += name + " is not the file the link was made with (" + waited.file.name +
+                        (waited.file.name == name ? ", other contents" : "") + "): its " +
+                        std::to_string(waited.editCount) + " edits were not replayed\n";
+}
+
 bool Editor::loadObj(std::string_view bytes, const std::string& name, bool shipped,
                      const std::function<void()>& release, Change& change) {
-  try {
-    ddg::ObjReadReport read;
-    const double t0 = nowMs();
-    ddg::SurfaceMesh m = ddg::readObjFromBuffer(bytes, name, &read);
-    parseMs = nowMs() - t0;
-    // A shipped mesh is named in links by its name, a file opened from disk by its fingerprint too.
-    MeshId id{shipped ? MeshBase{ShippedBase{name}} : MeshBase{openedFileOf(bytes, name)}, {}};
-    if (release) release();  // the bytes go before the set-up, whose arrays can then reuse their memory
-    const std::optional<AwaitedFile> waited = awaited;
-    change.merge(shown(doc_.show(std::move(m), std::move(id), std::nullopt), false));
-    messages.error.clear(), messages.warning.clear();
-    for (const auto& w : read.warnings) messages.warning += "warning: " + w + "\n";
-    if (!waited || shipped) return true;
-    const auto& file = std::get<OpenedFileBase>(doc_.id().base);
-    const bool same =
-        waited->file.fingerprint.empty() ? waited->file.name == name : file.fingerprint == waited->file.fingerprint;
-    if (same)
-      messages.unlessOutOfMemory("to replay the link's edits",
-                                 [&] { replay(waited->edits, waited->editTexts, waited->badEdit, change); });
-    else if (waited->editCount > 0)
-      messages.warning += name + " is not the file the link was made with (" + waited->file.name +
-                          (waited->file.name == name ? ", other contents" : "") + "): its " +
-                          std::to_string(waited->editCount) + " edits were not replayed\n";
-    return true;
-  } catch (const ddg::InputError& e) {
-    messages.error = e.what();
-  } catch (const std::bad_alloc&) {
-    messages.error = name + ": not enough memory to load this mesh";
-  } catch (const std::exception& e) {
-    messages.error = name + ": " + e.what();
-  }
-  return false;
+  const std::unique_ptr<FileLoad> load = beginLoad(bytes, name, shipped, release);
+  if (!load) return false;
+  for (;;)
+    if (const LoadStep s = stepLoad(*load, change); s != LoadStep::More) return s == LoadStep::Shown;
 }
 
 bool Editor::await(std::string_view linkText) {
@@ -279,7 +346,8 @@ std::string faultText(const ddg::TriangleFault& fault) {
   const std::string triangle = "the triangle of vertices " + std::to_string(c[0] + 1) + ", " +
                                std::to_string(c[1] + 1) + " and " + std::to_string(c[2] + 1);
   if (fault.degenerate)
-    return "it would make " + triangle + " degenerate (its area at most 1e-10 of its perimeter squared: its corners on a line)";
+    return "it would make " + triangle +
+           " degenerate (its area at most 1e-10 of its perimeter squared: its corners on a line)";
   char degrees[32];
   std::snprintf(degrees, sizeof degrees, "%.1f°", fault.degrees);
   return "it would fold " + triangle + " over: its normal " + degrees + " from vertex " +
@@ -508,15 +576,16 @@ bool Editor::undo(Change& change) {
   if (undo_.empty() || doc_.empty() || move_) return false;  // not in the middle of a drag
   const HistoryStep& step = undo_.back();
   Change undone;
-  if (!messages.unlessOutOfMemory("to undo the edit", [&] {
-        redo_.reserve(redo_.size() + 1);
-        if (const auto* m = std::get_if<MoveEdit>(&step.edit)) {
-          undone = moveTo(Index(m->vertex), step.from);
-          if (undone.any()) doc_.id().edits.pop_back();
-        } else {
-          undone = undoTriangles(step);
-        }
-      }) ||
+  if (!messages.unlessOutOfMemory("to undo the edit",
+                                  [&] {
+                                    redo_.reserve(redo_.size() + 1);
+                                    if (const auto* m = std::get_if<MoveEdit>(&step.edit)) {
+                                      undone = moveTo(Index(m->vertex), step.from);
+                                      if (undone.any()) doc_.id().edits.pop_back();
+                                    } else {
+                                      undone = undoTriangles(step);
+                                    }
+                                  }) ||
       !undone.any())
     return false;
   redo_.push_back(std::move(undo_.back()));  // into the room made

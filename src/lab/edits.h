@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,6 +16,7 @@
 #include "exercises.h"
 #include "mesh_id.h"
 #include "messages.h"
+#include "obj_io.h"
 
 namespace lab {
 
@@ -50,6 +53,28 @@ struct HistoryStep {
   bool surfaceKept = false;
 };
 
+//! A file being loaded a step at a time, for a page that draws its progress between the steps:
+//! made by Editor::beginLoad, read on by Editor::stepLoad. Dropped unfinished, it frees the bytes.
+struct FileLoad {
+  enum class Stage { Lines, Faces, Mesh, SetUp };  //!< SetUp: the mesh read, to be shown (its normals)
+  FileLoad(std::string_view bytes, std::string name, bool shipped, std::function<void()> release);
+  ~FileLoad();
+  FileLoad(const FileLoad&) = delete;  // the reader holds the address of `report`
+  FileLoad& operator=(const FileLoad&) = delete;
+  Stage stage() const;
+  double fraction() const;  //!< of the stage, 0 to 1
+
+  std::string name;
+  bool shipped;
+  MeshId id;
+  std::function<void()> release;  //!< frees the bytes: called once they are read
+  ddg::ObjReadReport report;
+  ddg::ObjReader reader;
+  std::optional<ddg::SurfaceMesh> mesh;  //!< read, to be shown
+  double parseMs = 0.0;                  //!< the steps' work, not the waits between them
+};
+enum class LoadStep { More, Shown, Failed };
+
 class Editor {
 public:
   explicit Editor(unsigned threads = 1) : doc_(threads) {}
@@ -74,6 +99,13 @@ public:
   //! edits replayed. False, with the located error in messages.error, where it does not load.
   bool loadObj(std::string_view bytes, const std::string& name, bool shipped, const std::function<void()>& release,
                Change& change);
+  //! OBJ bytes to load in steps (loadObj's load, drawn between its steps); null, said in the panel,
+  //! where there is not even the memory to begin.
+  std::unique_ptr<FileLoad> beginLoad(std::string_view bytes, const std::string& name, bool shipped,
+                                      std::function<void()> release);
+  //! One step of a load: More while some is left; at its end the mesh shown as loadObj shows it
+  //! (Shown), or the located error said and the mesh shown kept (Failed).
+  LoadStep stepLoad(FileLoad& load, Change& change);
   //! A link's file opened from disk: waited for (the mesh shown stays). False where it names no file.
   bool await(std::string_view linkText);
 
@@ -110,6 +142,7 @@ public:
   static constexpr std::size_t kHistorySteps = 256;  //!< the oldest go beyond
 
 private:
+  void replayAwaited(const AwaitedFile& waited, const std::string& name, Change& change);
   struct TriangleEdit {
     ddg::PolygonSoup soup;
     std::string what;

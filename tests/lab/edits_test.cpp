@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <memory>
 
 #include "normals.h"
 
@@ -163,6 +164,48 @@ TEST(Editor, AnOBJLoadsWithItsFingerprintAndABadOneSaysWhereAndKeepsTheMesh) {
   EXPECT_EQ(e.document().mesh().nFaces(), 2u);
 }
 
+TEST(Editor, AFileLoadedInStepsPassesEachStageInTurnAndShowsWhatLoadObjShows) {
+  std::string text;  // a grid of 200 × 200 quads, 1.1 MB: two steps of lines
+  for (int j = 0; j <= 200; ++j)
+    for (int i = 0; i <= 200; ++i) text += "v " + std::to_string(i) + " " + std::to_string(j) + " 0\n";
+  for (int j = 0; j < 200; ++j)
+    for (int i = 0; i < 200; ++i) {
+      const int a = j * 201 + i + 1;
+      text += "f " + std::to_string(a) + " " + std::to_string(a + 1) + " " + std::to_string(a + 202) + " " +
+              std::to_string(a + 201) + "\n";
+    }
+  Editor once = opened("icosphere:1"), stepped = opened("icosphere:1");
+  Change change;
+  ASSERT_TRUE(once.loadObj(text, "grid.obj", false, {}, change));
+  int released = 0;
+  std::unique_ptr<FileLoad> load = stepped.beginLoad(text, "grid.obj", false, [&] { ++released; });
+  ASSERT_TRUE(load);
+  const auto shownBefore = stepped.document().mesh().nFaces();
+  std::vector<FileLoad::Stage> stages;
+  LoadStep step = LoadStep::More;
+  while (step == LoadStep::More) {
+    if (stages.empty() || stages.back() != load->stage()) stages.push_back(load->stage());
+    EXPECT_EQ(stepped.document().mesh().nFaces(), shownBefore);            // the icosphere, until the last step
+    EXPECT_EQ(released, load->stage() == FileLoad::Stage::Lines ? 0 : 1);  // the bytes go once read
+    step = stepped.stepLoad(*load, change);
+  }
+  EXPECT_EQ(step, LoadStep::Shown);
+  using S = FileLoad::Stage;
+  EXPECT_EQ(stages, (std::vector<S>{S::Lines, S::Faces, S::Mesh, S::SetUp}));
+  EXPECT_EQ(formatMeshId(stepped.document().id()), formatMeshId(once.document().id()));
+  EXPECT_EQ(stepped.document().mesh().faceVertices(), once.document().mesh().faceVertices());
+  EXPECT_EQ(released, 1);
+  // Dropped unfinished, a load frees its bytes; one that fails says where and keeps the mesh.
+  load = stepped.beginLoad(text, "other.obj", false, [&] { ++released; });
+  load.reset();
+  EXPECT_EQ(released, 2);
+  load = stepped.beginLoad("v 0 0 0\nf 1 2 3\n", "bad.obj", false, {});
+  while ((step = stepped.stepLoad(*load, change)) == LoadStep::More) {}
+  EXPECT_EQ(step, LoadStep::Failed);
+  EXPECT_EQ(stepped.messages.error.rfind("bad.obj:2:", 0), 0u) << stepped.messages.error;
+  EXPECT_EQ(formatMeshId(stepped.document().id()), formatMeshId(once.document().id()));
+}
+
 TEST(Editor, ALinksFileIsWaitedForThenItsEditsReplayedOnThatFileAlone) {
   Editor e = opened("icosphere:1");
   const std::string grid = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nf 1 2 3\nf 1 3 4\nf 2 5 6\nf 2 6 3\n";
@@ -207,7 +250,7 @@ TEST(Editor, AnotherLevelOfTheSceneShownKeepsTheView) {
   EXPECT_EQ(e.document().mesh().nVertices(), 162u);
   EXPECT_EQ(e.scene(), &scene);
   Editor other = opened("scene:polygon");
-  EXPECT_TRUE(other.openScene(scene, 99).viewRadius);  // from another scene: a view of its own
+  EXPECT_TRUE(other.openScene(scene, 99).viewRadius);                   // from another scene: a view of its own
   EXPECT_EQ(formatMeshId(other.document().id()), "scene:laplacian:5");  // the level kept within 0..5
 }
 
