@@ -58,22 +58,46 @@
     }
   }
 
+  // Hands bytes to the core for a load in steps, a few each frame with its progress drawn over the
+  // view (the page stays responsive); resolves with null once the mesh is shown, or with the located
+  // error (the previous mesh stays). A load begun before is dropped: its promise says so.
+  let loadEnded = null;
+  function beginLoad(bytes, name) {
+    if (bytes.length > maxFileBytes) return Promise.resolve(reportError(tooLarge(name, bytes.length)));
+    const data = Module._malloc(Math.max(bytes.length, 1));
+    if (!data) return Promise.resolve(reportError(`${name}: not enough memory to load ${megabytes(bytes.length)}`));
+    Module.HEAPU8.set(bytes, data);
+    const namePtr = cString(name);
+    try {
+      const error = Module._nl_begin_load(data, bytes.length, namePtr, 0);
+      if (error) return Promise.resolve(Module.UTF8ToString(error));
+    } finally {
+      Module._free(namePtr);
+    }
+    if (loadEnded) loadEnded(`${name} was opened before this file had loaded`);
+    return new Promise((resolve) => { loadEnded = resolve; });
+  }
+  function readingProgress(name, fraction) {
+    if (runtimeReady) Module.ccall('nl_reading_progress', null, ['string', 'number'], [name, fraction]);
+  }
+
   function loadFile(file) {
     if (file.size > maxFileBytes) return Promise.resolve(reportError(tooLarge(file.name, file.size)));
     return new Promise((resolve) => {
       const reader = new FileReader();
       reader.onprogress = (e) => {
-        if (e.lengthComputable) setStatus(`Reading ${file.name}: ${Math.round((100 * e.loaded) / e.total)}%`);
+        if (!e.lengthComputable) return;
+        setStatus(`Reading ${file.name}: ${Math.round((100 * e.loaded) / e.total)}%`);
+        readingProgress(file.name, e.loaded / e.total);
       };
-      reader.onerror = () => { setStatus(''); resolve(reportError(`${file.name}: cannot read the file`)); };
+      reader.onerror = () => {
+        setStatus('');
+        readingProgress('', -1);
+        resolve(reportError(`${file.name}: cannot read the file`));
+      };
       reader.onload = () => {
-        setStatus(`Building ${file.name}…`);
-        // Let the status paint before the (synchronous) parse.
-        setTimeout(() => {
-          const error = loadBytes(new Uint8Array(reader.result), file.name);
-          setStatus('');
-          resolve(error);
-        }, 0);
+        setStatus('');
+        resolve(beginLoad(new Uint8Array(reader.result), file.name));
       };
       reader.readAsArrayBuffer(file);
     });
@@ -162,6 +186,11 @@
       firstFrameMs = performance.now();  // since the page's navigation began
       setStatus('');
       listShipped().then(() => resolveReady(api));
+    },
+    _loaded(error) {
+      const resolve = loadEnded;
+      loadEnded = null;
+      if (resolve) resolve(error);
     },
     // null until the WebAssembly runtime is up (await normalsLab.ready for the first frame).
     // The app's state; firstFrameMs: from the page's navigation to the app's first frame.

@@ -34,7 +34,7 @@ endif()
 set(NL_APP_LINK_OPTIONS
   --embed-file ${NL_PANEL_FONT}@/fonts/DejaVuSansMono.ttf
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
-  -sEXPORTED_FUNCTIONS=[_main,_malloc,_free,_nl_load_obj,_nl_set_scheme,_nl_set_glyph_length,_nl_bench,_nl_load_shape,_nl_replay_edits,_nl_apply_hash,_nl_state,_nl_set_shipped,_nl_report_error,_nl_vertex_screen,_nl_vertex_position,_nl_face_vertices,_nl_face_degree,_nl_vertex_normal,_nl_move_vertex,_nl_undo,_nl_redo,_nl_flip_edges,_nl_retriangulate_region,_nl_scene_q_screen,_nl_fail_allocation,_nl_study,_nl_pinch,_nl_panel_item,_nl_reset,_nl_export,_nl_keep_picture]
+  -sEXPORTED_FUNCTIONS=[_main,_malloc,_free,_nl_load_obj,_nl_begin_load,_nl_reading_progress,_nl_set_scheme,_nl_set_glyph_length,_nl_bench,_nl_load_shape,_nl_replay_edits,_nl_apply_hash,_nl_state,_nl_set_shipped,_nl_report_error,_nl_vertex_screen,_nl_vertex_position,_nl_face_vertices,_nl_face_degree,_nl_vertex_normal,_nl_move_vertex,_nl_undo,_nl_redo,_nl_flip_edges,_nl_retriangulate_region,_nl_scene_q_screen,_nl_fail_allocation,_nl_study,_nl_pinch,_nl_panel_item,_nl_reset,_nl_export,_nl_keep_picture]
   -sEXPORTED_RUNTIME_METHODS=[ccall,UTF8ToString,stringToUTF8,lengthBytesUTF8,HEAPU8,HEAPU32,HEAPF64])
 set(NL_WEB_SOURCES app.cpp browser.cpp canvas_windows.cpp frame.cpp gpu_sync.cpp input.cpp js_api.cpp keys.cpp main.cpp panel.cpp panel_items.cpp picking.cpp renderer.cpp state_json.cpp widgets.cpp)
 function(nl_app target output lab allocation imgui)

@@ -1,5 +1,7 @@
 #include "app.h"
 
+#include "clock.h"
+
 #include <algorithm>
 #include <cctype>
 #include <iterator>
@@ -91,6 +93,27 @@ void App::applyLink(const std::string& hash) {
   if (opened.attributes) gpu.attributesDirty = true;
   if (opened.glyphs) gpu.glyphsDirty = true;
   if (opened.fetch) browser::loadShipped(opened.fetch->first, opened.fetch->second);
+}
+
+void App::stepLoading() {
+  if (!loading) return;
+  const double t0 = lab::nowMs();
+  const lab::FileLoad::Stage stage = loading->stage();
+  lab::Change change;
+  lab::LoadStep step;
+  do step = editor.stepLoad(*loading, change);
+  while (step == lab::LoadStep::More && loading->stage() == stage &&
+         lab::nowMs() - t0 < std::clamp(2.0 * frameWorkMs, 12.0, 250.0));
+  if (step == lab::LoadStep::More) return;
+  loading.reset();
+  apply(change);
+  browser::reportLoaded(step == lab::LoadStep::Shown ? nullptr : messages().error.c_str());
+}
+
+std::optional<App::LoadProgress> App::loadProgress() const {
+  if (loading) return LoadProgress{loading->name, 1 + int(loading->stage()), loading->fraction()};
+  if (reading) return LoadProgress{reading->first, 0, reading->second};
+  return std::nullopt;
 }
 
 void App::resetAll() {

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -126,6 +127,11 @@ struct App {
   std::uint64_t lastDrawn = 0;  // the fingerprint of what the canvas shows (frame.cpp)
   long framesDrawn = 0;         // the frames that drew (the others were as the canvas showed)
   std::string lastHash;
+  //! A file being loaded, a few steps each frame (stepLoading) with its progress drawn over the view;
+  //! before it, the page reading the file (its name, the part read).
+  std::unique_ptr<lab::FileLoad> loading;
+  double frameWorkMs = 0.0;  //!< the last frame's own work (its drawing above all), a load's steps left out
+  std::optional<std::pair<std::string, double>> reading;
 
   const lab::Document& doc() const { return editor.document(); }
   lab::Messages& messages() { return editor.messages; }
@@ -150,6 +156,19 @@ struct App {
   //! Procedural shapes and scenes by id (then edits), as links and the console name them.
   bool openMeshId(const std::string& id);
   bool runStudy();
+  //! A frame's part of the file being loaded: steps for twice the frame's own work (12 ms at least,
+  //! 250 at most: a large mesh drawn in software takes its time, and the load keeps most of it), or to
+  //! the end of a stage (the page then draws its progress); at the load's end the mesh shown and the
+  //! page told.
+  void stepLoading();
+  //! Where the load is, or none: the stage (0 reading the file, 1 its lines, 2 its faces, 3 the
+  //! mesh, 4 the set-up and the normals) and how much of it is done.
+  struct LoadProgress {
+    std::string file;
+    int stage = 0;
+    double fraction = 0.0;
+  };
+  std::optional<LoadProgress> loadProgress() const;
   //! Back to the page as first opened: the default mesh, view, tool and panel (the help hint stays seen).
   void resetAll();
   //! The mesh shown with scheme s's normals as `normals-lab export` writes it, or (csv) the normals

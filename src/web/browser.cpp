@@ -87,6 +87,13 @@ void keepPicture(const std::string& name, bool download) {
 
 void reportReady() { EM_ASM(window.normalsLab && window.normalsLab._resolveReady();); }
 
+// JavaScript, not C++:
+// clang-format off
+void reportLoaded(const char* error) {
+  EM_ASM({ window.normalsLab && window.normalsLab._loaded($0 ? UTF8ToString($0) : null); }, error);
+}
+// clang-format on
+
 // localStorage can be missing or refuse (a private window): then the hint shows on every visit.
 // JavaScript, not C++:
 // clang-format off

@@ -23,6 +23,8 @@ void download(const std::string& name, const std::string& bytes, const char* typ
 //! file `name` where `download`.
 void keepPicture(const std::string& name, bool download);
 void reportReady();  //!< resolves normalsLab.ready, once the first frame is drawn
+//! Resolves the promise of the file load begun last (normalsLab's loadFile): null, shown; else why not.
+void reportLoaded(const char* error);
 //! Whether this browser has been shown the help's one-line hint (kept in localStorage), and keeping so.
 bool hintSeenBefore();
 void rememberHintSeen();

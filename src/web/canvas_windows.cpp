@@ -1,6 +1,7 @@
 #include "canvas_windows.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "app.h"
@@ -162,5 +163,33 @@ void helpHint(App& app) {
   ImGui::SetNextWindowBgAlpha(0.85f);
   if (ImGui::Begin("###hint", nullptr, kOverlay | ImGuiWindowFlags_NoInputs))
     ImGui::TextUnformatted("Press ? or F1 for the keys and mouse actions");
+  ImGui::End();
+}
+
+void loadingWindow(App& app) {
+  const auto progress = app.loadProgress();
+  if (!progress) return;
+  static constexpr const char* kStages[] = {"reading the file", "reading its lines", "reading its faces",
+                                            "building the mesh", "setting it up: the normals"};
+  // Where each stage starts on the bar, roughly by its share of a large file's load.
+  static constexpr double kStart[] = {0.0, 0.25, 0.6, 0.75, 0.9, 1.0};
+  const int s = std::clamp(progress->stage, 0, 4);
+  const double f = std::clamp(progress->fraction, 0.0, 1.0);
+  const float k = app.uiPixels();
+  const Viewport vp = viewOf(app);
+  const ImGuiStyle& style = ImGui::GetStyle();
+  // Sized here: a window sizing itself stays hidden on the frame it first shows.
+  const float w = std::min(460 * k, vp.width - 20 * k);
+  const float h = ImGui::GetTextLineHeightWithSpacing() + ImGui::GetFrameHeight() + 2 * style.WindowPadding.y;
+  ImGui::SetNextWindowPos(ImVec2(vp.x0 + 0.5f * vp.width, 0.5f * vp.height), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  if (ImGui::Begin("###loading", nullptr,
+                   (kOverlay & ~ImGuiWindowFlags_AlwaysAutoResize) | ImGuiWindowFlags_NoInputs)) {
+    ImGui::Text("Loading %s", progress->file.c_str());
+    char label[96];
+    std::snprintf(label, sizeof label, "step %d of 5: %s, %d%%", s + 1, kStages[s], int(100.0 * f));
+    ImGui::ProgressBar(float(kStart[s] + f * (kStart[s + 1] - kStart[s])), ImVec2(-1, 0), label);
+  }
   ImGui::End();
 }

@@ -17,3 +17,5 @@ void captionWindow(App& app);
 void colourBarWindow(App& app);
 //! "Press ? or F1 for help", at the view's top, until the hint is seen.
 void helpHint(App& app);
+//! A file's load: its stage and a progress bar over the middle of the view.
+void loadingWindow(App& app);

@@ -9,6 +9,7 @@
 #include "app.h"
 #include "browser.h"
 #include "canvas_windows.h"
+#include "clock.h"
 #include "glyphs.h"
 #include "imgui.h"
 #include "imgui_impl_glfw.h"
@@ -125,6 +126,7 @@ void drawWindows(App& app, bool keeping) {
     helpOverlay(app);
     helpHint(app);
     hoverTooltip(app);
+    loadingWindow(app);
   }
   demoSentence(app);
   colourBarWindow(app);
@@ -162,6 +164,8 @@ void draw(App& app, bool keeping) {
 }  // namespace
 
 void App::runFrame() {
+  const double started = lab::nowMs();
+  double loadMs = 0.0;
   glfwPollEvents();
   const browser::CanvasSize canvas = browser::fitCanvas({width, height, pixelRatio});
   width = canvas.width, height = canvas.height, pixelRatio = canvas.pixelRatio;
@@ -176,6 +180,9 @@ void App::runFrame() {
   // cut short: the panel's open windows closed, the arrows and the link as on the last frame.
   const bool keeping = std::exchange(keepRequested, false);
   try {
+    const double loadStart = lab::nowMs();
+    stepLoading();
+    loadMs = lab::nowMs() - loadStart;
     handleInput(*this);
     drawWindows(*this, keeping);
     gpu.sync(doc(), view, messages());
@@ -194,5 +201,6 @@ void App::runFrame() {
     browser::replaceHash(hash);
     lastHash = std::move(hash);
   });
+  frameWorkMs = lab::nowMs() - started - loadMs;
   if (!readyReported) readyReported = true, browser::reportReady();
 }

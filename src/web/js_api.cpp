@@ -2,6 +2,7 @@
 
 #include <emscripten.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -51,6 +52,28 @@ EMSCRIPTEN_KEEPALIVE const char* nl_load_obj(char* bytes, int length, const char
       std::string_view(bytes, std::size_t(length)), name, shipped != 0, [&] { owned.reset(); }, change);
   app->apply(change);
   return loaded ? nullptr : text(app->messages().error);
+}
+
+//! Begins a load of OBJ bytes (taken, freed once read) stepped frame by frame with its progress drawn;
+//! normalsLab._loaded(error) is called at its end. Returns null, or why it cannot begin. A load begun
+//! before is dropped.
+EMSCRIPTEN_KEEPALIVE const char* nl_begin_load(char* bytes, int length, const char* name, int shipped) {
+  app->reading.reset();
+  app->loading.reset();
+  app->loading = app->editor.beginLoad(std::string_view(bytes, std::size_t(length)), name, shipped != 0,
+                                       [bytes] { std::free(bytes); });
+  return app->loading ? nullptr : text(app->messages().error);
+}
+
+//! The page reading file `name` (a FileReader's progress): the part read, 0 to 1; below 0, stopped.
+EMSCRIPTEN_KEEPALIVE void nl_reading_progress(const char* name, double fraction) {
+  try {
+    if (fraction >= 0.0 && std::isfinite(fraction)) app->reading.emplace(name, std::min(fraction, 1.0));
+    else
+      app->reading.reset();
+  } catch (const std::bad_alloc&) {
+    app->reading.reset();  // no memory for its name: no bar
+  }
 }
 
 //! Times the normals of the mesh shown, as `normals-lab bench` does, on one thread or up to the

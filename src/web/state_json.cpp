@@ -1,5 +1,6 @@
 #include "state_json.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "app.h"
@@ -87,6 +88,13 @@ void panelFields(const App& app, JsonWriter& j) {
       .field("fontScale", finiteOr0(io.FontGlobalScale));
   j.field("help", app.help).field("hint", app.hint).field("presentation", app.view.presentation);
   j.field("theme", app.view.lightTheme ? "light" : "dark");
+  if (const auto p = app.loadProgress()) {  // a file being loaded: its stage, and how much of it is done
+    static constexpr const char* kStageIds[] = {"reading", "lines", "faces", "mesh", "setup"};
+    j.key("progress").beginObject().field("file", p->file).field("stage", kStageIds[std::clamp(p->stage, 0, 4)]);
+    j.field("fraction", finiteOr0(p->fraction)).endObject();
+  } else {
+    j.key("progress").null();
+  }
   const Viewport vp = app.viewport();  // the 3-D view (split: its left half), CSS pixels
   j.key("view3d").beginArray().value(vp.x0 / app.pixelRatio).value(vp.width / app.pixelRatio);
   j.value(vp.height / app.pixelRatio).endArray();

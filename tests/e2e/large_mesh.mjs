@@ -6,7 +6,8 @@
 // (parse, set-up, picking hierarchy, six-scheme recompute), normalsLab.bench(9) (the CLI's bench in
 // the page), edge flips (one random edge, then ten, three times each), and per vertex move while
 // dragging with the mouse, without and with glyphs (the slowest step of ten, and all ten; the app
-// times moveVertex itself), and 400 moves in one task through normalsLab.moveVertex (quantiles).
+// times moveVertex itself), 400 moves in one task through normalsLab.moveVertex (quantiles), and
+// the file opened through the file picker (`picked`: until shown, the page's frames meanwhile).
 // The page is served cross-origin isolated, as script/server serves it (the pthreads build: the
 // pass on two threads, and `bench2`, the bench on two); --no-isolation serves it as a static host
 // without those headers would (the one-thread build).
@@ -94,9 +95,27 @@ try {
     const quantiles = (a) => { a.sort((x, y) => x - y); return { median: a[200], p95: a[380], max: a[399], over1ms: a.filter((x) => x > 1).length }; };
     return { count: 400, moveMs: quantiles(move), normalsUpdateMs: quantiles(normals) };
   });
+  // The same file opened through the file picker, loaded a few steps a frame: how long until it is
+  // shown, the animation frames the page had meanwhile and the longest wait between two of them.
+  await page.evaluate(() => {
+    window.__frames = { count: 0, longest: 0, last: performance.now(), done: false };
+    const tick = (t) => {
+      const f = window.__frames;
+      f.longest = Math.max(f.longest, t - f.last), f.last = t, f.count++;
+      if (!f.done) requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+  const pickedAt = Date.now();
+  await page.setInputFiles('#file', mesh);
+  await page.waitForFunction(() => /^obj:/.test(window.normalsLab.state().mesh), null, { timeout: 600000, polling: 100 });
+  const pickedMs = Date.now() - pickedAt;
+  const pickedFrames = await page.evaluate(() => { window.__frames.done = true; return window.__frames; });
+  const afterPick = await state();
+  const picked = { shownMs: pickedMs, animationFrames: pickedFrames.count, longestFrameGapMs: pickedFrames.longest, parseMs: afterPick.parseMs, setupMs: afterPick.setupMs };
   console.log(JSON.stringify({ vertices: loaded.vertices, faces: loaded.faces, fileBytes, heapAfterLoadBytes: heapBytes, heapPerFileByte: heapBytes / fileBytes, objReadInPageMs: readMs, parseMs: loaded.parseMs, setupMs: loaded.setupMs,
     bvhMs: loaded.bvhMs, sixSchemesMs: loaded.recomputeMs, crossOriginIsolated: await page.evaluate(() => window.crossOriginIsolated),
-    passThreads: loaded.passThreads, recomputeThreads: loaded.recomputeThreads, bench: bench.ms, bench2, flips, drag: plain, glyphBuildMs: glyphMs, dragWithGlyphs: withGlyphs, moves }));
+    passThreads: loaded.passThreads, recomputeThreads: loaded.recomputeThreads, bench: bench.ms, bench2, flips, drag: plain, glyphBuildMs: glyphMs, dragWithGlyphs: withGlyphs, moves, picked }));
 } finally {
   await browser.close();
   server.close();

@@ -4,8 +4,8 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-export default async function ({ page, state, frames, shot, browser, check, newPage }) {
-  await check('double-click sets the orbit centre, and a large file shows its reading progress', async () => {
+export default async function ({ page, state, frames, shot, shots, browser, check, newPage }) {
+  await check('double-click sets the orbit centre, and a large file shows its progress through reading, parsing, building and the normals, the page drawing between', async () => {
     assert.ok(await page.evaluate(() => window.normalsLab.loadShape('cube:2:random-flips:1')));
     await frames(1);
     const target = async () => (await page.evaluate(() => location.hash)).match(/cam=[^,]*,[^,]*,[^,]*,([^&]*)/)[1];
@@ -27,11 +27,33 @@ export default async function ({ page, state, frames, shot, browser, check, newP
     for (let j = 0; j < n; ++j) for (let i = 0; i < n; ++i) rows.push(`v ${i / n} ${j / n} ${Math.sin(i / 17) * 0.01}`);
     for (let j = 0; j + 1 < n; ++j) for (let i = 0; i + 1 < n; ++i) rows.push(`f ${j * n + i + 1} ${j * n + i + 2} ${(j + 1) * n + i + 2} ${(j + 1) * n + i + 1}`);
     fs.writeFileSync(file, rows.join('\n') + '\n');
+    // The load's stages as each animation frame finds them, with the app's frame: it draws between them.
+    await page.evaluate(() => {
+      window.__stages = [];
+      const watch = () => {
+        const s = window.normalsLab.state(), last = window.__stages[window.__stages.length - 1];
+        const stage = s.progress ? s.progress.stage : null;
+        if (stage && (!last || last.stage !== stage)) window.__stages.push({ stage, frame: s.frame, fraction: s.progress.fraction });
+        if (!/large\.obj$/.test(s.mesh)) requestAnimationFrame(watch);
+        else window.__stages.push({ stage: 'shown', frame: s.frame });
+      };
+      requestAnimationFrame(watch);
+    });
     await page.setInputFiles('#file', file);
+    await page.waitForFunction(() => window.normalsLab.state().progress && window.normalsLab.state().progress.stage === 'lines', null, { timeout: 60000 });
+    await page.screenshot({ path: path.join(shots, 'loading.png') }).catch(() => {});  // the bar, if it is still loading
     await page.waitForFunction(() => /^obj:[0-9a-f]{16}:large\.obj$/.test(window.normalsLab.state().mesh), null, { timeout: 60000 });
     const seen = await page.evaluate(() => window.__statusSeen);
     assert.ok(seen.some((t) => /^Reading large\.obj: \d+%$/.test(t)), `no progress shown: ${JSON.stringify(seen)}`);
     assert.equal((await state()).faces, (n - 1) * (n - 1));
+    assert.equal((await state()).progress, null);
+    await page.waitForFunction(() => window.__stages.length && window.__stages[window.__stages.length - 1].stage === 'shown');
+    const stages = await page.evaluate(() => window.__stages);
+    const order = stages.map((s) => s.stage).filter((s) => s !== 'reading');  // a local file may read in one go
+    assert.deepEqual(order, ['lines', 'faces', 'mesh', 'setup', 'shown'], JSON.stringify(stages));
+    // A frame drawn at each stage: the page is not held until the end. (How many frames a stage takes
+    // follows the machine's pace: a frame steps for twice its own drawing's time.)
+    for (let i = 1; i < stages.length; i++) assert.ok(stages[i].frame > stages[i - 1].frame, JSON.stringify(stages));
   });
 
   await check('a file dropped on the page loads', async () => {
