@@ -5,13 +5,15 @@
 #include <thread>
 #include <vector>
 #ifdef __EMSCRIPTEN_PTHREADS__
-#include <emscripten/threading.h>
 #include <pthread.h>
 
 #include <cerrno>
 #include <functional>
 #include <memory>
 #include <system_error>
+
+// Emscripten's runtime (threading.h), declared here: the core includes no platform header.
+extern "C" void emscripten_current_thread_process_queued_calls(void);
 #endif
 
 #include "normals_kernel.h"
@@ -59,9 +61,9 @@ unsigned shareOf(Index n, Index i, unsigned threads) {
 
 #ifdef __EMSCRIPTEN_PTHREADS__
 // The threads of a pass, started as pthreads: on the browser's main thread a join cannot block, so
-// Emscripten spins there and warns at every pthread_join ("Blocking on the main thread is very
-// dangerous"). The same spin on pthread_tryjoin_np, serving the calls workers proxy to the main
-// thread as Emscripten's own wait does, joins them without the warning.
+// Emscripten spins there, and pthread_join warns ("Blocking on the main thread is very dangerous").
+// The same spin on pthread_tryjoin_np, serving the calls workers proxy to this thread as
+// Emscripten's own wait does, joins them without the warning.
 class PassThreads {
 public:
   explicit PassThreads(unsigned n) { ids_.reserve(n); }
@@ -69,8 +71,7 @@ public:
   PassThreads& operator=(const PassThreads&) = delete;
   ~PassThreads() {
     for (pthread_t id : ids_)
-      while (pthread_tryjoin_np(id, nullptr) == EBUSY)
-        if (emscripten_is_main_browser_thread()) emscripten_main_thread_process_queued_calls();
+      while (pthread_tryjoin_np(id, nullptr) == EBUSY) emscripten_current_thread_process_queued_calls();
   }
   template <class G>
   void start(G g) {

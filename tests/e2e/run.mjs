@@ -165,10 +165,22 @@ try {
   // a person would, until it shows whole. clickPanelItem: a click on it; resolves two frames after.
   const findPanelItem = async (label, nth = 0) => {
     let seen = null;  // the last record, whole or not: said when the item never shows whole
-    const find = async () => {
+    const query = async () => {
       const r = await page.evaluate(([l, n]) => window.normalsLab.panelItem(l, n), [label, nth]);
       seen = r || seen;
       return r && r.whole ? r : null;
+    };
+    // Whole, and where it was a frame before: a change of the panel's content (a scheme's notes)
+    // moves what follows a frame later, where the scroll is held to the new content's end.
+    const find = async () => {
+      for (let tries = 0; tries < 5; tries++) {
+        const a = await query();
+        if (!a) return null;
+        await frames(1);
+        const b = await query();
+        if (b && b.x === a.x && b.y === a.y) return b;
+      }
+      return null;
     };
     let r = await find();
     for (let notch = 0; !r && notch < 60; notch++) {
