@@ -1,9 +1,11 @@
 // Google Benchmark suite: the plain-loop floor, each scheme, the five in one call and the six (the
 // five and Gauss curvature, as the app recomputes them), one and two threads, a local update, on a
 // 1,310,720-face icosphere and a 1,048,576-face torus; and, where Debian's libopenmesh-dev is
-// installed, OpenMesh 9 on the same meshes. Each case reports `x_floor`, its median time over the
+// installed, OpenMesh 9 on the same meshes, and where libigl's headers and Eigen are (bench/
+// CMakeLists.txt), libigl's per_vertex_normals. Each case reports `x_floor`, its median time over the
 // plain loop's, the two called in turn (the machines are noisy: ratios travel better than
-// milliseconds), and the five in one call `x_openmesh`, over OpenMesh's cheapest. Also the OBJ reader
+// milliseconds), and the five in one call `x_openmesh` and `x_libigl`, over OpenMesh's and libigl's
+// cheapest (libigl on one thread, on its fastest layout). Also the OBJ reader
 // on the icosphere, the app's picking hierarchy (its build, and one cast), and a mesh's build after
 // edge flips. Run
 // build/native/bin/normals_bench.
@@ -30,6 +32,13 @@
 
 #ifdef NL_HAVE_OPENMESH
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#endif
+#ifdef NL_HAVE_LIBIGL
+#include <cstdlib>
+
+#include <igl/per_face_normals.h>
+#include <igl/per_vertex_normals.h>
+#include <Eigen/Core>
 #endif
 
 namespace {
@@ -135,8 +144,76 @@ void openMeshAreaWeighted(OpenMeshTriMesh& om) {
 }
 #endif
 
+#ifdef NL_HAVE_LIBIGL
+// libigl on its fastest layout (row-major N×3 matrices) and as its documentation calls it
+// (Eigen::MatrixXd and MatrixXi), on one thread: its per_face_normals takes IGL_NUM_THREADS, read
+// once, set here before any call unless the environment gives it.
+[[maybe_unused]] const bool kLibiglOneThread = (setenv("IGL_NUM_THREADS", "1", 0), true);
+using RowV = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using RowF = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+template <class V, class F>
+struct LibiglMesh {
+  V positions;
+  F faces;
+  V faceNormals, normals;  // preallocated: the five-argument overload fills the face normals given
+};
+
+template <class V, class F>
+LibiglMesh<V, F>& libiglMesh(int which) {
+  static std::map<int, LibiglMesh<V, F>> cache;
+  if (!cache.count(which)) {
+    const auto& m = mesh(which);
+    LibiglMesh<V, F>& l = cache[which];
+    l.positions.resize(m.nVertices(), 3), l.faces.resize(m.nFaces(), 3);
+    for (ddg::Index v = 0; v < m.nVertices(); ++v)
+      for (int k = 0; k < 3; ++k) l.positions(v, k) = m.position(v)[k];
+    const ddg::Index* fv = m.faceVertices().data();
+    for (ddg::Index f = 0; f < m.nFaces(); ++f)
+      for (int k = 0; k < 3; ++k) l.faces(f, k) = int(fv[3 * f + k]);
+    l.faceNormals.resize(m.nFaces(), 3), l.normals.resize(m.nVertices(), 3);
+  }
+  return cache[which];
+}
+
+constexpr igl::PerVertexNormalsWeightingType kLibiglWeightings[] = {igl::PER_VERTEX_NORMALS_WEIGHTING_TYPE_UNIFORM,
+                                                                    igl::PER_VERTEX_NORMALS_WEIGHTING_TYPE_AREA,
+                                                                    igl::PER_VERTEX_NORMALS_WEIGHTING_TYPE_ANGLE};
+
+// One scheme of libigl's on the fastest layout: the face normals into the matrix given, then the
+// vertex normals (the five-argument overload).
+void libiglFastest(LibiglMesh<RowV, RowF>& l, igl::PerVertexNormalsWeightingType w) {
+  igl::per_face_normals(l.positions, l.faces, l.faceNormals);
+  igl::per_vertex_normals(l.positions, l.faces, w, l.faceNormals, l.normals);
+  benchmark::DoNotOptimize(l.normals.data());
+}
+
+// Its weighting (0 uniform, 1 area, 2 angle) on row-major matrices with the face normals given (1),
+// or as its documentation calls it (0): MatrixXd, four arguments, its face normals made each call.
+void Libigl(benchmark::State& state) {
+  const int which = int(state.range(0));
+  const auto w = kLibiglWeightings[state.range(1)];
+  if (state.range(2) == 1) {
+    auto& l = libiglMesh<RowV, RowF>(which);
+    measure(state, which, [&] { libiglFastest(l, w); });
+  } else {
+    auto& l = libiglMesh<Eigen::MatrixXd, Eigen::MatrixXi>(which);
+    measure(state, which, [&] {
+      igl::per_vertex_normals(l.positions, l.faces, w, l.normals);
+      benchmark::DoNotOptimize(l.normals.data());
+    });
+  }
+  state.SetLabel(std::string(state.range(1) == 0   ? "uniform"
+                             : state.range(1) == 1 ? "area"
+                                                   : "angle") +
+                 (state.range(2) == 1 ? ", row-major, face normals given" : ", MatrixXd"));
+}
+BENCHMARK(Libigl)->ArgsProduct({{0, 1}, {0, 1, 2}, {1, 0}})->Unit(benchmark::kMillisecond);
+#endif
+
 // The five in one call; with OpenMesh, also `x_openmesh`: their time over OpenMesh's cheapest
-// scheme's (area weighted, one thread), the two called in turn.
+// scheme's (area weighted, one thread), the two called in turn; with libigl, `x_libigl` over its
+// cheapest (uniform, its fastest layout, one thread).
 void FiveInOneCall(benchmark::State& state) {
   const auto& m = mesh(int(state.range(0)));
   using S = ddg::Scheme;
@@ -146,6 +223,10 @@ void FiveInOneCall(benchmark::State& state) {
 #ifdef NL_HAVE_OPENMESH
   auto& om = openMesh(int(state.range(0)));
   references.push_back({"x_openmesh", [&] { openMeshAreaWeighted(om); }});
+#endif
+#ifdef NL_HAVE_LIBIGL
+  auto& igl = libiglMesh<RowV, RowF>(int(state.range(0)));
+  references.push_back({"x_libigl", [&] { libiglFastest(igl, igl::PER_VERTEX_NORMALS_WEIGHTING_TYPE_UNIFORM); }});
 #endif
   measure(
       state, int(state.range(0)),
@@ -171,6 +252,29 @@ void SixInOneCall(benchmark::State& state) {
                            workspace, out, unsigned(state.range(1)));
     benchmark::DoNotOptimize(out[5].normal.data());
   });
+}
+
+// The six gathered vertex by vertex (recomputeNormalsAt over every vertex, one thread: the code of
+// the per-vertex functions and the local update, each corner's face computed anew, nothing
+// scattered), against the pass's six (`x_pass`): a probe of the gather design (docs/speed.md).
+void SixGatheredByVertex(benchmark::State& state) {
+  const auto& m = mesh(int(state.range(0)));
+  std::vector<ddg::Index> all(m.nVertices());
+  for (ddg::Index v = 0; v < m.nVertices(); ++v) all[v] = v;
+  auto gathered = ddg::allVertexNormals(m), passed = gathered;
+  ddg::NormalsWorkspace workspace;
+  using S = ddg::Scheme;
+  measure(state, int(state.range(0)),
+          [&] {
+            ddg::recomputeNormalsAt(m, all, gathered);
+            benchmark::DoNotOptimize(gathered[0].normal.data());
+          },
+          {{"x_pass", [&] {
+              ddg::vertexNormalsInto(m,
+                                     {S::EquallyWeighted, S::AreaWeighted, S::AngleWeighted, S::MeanCurvature,
+                                      S::SphereInscribed, S::GaussCurvature},
+                                     workspace, passed, 1);
+            }}});
 }
 
 void LocalUpdate(benchmark::State& state) {
@@ -270,6 +374,7 @@ BENCHMARK(PlainLoop)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(OneScheme)->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(FiveInOneCall)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(SixInOneCall)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(SixGatheredByVertex)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(LocalUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(ReadObj)->Arg(17)->Arg(6)->Unit(benchmark::kMillisecond);
 BENCHMARK(BuildAfterFlips)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
