@@ -109,7 +109,8 @@ struct App {
 
   int width = 0, height = 0;
   float pixelRatio = 1.0f;
-  float panelRight = 0.0f;  //!< where the panel ends, in canvas pixels: the 3-D view starts there
+  float panelRight = 0.0f;            //!< where the panel ends, in canvas pixels: the 3-D view starts there
+  float collapsedPanelBottom = 0.0f;  //!< collapsed, where its title bar ends (canvas pixels); open, 0
   float panelLaidOutFor = 0.0f, atlasScale = 0.0f;
   bool firstPanelFrame = true, readyReported = false;
   bool help = false;                    //!< the overlay of every key and pointer action (? or F1)

@@ -7,9 +7,7 @@
 #include "app.h"
 #include "browser.h"
 #include "imgui.h"
-#include "imgui_internal.h"
 #include "keys.h"
-#include "panel.h"
 #include "picking.h"
 #include "widgets.h"
 
@@ -157,8 +155,8 @@ void helpHint(App& app) {
   if (!app.hint || app.help || app.demo) return;
   const float k = app.uiPixels();
   const Viewport vp = viewOf(app);
-  const ImGuiWindow* panel = panelWindow();  // collapsed (a phone), its title bar spans the top: below it
-  const float top = panel && panel->Collapsed ? panel->Pos.y + panel->Size.y + 6 * k : 10 * k;
+  // Collapsed (a phone), the panel's title bar spans the top: below it.
+  const float top = app.collapsedPanelBottom > 0.0f ? app.collapsedPanelBottom + 6 * k : 10 * k;
   ImGui::SetNextWindowPos(ImVec2(vp.x0 + 0.5f * vp.width, top), ImGuiCond_Always, ImVec2(0.5f, 0));
   ImGui::SetNextWindowBgAlpha(0.85f);
   if (ImGui::Begin("###hint", nullptr, kOverlay | ImGuiWindowFlags_NoInputs))

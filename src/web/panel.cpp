@@ -540,6 +540,7 @@ void touchPanel(bool open) {
 void endPanel(App& app, bool open) {
   app.panelRight =
       open ? ImGui::GetWindowPos().x + ImGui::GetWindowSize().x : 0.0f;  // collapsed, the view takes the width
+  app.collapsedPanelBottom = open ? 0.0f : ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
   ImGui::PopItemWidth();
   ImGui::PopTextWrapPos();
   ImGui::End();

@@ -4,10 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include <imgui_internal.h>
-
 #include "app.h"
-#include "panel.h"
 #include "picking.h"
 
 ImVec4 imColor(lab::Rgb c) { return ImVec4(c.r, c.g, c.b, 1.0f); }
@@ -63,8 +60,7 @@ ImVec2 hoverCorner(const App& app, ImVec2& pivot) {
   ImVec2 best(0, 0);
   float bestDistance = -1.0f;
   const bool messages = app.hasMessages();
-  const ImGuiWindow* panel = panelWindow();
-  const bool topTaken = app.view.heatmap || app.demo || (app.hint && !app.help) || (panel && panel->Collapsed);
+  const bool topTaken = app.view.heatmap || app.demo || (app.hint && !app.help) || app.collapsedPanelBottom > 0.0f;
   for (const ImVec2 p : {ImVec2(1, 1), ImVec2(0, 1), ImVec2(1, 0), ImVec2(0, 0)}) {
     if ((p.y == 0 && topTaken) || (p.x == 0 && p.y == 1 && messages)) continue;
     const ImVec2 c(vp.x0 + margin + p.x * (vp.width - 2 * margin), margin + p.y * (vp.height - 2 * margin));
