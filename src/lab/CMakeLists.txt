@@ -1,6 +1,6 @@
 # The app's model: the document shown, its edits, links and exercises. Links only the core; no GL,
 # ImGui, GLFW or Emscripten header (tests/CMakeLists.txt checks), so it is tested natively.
-set(NL_LAB_SOURCES demonstrations.cpp document.cpp edits.cpp exercises.cpp glyphs.cpp heatmap.cpp link.cpp mesh_id.cpp palette.cpp ranking.cpp screen.cpp text.cpp
+set(NL_LAB_SOURCES demonstrations.cpp document.cpp edits.cpp exercises.cpp file_load.cpp glyphs.cpp heatmap.cpp link.cpp mesh_id.cpp palette.cpp ranking.cpp screen.cpp text.cpp
                     view.cpp)
 function(nl_lab_library name core)
   add_library(${name} STATIC ${NL_LAB_SOURCES})

@@ -14,9 +14,9 @@
 
 #include "document.h"
 #include "exercises.h"
+#include "file_load.h"
 #include "mesh_id.h"
 #include "messages.h"
-#include "obj_io.h"
 
 namespace lab {
 
@@ -52,28 +52,6 @@ struct HistoryStep {
   std::string what;
   bool surfaceKept = false;
 };
-
-//! A file being loaded a step at a time, for a page that draws its progress between the steps:
-//! made by Editor::beginLoad, read on by Editor::stepLoad. Dropped unfinished, it frees the bytes.
-struct FileLoad {
-  enum class Stage { Lines, Faces, Mesh, SetUp };  //!< SetUp: the mesh read, to be shown (its normals)
-  FileLoad(std::string_view bytes, std::string name, bool shipped, std::function<void()> release);
-  ~FileLoad();
-  FileLoad(const FileLoad&) = delete;  // the reader holds the address of `report`
-  FileLoad& operator=(const FileLoad&) = delete;
-  Stage stage() const;
-  double fraction() const;  //!< of the stage, 0 to 1
-
-  std::string name;
-  bool shipped;
-  MeshId id;
-  std::function<void()> release;  //!< frees the bytes: called once they are read
-  ddg::ObjReadReport report;
-  ddg::ObjReader reader;
-  std::optional<ddg::SurfaceMesh> mesh;  //!< read, to be shown
-  double parseMs = 0.0;                  //!< the steps' work, not the waits between them
-};
-enum class LoadStep { More, Shown, Failed };
 
 class Editor {
 public:
