@@ -42,38 +42,34 @@
     return message;
   }
 
-  // Hands bytes to the core, which frees them once read; returns null or the located error (the
-  // previous mesh stays).
-  function loadBytes(bytes, name, shipped = false) {
+  // Hands bytes to the core's `take(data, length, name)`, which frees them once read; returns null or
+  // the error it gives (the previous mesh stays), or why they could not be handed over.
+  function handBytes(bytes, name, take) {
     if (bytes.length > maxFileBytes) return reportError(tooLarge(name, bytes.length));
     const data = Module._malloc(Math.max(bytes.length, 1));
     if (!data) return reportError(`${name}: not enough memory to load ${megabytes(bytes.length)}`);
     Module.HEAPU8.set(bytes, data);
     const namePtr = cString(name);
     try {
-      const error = Module._nl_load_obj(data, bytes.length, namePtr, shipped ? 1 : 0);
+      const error = take(data, bytes.length, namePtr);
       return error ? Module.UTF8ToString(error) : null;
     } finally {
       Module._free(namePtr);
     }
   }
 
-  // Hands bytes to the core for a load in steps, a few each frame with its progress drawn over the
-  // view (the page stays responsive); resolves with null once the mesh is shown, or with the located
-  // error (the previous mesh stays). A load begun before is dropped: its promise says so.
+  // Loads bytes in one call; returns null or the located error.
+  function loadBytes(bytes, name, shipped = false) {
+    return handBytes(bytes, name, (data, length, namePtr) => Module._nl_load_obj(data, length, namePtr, shipped ? 1 : 0));
+  }
+
+  // Loads bytes in steps, a few each frame with its progress drawn over the view (the page stays
+  // responsive); resolves with null once the mesh is shown, or with the located error (the previous
+  // mesh stays). A load begun before is dropped: its promise says so.
   let loadEnded = null;
   function beginLoad(bytes, name) {
-    if (bytes.length > maxFileBytes) return Promise.resolve(reportError(tooLarge(name, bytes.length)));
-    const data = Module._malloc(Math.max(bytes.length, 1));
-    if (!data) return Promise.resolve(reportError(`${name}: not enough memory to load ${megabytes(bytes.length)}`));
-    Module.HEAPU8.set(bytes, data);
-    const namePtr = cString(name);
-    try {
-      const error = Module._nl_begin_load(data, bytes.length, namePtr, 0);
-      if (error) return Promise.resolve(Module.UTF8ToString(error));
-    } finally {
-      Module._free(namePtr);
-    }
+    const error = handBytes(bytes, name, (data, length, namePtr) => Module._nl_begin_load(data, length, namePtr, 0));
+    if (error !== null) return Promise.resolve(error);
     if (loadEnded) loadEnded(`${name} was opened before this file had loaded`);
     return new Promise((resolve) => { loadEnded = resolve; });
   }

@@ -194,13 +194,16 @@ try {
     assert.ok(r && r.height > 2, `no "${label}" in the panel` + (seen ? `, last seen at ${JSON.stringify(seen)}` : ''));
     return r;
   };
-  const clickPanelItem = async (label, nth = 0) => {
-    const r = await findPanelItem(label, nth);
+  // A click in the middle of a panel item's rect `r`, a frame between its parts.
+  const clickRect = async (r) => {
     await page.mouse.move(r.x + r.width / 2, r.y + r.height / 2);
     await frames(1);
     await page.mouse.down();
     await frames(1);
     await page.mouse.up();
+  };
+  const clickPanelItem = async (label, nth = 0) => {
+    await clickRect(await findPanelItem(label, nth));
     await frames(2);
   };
 
@@ -210,13 +213,7 @@ try {
     for (let tries = 0; tries < 40; tries++) {
       const r = await page.evaluate(() => window.normalsLab.panelItem('dismiss'));
       if (!r) return;
-      if (r.whole) {
-        await page.mouse.move(r.x + r.width / 2, r.y + r.height / 2);
-        await frames(1);
-        await page.mouse.down();
-        await frames(1);
-        await page.mouse.up();
-      }
+      if (r.whole) await clickRect(r);
       await frames(2);
     }
     assert.fail(`a "dismiss" is left: ${JSON.stringify(await page.evaluate(() => window.normalsLab.panelItem('dismiss')))}`);
